@@ -1,0 +1,155 @@
+#include "commands.h"
+
+#include <algorithm>
+#include <chrono>
+#include <iostream>
+#include <nlohmann/json.hpp>
+
+#include "polyp/anim/evaluate.h"
+#include "polyp/anim/message.h"
+#include "polyp/model/anemone.h"
+#include "polyp/model/project_file.h"
+#include "polyp/model/stroke_file.h"
+
+namespace polyp::cli {
+
+using anim::Error;
+using anim::message;
+using Json = nlohmann::json;
+
+namespace {
+
+std::string onlyInput(const Args& args, const char* what) {
+  if (args.positional().size() != 1) throw Error(message("expected one ", what));
+  return args.positional()[0];
+}
+
+}  // namespace
+
+int demo(const Args& args) {
+  args.allow({"tentacles", "joints", "seed", "o"});
+  if (args.positional() != std::vector<std::string>{"anemone"}) {
+    throw Error("unknown demo; available: anemone");
+  }
+  model::AnemoneOptions options;
+  options.tentacles = static_cast<int>(args.integer("tentacles", options.tentacles, 0, 100000));
+  options.joints = static_cast<int>(args.integer("joints", options.joints, 2, 1000));
+  options.seed = static_cast<unsigned>(args.integer("seed", options.seed, 0, 4294967295LL));
+  const std::string out = args.required("o");
+  anim::Scene scene;
+  scene.creatures.push_back(model::buildAnemone(options));
+  model::saveProject(scene, out);
+  return 0;
+}
+
+int info(const Args& args) {
+  args.allow({"json"});
+  const anim::Scene scene = model::loadProject(onlyInput(args, "project file"));
+  Json parts = Json::array();
+  for (const auto& c : scene.creatures) {
+    std::vector<std::size_t> vertices(c.parts.size(), 0);
+    for (const auto p : c.skin.vertexPart) ++vertices[static_cast<std::size_t>(p)];
+    for (std::size_t i = 0; i < c.parts.size(); ++i) {
+      const auto& p = c.parts[i];
+      parts.push_back({{"name", p.name},
+                       {"parent", p.parent < 0 ? Json(nullptr) : Json(c.parts[p.parent].name)},
+                       {"joints", p.jointCount()},
+                       {"vertices", vertices[i]},
+                       {"has_motion", p.motion.has_value()}});
+    }
+  }
+  if (args.flag("json")) {
+    std::cout << Json{{"parts", parts}}.dump() << "\n";
+    return 0;
+  }
+  std::cout << scene.partCount() << " parts, " << scene.jointCount() << " joints, " << scene.vertexCount()
+            << " vertices\n";
+  for (const auto& p : parts) {
+    std::cout << "  " << p["name"].get<std::string>() << "  parent="
+              << (p["parent"].is_null() ? "-" : p["parent"].get<std::string>()) << "  joints=" << p["joints"]
+              << "  vertices=" << p["vertices"] << (p["has_motion"].get<bool>() ? "  motion" : "") << "\n";
+  }
+  return 0;
+}
+
+int stroke(const Args& args) {
+  args.allow({"part", "effector", "input", "at", "o"});
+  const std::string input = onlyInput(args, "project file");
+  const std::string partName = args.required("part");
+  const auto effector = static_cast<int>(args.integer("effector", -1, -1000000, 1000000));
+  if (!args.value("effector")) throw Error("missing option --effector");
+  const std::string strokePath = args.required("input");
+  const double at = args.number("at", 0.0);
+  const std::string out = args.required("o");
+
+  anim::Scene scene = model::loadProject(input);
+  for (auto& creature : scene.creatures) {
+    const int part = creature.findPart(partName);
+    if (part < 0) continue;
+    const model::StrokeFile file = model::loadStrokeFile(strokePath);
+    anim::Stroke s = model::strokeInPartFrame(file, creature, part);
+    creature.parts[part].motion = anim::makeMotion(creature.parts[part], effector, std::move(s), {}, at);
+    model::saveProject(scene, out);
+    return 0;
+  }
+  throw Error(message("unknown part '", partName, "' in ", input));
+}
+
+int pose(const Args& args) {
+  args.allow({"time", "json"});
+  const anim::Scene scene = model::loadProject(onlyInput(args, "project file"));
+  if (!args.value("time")) throw Error("missing option --time");
+  const double t = args.number("time", 0.0);
+  const anim::ScenePose pose = anim::evaluate(scene, t);
+  Json parts = Json::array();
+  for (std::size_t c = 0; c < scene.creatures.size(); ++c) {
+    const auto& creature = scene.creatures[c];
+    const std::vector<int> offsets = creature.jointOffsets();
+    for (std::size_t i = 0; i < creature.parts.size(); ++i) {
+      Json joints = Json::array();
+      for (int j = 0; j < creature.parts[i].jointCount(); ++j) {
+        const auto& p = pose.creatures[c].positions[static_cast<std::size_t>(offsets[i] + j)];
+        joints.push_back({p.x(), p.y(), p.z()});
+      }
+      parts.push_back({{"name", creature.parts[i].name}, {"joints", joints}});
+    }
+  }
+  if (args.flag("json")) {
+    std::cout << Json{{"time", t}, {"parts", parts}}.dump() << "\n";
+    return 0;
+  }
+  for (const auto& part : parts) {
+    for (std::size_t j = 0; j < part["joints"].size(); ++j) {
+      const auto& p = part["joints"][j];
+      std::cout << part["name"].get<std::string>() << " " << j << " " << p[0] << " " << p[1] << " " << p[2] << "\n";
+    }
+  }
+  return 0;
+}
+
+int bench(const Args& args) {
+  args.allow({"frames"});
+  const anim::Scene scene = model::loadProject(onlyInput(args, "project file"));
+  const auto frames = static_cast<int>(args.integer("frames", 200, 1, 1000000));
+  std::vector<anim::CreaturePose> poses(scene.creatures.size());
+  std::vector<anim::SkinMatrices> matrices(scene.creatures.size());
+  std::vector<std::vector<Eigen::Vector3f>> vertices(scene.creatures.size());
+  for (std::size_t c = 0; c < scene.creatures.size(); ++c) vertices[c].resize(scene.creatures[c].skin.vertexCount());
+  std::vector<double> ms;
+  for (int f = 0; f < frames; ++f) {
+    const auto start = std::chrono::steady_clock::now();
+    for (std::size_t c = 0; c < scene.creatures.size(); ++c) {
+      anim::evaluateCreature(scene.creatures[c], f / 60.0, poses[c]);
+      anim::skinMatrices(scene.creatures[c], poses[c], matrices[c]);
+      anim::skin(scene.creatures[c].skin, matrices[c], vertices[c]);
+    }
+    ms.push_back(std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count());
+  }
+  std::nth_element(ms.begin(), ms.begin() + ms.size() / 2, ms.end());
+  std::cout << "parts=" << scene.partCount() << " joints=" << scene.jointCount() << " vertices=" << scene.vertexCount()
+            << " frames=" << frames << "\n";
+  std::cout << "ms_per_frame=" << ms[ms.size() / 2] << "\n";
+  return 0;
+}
+
+}  // namespace polyp::cli

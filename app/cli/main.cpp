@@ -1,0 +1,52 @@
+// polyp-cli: the Polyp libraries, headless, for scripting, batch export, tests and benchmarks.
+
+#include <cstring>
+#include <iostream>
+
+#include "commands.h"
+#include "polyp/anim/types.h"
+
+namespace {
+
+constexpr const char* kHelp = R"(usage: polyp-cli COMMAND [ARGS]
+
+Commands:
+  demo anemone [--tentacles N] [--joints J] [--seed S] -o FILE.polyp
+      Build the demo anemone (default 8 tentacles of 21 joints) and save it.
+  info FILE.polyp [--json]
+      Parts, the parent of each, joint and vertex counts, which parts have motion.
+  stroke FILE.polyp --part NAME --effector J --input STROKE.json [--at T] -o OUT.polyp
+      Apply a recorded stroke to a part as if drawn; its first sample plays at scene time T (s).
+  pose FILE.polyp --time T [--json]
+      World positions of every joint at scene time T (seconds).
+  bench FILE.polyp [--frames N]
+      Median milliseconds per frame of evaluate + skin over N frames (default 200).
+
+Stroke file: {"polyp_stroke": 1, "frame": "part"|"world", "samples": [[t_ms, x, y, z], ...]}
+Joints are numbered from the part's root, 0 first; the effector is a joint number.
+On bad input polyp-cli exits with status 1, prints one line on stderr and writes nothing.
+)";
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  if (argc < 2 || std::strcmp(argv[1], "--help") == 0 || std::strcmp(argv[1], "-h") == 0 ||
+      std::strcmp(argv[1], "help") == 0) {
+    std::cout << kHelp;
+    return argc < 2 ? 2 : 0;
+  }
+  const std::string command = argv[1];
+  try {
+    using namespace polyp::cli;
+    if (command == "demo") return demo(Args(argc, argv, 2, {}));
+    if (command == "info") return info(Args(argc, argv, 2, {"json"}));
+    if (command == "stroke") return stroke(Args(argc, argv, 2, {}));
+    if (command == "pose") return pose(Args(argc, argv, 2, {"json"}));
+    if (command == "bench") return bench(Args(argc, argv, 2, {}));
+    std::cerr << "polyp-cli: unknown command '" << command << "' (see polyp-cli --help)\n";
+    return 2;
+  } catch (const std::exception& e) {
+    std::cerr << "polyp-cli " << command << ": " << e.what() << "\n";
+    return 1;
+  }
+}

@@ -1,0 +1,72 @@
+// Evaluate + skin for demo anemones of 8, 56 and 1,000 tentacles (ARCHITECTURE.md budgets:
+// 56 parts under 2 ms on one core, 1,000 parts under 16 ms). Threads: 1 (one core) or all.
+
+#include <benchmark/benchmark.h>
+#include <omp.h>
+
+#include <map>
+
+#include "polyp/anim/evaluate.h"
+#include "polyp/model/anemone.h"
+
+using namespace polyp;
+
+namespace {
+
+/// The anemone of `tentacles` tentacles with every part animated (a worst case for evaluation).
+const anim::Creature& animatedAnemone(int tentacles) {
+  static std::map<int, anim::Creature> cache;
+  auto it = cache.find(tentacles);
+  if (it != cache.end()) return it->second;
+  anim::Creature c = model::buildAnemone({.tentacles = tentacles});
+  for (auto& part : c.parts) {
+    const double length = part.chainLength();
+    anim::Stroke s;
+    for (int k = 0; k <= 40; ++k) {
+      s.samples.push_back({k * 0.025, anim::Vec3(0.4 * length * std::sin(k * 0.08), 0.75 * length, 0.2 * length * k / 40.0)});
+    }
+    part.motion = anim::makeMotion(part, part.jointCount() * 3 / 4, s, {}, 0.0);
+  }
+  return cache.emplace(tentacles, std::move(c)).first->second;
+}
+
+void evaluateAndSkin(benchmark::State& state) {
+  const anim::Creature& c = animatedAnemone(static_cast<int>(state.range(0)));
+  const int threads = static_cast<int>(state.range(1));
+  omp_set_num_threads(threads == 0 ? omp_get_num_procs() : threads);
+  anim::CreaturePose pose;
+  anim::SkinMatrices matrices;
+  std::vector<Eigen::Vector3f> vertices(c.skin.vertexCount());
+  double t = 0.0;
+  for (auto _ : state) {
+    anim::evaluateCreature(c, t, pose);
+    anim::skinMatrices(c, pose, matrices);
+    anim::skin(c.skin, matrices, vertices);
+    benchmark::DoNotOptimize(vertices.data());
+    t += 1.0 / 60.0;
+  }
+  state.counters["parts"] = static_cast<double>(c.parts.size());
+  state.counters["joints"] = c.jointCount();
+  state.counters["vertices"] = static_cast<double>(c.skin.vertexCount());
+}
+
+void evaluateOnly(benchmark::State& state) {
+  const anim::Creature& c = animatedAnemone(static_cast<int>(state.range(0)));
+  anim::CreaturePose pose;
+  double t = 0.0;
+  for (auto _ : state) {
+    anim::evaluateCreature(c, t, pose);
+    benchmark::DoNotOptimize(pose.positions.data());
+    t += 1.0 / 60.0;
+  }
+}
+
+}  // namespace
+
+// Args: tentacles, threads (0 = all cores).
+BENCHMARK(evaluateAndSkin)->ArgNames({"tentacles", "threads"})
+    ->Args({8, 1})->Args({56, 1})->Args({56, 0})->Args({1000, 1})->Args({1000, 0})
+    ->Unit(benchmark::kMillisecond)->UseRealTime();
+BENCHMARK(evaluateOnly)->ArgNames({"tentacles"})->Arg(56)->Arg(1000)->Unit(benchmark::kMillisecond);
+
+BENCHMARK_MAIN();

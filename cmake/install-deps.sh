@@ -1,0 +1,36 @@
+#!/usr/bin/env bash
+# Installs, with apt-get, only the Debian 12 packages Polyp needs that are missing.
+# Idempotent: when everything is present it touches nothing and needs no network.
+set -euo pipefail
+
+packages=(
+  # toolchain
+  g++ cmake ninja-build ccache clang-format pkg-config
+  # libraries (ARCHITECTURE.md, "Build facts")
+  qt6-base-dev libvtk9-dev libcgal-dev libeigen3-dev libopenmesh-dev
+  libgtest-dev libgmock-dev libbenchmark-dev libtinygltf-dev nlohmann-json3-dev
+  # headless GUI tests: X server and Mesa's software OpenGL
+  xvfb xauth libgl1-mesa-dri
+)
+
+missing=()
+for p in "${packages[@]}"; do
+  if ! dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q '^install ok installed$'; then
+    missing+=("$p")
+  fi
+done
+
+if [ ${#missing[@]} -eq 0 ]; then
+  echo "deps: all ${#packages[@]} packages present"
+  exit 0
+fi
+
+echo "deps: installing ${missing[*]}"
+sudo=()
+if [ "$(id -u)" -ne 0 ]; then
+  command -v sudo >/dev/null || { echo "deps: run as root or install sudo" >&2; exit 1; }
+  sudo=(sudo)
+fi
+export DEBIAN_FRONTEND=noninteractive
+"${sudo[@]}" apt-get update -qq
+"${sudo[@]}" apt-get install -y -qq "${missing[@]}"

@@ -1,0 +1,16 @@
+# libanim: the animation model, plain C++20 + Eigen (ARCHITECTURE.md).
+add_library(polyp_anim STATIC
+  src/bend.cpp
+  src/creature.cpp
+  src/evaluate.cpp
+  src/part.cpp
+  src/skin.cpp
+  src/stroke.cpp
+  src/trajectory.cpp
+)
+add_library(polyp::anim ALIAS polyp_anim)
+target_include_directories(polyp_anim PUBLIC include)
+target_link_libraries(polyp_anim PUBLIC Eigen3::Eigen)
+target_link_libraries(polyp_anim PRIVATE OpenMP::OpenMP_CXX)
+set_target_properties(polyp_anim PROPERTIES POSITION_INDEPENDENT_CODE ON)
+polyp_target_warnings(polyp_anim)

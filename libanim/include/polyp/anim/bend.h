@@ -1,0 +1,22 @@
+#pragma once
+/// Bending a linear chain toward a target (report §3.2.3).
+
+#include <span>
+
+#include "polyp/anim/types.h"
+
+namespace polyp::anim {
+
+/// Bends a chain so that the effector lands on the root→target axis, every joint turning by the
+/// same angle α = 2θ/(N+1) about the axis normal to root→effector and root→target (report
+/// §3.2.3, eq. 4), applied from the root to the leaf. Bone lengths never change. Exact for a
+/// straight rest chain; a curved rest chain bends the same way about the same axis.
+/// @param[in]  restJoints  #J rest positions of a linear chain, root first (J ≥ 2)
+/// @param[in]  effector    joint index in [1, J-1]; N = effector bones lie between it and the root
+/// @param[in]  target      point in the chain's frame; only its direction from the root matters
+/// @param[out] joints      #J bent positions (root unchanged)
+/// @param[out] rotations   #J rotations of each joint's frame from rest (joint i turns bone i)
+void bendChain(std::span<const Vec3> restJoints, int effector, const Vec3& target,
+               std::span<Vec3> joints, std::span<Quat> rotations);
+
+}  // namespace polyp::anim

@@ -1,0 +1,44 @@
+#pragma once
+/// A creature: a tree of parts and one skinned mesh over the joints of all of them, so that
+/// junctions between parts stay seamless.
+
+#include <array>
+#include <cstdint>
+#include <string>
+#include <vector>
+
+#include "polyp/anim/part.h"
+
+namespace polyp::anim {
+
+/// Linear-blend-skinning binding of one mesh to the creature's joints.
+/// Joints are numbered across the creature: part 0's joints first, then part 1's, …
+struct SkinBinding {
+  static constexpr int kMaxInfluences = 4;
+  std::vector<Eigen::Vector3f> restVertices;               ///< #V, creature frame
+  std::vector<std::array<std::uint32_t, 3>> triangles;      ///< #F, counter-clockwise outside
+  std::vector<std::array<std::uint32_t, kMaxInfluences>> joints;  ///< #V creature joint indices
+  std::vector<std::array<float, kMaxInfluences>> weights;  ///< #V, non-negative, sum 1
+  std::vector<std::int32_t> vertexPart;                     ///< #V part index of each vertex
+
+  std::size_t vertexCount() const { return restVertices.size(); }
+};
+
+struct Creature {
+  std::string name;
+  RigidTransform placement;  ///< creature frame → world
+  std::vector<Part> parts;   ///< a tree: parts[i].parent < i
+  SkinBinding skin;
+
+  int jointCount() const;
+  /// Index of the part's first joint in the creature-wide numbering.
+  std::vector<int> jointOffsets() const;
+  /// Index of the part with this name, or -1.
+  int findPart(const std::string& name) const;
+  /// Rest frame of a part's joint j in creature coordinates (part orientation, joint position).
+  RigidTransform restJointFrame(int part, int joint) const;
+  /// Throws Error when the structure is inconsistent (parents, joints, skin indices, weights).
+  void validate() const;
+};
+
+}  // namespace polyp::anim

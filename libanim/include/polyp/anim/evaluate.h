@@ -1,0 +1,46 @@
+#pragma once
+/// Evaluation is a pure function of time: pose = evaluate(scene, t), then skin(pose).
+
+#include <span>
+#include <vector>
+
+#include "polyp/anim/scene.h"
+
+namespace polyp::anim {
+
+/// World pose of every joint of one creature, in the creature-wide joint numbering.
+struct CreaturePose {
+  std::vector<Vec3> positions;  ///< #J world positions
+  std::vector<Quat> rotations;  ///< #J world orientations of the joint frames
+};
+
+struct ScenePose {
+  double time = 0.0;
+  std::vector<CreaturePose> creatures;
+};
+
+/// Poses a creature at scene time t: parts in tree order, each bent toward its trajectory's
+/// target in the frame of its attachment on the already posed parent (report §3.1, §3.2.3).
+/// Reuses `out`'s storage; bit-identical results for the same (creature, t).
+void evaluateCreature(const Creature& creature, double t, CreaturePose& out);
+
+/// The pose of every creature at scene time t.
+ScenePose evaluate(const Scene& scene, double t);
+
+/// Per-joint skinning matrices: x ↦ A x + b maps a rest vertex (creature frame) to the world.
+struct SkinMatrices {
+  std::vector<Eigen::Matrix<float, 3, 4>> transforms;  ///< #J [A | b]
+};
+
+/// Skinning matrices of a pose (one per joint).
+void skinMatrices(const Creature& creature, const CreaturePose& pose, SkinMatrices& out);
+
+/// Linear blend skinning of the creature's mesh.
+/// @param[out] vertices  #V world positions
+void skin(const Creature& creature, const CreaturePose& pose, std::span<Eigen::Vector3f> vertices);
+
+/// Same, from precomputed matrices (lets callers reuse them).
+void skin(const SkinBinding& binding, const SkinMatrices& matrices,
+          std::span<Eigen::Vector3f> vertices);
+
+}  // namespace polyp::anim

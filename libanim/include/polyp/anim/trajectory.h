@@ -1,0 +1,53 @@
+#pragma once
+/// Stroke → trajectory (report §3.2.1): smoothing, fixed-step resampling, closed loop or
+/// mirrored back-and-forth cycle.
+
+#include <span>
+#include <vector>
+
+#include "polyp/anim/stroke.h"
+
+namespace polyp::anim {
+
+/// How a drawn stroke becomes a cycle.
+enum class LoopMode {
+  Auto,      ///< closed when the stroke ends near its start, otherwise ping-pong
+  Closed,    ///< play as drawn, then jump back to the start (one step)
+  PingPong,  ///< play forward, then mirrored backward (report §3.2.1)
+};
+
+/// The processing choices stored with every motion, so a trajectory can always be re-derived.
+struct StrokeProcessing {
+  int smoothing = 1;  ///< moving-average half-width, in samples, on positions and times
+  LoopMode loop = LoopMode::Auto;
+  /// Auto loop: closed when |end - start| < closeFraction * (largest distance from the start).
+  double closeFraction = 0.15;
+  bool operator==(const StrokeProcessing&) const = default;
+};
+
+/// One cycle sampled at a fixed step; the cycle wraps from the last point to the first in one step.
+struct Trajectory {
+  static constexpr double kStep = 0.016;  ///< seconds (report §3.2.1: 16 ms)
+
+  std::vector<Vec3> points;  ///< part rest frame
+  bool closed = false;       ///< true: played as drawn; false: built by mirroring
+
+  double period() const { return static_cast<double>(points.size()) * kStep; }
+  /// Position at cycle time tau (any real: wrapped into [0, period)), linear between samples.
+  Vec3 sample(double tau) const;
+};
+
+/// Centred moving average of positions and times, endpoints kept (report §3.2.1 "filtering").
+Stroke smoothStroke(const Stroke& stroke, int halfWidth);
+
+/// Samples the stroke at t0, t0 + step, … (linear in time), up to its last time.
+/// @return #K points, K = floor(duration / step) + 1
+std::vector<Vec3> resampleStroke(const Stroke& stroke, double step);
+
+/// Whether an Auto loop would close this resampled stroke (its end returns near its start).
+bool isClosedStroke(std::span<const Vec3> points, double closeFraction);
+
+/// The whole pipeline: validate, smooth, resample at kStep, close or mirror. Throws Error.
+Trajectory makeTrajectory(const Stroke& stroke, const StrokeProcessing& processing);
+
+}  // namespace polyp::anim

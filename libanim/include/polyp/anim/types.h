@@ -1,0 +1,38 @@
+#pragma once
+/// Plain value types shared by all of libanim: vectors, rotations, rigid transforms, errors.
+
+#include <Eigen/Core>
+#include <Eigen/Geometry>
+#include <stdexcept>
+#include <string>
+
+namespace polyp::anim {
+
+using Vec3 = Eigen::Vector3d;
+using Quat = Eigen::Quaterniond;
+
+/// A rotation followed by a translation: maps a point of a child frame into its parent frame.
+struct RigidTransform {
+  Quat rotation = Quat::Identity();
+  Vec3 translation = Vec3::Zero();
+
+  Vec3 operator*(const Vec3& p) const { return rotation * p + translation; }
+  RigidTransform operator*(const RigidTransform& o) const {
+    return {rotation * o.rotation, rotation * o.translation + translation};
+  }
+  RigidTransform inverse() const {
+    const Quat inv = rotation.conjugate();
+    return {inv, -(inv * translation)};
+  }
+  bool operator==(const RigidTransform& o) const {
+    return rotation.coeffs() == o.rotation.coeffs() && translation == o.translation;
+  }
+};
+
+/// Every library error: a message a user can act on, naming what is wrong and where.
+class Error : public std::runtime_error {
+ public:
+  using std::runtime_error::runtime_error;
+};
+
+}  // namespace polyp::anim

@@ -1,0 +1,39 @@
+#include "polyp/anim/bend.h"
+
+#include <cassert>
+#include <cmath>
+
+namespace polyp::anim {
+
+void bendChain(std::span<const Vec3> restJoints, int effector, const Vec3& target,
+               std::span<Vec3> joints, std::span<Quat> rotations) {
+  const std::size_t count = restJoints.size();
+  assert(count >= 2 && joints.size() == count && rotations.size() == count);
+  assert(effector >= 1 && static_cast<std::size_t>(effector) < count);
+
+  const Vec3& root = restJoints[0];
+  const Vec3 toEffector = restJoints[effector] - root;
+  const Vec3 toTarget = target - root;
+  Vec3 axis = toEffector.cross(toTarget);
+  const double sine = axis.norm();
+  const double cosine = toEffector.dot(toTarget);
+  double theta = std::atan2(sine, cosine);
+  if (sine <= 1e-300 || toTarget.squaredNorm() == 0.0) {
+    // Aligned (or undefined) target: rest pose; opposite target: turn half a circle about any normal.
+    const bool opposite = cosine < 0.0 && toTarget.squaredNorm() > 0.0;
+    axis = opposite ? toEffector.unitOrthogonal() : Vec3::UnitZ();
+    theta = opposite ? M_PI : 0.0;
+  } else {
+    axis /= sine;
+  }
+
+  // report §3.2.3, eq. 4: α = 2θ/(N+1), N = bones between the root and the effector.
+  const double alpha = 2.0 * theta / (effector + 1);
+  joints[0] = root;
+  for (std::size_t k = 0; k < count; ++k) {
+    rotations[k] = Quat(Eigen::AngleAxisd(static_cast<double>(k + 1) * alpha, axis));
+    if (k + 1 < count) joints[k + 1] = joints[k] + rotations[k] * (restJoints[k + 1] - restJoints[k]);
+  }
+}
+
+}  // namespace polyp::anim

@@ -1,0 +1,105 @@
+#include "polyp/anim/creature.h"
+
+#include <cmath>
+
+#include "polyp/anim/message.h"
+#include "polyp/anim/scene.h"
+
+namespace polyp::anim {
+
+int Creature::jointCount() const {
+  int count = 0;
+  for (const auto& part : parts) count += part.jointCount();
+  return count;
+}
+
+std::vector<int> Creature::jointOffsets() const {
+  std::vector<int> offsets(parts.size());
+  int next = 0;
+  for (std::size_t i = 0; i < parts.size(); ++i) {
+    offsets[i] = next;
+    next += parts[i].jointCount();
+  }
+  return offsets;
+}
+
+int Creature::findPart(const std::string& partName) const {
+  for (std::size_t i = 0; i < parts.size(); ++i) {
+    if (parts[i].name == partName) return static_cast<int>(i);
+  }
+  return -1;
+}
+
+RigidTransform Creature::restJointFrame(int part, int joint) const {
+  const Part& p = parts[part];
+  return {p.restFrame.rotation, p.restFrame * p.restJoints[joint]};
+}
+
+void Creature::validate() const {
+  if (parts.empty()) throw Error(message("creature '", name, "' has no parts"));
+  for (std::size_t i = 0; i < parts.size(); ++i) {
+    const Part& p = parts[i];
+    const std::string where = message("creature '", name, "', part '", p.name, "'");
+    if (p.name.empty()) throw Error(message("creature '", name, "': part ", i, " has no name"));
+    if (findPart(p.name) != static_cast<int>(i)) throw Error(where + ": the name is used twice");
+    if (p.jointCount() < 2) throw Error(where + ": a chain needs at least 2 joints");
+    for (const auto& j : p.restJoints) {
+      if (!j.allFinite()) throw Error(where + ": a joint has a NaN or infinite coordinate");
+    }
+    if (p.parent >= static_cast<int>(i) || p.parent < -1 || (i == 0) != (p.parent == -1)) {
+      throw Error(where + ": parts must be listed parents first, with exactly one root, listed first");
+    }
+    if (p.parent >= 0 && (p.attachment.parentJoint < 0 ||
+                          p.attachment.parentJoint >= parts[p.parent].jointCount())) {
+      throw Error(where + message(": attachment joint ", p.attachment.parentJoint, " does not exist"));
+    }
+    if (p.motion && (p.motion->effector < 1 || p.motion->effector >= p.jointCount())) {
+      throw Error(where + message(": effector ", p.motion->effector, " does not exist"));
+    }
+  }
+  const auto& s = skin;
+  const std::size_t v = s.restVertices.size();
+  if (s.joints.size() != v || s.weights.size() != v || s.vertexPart.size() != v) {
+    throw Error(message("creature '", name, "': skin arrays have different vertex counts"));
+  }
+  const auto joints = static_cast<std::uint32_t>(jointCount());
+  for (std::size_t i = 0; i < v; ++i) {
+    float sum = 0.0f;
+    for (int k = 0; k < SkinBinding::kMaxInfluences; ++k) {
+      if (s.joints[i][k] >= joints || !(s.weights[i][k] >= 0.0f)) {
+        throw Error(message("creature '", name, "': vertex ", i, " has an invalid joint or weight"));
+      }
+      sum += s.weights[i][k];
+    }
+    if (std::abs(sum - 1.0f) > 1e-4f || !s.restVertices[i].allFinite() || s.vertexPart[i] < 0 ||
+        s.vertexPart[i] >= static_cast<int>(parts.size())) {
+      throw Error(message("creature '", name, "': vertex ", i, " has weights not summing to 1, ",
+                          "a bad position or a bad part"));
+    }
+  }
+  for (std::size_t f = 0; f < s.triangles.size(); ++f) {
+    for (auto index : s.triangles[f]) {
+      if (index >= v) throw Error(message("creature '", name, "': triangle ", f, " has a bad vertex"));
+    }
+  }
+}
+
+int Scene::partCount() const {
+  int count = 0;
+  for (const auto& c : creatures) count += static_cast<int>(c.parts.size());
+  return count;
+}
+
+int Scene::jointCount() const {
+  int count = 0;
+  for (const auto& c : creatures) count += c.jointCount();
+  return count;
+}
+
+std::size_t Scene::vertexCount() const {
+  std::size_t count = 0;
+  for (const auto& c : creatures) count += c.skin.vertexCount();
+  return count;
+}
+
+}  // namespace polyp::anim

@@ -1,0 +1,88 @@
+#include "polyp/anim/trajectory.h"
+
+#include <algorithm>
+#include <cmath>
+
+namespace polyp::anim {
+
+namespace {
+
+/// x wrapped into [0, period).
+double wrap(double x, double period) {
+  double r = std::fmod(x, period);
+  if (r < 0.0) r += period;
+  return r >= period ? 0.0 : r;
+}
+
+}  // namespace
+
+Vec3 Trajectory::sample(double tau) const {
+  if (points.empty()) return Vec3::Zero();
+  const std::size_t n = points.size();
+  const double u = wrap(tau, period()) / kStep;
+  const auto i = std::min(static_cast<std::size_t>(u), n - 1);
+  const double f = u - static_cast<double>(i);
+  return (1.0 - f) * points[i] + f * points[(i + 1) % n];
+}
+
+Stroke smoothStroke(const Stroke& stroke, int halfWidth) {
+  const auto& in = stroke.samples;
+  const int n = static_cast<int>(in.size());
+  Stroke out = stroke;
+  for (int i = 1; i + 1 < n; ++i) {
+    // A symmetric window keeps the average unbiased near the ends.
+    const int h = std::min({halfWidth, i, n - 1 - i});
+    StrokeSample sum{0.0, Vec3::Zero()};
+    for (int k = i - h; k <= i + h; ++k) {
+      sum.t += in[k].t;
+      sum.p += in[k].p;
+    }
+    out.samples[i] = {sum.t / (2 * h + 1), sum.p / (2 * h + 1)};
+  }
+  // Averaging windows of different widths can reorder times by rounding; keep them monotonic.
+  for (int i = 1; i < n; ++i) {
+    out.samples[i].t = std::max(out.samples[i].t, out.samples[i - 1].t);
+  }
+  return out;
+}
+
+std::vector<Vec3> resampleStroke(const Stroke& stroke, double step) {
+  const auto& s = stroke.samples;
+  const double t0 = s.front().t;
+  const auto count = static_cast<std::size_t>(std::floor((s.back().t - t0) / step)) + 1;
+  std::vector<Vec3> points;
+  points.reserve(count);
+  std::size_t seg = 0;
+  for (std::size_t k = 0; k < count; ++k) {
+    const double t = t0 + static_cast<double>(k) * step;
+    while (seg + 2 < s.size() && s[seg + 1].t <= t) ++seg;
+    const double dt = s[seg + 1].t - s[seg].t;
+    const double f = dt > 0.0 ? std::clamp((t - s[seg].t) / dt, 0.0, 1.0) : 1.0;
+    points.push_back((1.0 - f) * s[seg].p + f * s[seg + 1].p);
+  }
+  return points;
+}
+
+bool isClosedStroke(std::span<const Vec3> points, double closeFraction) {
+  double extent = 0.0;
+  for (const auto& p : points) extent = std::max(extent, (p - points.front()).norm());
+  return extent > 0.0 && (points.back() - points.front()).norm() < closeFraction * extent;
+}
+
+Trajectory makeTrajectory(const Stroke& stroke, const StrokeProcessing& processing) {
+  validateStroke(stroke);
+  std::vector<Vec3> points =
+      resampleStroke(smoothStroke(stroke, std::max(0, processing.smoothing)), Trajectory::kStep);
+  Trajectory trajectory;
+  trajectory.closed = processing.loop == LoopMode::Closed ||
+                      (processing.loop == LoopMode::Auto &&
+                       isClosedStroke(points, processing.closeFraction));
+  if (!trajectory.closed) {
+    // report §3.2.1: duplicate and mirror, so the cycle has no jump when it starts again.
+    for (std::size_t i = points.size() - 1; i-- > 1;) points.push_back(points[i]);
+  }
+  trajectory.points = std::move(points);
+  return trajectory;
+}
+
+}  // namespace polyp::anim

@@ -1,0 +1,28 @@
+#pragma once
+/// The `.polyp` project file: versioned JSON (docs/file-format.md), large arrays in base64.
+
+#include <filesystem>
+#include <string>
+#include <string_view>
+
+#include "polyp/anim/scene.h"
+
+namespace polyp::model {
+
+/// The version this build writes; every older version stays loadable.
+constexpr int kProjectVersion = 1;
+
+/// The whole scene, raw strokes included; deterministic (same scene, same bytes).
+std::string serializeProject(const anim::Scene& scene);
+
+/// Parses a project, or throws Error naming what is wrong and where. Trajectories are re-derived
+/// from the stored strokes. Never returns a half-loaded scene.
+anim::Scene parseProject(std::string_view bytes);
+
+/// Atomic save (write beside, sync, rename).
+void saveProject(const anim::Scene& scene, const std::filesystem::path& path);
+
+/// Reads and parses; errors are prefixed with the file name.
+anim::Scene loadProject(const std::filesystem::path& path);
+
+}  // namespace polyp::model

@@ -1,0 +1,230 @@
+#include "polyp/model/project_file.h"
+
+#include <bit>
+#include <cstring>
+
+#include "base64.h"
+#include "json_read.h"
+#include "polyp/model/atomic_file.h"
+
+namespace polyp::model {
+
+using anim::Error;
+using anim::message;
+using json_read::Json;
+using json_read::Node;
+
+static_assert(std::endian::native == std::endian::little, "binary arrays are stored little-endian");
+
+namespace {
+
+// ---- writing -------------------------------------------------------------------------------
+
+Json vec(const anim::Vec3& v) { return Json::array({v.x(), v.y(), v.z()}); }
+
+Json transform(const anim::RigidTransform& t) {
+  const anim::Quat& q = t.rotation;
+  return {{"rotation_wxyz", Json::array({q.w(), q.x(), q.y(), q.z()})}, {"translation", vec(t.translation)}};
+}
+
+template <class T>
+std::string blob(const std::vector<T>& items) {
+  return encodeBase64(std::string_view(reinterpret_cast<const char*>(items.data()), items.size() * sizeof(T)));
+}
+
+const char* loopName(anim::LoopMode mode) {
+  switch (mode) {
+    case anim::LoopMode::Closed: return "closed";
+    case anim::LoopMode::PingPong: return "pingpong";
+    case anim::LoopMode::Auto: break;
+  }
+  return "auto";
+}
+
+Json motionJson(const anim::Motion& m) {
+  Json samples = Json::array();
+  for (const auto& s : m.stroke.samples) samples.push_back({s.t, s.p.x(), s.p.y(), s.p.z()});
+  return {{"effector", m.effector},
+          {"start_time", m.startTime},
+          {"processing",
+           {{"smoothing", m.processing.smoothing},
+            {"loop", loopName(m.processing.loop)},
+            {"close_fraction", m.processing.closeFraction}}},
+          {"stroke", {{"samples", samples}}}};
+}
+
+Json partJson(const anim::Creature& c, const anim::Part& p) {
+  Json joints = Json::array();
+  for (const auto& j : p.restJoints) joints.push_back(vec(j));
+  Json part = {{"name", p.name},
+               {"parent", p.parent < 0 ? Json(nullptr) : Json(c.parts[p.parent].name)},
+               {"kind", p.kind == anim::PartKind::Inner ? "inner" : "outer"},
+               {"rest_frame", transform(p.restFrame)},
+               {"joints", joints}};
+  if (p.parent >= 0) {
+    part["attachment"] = {{"parent_joint", p.attachment.parentJoint}, {"offset", transform(p.attachment.offset)}};
+  }
+  if (p.motion) part["motion"] = motionJson(*p.motion);
+  return part;
+}
+
+Json meshJson(const anim::SkinBinding& s) {
+  return {{"vertex_count", s.vertexCount()},
+          {"triangle_count", s.triangles.size()},
+          {"encoding", "base64 little-endian"},
+          {"positions_f32x3", blob(s.restVertices)},
+          {"triangles_u32x3", blob(s.triangles)},
+          {"joints_u32x4", blob(s.joints)},
+          {"weights_f32x4", blob(s.weights)},
+          {"parts_i32", blob(s.vertexPart)}};
+}
+
+// ---- reading -------------------------------------------------------------------------------
+
+anim::RigidTransform readTransform(const Node& n) {
+  const Eigen::Vector4d q = n["rotation_wxyz"].vector<4>();
+  if (q.norm() < 1e-9) n["rotation_wxyz"].fail("rotation is not a unit quaternion");
+  return {anim::Quat(q[0], q[1], q[2], q[3]).normalized(), n["translation"].vector<3>()};
+}
+
+template <class T>
+std::vector<T> readBlob(const Node& n, std::size_t count) {
+  std::string bytes;
+  try {
+    bytes = decodeBase64(n.string());
+  } catch (const Error& e) {
+    n.fail(e.what());
+  }
+  if (bytes.size() != count * sizeof(T)) {
+    n.fail(message("holds ", bytes.size(), " bytes, expected ", count * sizeof(T)));
+  }
+  std::vector<T> items(count);
+  if (count > 0) std::memcpy(static_cast<void*>(items.data()), bytes.data(), bytes.size());
+  return items;
+}
+
+anim::LoopMode readLoop(const Node& n) {
+  const std::string& s = n.string();
+  if (s == "auto") return anim::LoopMode::Auto;
+  if (s == "closed") return anim::LoopMode::Closed;
+  if (s == "pingpong") return anim::LoopMode::PingPong;
+  n.fail(message("unknown loop mode \"", s, "\" (auto, closed or pingpong)"));
+}
+
+anim::Motion readMotion(const Node& n, const anim::Part& part) {
+  anim::Stroke stroke;
+  const Node samples = n["stroke"]["samples"];
+  for (std::size_t i = 0; i < samples.size(); ++i) {
+    const Eigen::Vector4d s = samples.item(i).vector<4>();
+    stroke.samples.push_back({s[0], s.tail<3>()});
+  }
+  const Node proc = n["processing"];
+  anim::StrokeProcessing processing;
+  processing.smoothing = static_cast<int>(proc["smoothing"].integer(0, 1000));
+  processing.loop = readLoop(proc["loop"]);
+  processing.closeFraction = proc["close_fraction"].finite();
+  const Node effector = n["effector"];
+  try {
+    return anim::makeMotion(part, static_cast<int>(effector.integer(0, 1 << 20)), std::move(stroke), processing,
+                            n["start_time"].finite());
+  } catch (const Error& e) {
+    n.fail(e.what());
+  }
+}
+
+anim::Part readPart(const Node& n, const anim::Creature& c) {
+  anim::Part p;
+  p.name = n["name"].string();
+  const Node parent = n["parent"];
+  if (!parent.value.is_null()) {
+    p.parent = c.findPart(parent.string());
+    if (p.parent < 0) parent.fail(message("parent \"", parent.string(), "\" is not listed before this part"));
+    p.attachment.parentJoint = static_cast<int>(n["attachment"]["parent_joint"].integer(0, 1 << 20));
+    p.attachment.offset = readTransform(n["attachment"]["offset"]);
+  }
+  const std::string& kind = n["kind"].string();
+  if (kind != "outer" && kind != "inner") n["kind"].fail("expected \"outer\" or \"inner\"");
+  p.kind = kind == "inner" ? anim::PartKind::Inner : anim::PartKind::Outer;
+  p.restFrame = readTransform(n["rest_frame"]);
+  const Node joints = n["joints"];
+  for (std::size_t i = 0; i < joints.size(); ++i) p.restJoints.push_back(joints.item(i).vector<3>());
+  if (p.restJoints.size() < 2) joints.fail("a chain needs at least 2 joints");
+  if (n.has("motion")) p.motion = readMotion(n["motion"], p);
+  return p;
+}
+
+anim::SkinBinding readMesh(const Node& n) {
+  anim::SkinBinding s;
+  const auto vertices = static_cast<std::size_t>(n["vertex_count"].integer(0, 1LL << 28));
+  const auto triangles = static_cast<std::size_t>(n["triangle_count"].integer(0, 1LL << 28));
+  s.restVertices = readBlob<Eigen::Vector3f>(n["positions_f32x3"], vertices);
+  s.triangles = readBlob<std::array<std::uint32_t, 3>>(n["triangles_u32x3"], triangles);
+  s.joints = readBlob<std::array<std::uint32_t, 4>>(n["joints_u32x4"], vertices);
+  s.weights = readBlob<std::array<float, 4>>(n["weights_f32x4"], vertices);
+  s.vertexPart = readBlob<std::int32_t>(n["parts_i32"], vertices);
+  return s;
+}
+
+anim::Creature readCreature(const Node& n) {
+  anim::Creature c;
+  c.name = n["name"].string();
+  c.placement = readTransform(n["placement"]);
+  const Node parts = n["parts"];
+  for (std::size_t i = 0; i < parts.size(); ++i) c.parts.push_back(readPart(parts.item(i), c));
+  c.skin = readMesh(n["mesh"]);
+  try {
+    c.validate();
+  } catch (const Error& e) {
+    n.fail(e.what());
+  }
+  return c;
+}
+
+}  // namespace
+
+std::string serializeProject(const anim::Scene& scene) {
+  Json creatures = Json::array();
+  for (const auto& c : scene.creatures) {
+    Json parts = Json::array();
+    for (const auto& p : c.parts) parts.push_back(partJson(c, p));
+    creatures.push_back({{"name", c.name}, {"placement", transform(c.placement)}, {"parts", parts}, {"mesh", meshJson(c.skin)}});
+  }
+  const Json doc = {{"format", "polyp"},
+                    {"version", kProjectVersion},
+                    {"scene", {{"loop_length", scene.loopLength}, {"creatures", creatures}}}};
+  return doc.dump(1) + "\n";
+}
+
+anim::Scene parseProject(std::string_view bytes) {
+  const Json doc = json_read::parseJson(bytes, "project file");
+  const Node root{doc, ""};
+  if (!doc.is_object() || !doc.contains("format") || doc["format"] != "polyp") {
+    throw Error("not a Polyp project (no \"format\": \"polyp\")");
+  }
+  const auto version = root["version"].integer(1, 1 << 30);
+  if (version > kProjectVersion) {
+    throw Error(message("version ", version, " was written by a newer Polyp; this one reads up to ", kProjectVersion));
+  }
+  anim::Scene scene;
+  const Node s = root["scene"];
+  scene.loopLength = s["loop_length"].finite();
+  if (scene.loopLength < 0) s["loop_length"].fail("must not be negative");
+  const Node creatures = s["creatures"];
+  for (std::size_t i = 0; i < creatures.size(); ++i) scene.creatures.push_back(readCreature(creatures.item(i)));
+  return scene;
+}
+
+void saveProject(const anim::Scene& scene, const std::filesystem::path& path) {
+  writeFileAtomically(path, serializeProject(scene));
+}
+
+anim::Scene loadProject(const std::filesystem::path& path) {
+  const std::string bytes = readFile(path);
+  try {
+    return parseProject(bytes);
+  } catch (const Error& e) {
+    throw Error(path.string() + ": " + e.what());
+  }
+}
+
+}  // namespace polyp::model

@@ -1,0 +1,33 @@
+find_package(GTest REQUIRED)
+include(GoogleTest)
+
+# Test data shipped with the project and the shared sample data beside the checkout.
+set(POLYP_TEST_DATA "${CMAKE_SOURCE_DIR}/data")
+get_filename_component(POLYP_SHARED_DATA "${CMAKE_SOURCE_DIR}/../shared/data" ABSOLUTE)
+
+# polyp_add_gtest(<name> LABEL <label> SOURCES ... LIBS ...)
+function(polyp_add_gtest name)
+  cmake_parse_arguments(T "" "LABEL" "SOURCES;LIBS" ${ARGN})
+  add_executable(${name} ${T_SOURCES})
+  target_link_libraries(${name} PRIVATE ${T_LIBS} GTest::gtest GTest::gtest_main)
+  target_compile_definitions(${name} PRIVATE
+    POLYP_TEST_DATA="${POLYP_TEST_DATA}" POLYP_SHARED_DATA="${POLYP_SHARED_DATA}"
+    POLYP_CLI="$<TARGET_FILE:polyp-cli>")
+  polyp_target_warnings(${name})
+  gtest_discover_tests(${name} PROPERTIES LABELS ${T_LABEL} DISCOVERY_TIMEOUT 60)
+endfunction()
+
+polyp_add_gtest(libanim_tests LABEL unit
+  SOURCES libanim/bend_test.cpp libanim/trajectory_test.cpp libanim/evaluate_test.cpp libanim/skin_test.cpp
+  LIBS polyp::model)
+polyp_add_gtest(libmodel_tests LABEL io
+  SOURCES libmodel/anemone_test.cpp libmodel/project_file_test.cpp libmodel/stroke_file_test.cpp
+  LIBS polyp::model)
+polyp_add_gtest(cli_tests LABEL io
+  SOURCES cli/cli_test.cpp
+  LIBS polyp::model nlohmann_json::nlohmann_json)
+add_dependencies(cli_tests polyp-cli)
+
+if(POLYP_BUILD_APP)
+  add_subdirectory(app)
+endif()

@@ -1,0 +1,191 @@
+// polyp-cli from outside: the commands a script would run, and the bad inputs it must refuse.
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <filesystem>
+#include <fstream>
+#include <nlohmann/json.hpp>
+#include <sstream>
+
+namespace fs = std::filesystem;
+using Json = nlohmann::json;
+
+namespace {
+
+struct Result {
+  int code;
+  std::string out;
+  std::string err;
+};
+
+std::string slurp(const fs::path& p) {
+  std::ifstream in(p, std::ios::binary);
+  std::ostringstream s;
+  s << in.rdbuf();
+  return s.str();
+}
+
+class Cli : public ::testing::Test {
+ protected:
+  void SetUp() override {
+    dir_ = fs::temp_directory_path() / ("polyp_cli_" + std::string(::testing::UnitTest::GetInstance()->current_test_info()->name()));
+    fs::remove_all(dir_);
+    fs::create_directories(dir_);
+  }
+  void TearDown() override { fs::remove_all(dir_); }
+
+  Result run(const std::string& args) {
+    const fs::path out = dir_ / "stdout.txt", err = dir_ / "stderr.txt";
+    const std::string cmd = std::string(POLYP_CLI) + " " + args + " >" + out.string() + " 2>" + err.string();
+    const int status = std::system(cmd.c_str());
+    return {WIFEXITED(status) ? WEXITSTATUS(status) : -1, slurp(out), slurp(err)};
+  }
+  fs::path path(const std::string& name) const { return dir_ / name; }
+  void write(const std::string& name, const std::string& text) const { std::ofstream(path(name)) << text; }
+
+  fs::path dir_;
+};
+
+double angle(const std::vector<double>& a, const std::vector<double>& b) {
+  const double dot = a[0] * b[0] + a[1] * b[1] + a[2] * b[2];
+  const double cx = a[1] * b[2] - a[2] * b[1], cy = a[2] * b[0] - a[0] * b[2], cz = a[0] * b[1] - a[1] * b[0];
+  return std::atan2(std::sqrt(cx * cx + cy * cy + cz * cz), dot);
+}
+
+std::vector<double> sub(const Json& a, const Json& b) {
+  return {a[0].get<double>() - b[0].get<double>(), a[1].get<double>() - b[1].get<double>(),
+          a[2].get<double>() - b[2].get<double>()};
+}
+
+const Json& part(const Json& pose, const std::string& name) {
+  for (const auto& p : pose["parts"]) {
+    if (p["name"] == name) return p;
+  }
+  throw std::runtime_error("no part " + name);
+}
+
+}  // namespace
+
+TEST_F(Cli, DemoInfoDescribesTheAnemone) {
+  ASSERT_EQ(run("demo anemone --tentacles 8 -o " + path("a.polyp").string()).code, 0);
+  const Result r = run("info " + path("a.polyp").string() + " --json");
+  ASSERT_EQ(r.code, 0) << r.err;
+  const Json info = Json::parse(r.out);
+  ASSERT_EQ(info["parts"].size(), 9u);
+  EXPECT_EQ(info["parts"][0]["name"], "body");
+  EXPECT_TRUE(info["parts"][0]["parent"].is_null());
+  EXPECT_EQ(info["parts"][5]["parent"], "body");
+  EXPECT_EQ(info["parts"][5]["joints"], 21);
+  EXPECT_EQ(info["parts"][5]["vertices"], 674);
+  EXPECT_EQ(info["parts"][5]["has_motion"], false);
+  EXPECT_EQ(run("demo anemone --tentacles 3 --joints 7 --seed 9 -o " + path("b.polyp").string()).code, 0);
+  EXPECT_EQ(Json::parse(run("info " + path("b.polyp").string() + " --json").out)["parts"][1]["joints"], 7);
+}
+
+// The bending law of report §3.2.3, observed from outside the library.
+TEST_F(Cli, StrokeThenPoseReproducesTheBendingLaw) {
+  ASSERT_EQ(run("demo anemone -o " + path("a.polyp").string()).code, 0);
+  const Json rest = Json::parse(run("pose " + path("a.polyp").string() + " --time 0 --json").out);
+  const Json& restT = part(rest, "tentacle_2");
+  // A world-frame stroke: from beside the resting effector, sweeping sideways.
+  const Json root = restT["joints"][0];
+  const auto axis = sub(restT["joints"][20], root);
+  Json samples = Json::array();
+  for (int k = 0; k <= 30; ++k) {
+    const double s = k / 30.0;
+    samples.push_back({k * 20.0, root[0].get<double>() + 0.75 * axis[0] + 12.0 * s,
+                       root[1].get<double>() + 0.75 * axis[1], root[2].get<double>() + 0.75 * axis[2] + 6.0 * s});
+  }
+  write("s.json", Json{{"polyp_stroke", 1}, {"frame", "world"}, {"samples", samples}}.dump());
+  const Result applied = run("stroke " + path("a.polyp").string() + " --part tentacle_2 --effector 15 --input " +
+                             path("s.json").string() + " --at 1.5 -o " + path("b.polyp").string());
+  ASSERT_EQ(applied.code, 0) << applied.err;
+
+  const Json info = Json::parse(run("info " + path("b.polyp").string() + " --json").out);
+  EXPECT_EQ(info["parts"][3]["has_motion"], true);
+  const Json pose = Json::parse(run("pose " + path("b.polyp").string() + " --time 1.5 --json").out);
+  EXPECT_EQ(pose["time"], 1.5);
+  const Json& t = part(pose, "tentacle_2");
+  // At the stroke's start time the target is its first sample (after smoothing, which keeps endpoints).
+  const Json first = samples[0];
+  const std::vector<double> target = sub(Json::array({first[1], first[2], first[3]}), t["joints"][0]);
+  EXPECT_LT(angle(sub(t["joints"][15], t["joints"][0]), target), 1e-6);
+
+  // Later, every joint turns by the same angle α = 2θ/(N+1), and bone lengths are unchanged.
+  const Json later = Json::parse(run("pose " + path("b.polyp").string() + " --time 1.9 --json").out);
+  const Json& b = part(later, "tentacle_2");
+  const auto chord = sub(b["joints"][15], b["joints"][0]);
+  const double theta = angle(axis, chord);
+  EXPECT_GT(theta, 0.2);
+  const double alpha = 2.0 * theta / 16.0;
+  EXPECT_NEAR(angle(sub(b["joints"][1], b["joints"][0]), axis), alpha, 1e-6);
+  for (int j = 2; j <= 20; ++j) {
+    EXPECT_NEAR(angle(sub(b["joints"][j], b["joints"][j - 1]), sub(b["joints"][j - 1], b["joints"][j - 2])), alpha, 1e-6);
+    const auto bone = sub(b["joints"][j], b["joints"][j - 1]);
+    EXPECT_NEAR(std::sqrt(bone[0] * bone[0] + bone[1] * bone[1] + bone[2] * bone[2]), 1.5, 1e-6);
+  }
+  // The body stays put.
+  EXPECT_EQ(part(later, "body")["joints"], part(rest, "body")["joints"]);
+}
+
+TEST_F(Cli, BenchPrintsTheMedianFrameTime) {
+  ASSERT_EQ(run("demo anemone -o " + path("a.polyp").string()).code, 0);
+  const Result r = run("bench " + path("a.polyp").string() + " --frames 20");
+  ASSERT_EQ(r.code, 0) << r.err;
+  EXPECT_NE(r.out.find("parts=9 joints=189 vertices=6066"), std::string::npos) << r.out;
+  const auto at = r.out.rfind("ms_per_frame=");
+  ASSERT_NE(at, std::string::npos);
+  EXPECT_GT(std::stod(r.out.substr(at + 13)), 0.0);
+}
+
+// Bad input: non-zero exit, one line on stderr naming the problem, the output file untouched.
+TEST_F(Cli, BadInputsAreRefusedAndNeverTouchTheOutput) {
+  ASSERT_EQ(run("demo anemone -o " + path("a.polyp").string()).code, 0);
+  const std::string a = path("a.polyp").string();
+  write("out.polyp", "precious");
+  write("one.json", R"({"polyp_stroke": 1, "frame": "part", "samples": [[0, 0, 20, 0]]})");
+  write("nan.json", R"({"polyp_stroke": 1, "frame": "part", "samples": [[0, 0, 20, 0], [20, 1e999, 0, 0]]})");
+  write("back.json", R"({"polyp_stroke": 1, "frame": "part", "samples": [[0, 0, 20, 0], [40, 1, 20, 0], [20, 2, 20, 0]]})");
+  write("good.json", R"({"polyp_stroke": 1, "frame": "part", "samples": [[0, 0, 20, 0], [40, 1, 20, 0], [80, 2, 20, 0]]})");
+  write("truncated.polyp", slurp(path("a.polyp")).substr(0, 5000));
+  write("foreign.polyp", R"({"something": "else"})");
+
+  struct Case {
+    std::string args, message;
+  };
+  const std::string out = " -o " + path("out.polyp").string();
+  const std::string stroke = "stroke " + a + " --part tentacle_1 --effector 10 --input ";
+  const std::vector<Case> cases = {
+      {stroke + path("one.json").string() + out, "stroke has 1 sample; at least 2 are needed"},
+      {stroke + path("nan.json").string() + out, "NaN or infinite values are not allowed"},
+      {stroke + path("back.json").string() + out, "stroke time goes backwards at sample 2"},
+      {"stroke " + a + " --part tentacle_99 --effector 10 --input " + path("good.json").string() + out,
+       "unknown part 'tentacle_99'"},
+      {"stroke " + a + " --part tentacle_1 --effector 21 --input " + path("good.json").string() + out,
+       "effector 21 is out of range: part 'tentacle_1' has joints 1..20"},
+      {"stroke " + path("truncated.polyp").string() + " --part tentacle_1 --effector 5 --input " +
+           path("good.json").string() + out,
+       "not valid JSON"},
+      {"stroke " + path("foreign.polyp").string() + " --part tentacle_1 --effector 5 --input " +
+           path("good.json").string() + out,
+       "not a Polyp project"},
+      {"stroke " + a + " --part tentacle_1 --effector 5 --input " + path("missing.json").string() + out,
+       "cannot open"},
+      {"stroke " + a + " --part tentacle_1 --effector 5 --input " + path("good.json").string() + " --at nan" + out,
+       "--at expects a finite number"},
+      {"pose " + path("truncated.polyp").string() + " --time 0", "not valid JSON"},
+      {"info " + path("foreign.polyp").string(), "not a Polyp project"},
+      {"demo anemone --tentacles -4" + out, "--tentacles expects an integer"},
+  };
+  for (const auto& c : cases) {
+    const Result r = run(c.args);
+    EXPECT_NE(r.code, 0) << c.args;
+    EXPECT_NE(r.err.find(c.message), std::string::npos) << c.args << "\n" << r.err;
+    EXPECT_EQ(std::count(r.err.begin(), r.err.end(), '\n'), 1) << r.err;
+    EXPECT_EQ(slurp(path("out.polyp")), "precious") << c.args;
+  }
+  // And the good stroke does write.
+  EXPECT_EQ(run(stroke + path("good.json").string() + out).code, 0);
+  EXPECT_NE(slurp(path("out.polyp")), "precious");
+}

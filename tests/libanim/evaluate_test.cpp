@@ -1,0 +1,129 @@
+#include "polyp/anim/evaluate.h"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+
+#include "polyp/model/anemone.h"
+
+using namespace polyp::anim;
+
+namespace {
+
+Stroke swing(const Vec3& from, const Vec3& to, double seconds) {
+  Stroke s;
+  for (int k = 0; k <= 40; ++k) {
+    const double f = k / 40.0;
+    s.samples.push_back({f * seconds, (1.0 - f) * from + f * to});
+  }
+  return s;
+}
+
+Creature anemone() {
+  polyp::model::AnemoneOptions o;
+  o.tentacles = 8;
+  return polyp::model::buildAnemone(o);
+}
+
+}  // namespace
+
+TEST(Evaluate, RestPoseWithoutMotion) {
+  const Creature c = anemone();
+  CreaturePose pose;
+  evaluateCreature(c, 1.234, pose);
+  const auto offsets = c.jointOffsets();
+  for (std::size_t i = 0; i < c.parts.size(); ++i) {
+    for (int j = 0; j < c.parts[i].jointCount(); ++j) {
+      const Vec3 rest = c.restJointFrame(static_cast<int>(i), j).translation;
+      EXPECT_LT((pose.positions[offsets[i] + j] - rest).norm(), 1e-9);
+    }
+  }
+}
+
+TEST(Evaluate, BendingTheBodyCarriesTentacleRootsRigidly) {
+  Creature c = anemone();
+  Part& body = c.parts[0];
+  body.motion = makeMotion(body, 15, swing(Vec3(0, 56, 0), Vec3(30, 50, 0), 1.0), {}, 0.0);
+  CreaturePose pose;
+  evaluateCreature(c, 0.9, pose);
+  const auto offsets = c.jointOffsets();
+  const int top = offsets[0] + body.jointCount() - 1;
+  const RigidTransform topFrame{pose.rotations[top], pose.positions[top]};
+  EXPECT_GT((pose.positions[top] - c.restJointFrame(0, body.jointCount() - 1).translation).norm(), 5.0);
+  for (std::size_t i = 1; i < c.parts.size(); ++i) {
+    const Part& t = c.parts[i];
+    // The tentacle's root is where its attachment puts it on the deformed top joint …
+    const RigidTransform root = topFrame * t.attachment.offset;
+    EXPECT_LT((pose.positions[offsets[i]] - root.translation).norm(), 1e-9);
+    // … and the (unanimated) tentacle stays straight, its shape carried rigidly.
+    for (int j = 1; j < t.jointCount(); ++j) {
+      EXPECT_LT((pose.positions[offsets[i] + j] - root * t.restJoints[j]).norm(), 1e-9);
+    }
+  }
+}
+
+TEST(Evaluate, AnimatedTentacleBendsWhileTheBodyStaysPut) {
+  Creature c = anemone();
+  Part& t = c.parts[3];
+  t.motion = makeMotion(t, 15, swing(Vec3(0, 22, 0), Vec3(0, 15, 15), 0.6), {}, 0.0);
+  CreaturePose rest, pose;
+  evaluateCreature(c, 0.0, rest);
+  evaluateCreature(c, 0.5, pose);
+  const auto offsets = c.jointOffsets();
+  for (int j = 0; j < c.parts[0].jointCount(); ++j) EXPECT_EQ(pose.positions[j], rest.positions[j]);
+  EXPECT_GT((pose.positions[offsets[3] + 20] - rest.positions[offsets[3] + 20]).norm(), 1.0);
+  EXPECT_EQ(pose.positions[offsets[3]], rest.positions[offsets[3]]);  // its root is on the still body
+}
+
+TEST(Evaluate, IsAPureFunctionOfTime) {
+  Creature c = anemone();
+  c.parts[0].motion = makeMotion(c.parts[0], 10, swing(Vec3(0, 37, 0), Vec3(20, 30, 5), 1.3), {}, 0.25);
+  c.parts[2].motion = makeMotion(c.parts[2], 20, swing(Vec3(0, 30, 0), Vec3(10, 20, 0), 0.7), {}, 0.0);
+  Scene scene;
+  scene.creatures.push_back(c);
+  const ScenePose a = evaluate(scene, 0.8123);
+  evaluate(scene, 3.0);  // evaluating other times in between changes nothing
+  const ScenePose b = evaluate(scene, 0.8123);
+  ASSERT_EQ(a.creatures[0].positions.size(), b.creatures[0].positions.size());
+  for (std::size_t j = 0; j < a.creatures[0].positions.size(); ++j) {
+    EXPECT_EQ(a.creatures[0].positions[j], b.creatures[0].positions[j]);  // bit-identical
+    EXPECT_EQ(a.creatures[0].rotations[j].coeffs(), b.creatures[0].rotations[j].coeffs());
+  }
+}
+
+TEST(Evaluate, PoseRepeatsEveryPeriod) {
+  Creature c = anemone();
+  c.parts[1].motion = makeMotion(c.parts[1], 12, swing(Vec3(0, 18, 0), Vec3(8, 14, 3), 0.9), {}, 0.4);
+  const double period = c.parts[1].motion->trajectory.period();
+  CreaturePose a, b;
+  for (double t = 0.0; t < 2.0; t += 0.111) {
+    evaluateCreature(c, t, a);
+    evaluateCreature(c, t + period, b);
+    for (std::size_t j = 0; j < a.positions.size(); ++j) EXPECT_LT((a.positions[j] - b.positions[j]).norm(), 1e-9);
+  }
+}
+
+TEST(Evaluate, MotionStartsAtItsStartTime) {
+  Creature c = anemone();
+  const Stroke s = swing(Vec3(0, 22, 0), Vec3(0, 15, 15), 0.6);
+  c.parts[1].motion = makeMotion(c.parts[1], 15, s, {}, 2.0);
+  CreaturePose pose;
+  evaluateCreature(c, 2.0, pose);
+  const auto offsets = c.jointOffsets();
+  const Vec3 effector = pose.positions[offsets[1] + 15] - pose.positions[offsets[1]];
+  const RigidTransform frame = c.placement * c.parts[1].restFrame;
+  const Vec3 firstTarget = frame.rotation * s.samples.front().p;
+  EXPECT_LT(std::atan2(effector.cross(firstTarget).norm(), effector.dot(firstTarget)), 1e-9);
+}
+
+TEST(MakeMotion, RefusesAnEffectorOutsideTheChain) {
+  const Creature c = anemone();
+  const Stroke s = swing(Vec3(0, 22, 0), Vec3(0, 15, 15), 0.6);
+  EXPECT_THROW(makeMotion(c.parts[1], 0, s, {}, 0.0), Error);
+  try {
+    makeMotion(c.parts[1], 21, s, {}, 0.0);
+    FAIL();
+  } catch (const Error& e) {
+    EXPECT_STREQ(e.what(), "effector 21 is out of range: part 'tentacle_0' has joints 1..20 (0 is its root)");
+  }
+}

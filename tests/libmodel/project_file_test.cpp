@@ -1,0 +1,116 @@
+#include "polyp/model/project_file.h"
+
+#include <gtest/gtest.h>
+
+#include <filesystem>
+#include <fstream>
+
+#include "polyp/model/anemone.h"
+#include "polyp/model/atomic_file.h"
+
+using namespace polyp;
+
+namespace {
+
+anim::Scene animatedScene() {
+  anim::Scene scene;
+  scene.creatures.push_back(model::buildAnemone({.tentacles = 4}));
+  anim::Part& t = scene.creatures[0].parts[2];
+  anim::Stroke s;
+  for (int k = 0; k <= 20; ++k) s.samples.push_back({0.1 + k * 0.021, anim::Vec3(k * 0.5, 20.0 - k * 0.1, 0.3 * k)});
+  anim::StrokeProcessing processing;
+  processing.loop = anim::LoopMode::PingPong;
+  t.motion = anim::makeMotion(t, 14, s, processing, 0.75);
+  return scene;
+}
+
+std::string parseError(std::string_view bytes) {
+  try {
+    model::parseProject(bytes);
+  } catch (const anim::Error& e) {
+    return e.what();
+  }
+  return "accepted";
+}
+
+}  // namespace
+
+TEST(ProjectFile, RoundTripKeepsEverythingAndBytesAreStable) {
+  const anim::Scene scene = animatedScene();
+  const std::string first = model::serializeProject(scene);
+  const anim::Scene loaded = model::parseProject(first);
+  EXPECT_EQ(model::serializeProject(loaded), first);
+  const auto& a = scene.creatures[0];
+  const auto& b = loaded.creatures[0];
+  ASSERT_EQ(b.parts.size(), a.parts.size());
+  ASSERT_TRUE(b.parts[2].motion.has_value());
+  EXPECT_EQ(b.parts[2].motion->stroke, a.parts[2].motion->stroke);  // the raw stroke is kept
+  EXPECT_EQ(b.parts[2].motion->processing, a.parts[2].motion->processing);
+  EXPECT_EQ(b.parts[2].motion->trajectory.points, a.parts[2].motion->trajectory.points);
+  EXPECT_EQ(b.parts[2].motion->effector, 14);
+  EXPECT_EQ(b.parts[2].motion->startTime, 0.75);
+  EXPECT_EQ(b.skin.restVertices, a.skin.restVertices);
+  EXPECT_EQ(b.skin.weights, a.skin.weights);
+  EXPECT_EQ(b.parts[3].attachment, a.parts[3].attachment);
+}
+
+TEST(ProjectFile, RefusesForeignTruncatedAndCorruptFiles) {
+  const std::string good = model::serializeProject(animatedScene());
+  EXPECT_EQ(parseError("{\"hello\": 1}"), "not a Polyp project (no \"format\": \"polyp\")");
+  EXPECT_NE(parseError(good.substr(0, good.size() / 2)).find("not valid JSON"), std::string::npos);
+  EXPECT_NE(parseError("").find("not valid JSON"), std::string::npos);
+
+  std::string newer = good;
+  newer.replace(newer.find("\"version\": 1"), 12, "\"version\": 9");
+  EXPECT_EQ(parseError(newer), "version 9 was written by a newer Polyp; this one reads up to 1");
+
+  std::string badEffector = good;
+  badEffector.replace(badEffector.find("\"effector\": 14"), 14, "\"effector\": 99");
+  EXPECT_NE(parseError(badEffector).find("scene.creatures[0].parts[2].motion: effector 99 is out of range"),
+            std::string::npos);
+
+  std::string badBlob = good;
+  const auto at = badBlob.find("\"weights_f32x4\": \"") + 18;
+  badBlob[at] = '!';
+  EXPECT_NE(parseError(badBlob).find("scene.creatures[0].mesh.weights_f32x4: base64 text has a bad character"),
+            std::string::npos);
+}
+
+TEST(ProjectFile, FuzzedBytesNeverCrash) {
+  const std::string good = model::serializeProject(animatedScene());
+  std::uint64_t state = 12345;
+  for (int trial = 0; trial < 300; ++trial) {
+    std::string bytes = good;
+    for (int k = 0; k < 1 + trial % 7; ++k) {
+      state = state * 6364136223846793005ULL + 1442695040888963407ULL;
+      bytes[(state >> 33) % bytes.size()] = static_cast<char>((state >> 20) & 0xff);
+    }
+    try {
+      const anim::Scene s = model::parseProject(bytes);
+      EXPECT_EQ(s.creatures.size(), 1u);  // a harmless flip (inside a number, say) may still load
+    } catch (const anim::Error&) {
+    }
+  }
+}
+
+TEST(ProjectFile, SaveIsAtomicAndAFailedSaveLeavesTheOldFile) {
+  const auto dir = std::filesystem::temp_directory_path() / "polyp_project_test";
+  std::filesystem::remove_all(dir);
+  std::filesystem::create_directories(dir);
+  const auto path = dir / "scene.polyp";
+  model::saveProject(animatedScene(), path);
+  const std::string before = model::readFile(path);
+  EXPECT_EQ(model::loadProject(path).creatures[0].parts.size(), 5u);
+  EXPECT_THROW(model::saveProject(animatedScene(), dir / "missing" / "x.polyp"), anim::Error);
+  EXPECT_EQ(model::readFile(path), before);
+  std::size_t files = 0;
+  for ([[maybe_unused]] const auto& e : std::filesystem::directory_iterator(dir)) ++files;
+  EXPECT_EQ(files, 1u);  // no temporary left behind
+  try {
+    model::loadProject(dir / "nope.polyp");
+    FAIL();
+  } catch (const anim::Error& e) {
+    EXPECT_NE(std::string(e.what()).find("cannot open"), std::string::npos);
+  }
+  std::filesystem::remove_all(dir);
+}
