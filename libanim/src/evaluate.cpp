@@ -10,6 +10,7 @@ void evaluateCreature(const Creature& creature, double t, CreaturePose& out) {
   const auto total = static_cast<std::size_t>(creature.jointCount());
   out.positions.resize(total);
   out.rotations.resize(total);
+  out.partFrames.resize(creature.parts.size());
   std::vector<int> offsets = creature.jointOffsets();
 
   for (std::size_t i = 0; i < creature.parts.size(); ++i) {
@@ -27,6 +28,7 @@ void evaluateCreature(const Creature& creature, double t, CreaturePose& out) {
       root = RigidTransform{out.rotations[j], out.positions[j]} * part.attachment.offset;
     }
 
+    out.partFrames[i] = root;
     if (part.motion) {
       const Motion& m = *part.motion;
       bendChain(part.restJoints, m.effector, m.trajectory.sample(m.cycleTime(t)), positions, rotations);

@@ -1,3 +1,4 @@
+#include <algorithm>
 #include <cassert>
 
 #include "polyp/anim/evaluate.h"
@@ -35,6 +36,23 @@ void skin(const SkinBinding& binding, const SkinMatrices& matrices,
       if (weights[k] != 0.0f) sum += weights[k] * (m[joints[k]] * x);
     }
     vertices[v] = sum;
+  }
+}
+
+void vertexNormals(std::span<const Eigen::Vector3f> vertices,
+                   std::span<const std::array<std::uint32_t, 3>> triangles, std::span<Eigen::Vector3f> normals) {
+  assert(normals.size() == vertices.size());
+  std::fill(normals.begin(), normals.end(), Eigen::Vector3f::Zero());
+  for (const auto& t : triangles) {
+    // The cross product's length is twice the area: summing it weights faces by area.
+    const Eigen::Vector3f n = (vertices[t[1]] - vertices[t[0]]).cross(vertices[t[2]] - vertices[t[0]]);
+    normals[t[0]] += n;
+    normals[t[1]] += n;
+    normals[t[2]] += n;
+  }
+  for (auto& n : normals) {
+    const float length = n.norm();
+    if (length > 0.0f) n /= length;
   }
 }
 

@@ -63,3 +63,21 @@ TEST(Skin, BendingATentacleMovesOnlyItsVertices) {
   }
   EXPECT_LT(nearest, 1e-3f);  // the tip cap's centre vertex
 }
+
+TEST(Skin, VertexNormalsPointOutOfEveryTube) {
+  const Creature c = polyp::model::buildAnemone({});
+  std::vector<Eigen::Vector3f> normals(c.skin.vertexCount());
+  vertexNormals(c.skin.restVertices, c.skin.triangles, normals);
+  int checked = 0;
+  for (std::size_t v = 0; v < normals.size(); ++v) {
+    const Part& part = c.parts[c.skin.vertexPart[v]];
+    const Vec3 local = part.restFrame.inverse() * c.skin.restVertices[v].cast<double>();
+    const Vec3 radial(local.x(), 0.0, local.z());
+    if (radial.norm() < 1e-6) continue;  // cap centres
+    const Vec3 n = part.restFrame.rotation.conjugate() * normals[v].cast<double>();
+    EXPECT_NEAR(n.norm(), 1.0, 1e-5);
+    EXPECT_GT(n.dot(radial.normalized()), 0.1) << "vertex " << v;
+    ++checked;
+  }
+  EXPECT_GT(checked, 5000);
+}

@@ -1,0 +1,23 @@
+# polyp: the Qt6 Widgets app. VTK is hosted in a Qt6 QOpenGLWidget by hand: Debian's VTK Qt module
+# is built against Qt5 and must never be linked here (ARCHITECTURE.md, build facts).
+find_package(MPI COMPONENTS C)
+find_package(VTK 9.1 REQUIRED COMPONENTS
+  CommonCore CommonDataModel RenderingCore RenderingOpenGL2 InteractionStyle RenderingFreeType)
+
+set(CMAKE_AUTOMOC ON)
+add_library(polyp_app_lib STATIC
+  commands.cpp
+  document.cpp
+  main_window.cpp
+  scene_actors.cpp
+  viewport.cpp
+)
+target_include_directories(polyp_app_lib PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+target_link_libraries(polyp_app_lib PUBLIC polyp::model Qt6::Widgets Qt6::OpenGLWidgets ${VTK_LIBRARIES})
+target_compile_definitions(polyp_app_lib PUBLIC POLYP_VERSION="${PROJECT_VERSION}")
+polyp_target_warnings(polyp_app_lib)
+vtk_module_autoinit(TARGETS polyp_app_lib MODULES ${VTK_LIBRARIES})
+
+add_executable(polyp main.cpp)
+target_link_libraries(polyp PRIVATE polyp_app_lib)
+polyp_target_warnings(polyp)

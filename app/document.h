@@ -1,0 +1,51 @@
+#pragma once
+// The open project: the scene, its file, its undo stack and the scene clock.
+
+#include <QObject>
+#include <QString>
+#include <QUndoStack>
+#include <optional>
+
+#include "polyp/anim/scene.h"
+
+namespace polyp::app {
+
+class Document : public QObject {
+  Q_OBJECT
+ public:
+  explicit Document(QObject* parent = nullptr);
+
+  const anim::Scene& scene() const { return scene_; }
+  QUndoStack* undoStack() { return &undo_; }
+  const QString& path() const { return path_; }
+
+  /// Replaces the whole scene (new or opened file); clears the undo history.
+  void reset(anim::Scene scene, const QString& path);
+  void setPath(const QString& path) { path_ = path; }
+
+  /// Only for commands: sets or clears a part's motion.
+  void setMotion(int creature, int part, std::optional<anim::Motion> motion);
+
+  // The scene clock, in seconds.
+  double time() const { return time_; }
+  void setTime(double t);
+  bool playing() const { return playing_; }
+  void setPlaying(bool playing);
+  /// Length the time slider covers: the scene loop, else the longest cycle (at least 2 s).
+  double timelineLength() const;
+
+ signals:
+  void sceneReset();
+  void motionChanged(int creature, int part);
+  void timeChanged(double t);
+  void playingChanged(bool playing);
+
+ private:
+  anim::Scene scene_;
+  QString path_;
+  QUndoStack undo_;
+  double time_ = 0.0;
+  bool playing_ = false;
+};
+
+}  // namespace polyp::app

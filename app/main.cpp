@@ -1,0 +1,56 @@
+// polyp: the desktop app. `polyp [FILE.polyp] [--screenshot OUT.png --time T]`.
+
+#include <QApplication>
+#include <QCommandLineParser>
+#include <QSurfaceFormat>
+#include <QTimer>
+#include <iostream>
+
+#include "main_window.h"
+#include "viewport.h"
+
+int main(int argc, char** argv) {
+  // VTK needs an OpenGL 3.2 core context (ARCHITECTURE.md, build facts).
+  QSurfaceFormat format;
+  format.setRenderableType(QSurfaceFormat::OpenGL);
+  format.setVersion(3, 2);
+  format.setProfile(QSurfaceFormat::CoreProfile);
+  format.setDepthBufferSize(24);
+  format.setStencilBufferSize(8);
+  QSurfaceFormat::setDefaultFormat(format);
+
+  QApplication app(argc, argv);
+  QApplication::setApplicationName("Polyp");
+  QApplication::setOrganizationName("Polyp");
+  QApplication::setApplicationVersion(POLYP_VERSION);
+
+  QCommandLineParser parser;
+  parser.setApplicationDescription("Sketch cyclic animations of organic shapes.");
+  parser.addHelpOption();
+  parser.addVersionOption();
+  parser.addPositionalArgument("project", "A .polyp project to open (default: the demo anemone).");
+  QCommandLineOption screenshot("screenshot", "Render one frame to <png> and quit.", "png");
+  QCommandLineOption time("time", "Scene time of the screenshot, in seconds.", "seconds", "0");
+  parser.addOption(screenshot);
+  parser.addOption(time);
+  parser.process(app);
+
+  polyp::app::MainWindow window;
+  if (!parser.positionalArguments().isEmpty() &&
+      !window.openProject(parser.positionalArguments().first(), !parser.isSet(screenshot))) {
+    if (parser.isSet(screenshot)) {
+      std::cerr << "polyp: cannot open " << parser.positionalArguments().first().toStdString() << "\n";
+      return 1;
+    }
+  }
+  window.show();
+  if (parser.isSet(screenshot)) {
+    window.document()->setTime(parser.value(time).toDouble());
+    QTimer::singleShot(300, &window, [&] {
+      const bool ok = window.viewport()->grabFramebuffer().save(parser.value(screenshot));
+      if (!ok) std::cerr << "polyp: cannot write " << parser.value(screenshot).toStdString() << "\n";
+      QApplication::exit(ok ? 0 : 1);
+    });
+  }
+  return QApplication::exec();
+}

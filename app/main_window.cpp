@@ -1,0 +1,233 @@
+#include "main_window.h"
+
+#include <QAction>
+#include <QApplication>
+#include <QCloseEvent>
+#include <QFileDialog>
+#include <QFileInfo>
+#include <QLabel>
+#include <QMenuBar>
+#include <QMessageBox>
+#include <QSaveFile>
+#include <QSlider>
+#include <QStatusBar>
+#include <QStyle>
+#include <QToolBar>
+
+#include "commands.h"
+#include "polyp/model/anemone.h"
+#include "polyp/model/project_file.h"
+#include "viewport.h"
+
+namespace polyp::app {
+
+namespace {
+constexpr int kSliderTicksPerSecond = 1000;
+const char* kHint = "Click a joint and drag beside it to draw a motion · left-drag: orbit · shift-drag: pan · "
+                    "wheel: zoom · F: frame all · Space: play/pause";
+}  // namespace
+
+MainWindow::MainWindow(QWidget* parent) : QMainWindow(parent) {
+  setObjectName("mainWindow");
+  viewport_ = new Viewport(&document_, this);
+  setCentralWidget(viewport_);
+  buildActions();
+  buildPlaybackBar();
+  statusBar()->showMessage(tr(kHint));
+
+  connect(viewport_, &Viewport::strokeDrawn, this, &MainWindow::applyStroke);
+  connect(viewport_, &Viewport::statusMessage, this, [this](const QString& text) { statusBar()->showMessage(text); });
+  connect(document_.undoStack(), &QUndoStack::cleanChanged, this, &MainWindow::updateTitle);
+  connect(&document_, &Document::sceneReset, this, [this] {
+    updateTitle();
+    syncSlider();
+  });
+  connect(&document_, &Document::motionChanged, this, &MainWindow::syncSlider);
+  connect(&document_, &Document::timeChanged, this, &MainWindow::syncSlider);
+  connect(&document_, &Document::playingChanged, this, [this](bool playing) {
+    playAction_->setChecked(playing);
+    playAction_->setIcon(style()->standardIcon(playing ? QStyle::SP_MediaPause : QStyle::SP_MediaPlay));
+    lastTick_ = wallClock_.elapsed();
+  });
+
+  // Frames come from a timer on the GUI thread; evaluation takes well under a frame.
+  wallClock_.start();
+  connect(&timer_, &QTimer::timeout, this, &MainWindow::tick);
+  timer_.start(16);
+  resize(1280, 800);
+  newDemo();
+}
+
+void MainWindow::buildActions() {
+  QMenu* file = menuBar()->addMenu(tr("&File"));
+  QAction* demo = file->addAction(tr("&New Demo Anemone"), this, [this] {
+    if (maybeSave()) newDemo();
+  });
+  demo->setShortcut(QKeySequence::New);
+  file->addAction(tr("&Open…"), QKeySequence::Open, this, [this] {
+    if (!maybeSave()) return;
+    const QString path = QFileDialog::getOpenFileName(this, tr("Open Project"), {}, tr("Polyp projects (*.polyp)"));
+    if (!path.isEmpty()) openProject(path);
+  });
+  file->addAction(tr("&Save"), QKeySequence::Save, this, [this] {
+    if (document_.path().isEmpty()) saveAs();
+    else save(document_.path());
+  });
+  file->addAction(tr("Save &As…"), QKeySequence::SaveAs, this, [this] { saveAs(); });
+  file->addSeparator();
+  file->addAction(tr("&Quit"), QKeySequence::Quit, this, &QWidget::close);
+
+  QMenu* edit = menuBar()->addMenu(tr("&Edit"));
+  QAction* undo = document_.undoStack()->createUndoAction(this, tr("&Undo"));
+  undo->setShortcut(QKeySequence::Undo);
+  QAction* redo = document_.undoStack()->createRedoAction(this, tr("&Redo"));
+  redo->setShortcut(QKeySequence::Redo);
+  edit->addAction(undo);
+  edit->addAction(redo);
+  edit->addSeparator();
+  QAction* clear = edit->addAction(tr("&Clear Motion of Picked Part"), this, [this] {
+    const Viewport::Pick pick = viewport_->picked();
+    if (pick.part < 0 || !document_.scene().creatures[pick.creature].parts[pick.part].motion) return;
+    document_.undoStack()->push(new SetMotionCommand(&document_, pick.creature, pick.part, std::nullopt));
+  });
+  clear->setShortcut(QKeySequence::Delete);
+
+  QMenu* view = menuBar()->addMenu(tr("&View"));
+  QAction* frame = view->addAction(tr("&Frame All"), this, [this] { viewport_->frameAll(); });
+  frame->setShortcut(Qt::Key_F);
+  frame->setShortcutContext(Qt::WidgetWithChildrenShortcut);
+
+  QMenu* help = menuBar()->addMenu(tr("&Help"));
+  help->addAction(tr("&About Polyp"), this, [this] {
+    QMessageBox::about(this, tr("About Polyp"),
+                       tr("<b>Polyp</b> %1<br>Paint an organic shape, sketch a few cyclic strokes, watch it move."
+                          "<br>GPL-3.0-or-later.")
+                           .arg(QApplication::applicationVersion()));
+  });
+}
+
+void MainWindow::buildPlaybackBar() {
+  QToolBar* bar = new QToolBar(tr("Playback"), this);
+  bar->setObjectName("playbackToolBar");
+  addToolBar(Qt::BottomToolBarArea, bar);
+  playAction_ = bar->addAction(style()->standardIcon(QStyle::SP_MediaPlay), tr("Play/Pause"));
+  playAction_->setCheckable(true);
+  playAction_->setShortcut(Qt::Key_Space);
+  playAction_->setToolTip(tr("Play or pause (Space)"));
+  connect(playAction_, &QAction::triggered, this, [this](bool on) { document_.setPlaying(on); });
+  QAction* reset = bar->addAction(style()->standardIcon(QStyle::SP_MediaSkipBackward), tr("Reset Pose"));
+  reset->setShortcut(Qt::Key_Home);
+  reset->setToolTip(tr("Pause and go back to time 0 (Home)"));
+  connect(reset, &QAction::triggered, this, [this] {
+    document_.setPlaying(false);
+    document_.setTime(0.0);
+  });
+  slider_ = new QSlider(Qt::Horizontal, bar);
+  slider_->setObjectName("timeSlider");
+  slider_->setToolTip(tr("Scene time: drag to scrub"));
+  bar->addWidget(slider_);
+  timeLabel_ = new QLabel(bar);
+  timeLabel_->setMinimumWidth(90);
+  bar->addWidget(timeLabel_);
+  connect(slider_, &QSlider::sliderMoved, this, [this](int value) {
+    document_.setPlaying(false);
+    document_.setTime(static_cast<double>(value) / kSliderTicksPerSecond);
+  });
+}
+
+void MainWindow::tick() {
+  const qint64 now = wallClock_.elapsed();
+  const qint64 elapsed = now - lastTick_;
+  lastTick_ = now;
+  if (!document_.playing()) return;
+  const double length = document_.timelineLength();
+  double t = document_.time() + static_cast<double>(elapsed) * 1e-3;
+  if (t > length) t = std::fmod(t, length);
+  document_.setTime(t);
+}
+
+void MainWindow::syncSlider() {
+  const QSignalBlocker block(slider_);
+  slider_->setRange(0, static_cast<int>(document_.timelineLength() * kSliderTicksPerSecond));
+  slider_->setValue(static_cast<int>(document_.time() * kSliderTicksPerSecond));
+  timeLabel_->setText(tr("%1 s").arg(document_.time(), 0, 'f', 2));
+}
+
+void MainWindow::applyStroke(int creature, int part, int effector, const anim::Stroke& stroke, double startTime) {
+  if (stroke.samples.size() < 2) {
+    statusBar()->showMessage(tr("Joint picked: drag beside it to draw a motion"));
+    return;
+  }
+  try {
+    const anim::Part& p = document_.scene().creatures.at(creature).parts.at(part);
+    anim::Motion motion = anim::makeMotion(p, effector, stroke, {}, startTime);
+    document_.undoStack()->push(new SetMotionCommand(&document_, creature, part, std::move(motion)));
+    document_.setTime(startTime);
+    document_.setPlaying(true);
+    statusBar()->showMessage(tr(kHint));
+  } catch (const anim::Error& e) {
+    statusBar()->showMessage(tr("Stroke not used: %1").arg(QString::fromStdString(e.what())));
+  }
+}
+
+void MainWindow::newDemo() {
+  anim::Scene scene;
+  scene.creatures.push_back(model::buildAnemone({}));
+  document_.reset(std::move(scene), {});
+}
+
+bool MainWindow::openProject(const QString& path, bool interactive) {
+  try {
+    anim::Scene scene = model::loadProject(path.toStdString());
+    document_.reset(std::move(scene), path);
+    return true;
+  } catch (const anim::Error& e) {
+    if (interactive) QMessageBox::warning(this, tr("Cannot open project"), QString::fromStdString(e.what()));
+    else statusBar()->showMessage(QString::fromStdString(e.what()));
+    return false;
+  }
+}
+
+bool MainWindow::save(const QString& path) {
+  QSaveFile file(path);
+  const std::string bytes = model::serializeProject(document_.scene());
+  if (!file.open(QIODevice::WriteOnly) || file.write(bytes.data(), static_cast<qint64>(bytes.size())) < 0 ||
+      !file.commit()) {
+    QMessageBox::warning(this, tr("Cannot save project"), tr("%1: %2").arg(path, file.errorString()));
+    return false;
+  }
+  document_.setPath(path);
+  document_.undoStack()->setClean();
+  updateTitle();
+  statusBar()->showMessage(tr("Saved %1").arg(path), 4000);
+  return true;
+}
+
+bool MainWindow::saveAs() {
+  QString path = QFileDialog::getSaveFileName(this, tr("Save Project"), document_.path(), tr("Polyp projects (*.polyp)"));
+  if (path.isEmpty()) return false;
+  if (!path.endsWith(".polyp")) path += ".polyp";
+  return save(path);
+}
+
+bool MainWindow::maybeSave() {
+  if (document_.undoStack()->isClean()) return true;
+  const auto answer = QMessageBox::question(this, tr("Unsaved changes"), tr("Save the changes to this scene?"),
+                                            QMessageBox::Save | QMessageBox::Discard | QMessageBox::Cancel);
+  if (answer == QMessageBox::Cancel) return false;
+  if (answer == QMessageBox::Save) return document_.path().isEmpty() ? saveAs() : save(document_.path());
+  return true;
+}
+
+void MainWindow::closeEvent(QCloseEvent* event) {
+  if (maybeSave()) event->accept();
+  else event->ignore();
+}
+
+void MainWindow::updateTitle() {
+  const QString name = document_.path().isEmpty() ? tr("Demo anemone") : QFileInfo(document_.path()).fileName();
+  setWindowTitle(tr("%1[*] — Polyp").arg(name));
+  setWindowModified(!document_.undoStack()->isClean());
+}
+
+}  // namespace polyp::app

@@ -1,0 +1,54 @@
+#pragma once
+// The main window: viewport, playback bar (play/pause, time slider), File and Edit menus.
+
+#include <QElapsedTimer>
+#include <QMainWindow>
+#include <QTimer>
+
+#include "document.h"
+
+class QLabel;
+class QSlider;
+class QAction;
+
+namespace polyp::app {
+
+class Viewport;
+
+class MainWindow : public QMainWindow {
+  Q_OBJECT
+ public:
+  explicit MainWindow(QWidget* parent = nullptr);
+
+  Document* document() { return &document_; }
+  Viewport* viewport() { return viewport_; }
+  /// Opens a project; on error shows a message and keeps the current scene. Returns success.
+  bool openProject(const QString& path, bool interactive = true);
+  /// Replaces the scene with the demo anemone.
+  void newDemo();
+
+ protected:
+  void closeEvent(QCloseEvent* event) override;
+
+ private:
+  void buildActions();
+  void buildPlaybackBar();
+  void tick();
+  void applyStroke(int creature, int part, int effector, const anim::Stroke& stroke, double startTime);
+  bool save(const QString& path);
+  bool saveAs();
+  bool maybeSave();
+  void updateTitle();
+  void syncSlider();
+
+  Document document_;
+  Viewport* viewport_ = nullptr;
+  QSlider* slider_ = nullptr;
+  QLabel* timeLabel_ = nullptr;
+  QAction* playAction_ = nullptr;
+  QTimer timer_;
+  QElapsedTimer wallClock_;
+  qint64 lastTick_ = 0;
+};
+
+}  // namespace polyp::app

@@ -1,0 +1,168 @@
+#include "scene_actors.h"
+
+#include <vtkCellArray.h>
+#include <vtkFloatArray.h>
+#include <vtkPointData.h>
+#include <vtkPoints.h>
+#include <vtkPolyDataMapper.h>
+#include <vtkProperty.h>
+#include <vtkUnsignedCharArray.h>
+
+#include <array>
+#include <cstring>
+
+namespace polyp::app {
+
+struct SceneActors::Creature {
+  vtkNew<vtkPolyData> mesh;
+  vtkNew<vtkActor> actor;
+  std::vector<Eigen::Vector3f> vertices;
+  std::vector<Eigen::Vector3f> normals;
+  std::vector<int> cellPart;
+  anim::SkinMatrices matrices;
+};
+
+namespace {
+
+// Sea-creature colours: the root warm, details cooler, alternating so neighbours stand apart.
+std::array<unsigned char, 3> partColour(int part) {
+  if (part == 0) return {222, 128, 96};
+  static constexpr std::array<std::array<unsigned char, 3>, 4> details = {
+      {{236, 170, 200}, {214, 150, 220}, {246, 196, 170}, {190, 160, 230}}};
+  return details[static_cast<std::size_t>(part) % details.size()];
+}
+
+vtkNew<vtkPolyDataMapper> mapperFor(vtkPolyData* data) {
+  vtkNew<vtkPolyDataMapper> mapper;
+  mapper->SetInputData(data);
+  return mapper;
+}
+
+void setPoints(vtkPolyData* data, const std::vector<anim::Vec3>& points, bool asVertices) {
+  vtkNew<vtkPoints> p;
+  p->SetNumberOfPoints(static_cast<vtkIdType>(points.size()));
+  for (std::size_t i = 0; i < points.size(); ++i) p->SetPoint(static_cast<vtkIdType>(i), points[i].data());
+  vtkNew<vtkCellArray> cells;
+  if (asVertices) {
+    for (vtkIdType i = 0; i < p->GetNumberOfPoints(); ++i) cells->InsertNextCell(1, &i);
+    data->SetVerts(cells);
+  } else if (points.size() >= 2) {
+    std::vector<vtkIdType> ids(points.size());
+    for (std::size_t i = 0; i < ids.size(); ++i) ids[i] = static_cast<vtkIdType>(i);
+    cells->InsertNextCell(static_cast<vtkIdType>(ids.size()), ids.data());
+    data->SetLines(cells);
+  } else {
+    data->SetLines(cells);
+  }
+  data->SetPoints(p);
+}
+
+}  // namespace
+
+SceneActors::SceneActors(vtkRenderer* renderer) : renderer_(renderer) {
+  jointsActor_->SetMapper(mapperFor(joints_));
+  jointsActor_->GetProperty()->SetColor(0.98, 0.95, 0.75);
+  jointsActor_->GetProperty()->SetPointSize(4.0f);
+  jointsActor_->GetProperty()->RenderPointsAsSpheresOn();
+  highlightActor_->SetMapper(mapperFor(highlight_));
+  highlightActor_->GetProperty()->SetColor(1.0, 0.85, 0.1);
+  highlightActor_->GetProperty()->SetPointSize(12.0f);
+  highlightActor_->GetProperty()->RenderPointsAsSpheresOn();
+  strokeActor_->SetMapper(mapperFor(stroke_));
+  strokeActor_->GetProperty()->SetColor(0.35, 0.95, 1.0);
+  strokeActor_->GetProperty()->SetLineWidth(3.0f);
+  strokeActor_->GetProperty()->LightingOff();
+  for (vtkActor* a : {jointsActor_.Get(), highlightActor_.Get(), strokeActor_.Get()}) renderer_->AddActor(a);
+  setHighlight(nullptr);
+  setStroke({});
+}
+
+SceneActors::~SceneActors() = default;
+
+void SceneActors::rebuild(const anim::Scene& scene) {
+  for (auto& c : creatures_) renderer_->RemoveActor(c.actor);
+  creatures_ = std::vector<Creature>(scene.creatures.size());
+  for (std::size_t i = 0; i < scene.creatures.size(); ++i) {
+    const anim::SkinBinding& skin = scene.creatures[i].skin;
+    Creature& c = creatures_[i];
+    c.vertices = skin.restVertices;
+    c.normals.resize(skin.vertexCount());
+
+    vtkNew<vtkPoints> points;
+    points->SetDataTypeToFloat();
+    points->SetNumberOfPoints(static_cast<vtkIdType>(skin.vertexCount()));
+    vtkNew<vtkCellArray> triangles;
+    c.cellPart.clear();
+    for (const auto& t : skin.triangles) {
+      const vtkIdType ids[3] = {t[0], t[1], t[2]};
+      triangles->InsertNextCell(3, ids);
+      c.cellPart.push_back(skin.vertexPart[t[0]]);
+    }
+    vtkNew<vtkFloatArray> normals;
+    normals->SetNumberOfComponents(3);
+    normals->SetNumberOfTuples(static_cast<vtkIdType>(skin.vertexCount()));
+    vtkNew<vtkUnsignedCharArray> colours;
+    colours->SetName("colours");
+    colours->SetNumberOfComponents(3);
+    colours->SetNumberOfTuples(static_cast<vtkIdType>(skin.vertexCount()));
+    for (std::size_t v = 0; v < skin.vertexCount(); ++v) {
+      const auto rgb = partColour(skin.vertexPart[v]);
+      colours->SetTypedTuple(static_cast<vtkIdType>(v), rgb.data());
+    }
+    c.mesh->SetPoints(points);
+    c.mesh->SetPolys(triangles);
+    c.mesh->GetPointData()->SetNormals(normals);
+    c.mesh->GetPointData()->SetScalars(colours);
+    c.actor->SetMapper(mapperFor(c.mesh));
+    c.actor->GetProperty()->SetSpecular(0.25);
+    c.actor->GetProperty()->SetSpecularPower(20.0);
+    renderer_->AddActor(c.actor);
+  }
+}
+
+void SceneActors::update(const anim::Scene& scene, const anim::ScenePose& pose) {
+  std::vector<anim::Vec3> joints;
+  for (std::size_t i = 0; i < creatures_.size() && i < scene.creatures.size(); ++i) {
+    Creature& c = creatures_[i];
+    const anim::Creature& creature = scene.creatures[i];
+    anim::skinMatrices(creature, pose.creatures[i], c.matrices);
+    anim::skin(creature.skin, c.matrices, c.vertices);
+    anim::vertexNormals(c.vertices, creature.skin.triangles, c.normals);
+    auto* points = vtkFloatArray::SafeDownCast(c.mesh->GetPoints()->GetData());
+    std::memcpy(points->GetPointer(0), c.vertices.data(), c.vertices.size() * sizeof(Eigen::Vector3f));
+    points->Modified();
+    auto* normals = vtkFloatArray::SafeDownCast(c.mesh->GetPointData()->GetNormals());
+    std::memcpy(normals->GetPointer(0), c.normals.data(), c.normals.size() * sizeof(Eigen::Vector3f));
+    normals->Modified();
+    c.mesh->Modified();
+    joints.insert(joints.end(), pose.creatures[i].positions.begin(), pose.creatures[i].positions.end());
+  }
+  setPoints(joints_, joints, true);
+}
+
+void SceneActors::setHighlight(const anim::Vec3* position) {
+  setPoints(highlight_, position ? std::vector<anim::Vec3>{*position} : std::vector<anim::Vec3>{}, true);
+  highlightActor_->SetVisibility(position != nullptr);
+}
+
+void SceneActors::setStroke(const std::vector<anim::Vec3>& points) {
+  setPoints(stroke_, points, false);
+  strokeActor_->SetVisibility(points.size() >= 2);
+}
+
+std::pair<int, int> SceneActors::partOfCell(vtkActor* actor, vtkIdType cell) const {
+  for (std::size_t i = 0; i < creatures_.size(); ++i) {
+    if (creatures_[i].actor.Get() == actor && cell >= 0 && cell < static_cast<vtkIdType>(creatures_[i].cellPart.size())) {
+      return {static_cast<int>(i), creatures_[i].cellPart[static_cast<std::size_t>(cell)]};
+    }
+  }
+  return {-1, -1};
+}
+
+std::vector<vtkActor*> SceneActors::meshActors() const {
+  std::vector<vtkActor*> actors;
+  for (const auto& c : creatures_) actors.push_back(c.actor.Get());
+  return actors;
+}
+
+}  // namespace polyp::app

@@ -1,0 +1,45 @@
+#pragma once
+// VTK geometry of a scene: one skinned mesh actor per creature, joint dots, the picked joint and
+// the stroke being drawn. Updated in place every frame (no pipeline rebuilds while playing).
+
+#include <vtkActor.h>
+#include <vtkNew.h>
+#include <vtkPolyData.h>
+#include <vtkRenderer.h>
+
+#include <vector>
+
+#include "polyp/anim/evaluate.h"
+
+namespace polyp::app {
+
+class SceneActors {
+ public:
+  explicit SceneActors(vtkRenderer* renderer);
+  ~SceneActors();
+
+  /// Builds the actors of a new scene (rest mesh topology, part colours).
+  void rebuild(const anim::Scene& scene);
+  /// Moves every vertex and joint to `pose` (same scene as the last rebuild).
+  void update(const anim::Scene& scene, const anim::ScenePose& pose);
+  /// The highlighted joint (world position), or none.
+  void setHighlight(const anim::Vec3* position);
+  /// The polyline of the stroke being drawn, in world coordinates (empty: hidden).
+  void setStroke(const std::vector<anim::Vec3>& points);
+  /// Which creature and part own a cell of a creature actor (for picking), or {-1, -1}.
+  std::pair<int, int> partOfCell(vtkActor* actor, vtkIdType cell) const;
+  std::vector<vtkActor*> meshActors() const;
+
+ private:
+  struct Creature;
+  vtkRenderer* renderer_;
+  std::vector<Creature> creatures_;
+  vtkNew<vtkPolyData> joints_;
+  vtkNew<vtkActor> jointsActor_;
+  vtkNew<vtkPolyData> highlight_;
+  vtkNew<vtkActor> highlightActor_;
+  vtkNew<vtkPolyData> stroke_;
+  vtkNew<vtkActor> strokeActor_;
+};
+
+}  // namespace polyp::app

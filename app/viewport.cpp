@@ -1,0 +1,362 @@
+#include "viewport.h"
+
+#include <vtkCallbackCommand.h>
+#include <vtkCamera.h>
+#include <vtkCellPicker.h>
+#include <vtkGenericOpenGLRenderWindow.h>
+#include <vtkLightKit.h>
+#include <vtkOpenGLFramebufferObject.h>
+#include <vtkOpenGLState.h>
+#include <vtkRenderer.h>
+
+#include <QElapsedTimer>
+#include <QMouseEvent>
+#include <QOpenGLContext>
+#include <QOpenGLExtraFunctions>
+#include <QWheelEvent>
+#include <cmath>
+#include <optional>
+
+#include "polyp/anim/bend.h"
+#include "scene_actors.h"
+
+namespace polyp::app {
+
+using anim::Vec3;
+
+namespace {
+constexpr double kJointPickPixels = 12.0;  // a click this close to a joint grabs it
+}
+
+struct Viewport::Impl {
+  vtkNew<vtkGenericOpenGLRenderWindow> window;
+  vtkNew<vtkRenderer> renderer;
+  vtkNew<vtkCellPicker> picker;
+  std::unique_ptr<SceneActors> actors;
+  anim::ScenePose pose;
+  Pick pick;
+
+  /// The stroke being drawn: in the plane through the effector facing the camera (report §3.2.1).
+  struct Drawing {
+    Pick on;
+    Vec3 planePoint, planeNormal;
+    anim::RigidTransform partFrame;  ///< the part's root frame at the press (the stroke's frame)
+    QElapsedTimer clock;
+    double startTime = 0.0;
+    anim::Stroke stroke;
+    std::vector<Vec3> world;
+  };
+  std::optional<Drawing> drawing;
+
+  enum class Drag { None, Orbit, Pan, Zoom };
+  Drag drag = Drag::None;
+  QPointF last;
+
+  /// Display coordinates (VTK: device pixels, origin bottom-left) of a widget position.
+  Eigen::Vector2d toDisplay(const QPointF& p, const QWidget* w) const {
+    const double dpr = w->devicePixelRatioF();
+    return {p.x() * dpr, (w->height() - p.y()) * dpr};
+  }
+  /// The world ray under a display point, as (origin, unit direction).
+  std::pair<Vec3, Vec3> ray(const Eigen::Vector2d& display) {
+    double world[2][4];
+    for (int k = 0; k < 2; ++k) {
+      renderer->SetDisplayPoint(display.x(), display.y(), k);
+      renderer->DisplayToWorld();
+      renderer->GetWorldPoint(world[k]);
+      for (int i = 0; i < 3; ++i) world[k][i] /= world[k][3];
+    }
+    const Vec3 a(world[0][0], world[0][1], world[0][2]), b(world[1][0], world[1][1], world[1][2]);
+    return {a, (b - a).normalized()};
+  }
+};
+
+Viewport::Viewport(Document* document, QWidget* parent)
+    : QOpenGLWidget(parent), d_(std::make_unique<Impl>()), document_(document) {
+  setObjectName("viewport");
+  setFocusPolicy(Qt::StrongFocus);
+  setMouseTracking(false);
+  setMinimumSize(320, 240);
+
+  d_->window->SetOwnContext(false);
+  d_->window->SetForceMaximumHardwareLineWidth(1);
+  d_->window->SetFrameBlitModeToNoBlit();  // paintGL blits into Qt's framebuffer itself
+  d_->window->SetReadyForRendering(false);
+  d_->window->AddRenderer(d_->renderer);
+  d_->renderer->GradientBackgroundOn();
+  d_->renderer->SetBackground(0.02, 0.10, 0.20);
+  d_->renderer->SetBackground2(0.10, 0.32, 0.45);
+  d_->picker->SetTolerance(0.0005);
+  vtkNew<vtkLightKit> lights;  // key, fill and back lights: tentacles facing the camera stay readable
+  lights->AddLightsToRenderer(d_->renderer);
+  d_->actors = std::make_unique<SceneActors>(d_->renderer);
+
+  // VTK asks to make the context current or whether it is; Qt owns the context.
+  auto onMakeCurrent = vtkSmartPointer<vtkCallbackCommand>::New();
+  onMakeCurrent->SetClientData(this);
+  onMakeCurrent->SetCallback([](vtkObject*, unsigned long, void* self, void*) {
+    // Not QOpenGLWidget::makeCurrent: that would also rebind Qt's framebuffer under VTK's feet.
+    QOpenGLContext* context = static_cast<Viewport*>(self)->context();
+    if (context && QOpenGLContext::currentContext() != context) context->makeCurrent(context->surface());
+  });
+  d_->window->AddObserver(vtkCommand::WindowMakeCurrentEvent, onMakeCurrent);
+  auto onIsCurrent = vtkSmartPointer<vtkCallbackCommand>::New();
+  onIsCurrent->SetClientData(this);
+  onIsCurrent->SetCallback([](vtkObject* caller, unsigned long, void* self, void* result) {
+    auto* w = static_cast<Viewport*>(self);
+    const bool current = w->context() != nullptr && QOpenGLContext::currentContext() == w->context();
+    static_cast<vtkGenericOpenGLRenderWindow*>(caller)->SetIsCurrent(current);
+    if (result) *static_cast<bool*>(result) = current;
+  });
+  d_->window->AddObserver(vtkCommand::WindowIsCurrentEvent, onIsCurrent);
+
+  connect(document_, &Document::sceneReset, this, [this] {
+    rebuildScene();
+    frameAll();
+  });
+  connect(document_, &Document::timeChanged, this, [this] { updatePose(); });
+  connect(document_, &Document::motionChanged, this, [this] { updatePose(); });
+  rebuildScene();
+}
+
+Viewport::~Viewport() {
+  makeCurrent();
+  d_->actors.reset();
+  d_->window->Finalize();
+  doneCurrent();
+}
+
+void Viewport::initializeGL() {
+  d_->window->SetReadyForRendering(true);
+  d_->window->OpenGLInitContext();
+}
+
+void Viewport::resizeGL(int w, int h) {
+  const double dpr = devicePixelRatioF();
+  d_->window->SetSize(static_cast<int>(w * dpr), static_cast<int>(h * dpr));
+}
+
+void Viewport::paintGL() {
+  // Qt may have changed any GL state since the last frame: make VTK re-read it, then restore it.
+  vtkOpenGLState* state = d_->window->GetState();
+  state->Reset();
+  state->Push();
+  state->vtkglDepthFunc(GL_LEQUAL);  // Qt leaves GL_LESS; VTK expects GL_LEQUAL
+  d_->window->Render();
+  state->Pop();
+
+  // VTK rendered into its own framebuffer: copy it into the widget's, then make it opaque
+  // (Mesa would otherwise blend the frame with what lies behind the window).
+  QOpenGLExtraFunctions* f = context()->extraFunctions();
+  f->glBindFramebuffer(GL_DRAW_FRAMEBUFFER, defaultFramebufferObject());
+  const GLenum colour = GL_COLOR_ATTACHMENT0;
+  f->glDrawBuffers(1, &colour);
+  f->glDisable(GL_SCISSOR_TEST);
+  const int* size = d_->window->GetRenderFramebuffer()->GetLastSize();
+  const double dpr = devicePixelRatioF();
+  const int w = static_cast<int>(width() * dpr), h = static_cast<int>(height() * dpr);
+  d_->window->BlitDisplayFramebuffer(0, 0, 0, size[0], size[1], 0, 0, w, h, GL_COLOR_BUFFER_BIT, GL_LINEAR);
+  f->glColorMask(GL_FALSE, GL_FALSE, GL_FALSE, GL_TRUE);
+  f->glClearColor(0.0f, 0.0f, 0.0f, 1.0f);
+  f->glViewport(0, 0, w, h);
+  f->glClear(GL_COLOR_BUFFER_BIT);
+  f->glColorMask(GL_TRUE, GL_TRUE, GL_TRUE, GL_TRUE);
+}
+
+void Viewport::rebuildScene() {
+  d_->drawing.reset();
+  d_->pick = {};
+  d_->actors->rebuild(document_->scene());
+  d_->actors->setHighlight(nullptr);
+  d_->actors->setStroke({});
+  updatePose();
+}
+
+void Viewport::updatePose() {
+  const anim::Scene& scene = document_->scene();
+  d_->pose = anim::evaluate(scene, document_->time());
+  if (d_->drawing && !d_->drawing->world.empty()) {
+    // While drawing, the part follows the pointer: bend it toward the latest stroke point.
+    const Impl::Drawing& dr = *d_->drawing;
+    anim::Creature preview;
+    preview.placement = scene.creatures[dr.on.creature].placement;
+    preview.parts = scene.creatures[dr.on.creature].parts;
+    anim::Motion follow;
+    follow.effector = dr.on.joint;
+    follow.trajectory.points = {dr.stroke.samples.back().p};
+    preview.parts[dr.on.part].motion = follow;
+    anim::evaluateCreature(preview, document_->time(), d_->pose.creatures[dr.on.creature]);
+  }
+  d_->actors->update(scene, d_->pose);
+  if (d_->pick.part >= 0) {
+    const int j = scene.creatures[d_->pick.creature].jointOffsets()[d_->pick.part] + d_->pick.joint;
+    d_->actors->setHighlight(&d_->pose.creatures[d_->pick.creature].positions[j]);
+  }
+  update();
+}
+
+const anim::ScenePose& Viewport::pose() const { return d_->pose; }
+
+Viewport::Pick Viewport::picked() const { return d_->pick; }
+
+QPointF Viewport::jointScreenPosition(int creature, int joint) const {
+  const Vec3& p = d_->pose.creatures.at(creature).positions.at(joint);
+  d_->renderer->SetWorldPoint(p.x(), p.y(), p.z(), 1.0);
+  d_->renderer->WorldToDisplay();
+  double display[3];
+  d_->renderer->GetDisplayPoint(display);
+  const double dpr = devicePixelRatioF();
+  return {display[0] / dpr, height() - display[1] / dpr};
+}
+
+void Viewport::frameAll() {
+  vtkCamera* camera = d_->renderer->GetActiveCamera();
+  camera->SetFocalPoint(0.0, 0.0, 0.0);
+  camera->SetPosition(0.0, 0.6, 1.0);
+  camera->SetViewUp(0.0, 1.0, 0.0);
+  d_->renderer->ResetCamera();
+  camera->Dolly(1.15);
+  d_->renderer->ResetCameraClippingRange();
+  update();
+}
+
+void Viewport::mousePressEvent(QMouseEvent* event) {
+  d_->last = event->position();
+  if (event->button() == Qt::LeftButton && !(event->modifiers() & Qt::ShiftModifier)) {
+    // A joint under the pointer (or the nearest joint of the part under it) starts a stroke.
+    const anim::Scene& scene = document_->scene();
+    Pick best;
+    double bestDistance = kJointPickPixels;
+    for (std::size_t c = 0; c < scene.creatures.size(); ++c) {
+      const auto offsets = scene.creatures[c].jointOffsets();
+      for (std::size_t i = 0; i < scene.creatures[c].parts.size(); ++i) {
+        for (int j = 1; j < scene.creatures[c].parts[i].jointCount(); ++j) {
+          const QPointF s = jointScreenPosition(static_cast<int>(c), offsets[i] + j);
+          const double distance = std::hypot(s.x() - event->position().x(), s.y() - event->position().y());
+          if (distance < bestDistance) {
+            bestDistance = distance;
+            best = {static_cast<int>(c), static_cast<int>(i), j};
+          }
+        }
+      }
+    }
+    if (best.part < 0) {
+      const Eigen::Vector2d at = d_->toDisplay(event->position(), this);
+      if (d_->picker->Pick(at.x(), at.y(), 0.0, d_->renderer)) {
+        const auto [creature, part] = d_->actors->partOfCell(d_->picker->GetActor(), d_->picker->GetCellId());
+        if (part >= 0) {
+          const Vec3 hit = Eigen::Map<const Vec3>(d_->picker->GetPickPosition());
+          const auto offset = scene.creatures[creature].jointOffsets()[part];
+          double nearest = INFINITY;
+          for (int j = 1; j < scene.creatures[creature].parts[part].jointCount(); ++j) {
+            const double distance = (d_->pose.creatures[creature].positions[offset + j] - hit).norm();
+            if (distance < nearest) {
+              nearest = distance;
+              best = {creature, part, j};
+            }
+          }
+        }
+      }
+    }
+    if (best.part >= 0) {
+      d_->pick = best;
+      Impl::Drawing dr;
+      dr.on = best;
+      const int j = scene.creatures[best.creature].jointOffsets()[best.part] + best.joint;
+      dr.planePoint = d_->pose.creatures[best.creature].positions[j];
+      double direction[3];
+      d_->renderer->GetActiveCamera()->GetDirectionOfProjection(direction);
+      dr.planeNormal = Vec3(direction[0], direction[1], direction[2]).normalized();
+      dr.partFrame = d_->pose.creatures[best.creature].partFrames[best.part];
+      dr.startTime = document_->time();
+      dr.clock.start();
+      d_->drawing = std::move(dr);
+      document_->setPlaying(false);
+      emit statusMessage(tr("Drawing on %1, joint %2: drag beside it, release to play")
+                             .arg(QString::fromStdString(scene.creatures[best.creature].parts[best.part].name))
+                             .arg(best.joint));
+      updatePose();
+      return;
+    }
+    d_->drag = Impl::Drag::Orbit;
+  } else if (event->button() == Qt::MiddleButton ||
+             (event->button() == Qt::LeftButton && (event->modifiers() & Qt::ShiftModifier))) {
+    d_->drag = Impl::Drag::Pan;
+  } else if (event->button() == Qt::RightButton) {
+    d_->drag = Impl::Drag::Zoom;
+  }
+}
+
+void Viewport::mouseMoveEvent(QMouseEvent* event) {
+  const QPointF delta = event->position() - d_->last;
+  d_->last = event->position();
+  vtkCamera* camera = d_->renderer->GetActiveCamera();
+  if (d_->drawing) {
+    Impl::Drawing& dr = *d_->drawing;
+    const auto [origin, direction] = d_->ray(d_->toDisplay(event->position(), this));
+    const double denominator = direction.dot(dr.planeNormal);
+    if (std::abs(denominator) < 1e-9) return;
+    const Vec3 world = origin + direction * ((dr.planePoint - origin).dot(dr.planeNormal) / denominator);
+    const double t = static_cast<double>(dr.clock.nsecsElapsed()) * 1e-9;
+    if (!dr.stroke.samples.empty() && t <= dr.stroke.samples.back().t) return;
+    dr.stroke.samples.push_back({t, dr.partFrame.inverse() * world});
+    dr.world.push_back(world);
+    d_->actors->setStroke(dr.world);
+    updatePose();
+    return;
+  }
+  switch (d_->drag) {
+    case Impl::Drag::Orbit:
+      camera->Azimuth(-0.4 * delta.x());
+      camera->Elevation(0.4 * delta.y());
+      camera->OrthogonalizeViewUp();
+      break;
+    case Impl::Drag::Pan: {
+      double focal[3], position[3], up[3];
+      camera->GetFocalPoint(focal);
+      camera->GetPosition(position);
+      camera->GetViewUp(up);
+      const Vec3 f = Eigen::Map<const Vec3>(focal), p = Eigen::Map<const Vec3>(position), u = Eigen::Map<const Vec3>(up);
+      const Vec3 right = (f - p).cross(u).normalized();
+      const double scale = 2.0 * (f - p).norm() * std::tan(camera->GetViewAngle() * M_PI / 360.0) / height();
+      const Vec3 shift = scale * (-delta.x() * right + delta.y() * u);
+      const Vec3 focalTo = f + shift, positionTo = p + shift;
+      camera->SetFocalPoint(focalTo.data());
+      camera->SetPosition(positionTo.data());
+      break;
+    }
+    case Impl::Drag::Zoom:
+      camera->Dolly(std::pow(1.01, -delta.y()));
+      break;
+    case Impl::Drag::None:
+      return;
+  }
+  d_->renderer->ResetCameraClippingRange();
+  update();
+}
+
+void Viewport::mouseReleaseEvent(QMouseEvent*) {
+  d_->drag = Impl::Drag::None;
+  if (!d_->drawing) return;
+  Impl::Drawing dr = std::move(*d_->drawing);
+  d_->drawing.reset();
+  d_->actors->setStroke({});
+  updatePose();
+  emit strokeDrawn(dr.on.creature, dr.on.part, dr.on.joint, dr.stroke, dr.startTime);
+}
+
+void Viewport::wheelEvent(QWheelEvent* event) {
+  d_->renderer->GetActiveCamera()->Dolly(std::pow(1.1, event->angleDelta().y() / 120.0));
+  d_->renderer->ResetCameraClippingRange();
+  update();
+}
+
+void Viewport::keyPressEvent(QKeyEvent* event) {
+  if (event->key() == Qt::Key_F) {
+    frameAll();
+    return;
+  }
+  QOpenGLWidget::keyPressEvent(event);
+}
+
+}  // namespace polyp::app

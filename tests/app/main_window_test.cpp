@@ -1,0 +1,144 @@
+// The app through its real widgets: it starts on the demo, a mouse drag on a tentacle joint
+// draws a motion, time runs, the tentacle moves on screen, undo takes it back.
+
+#include <QDir>
+#include <QSurfaceFormat>
+#include <QUndoStack>
+#include <QtTest>
+
+#include "main_window.h"
+#include "viewport.h"
+
+using namespace polyp;
+
+namespace {
+
+/// Fraction of pixels that differ noticeably between two frames of the same size.
+double differingFraction(const QImage& a, const QImage& b) {
+  if (a.size() != b.size()) return 1.0;
+  const QImage x = a.convertToFormat(QImage::Format_RGB32), y = b.convertToFormat(QImage::Format_RGB32);
+  qint64 differing = 0;
+  for (int row = 0; row < x.height(); ++row) {
+    const auto* p = reinterpret_cast<const QRgb*>(x.constScanLine(row));
+    const auto* q = reinterpret_cast<const QRgb*>(y.constScanLine(row));
+    for (int col = 0; col < x.width(); ++col) {
+      const int d = std::abs(qRed(p[col]) - qRed(q[col])) + std::abs(qGreen(p[col]) - qGreen(q[col])) +
+                    std::abs(qBlue(p[col]) - qBlue(q[col]));
+      differing += d > 30;
+    }
+  }
+  return static_cast<double>(differing) / (static_cast<double>(x.width()) * x.height());
+}
+
+void saveArtifact(const QImage& image, const QString& name) {
+  const QString dir = qEnvironmentVariable("POLYP_ARTIFACTS", QDir::tempPath());
+  QDir().mkpath(dir);
+  image.save(dir + "/" + name);
+}
+
+}  // namespace
+
+class MainWindowTest : public QObject {
+  Q_OBJECT
+ private slots:
+  void initTestCase() {
+    QSurfaceFormat format;
+    format.setVersion(3, 2);
+    format.setProfile(QSurfaceFormat::CoreProfile);
+    format.setDepthBufferSize(24);
+    format.setStencilBufferSize(8);
+    QSurfaceFormat::setDefaultFormat(format);
+  }
+
+  void startsOnTheDemoAndADragDrawsAMotion() {
+    app::MainWindow window;
+    window.show();
+    QVERIFY(QTest::qWaitForWindowExposed(&window));
+    QTest::qWait(300);
+    app::Viewport* viewport = window.viewport();
+    app::Document* document = window.document();
+
+    const anim::Creature& anemone = document->scene().creatures.at(0);
+    QCOMPARE(anemone.parts.size(), std::size_t(9));
+    QCOMPARE(QString::fromStdString(anemone.parts[0].name), QString("body"));
+    const QImage restFrame = viewport->grabFramebuffer();
+    saveArtifact(restFrame, "demo_rest.png");
+    // The anemone is on screen: a good share of the frame is not background.
+    QVERIFY(differingFraction(restFrame, QImage(restFrame.size(), restFrame.format())) > 0.05);
+
+    const int part = anemone.findPart("tentacle_6");
+    const int joint = anemone.jointOffsets()[part] + 15;
+    const std::vector<anim::Vec3> restJoints = viewport->pose().creatures[0].positions;
+    const QPointF grab = viewport->jointScreenPosition(0, joint);
+    QVERIFY(viewport->rect().contains(grab.toPoint()));
+
+    // Press on the joint, drag sideways beside it, release.
+    QTest::mousePress(viewport, Qt::LeftButton, {}, grab.toPoint());
+    QCOMPARE(viewport->picked().part, part);
+    QCOMPARE(viewport->picked().joint, 15);
+    for (int k = 1; k <= 12; ++k) {
+      QTest::qWait(20);
+      QTest::mouseMove(viewport, (grab + QPointF(9.0 * k, -2.0 * k)).toPoint());
+    }
+    QTest::mouseRelease(viewport, Qt::LeftButton, {}, (grab + QPointF(108, -24)).toPoint());
+
+    const auto& motion = document->scene().creatures[0].parts[part].motion;
+    QVERIFY(motion.has_value());
+    QCOMPARE(motion->effector, 15);
+    QVERIFY(motion->stroke.samples.size() >= 10);
+    QVERIFY(document->playing());
+    QVERIFY(!document->undoStack()->isClean());
+    QVERIFY(window.isWindowModified());
+
+    // Time advances; the tentacle's joints have moved, the body has not.
+    const double t0 = document->time();
+    QTest::qWait(400);
+    QVERIFY(document->time() > t0 + 0.1);
+    document->setPlaying(false);
+    document->setTime(motion->startTime + motion->trajectory.period() / 2);  // the far end of the cycle
+    QTest::qWait(100);
+    const auto& posed = viewport->pose().creatures[0].positions;
+    const double tipMoved = (posed[joint + 5] - restJoints[joint + 5]).norm();
+    QVERIFY2(tipMoved > 3.0, qPrintable(QString("tip moved %1").arg(tipMoved)));
+    for (int j = 0; j < anemone.parts[0].jointCount(); ++j) QCOMPARE(posed[j], restJoints[j]);
+    const QImage bentFrame = viewport->grabFramebuffer();
+    saveArtifact(bentFrame, "demo_bent.png");
+    const double changed = differingFraction(restFrame, bentFrame);
+    QVERIFY2(changed > 0.002, qPrintable(QString("only %1 of the pixels changed").arg(changed)));
+
+    // Undo takes the motion back; redo restores it.
+    document->undoStack()->undo();
+    QVERIFY(!document->scene().creatures[0].parts[part].motion.has_value());
+    document->undoStack()->redo();
+    QVERIFY(document->scene().creatures[0].parts[part].motion.has_value());
+  }
+
+  void aClickWithoutDragLeavesTheSceneAsItWas() {
+    app::MainWindow window;
+    window.show();
+    QVERIFY(QTest::qWaitForWindowExposed(&window));
+    QTest::qWait(200);
+    app::Viewport* viewport = window.viewport();
+    const anim::Creature& anemone = window.document()->scene().creatures.at(0);
+    const int joint = anemone.jointOffsets()[3] + 10;
+    QTest::mouseClick(viewport, Qt::LeftButton, {}, viewport->jointScreenPosition(0, joint).toPoint());
+    for (const auto& p : window.document()->scene().creatures[0].parts) QVERIFY(!p.motion.has_value());
+    QCOMPARE(window.document()->undoStack()->count(), 0);
+  }
+
+  void aCorruptProjectIsRefusedAndTheSceneKept() {
+    app::MainWindow window;
+    const QString path = QDir::temp().filePath("polyp_corrupt_test.polyp");
+    QFile file(path);
+    QVERIFY(file.open(QIODevice::WriteOnly));
+    file.write("{\"format\": \"polyp\", \"version\": 1, \"scene\": {\"loop");
+    file.close();
+    const std::size_t parts = window.document()->scene().creatures[0].parts.size();
+    QVERIFY(!window.openProject(path, false));
+    QCOMPARE(window.document()->scene().creatures[0].parts.size(), parts);
+    QFile::remove(path);
+  }
+};
+
+QTEST_MAIN(MainWindowTest)
+#include "main_window_test.moc"
