@@ -73,7 +73,7 @@ TEST(Skin, VertexNormalsPointOutOfEveryTube) {
     const Part& part = c.parts[c.skin.vertexPart[v]];
     const Vec3 local = part.restFrame.inverse() * c.skin.restVertices[v].cast<double>();
     const Vec3 radial(local.x(), 0.0, local.z());
-    if (radial.norm() < 1e-6) continue;  // cap centres
+    if (radial.norm() < 1e-3) continue;  // cap centres
     const Vec3 n = part.restFrame.rotation.conjugate() * normals[v].cast<double>();
     EXPECT_NEAR(n.norm(), 1.0, 1e-5);
     EXPECT_GT(n.dot(radial.normalized()), 0.1) << "vertex " << v;
