@@ -2,7 +2,8 @@
 
 namespace polyp::app {
 
-SetMotionCommand::SetMotionCommand(Document* document, int creature, int part, std::optional<anim::Motion> motion)
+SetMotionCommand::SetMotionCommand(Document* document, int creature, int part,
+                                   std::optional<anim::Motion> motion)
     : document_(document),
       creature_(creature),
       part_(part),
@@ -12,7 +13,11 @@ SetMotionCommand::SetMotionCommand(Document* document, int creature, int part, s
   setText(after_ ? QObject::tr("Draw motion on %1").arg(name) : QObject::tr("Clear motion of %1").arg(name));
 }
 
-void SetMotionCommand::redo() { document_->setMotion(creature_, part_, after_); }
-void SetMotionCommand::undo() { document_->setMotion(creature_, part_, before_); }
+void SetMotionCommand::redo() {
+  document_->setMotion(creature_, part_, after_);
+}
+void SetMotionCommand::undo() {
+  document_->setMotion(creature_, part_, before_);
+}
 
 }  // namespace polyp::app

@@ -23,8 +23,9 @@ namespace polyp::app {
 
 namespace {
 constexpr int kSliderTicksPerSecond = 1000;
-const char* kHint = "Click a joint and drag beside it to draw a motion · left-drag: orbit · shift-drag: pan · "
-                    "wheel: zoom · F: frame all · Space: play/pause";
+const char* kHint =
+    "Click a joint and drag beside it to draw a motion · left-drag: orbit · shift-drag: pan · "
+    "wheel: zoom · F: frame all · Space: play/pause";
 }  // namespace
 
 MainWindow::MainWindow(QWidget* parent) : QMainWindow(parent) {
@@ -36,7 +37,8 @@ MainWindow::MainWindow(QWidget* parent) : QMainWindow(parent) {
   statusBar()->showMessage(tr(kHint));
 
   connect(viewport_, &Viewport::strokeDrawn, this, &MainWindow::applyStroke);
-  connect(viewport_, &Viewport::statusMessage, this, [this](const QString& text) { statusBar()->showMessage(text); });
+  connect(viewport_, &Viewport::statusMessage, this,
+          [this](const QString& text) { statusBar()->showMessage(text); });
   connect(document_.undoStack(), &QUndoStack::cleanChanged, this, &MainWindow::updateTitle);
   connect(&document_, &Document::sceneReset, this, [this] {
     updateTitle();
@@ -66,12 +68,15 @@ void MainWindow::buildActions() {
   demo->setShortcut(QKeySequence::New);
   file->addAction(tr("&Open…"), QKeySequence::Open, this, [this] {
     if (!maybeSave()) return;
-    const QString path = QFileDialog::getOpenFileName(this, tr("Open Project"), {}, tr("Polyp projects (*.polyp)"));
+    const QString path =
+        QFileDialog::getOpenFileName(this, tr("Open Project"), {}, tr("Polyp projects (*.polyp)"));
     if (!path.isEmpty()) openProject(path);
   });
   file->addAction(tr("&Save"), QKeySequence::Save, this, [this] {
-    if (document_.path().isEmpty()) saveAs();
-    else save(document_.path());
+    if (document_.path().isEmpty())
+      saveAs();
+    else
+      save(document_.path());
   });
   file->addAction(tr("Save &As…"), QKeySequence::SaveAs, this, [this] { saveAs(); });
   file->addSeparator();
@@ -99,10 +104,11 @@ void MainWindow::buildActions() {
 
   QMenu* help = menuBar()->addMenu(tr("&Help"));
   help->addAction(tr("&About Polyp"), this, [this] {
-    QMessageBox::about(this, tr("About Polyp"),
-                       tr("<b>Polyp</b> %1<br>Paint an organic shape, sketch a few cyclic strokes, watch it move."
-                          "<br>GPL-3.0-or-later.")
-                           .arg(QApplication::applicationVersion()));
+    QMessageBox::about(
+        this, tr("About Polyp"),
+        tr("<b>Polyp</b> %1<br>Paint an organic shape, sketch a few cyclic strokes, watch it move."
+           "<br>GPL-3.0-or-later.")
+            .arg(QApplication::applicationVersion()));
   });
 }
 
@@ -153,7 +159,8 @@ void MainWindow::syncSlider() {
   timeLabel_->setText(tr("%1 s").arg(document_.time(), 0, 'f', 2));
 }
 
-void MainWindow::applyStroke(int creature, int part, int effector, const anim::Stroke& stroke, double startTime) {
+void MainWindow::applyStroke(int creature, int part, int effector, const anim::Stroke& stroke,
+                             double startTime) {
   if (stroke.samples.size() < 2) {
     statusBar()->showMessage(tr("Joint picked: drag beside it to draw a motion"));
     return;
@@ -182,8 +189,10 @@ bool MainWindow::openProject(const QString& path, bool interactive) {
     document_.reset(std::move(scene), path);
     return true;
   } catch (const anim::Error& e) {
-    if (interactive) QMessageBox::warning(this, tr("Cannot open project"), QString::fromStdString(e.what()));
-    else statusBar()->showMessage(QString::fromStdString(e.what()));
+    if (interactive)
+      QMessageBox::warning(this, tr("Cannot open project"), QString::fromStdString(e.what()));
+    else
+      statusBar()->showMessage(QString::fromStdString(e.what()));
     return false;
   }
 }
@@ -204,7 +213,8 @@ bool MainWindow::save(const QString& path) {
 }
 
 bool MainWindow::saveAs() {
-  QString path = QFileDialog::getSaveFileName(this, tr("Save Project"), document_.path(), tr("Polyp projects (*.polyp)"));
+  QString path = QFileDialog::getSaveFileName(this, tr("Save Project"), document_.path(),
+                                              tr("Polyp projects (*.polyp)"));
   if (path.isEmpty()) return false;
   if (!path.endsWith(".polyp")) path += ".polyp";
   return save(path);
@@ -212,20 +222,24 @@ bool MainWindow::saveAs() {
 
 bool MainWindow::maybeSave() {
   if (document_.undoStack()->isClean()) return true;
-  const auto answer = QMessageBox::question(this, tr("Unsaved changes"), tr("Save the changes to this scene?"),
-                                            QMessageBox::Save | QMessageBox::Discard | QMessageBox::Cancel);
+  const auto answer =
+      QMessageBox::question(this, tr("Unsaved changes"), tr("Save the changes to this scene?"),
+                            QMessageBox::Save | QMessageBox::Discard | QMessageBox::Cancel);
   if (answer == QMessageBox::Cancel) return false;
   if (answer == QMessageBox::Save) return document_.path().isEmpty() ? saveAs() : save(document_.path());
   return true;
 }
 
 void MainWindow::closeEvent(QCloseEvent* event) {
-  if (maybeSave()) event->accept();
-  else event->ignore();
+  if (maybeSave())
+    event->accept();
+  else
+    event->ignore();
 }
 
 void MainWindow::updateTitle() {
-  const QString name = document_.path().isEmpty() ? tr("Demo anemone") : QFileInfo(document_.path()).fileName();
+  const QString name =
+      document_.path().isEmpty() ? tr("Demo anemone") : QFileInfo(document_.path()).fileName();
   setWindowTitle(tr("%1[*] — Polyp").arg(name));
   setWindowModified(!document_.undoStack()->isClean());
 }

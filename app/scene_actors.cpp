@@ -152,7 +152,8 @@ void SceneActors::setStroke(const std::vector<anim::Vec3>& points) {
 
 std::pair<int, int> SceneActors::partOfCell(vtkActor* actor, vtkIdType cell) const {
   for (std::size_t i = 0; i < creatures_.size(); ++i) {
-    if (creatures_[i].actor.Get() == actor && cell >= 0 && cell < static_cast<vtkIdType>(creatures_[i].cellPart.size())) {
+    if (creatures_[i].actor.Get() == actor && cell >= 0 &&
+        cell < static_cast<vtkIdType>(creatures_[i].cellPart.size())) {
       return {static_cast<int>(i), creatures_[i].cellPart[static_cast<std::size_t>(cell)]};
     }
   }

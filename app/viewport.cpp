@@ -195,9 +195,13 @@ void Viewport::updatePose() {
   update();
 }
 
-const anim::ScenePose& Viewport::pose() const { return d_->pose; }
+const anim::ScenePose& Viewport::pose() const {
+  return d_->pose;
+}
 
-Viewport::Pick Viewport::picked() const { return d_->pick; }
+Viewport::Pick Viewport::picked() const {
+  return d_->pick;
+}
 
 QPointF Viewport::jointScreenPosition(int creature, int joint) const {
   const Vec3& p = d_->pose.creatures.at(creature).positions.at(joint);
@@ -272,9 +276,10 @@ void Viewport::mousePressEvent(QMouseEvent* event) {
       dr.clock.start();
       d_->drawing = std::move(dr);
       document_->setPlaying(false);
-      emit statusMessage(tr("Drawing on %1, joint %2: drag beside it, release to play")
-                             .arg(QString::fromStdString(scene.creatures[best.creature].parts[best.part].name))
-                             .arg(best.joint));
+      emit statusMessage(
+          tr("Drawing on %1, joint %2: drag beside it, release to play")
+              .arg(QString::fromStdString(scene.creatures[best.creature].parts[best.part].name))
+              .arg(best.joint));
       updatePose();
       return;
     }
@@ -316,7 +321,8 @@ void Viewport::mouseMoveEvent(QMouseEvent* event) {
       camera->GetFocalPoint(focal);
       camera->GetPosition(position);
       camera->GetViewUp(up);
-      const Vec3 f = Eigen::Map<const Vec3>(focal), p = Eigen::Map<const Vec3>(position), u = Eigen::Map<const Vec3>(up);
+      const Vec3 f = Eigen::Map<const Vec3>(focal), p = Eigen::Map<const Vec3>(position),
+                 u = Eigen::Map<const Vec3>(up);
       const Vec3 right = (f - p).cross(u).normalized();
       const double scale = 2.0 * (f - p).norm() * std::tan(camera->GetViewAngle() * M_PI / 360.0) / height();
       const Vec3 shift = scale * (-delta.x() * right + delta.y() * u);

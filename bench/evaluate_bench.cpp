@@ -23,7 +23,8 @@ const anim::Creature& animatedAnemone(int tentacles) {
     const double length = part.chainLength();
     anim::Stroke s;
     for (int k = 0; k <= 40; ++k) {
-      s.samples.push_back({k * 0.025, anim::Vec3(0.4 * length * std::sin(k * 0.08), 0.75 * length, 0.2 * length * k / 40.0)});
+      s.samples.push_back(
+          {k * 0.025, anim::Vec3(0.4 * length * std::sin(k * 0.08), 0.75 * length, 0.2 * length * k / 40.0)});
     }
     part.motion = anim::makeMotion(part, part.jointCount() * 3 / 4, s, {}, 0.0);
   }
@@ -64,9 +65,15 @@ void evaluateOnly(benchmark::State& state) {
 }  // namespace
 
 // Args: tentacles, threads (0 = all cores).
-BENCHMARK(evaluateAndSkin)->ArgNames({"tentacles", "threads"})
-    ->Args({8, 1})->Args({56, 1})->Args({56, 0})->Args({1000, 1})->Args({1000, 0})
-    ->Unit(benchmark::kMillisecond)->UseRealTime();
+BENCHMARK(evaluateAndSkin)
+    ->ArgNames({"tentacles", "threads"})
+    ->Args({8, 1})
+    ->Args({56, 1})
+    ->Args({56, 0})
+    ->Args({1000, 1})
+    ->Args({1000, 0})
+    ->Unit(benchmark::kMillisecond)
+    ->UseRealTime();
 BENCHMARK(evaluateOnly)->ArgNames({"tentacles"})->Arg(56)->Arg(1000)->Unit(benchmark::kMillisecond);
 
 BENCHMARK_MAIN();

@@ -65,9 +65,10 @@ int info(const Args& args) {
   std::cout << scene.partCount() << " parts, " << scene.jointCount() << " joints, " << scene.vertexCount()
             << " vertices\n";
   for (const auto& p : parts) {
-    std::cout << "  " << p["name"].get<std::string>() << "  parent="
-              << (p["parent"].is_null() ? "-" : p["parent"].get<std::string>()) << "  joints=" << p["joints"]
-              << "  vertices=" << p["vertices"] << (p["has_motion"].get<bool>() ? "  motion" : "") << "\n";
+    std::cout << "  " << p["name"].get<std::string>()
+              << "  parent=" << (p["parent"].is_null() ? "-" : p["parent"].get<std::string>())
+              << "  joints=" << p["joints"] << "  vertices=" << p["vertices"]
+              << (p["has_motion"].get<bool>() ? "  motion" : "") << "\n";
   }
   return 0;
 }
@@ -121,7 +122,8 @@ int pose(const Args& args) {
   for (const auto& part : parts) {
     for (std::size_t j = 0; j < part["joints"].size(); ++j) {
       const auto& p = part["joints"][j];
-      std::cout << part["name"].get<std::string>() << " " << j << " " << p[0] << " " << p[1] << " " << p[2] << "\n";
+      std::cout << part["name"].get<std::string>() << " " << j << " " << p[0] << " " << p[1] << " " << p[2]
+                << "\n";
     }
   }
   return 0;
@@ -134,7 +136,8 @@ int bench(const Args& args) {
   std::vector<anim::CreaturePose> poses(scene.creatures.size());
   std::vector<anim::SkinMatrices> matrices(scene.creatures.size());
   std::vector<std::vector<Eigen::Vector3f>> vertices(scene.creatures.size());
-  for (std::size_t c = 0; c < scene.creatures.size(); ++c) vertices[c].resize(scene.creatures[c].skin.vertexCount());
+  for (std::size_t c = 0; c < scene.creatures.size(); ++c)
+    vertices[c].resize(scene.creatures[c].skin.vertexCount());
   std::vector<double> ms;
   for (int f = 0; f < frames; ++f) {
     const auto start = std::chrono::steady_clock::now();
@@ -146,8 +149,8 @@ int bench(const Args& args) {
     ms.push_back(std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count());
   }
   std::nth_element(ms.begin(), ms.begin() + ms.size() / 2, ms.end());
-  std::cout << "parts=" << scene.partCount() << " joints=" << scene.jointCount() << " vertices=" << scene.vertexCount()
-            << " frames=" << frames << "\n";
+  std::cout << "parts=" << scene.partCount() << " joints=" << scene.jointCount()
+            << " vertices=" << scene.vertexCount() << " frames=" << frames << "\n";
   std::cout << "ms_per_frame=" << ms[ms.size() / 2] << "\n";
   return 0;
 }

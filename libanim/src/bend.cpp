@@ -5,8 +5,8 @@
 
 namespace polyp::anim {
 
-void bendChain(std::span<const Vec3> restJoints, int effector, const Vec3& target,
-               std::span<Vec3> joints, std::span<Quat> rotations) {
+void bendChain(std::span<const Vec3> restJoints, int effector, const Vec3& target, std::span<Vec3> joints,
+               std::span<Quat> rotations) {
   const std::size_t count = restJoints.size();
   assert(count >= 2 && joints.size() == count && rotations.size() == count);
   assert(effector >= 1 && static_cast<std::size_t>(effector) < count);

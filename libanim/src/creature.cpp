@@ -49,8 +49,8 @@ void Creature::validate() const {
     if (p.parent >= static_cast<int>(i) || p.parent < -1 || (i == 0) != (p.parent == -1)) {
       throw Error(where + ": parts must be listed parents first, with exactly one root, listed first");
     }
-    if (p.parent >= 0 && (p.attachment.parentJoint < 0 ||
-                          p.attachment.parentJoint >= parts[p.parent].jointCount())) {
+    if (p.parent >= 0 &&
+        (p.attachment.parentJoint < 0 || p.attachment.parentJoint >= parts[p.parent].jointCount())) {
       throw Error(where + message(": attachment joint ", p.attachment.parentJoint, " does not exist"));
     }
     if (p.motion && (p.motion->effector < 1 || p.motion->effector >= p.jointCount())) {

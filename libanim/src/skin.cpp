@@ -21,8 +21,7 @@ void skinMatrices(const Creature& creature, const CreaturePose& pose, SkinMatric
   }
 }
 
-void skin(const SkinBinding& binding, const SkinMatrices& matrices,
-          std::span<Eigen::Vector3f> vertices) {
+void skin(const SkinBinding& binding, const SkinMatrices& matrices, std::span<Eigen::Vector3f> vertices) {
   assert(vertices.size() == binding.vertexCount());
   const auto n = static_cast<std::ptrdiff_t>(binding.vertexCount());
   const auto* m = matrices.transforms.data();
@@ -40,7 +39,8 @@ void skin(const SkinBinding& binding, const SkinMatrices& matrices,
 }
 
 void vertexNormals(std::span<const Eigen::Vector3f> vertices,
-                   std::span<const std::array<std::uint32_t, 3>> triangles, std::span<Eigen::Vector3f> normals) {
+                   std::span<const std::array<std::uint32_t, 3>> triangles,
+                   std::span<Eigen::Vector3f> normals) {
   assert(normals.size() == vertices.size());
   std::fill(normals.begin(), normals.end(), Eigen::Vector3f::Zero());
   for (const auto& t : triangles) {

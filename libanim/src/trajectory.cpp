@@ -75,8 +75,7 @@ Trajectory makeTrajectory(const Stroke& stroke, const StrokeProcessing& processi
       resampleStroke(smoothStroke(stroke, std::max(0, processing.smoothing)), Trajectory::kStep);
   Trajectory trajectory;
   trajectory.closed = processing.loop == LoopMode::Closed ||
-                      (processing.loop == LoopMode::Auto &&
-                       isClosedStroke(points, processing.closeFraction));
+                      (processing.loop == LoopMode::Auto && isClosedStroke(points, processing.closeFraction));
   if (!trajectory.closed) {
     // report §3.2.1: duplicate and mirror, so the cycle has no jump when it starts again.
     for (std::size_t i = points.size() - 1; i-- > 1;) points.push_back(points[i]);

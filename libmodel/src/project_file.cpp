@@ -20,7 +20,9 @@ namespace {
 
 // ---- writing -------------------------------------------------------------------------------
 
-Json vec(const anim::Vec3& v) { return Json::array({v.x(), v.y(), v.z()}); }
+Json vec(const anim::Vec3& v) {
+  return Json::array({v.x(), v.y(), v.z()});
+}
 
 Json transform(const anim::RigidTransform& t) {
   const anim::Quat& q = t.rotation;
@@ -29,14 +31,18 @@ Json transform(const anim::RigidTransform& t) {
 
 template <class T>
 std::string blob(const std::vector<T>& items) {
-  return encodeBase64(std::string_view(reinterpret_cast<const char*>(items.data()), items.size() * sizeof(T)));
+  return encodeBase64(
+      std::string_view(reinterpret_cast<const char*>(items.data()), items.size() * sizeof(T)));
 }
 
 const char* loopName(anim::LoopMode mode) {
   switch (mode) {
-    case anim::LoopMode::Closed: return "closed";
-    case anim::LoopMode::PingPong: return "pingpong";
-    case anim::LoopMode::Auto: break;
+    case anim::LoopMode::Closed:
+      return "closed";
+    case anim::LoopMode::PingPong:
+      return "pingpong";
+    case anim::LoopMode::Auto:
+      break;
   }
   return "auto";
 }
@@ -62,21 +68,18 @@ Json partJson(const anim::Creature& c, const anim::Part& p) {
                {"rest_frame", transform(p.restFrame)},
                {"joints", joints}};
   if (p.parent >= 0) {
-    part["attachment"] = {{"parent_joint", p.attachment.parentJoint}, {"offset", transform(p.attachment.offset)}};
+    part["attachment"] = {{"parent_joint", p.attachment.parentJoint},
+                          {"offset", transform(p.attachment.offset)}};
   }
   if (p.motion) part["motion"] = motionJson(*p.motion);
   return part;
 }
 
 Json meshJson(const anim::SkinBinding& s) {
-  return {{"vertex_count", s.vertexCount()},
-          {"triangle_count", s.triangles.size()},
-          {"encoding", "base64 little-endian"},
-          {"positions_f32x3", blob(s.restVertices)},
-          {"triangles_u32x3", blob(s.triangles)},
-          {"joints_u32x4", blob(s.joints)},
-          {"weights_f32x4", blob(s.weights)},
-          {"parts_i32", blob(s.vertexPart)}};
+  return {{"vertex_count", s.vertexCount()},      {"triangle_count", s.triangles.size()},
+          {"encoding", "base64 little-endian"},   {"positions_f32x3", blob(s.restVertices)},
+          {"triangles_u32x3", blob(s.triangles)}, {"joints_u32x4", blob(s.joints)},
+          {"weights_f32x4", blob(s.weights)},     {"parts_i32", blob(s.vertexPart)}};
 }
 
 // ---- reading -------------------------------------------------------------------------------
@@ -125,8 +128,8 @@ anim::Motion readMotion(const Node& n, const anim::Part& part) {
   processing.closeFraction = proc["close_fraction"].finite();
   const Node effector = n["effector"];
   try {
-    return anim::makeMotion(part, static_cast<int>(effector.integer(0, 1 << 20)), std::move(stroke), processing,
-                            n["start_time"].finite());
+    return anim::makeMotion(part, static_cast<int>(effector.integer(0, 1 << 20)), std::move(stroke),
+                            processing, n["start_time"].finite());
   } catch (const Error& e) {
     n.fail(e.what());
   }
@@ -187,7 +190,10 @@ std::string serializeProject(const anim::Scene& scene) {
   for (const auto& c : scene.creatures) {
     Json parts = Json::array();
     for (const auto& p : c.parts) parts.push_back(partJson(c, p));
-    creatures.push_back({{"name", c.name}, {"placement", transform(c.placement)}, {"parts", parts}, {"mesh", meshJson(c.skin)}});
+    creatures.push_back({{"name", c.name},
+                         {"placement", transform(c.placement)},
+                         {"parts", parts},
+                         {"mesh", meshJson(c.skin)}});
   }
   const Json doc = {{"format", "polyp"},
                     {"version", kProjectVersion},
@@ -203,14 +209,16 @@ anim::Scene parseProject(std::string_view bytes) {
   }
   const auto version = root["version"].integer(1, 1 << 30);
   if (version > kProjectVersion) {
-    throw Error(message("version ", version, " was written by a newer Polyp; this one reads up to ", kProjectVersion));
+    throw Error(message("version ", version, " was written by a newer Polyp; this one reads up to ",
+                        kProjectVersion));
   }
   anim::Scene scene;
   const Node s = root["scene"];
   scene.loopLength = s["loop_length"].finite();
   if (scene.loopLength < 0) s["loop_length"].fail("must not be negative");
   const Node creatures = s["creatures"];
-  for (std::size_t i = 0; i < creatures.size(); ++i) scene.creatures.push_back(readCreature(creatures.item(i)));
+  for (std::size_t i = 0; i < creatures.size(); ++i)
+    scene.creatures.push_back(readCreature(creatures.item(i)));
   return scene;
 }
 

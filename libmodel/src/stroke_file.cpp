@@ -16,7 +16,8 @@ StrokeFile parseStrokeFile(std::string_view bytes) {
   }
   const Node root{doc, ""};
   const auto version = root["polyp_stroke"].integer(1, 1 << 30);
-  if (version > 1) throw Error(anim::message("stroke file version ", version, " is newer than this Polyp reads (1)"));
+  if (version > 1)
+    throw Error(anim::message("stroke file version ", version, " is newer than this Polyp reads (1)"));
   StrokeFile file;
   const std::string& frame = root["frame"].string();
   if (frame != "part" && frame != "world") root["frame"].fail("expected \"part\" or \"world\"");

@@ -49,7 +49,9 @@ void appendTube(anim::Creature& creature, int partIndex, const TubeShape& shape)
   addVertex(Vec3(0.0, length, 0.0));
 
   const auto around = static_cast<std::uint32_t>(shape.around);
-  auto at = [&](int k, std::uint32_t m) { return base + static_cast<std::uint32_t>(k) * around + m % around; };
+  auto at = [&](int k, std::uint32_t m) {
+    return base + static_cast<std::uint32_t>(k) * around + m % around;
+  };
   for (int k = 0; k < shape.along; ++k) {
     for (std::uint32_t m = 0; m < around; ++m) {
       // Counter-clockwise seen from outside: (up × around-tangent) points outward.

@@ -29,7 +29,8 @@ std::string slurp(const fs::path& p) {
 class Cli : public ::testing::Test {
  protected:
   void SetUp() override {
-    dir_ = fs::temp_directory_path() / ("polyp_cli_" + std::string(::testing::UnitTest::GetInstance()->current_test_info()->name()));
+    dir_ = fs::temp_directory_path() /
+           ("polyp_cli_" + std::string(::testing::UnitTest::GetInstance()->current_test_info()->name()));
     fs::remove_all(dir_);
     fs::create_directories(dir_);
   }
@@ -95,11 +96,13 @@ TEST_F(Cli, StrokeThenPoseReproducesTheBendingLaw) {
   for (int k = 0; k <= 30; ++k) {
     const double s = k / 30.0;
     samples.push_back({k * 20.0, root[0].get<double>() + 0.75 * axis[0] + 12.0 * s,
-                       root[1].get<double>() + 0.75 * axis[1], root[2].get<double>() + 0.75 * axis[2] + 6.0 * s});
+                       root[1].get<double>() + 0.75 * axis[1],
+                       root[2].get<double>() + 0.75 * axis[2] + 6.0 * s});
   }
   write("s.json", Json{{"polyp_stroke", 1}, {"frame", "world"}, {"samples", samples}}.dump());
-  const Result applied = run("stroke " + path("a.polyp").string() + " --part tentacle_2 --effector 15 --input " +
-                             path("s.json").string() + " --at 1.5 -o " + path("b.polyp").string());
+  const Result applied =
+      run("stroke " + path("a.polyp").string() + " --part tentacle_2 --effector 15 --input " +
+          path("s.json").string() + " --at 1.5 -o " + path("b.polyp").string());
   ASSERT_EQ(applied.code, 0) << applied.err;
 
   const Json info = Json::parse(run("info " + path("b.polyp").string() + " --json").out);
@@ -121,7 +124,8 @@ TEST_F(Cli, StrokeThenPoseReproducesTheBendingLaw) {
   const double alpha = 2.0 * theta / 16.0;
   EXPECT_NEAR(angle(sub(b["joints"][1], b["joints"][0]), axis), alpha, 1e-6);
   for (int j = 2; j <= 20; ++j) {
-    EXPECT_NEAR(angle(sub(b["joints"][j], b["joints"][j - 1]), sub(b["joints"][j - 1], b["joints"][j - 2])), alpha, 1e-6);
+    EXPECT_NEAR(angle(sub(b["joints"][j], b["joints"][j - 1]), sub(b["joints"][j - 1], b["joints"][j - 2])),
+                alpha, 1e-6);
     const auto bone = sub(b["joints"][j], b["joints"][j - 1]);
     EXPECT_NEAR(std::sqrt(bone[0] * bone[0] + bone[1] * bone[1] + bone[2] * bone[2]), 1.5, 1e-6);
   }
@@ -146,8 +150,12 @@ TEST_F(Cli, BadInputsAreRefusedAndNeverTouchTheOutput) {
   write("out.polyp", "precious");
   write("one.json", R"({"polyp_stroke": 1, "frame": "part", "samples": [[0, 0, 20, 0]]})");
   write("nan.json", R"({"polyp_stroke": 1, "frame": "part", "samples": [[0, 0, 20, 0], [20, 1e999, 0, 0]]})");
-  write("back.json", R"({"polyp_stroke": 1, "frame": "part", "samples": [[0, 0, 20, 0], [40, 1, 20, 0], [20, 2, 20, 0]]})");
-  write("good.json", R"({"polyp_stroke": 1, "frame": "part", "samples": [[0, 0, 20, 0], [40, 1, 20, 0], [80, 2, 20, 0]]})");
+  write(
+      "back.json",
+      R"({"polyp_stroke": 1, "frame": "part", "samples": [[0, 0, 20, 0], [40, 1, 20, 0], [20, 2, 20, 0]]})");
+  write(
+      "good.json",
+      R"({"polyp_stroke": 1, "frame": "part", "samples": [[0, 0, 20, 0], [40, 1, 20, 0], [80, 2, 20, 0]]})");
   write("truncated.polyp", slurp(path("a.polyp")).substr(0, 5000));
   write("foreign.polyp", R"({"something": "else"})");
 
@@ -172,7 +180,8 @@ TEST_F(Cli, BadInputsAreRefusedAndNeverTouchTheOutput) {
        "not a Polyp project"},
       {"stroke " + a + " --part tentacle_1 --effector 5 --input " + path("missing.json").string() + out,
        "cannot open"},
-      {"stroke " + a + " --part tentacle_1 --effector 5 --input " + path("good.json").string() + " --at nan" + out,
+      {"stroke " + a + " --part tentacle_1 --effector 5 --input " + path("good.json").string() + " --at nan" +
+           out,
        "--at expects a finite number"},
       {"pose " + path("truncated.polyp").string() + " --time 0", "not valid JSON"},
       {"info " + path("foreign.polyp").string(), "not a Polyp project"},

@@ -12,7 +12,9 @@ using polyp::anim::Vec3;
 
 namespace {
 
-double angleBetween(const Vec3& a, const Vec3& b) { return std::atan2(a.cross(b).norm(), a.dot(b)); }
+double angleBetween(const Vec3& a, const Vec3& b) {
+  return std::atan2(a.cross(b).norm(), a.dot(b));
+}
 
 /// A straight chain of `bones` equal bones of length `length` from `root` along `direction`.
 std::vector<Vec3> straight(int bones, const Vec3& root, const Vec3& direction, double length) {

@@ -99,7 +99,8 @@ TEST(Evaluate, PoseRepeatsEveryPeriod) {
   for (double t = 0.0; t < 2.0; t += 0.111) {
     evaluateCreature(c, t, a);
     evaluateCreature(c, t + period, b);
-    for (std::size_t j = 0; j < a.positions.size(); ++j) EXPECT_LT((a.positions[j] - b.positions[j]).norm(), 1e-9);
+    for (std::size_t j = 0; j < a.positions.size(); ++j)
+      EXPECT_LT((a.positions[j] - b.positions[j]).norm(), 1e-9);
   }
 }
 

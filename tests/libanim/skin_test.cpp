@@ -59,7 +59,8 @@ TEST(Skin, BendingATentacleMovesOnlyItsVertices) {
   const int tip = c.jointOffsets()[4] + 20;
   float nearest = 1e9f;
   for (std::size_t v = 0; v < out.size(); ++v) {
-    if (c.skin.vertexPart[v] == 4) nearest = std::min(nearest, (out[v] - pose.positions[tip].cast<float>()).norm());
+    if (c.skin.vertexPart[v] == 4)
+      nearest = std::min(nearest, (out[v] - pose.positions[tip].cast<float>()).norm());
   }
   EXPECT_LT(nearest, 1e-3f);  // the tip cap's centre vertex
 }

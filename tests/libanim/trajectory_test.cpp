@@ -51,7 +51,8 @@ TEST(Trajectory, OneWayStrokeIsMirroredIntoAContinuousCycle) {
   EXPECT_NEAR(traj.period(), (2.0 * forward.size() - 2.0) * 0.016, 1e-12);
   // The largest jump anywhere, the seam included, is no larger than the largest forward step.
   double maxStep = 0.0;
-  for (std::size_t k = 1; k < forward.size(); ++k) maxStep = std::max(maxStep, (forward[k] - forward[k - 1]).norm());
+  for (std::size_t k = 1; k < forward.size(); ++k)
+    maxStep = std::max(maxStep, (forward[k] - forward[k - 1]).norm());
   for (std::size_t k = 0; k < traj.points.size(); ++k) {
     const auto& next = traj.points[(k + 1) % traj.points.size()];
     EXPECT_LE((next - traj.points[k]).norm(), maxStep + 1e-12) << "k=" << k;

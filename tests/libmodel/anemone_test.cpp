@@ -36,7 +36,7 @@ TEST(Anemone, TentaclesSitOnTheTopAndLeanOutward) {
     EXPECT_LT(std::hypot(f.translation.x(), f.translation.z()), 20.0);
     const anim::Vec3 axis = f.rotation * anim::Vec3::UnitY();
     const anim::Vec3 radial(f.translation.x(), 0.0, f.translation.z());
-    EXPECT_GT(axis.y(), 0.3);  // upward
+    EXPECT_GT(axis.y(), 0.3);          // upward
     EXPECT_GT(axis.dot(radial), 0.0);  // outward
   }
 }

@@ -17,7 +17,8 @@ anim::Scene animatedScene() {
   scene.creatures.push_back(model::buildAnemone({.tentacles = 4}));
   anim::Part& t = scene.creatures[0].parts[2];
   anim::Stroke s;
-  for (int k = 0; k <= 20; ++k) s.samples.push_back({0.1 + k * 0.021, anim::Vec3(k * 0.5, 20.0 - k * 0.1, 0.3 * k)});
+  for (int k = 0; k <= 20; ++k)
+    s.samples.push_back({0.1 + k * 0.021, anim::Vec3(k * 0.5, 20.0 - k * 0.1, 0.3 * k)});
   anim::StrokeProcessing processing;
   processing.loop = anim::LoopMode::PingPong;
   t.motion = anim::makeMotion(t, 14, s, processing, 0.75);
@@ -72,8 +73,9 @@ TEST(ProjectFile, RefusesForeignTruncatedAndCorruptFiles) {
   std::string badBlob = good;
   const auto at = badBlob.find("\"weights_f32x4\": \"") + 18;
   badBlob[at] = '!';
-  EXPECT_NE(parseError(badBlob).find("scene.creatures[0].mesh.weights_f32x4: base64 text has a bad character"),
-            std::string::npos);
+  EXPECT_NE(
+      parseError(badBlob).find("scene.creatures[0].mesh.weights_f32x4: base64 text has a bad character"),
+      std::string::npos);
 }
 
 TEST(ProjectFile, FuzzedBytesNeverCrash) {

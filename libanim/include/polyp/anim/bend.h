@@ -16,7 +16,7 @@ namespace polyp::anim {
 /// @param[in]  target      point in the chain's frame; only its direction from the root matters
 /// @param[out] joints      #J bent positions (root unchanged)
 /// @param[out] rotations   #J rotations of each joint's frame from rest (joint i turns bone i)
-void bendChain(std::span<const Vec3> restJoints, int effector, const Vec3& target,
-               std::span<Vec3> joints, std::span<Quat> rotations);
+void bendChain(std::span<const Vec3> restJoints, int effector, const Vec3& target, std::span<Vec3> joints,
+               std::span<Quat> rotations);
 
 }  // namespace polyp::anim

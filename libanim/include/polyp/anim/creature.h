@@ -15,11 +15,11 @@ namespace polyp::anim {
 /// Joints are numbered across the creature: part 0's joints first, then part 1's, …
 struct SkinBinding {
   static constexpr int kMaxInfluences = 4;
-  std::vector<Eigen::Vector3f> restVertices;               ///< #V, creature frame
-  std::vector<std::array<std::uint32_t, 3>> triangles;      ///< #F, counter-clockwise outside
+  std::vector<Eigen::Vector3f> restVertices;                      ///< #V, creature frame
+  std::vector<std::array<std::uint32_t, 3>> triangles;            ///< #F, counter-clockwise outside
   std::vector<std::array<std::uint32_t, kMaxInfluences>> joints;  ///< #V creature joint indices
-  std::vector<std::array<float, kMaxInfluences>> weights;  ///< #V, non-negative, sum 1
-  std::vector<std::int32_t> vertexPart;                     ///< #V part index of each vertex
+  std::vector<std::array<float, kMaxInfluences>> weights;         ///< #V, non-negative, sum 1
+  std::vector<std::int32_t> vertexPart;                           ///< #V part index of each vertex
 
   std::size_t vertexCount() const { return restVertices.size(); }
 };

@@ -10,8 +10,8 @@ namespace polyp::anim {
 
 /// World pose of every joint of one creature, in the creature-wide joint numbering.
 struct CreaturePose {
-  std::vector<Vec3> positions;  ///< #J world positions
-  std::vector<Quat> rotations;  ///< #J world orientations of the joint frames
+  std::vector<Vec3> positions;             ///< #J world positions
+  std::vector<Quat> rotations;             ///< #J world orientations of the joint frames
   std::vector<RigidTransform> partFrames;  ///< #P world frame of each part's root (its stroke frame)
 };
 
@@ -41,14 +41,14 @@ void skinMatrices(const Creature& creature, const CreaturePose& pose, SkinMatric
 void skin(const Creature& creature, const CreaturePose& pose, std::span<Eigen::Vector3f> vertices);
 
 /// Same, from precomputed matrices (lets callers reuse them).
-void skin(const SkinBinding& binding, const SkinMatrices& matrices,
-          std::span<Eigen::Vector3f> vertices);
+void skin(const SkinBinding& binding, const SkinMatrices& matrices, std::span<Eigen::Vector3f> vertices);
 
 /// Area-weighted vertex normals of a triangle mesh (unit length; zero for isolated vertices).
 /// @param[in]  vertices   #V positions
 /// @param[in]  triangles  #F vertex indices
 /// @param[out] normals    #V
 void vertexNormals(std::span<const Eigen::Vector3f> vertices,
-                   std::span<const std::array<std::uint32_t, 3>> triangles, std::span<Eigen::Vector3f> normals);
+                   std::span<const std::array<std::uint32_t, 3>> triangles,
+                   std::span<Eigen::Vector3f> normals);
 
 }  // namespace polyp::anim

@@ -14,18 +14,18 @@ enum class PartKind { Outer, Inner };
 
 /// The report's *correspondence* (§3.1): where a detail's root sits on its parent.
 struct Attachment {
-  int parentJoint = 0;     ///< joint of the parent chain whose deformed frame carries the detail
-  RigidTransform offset;   ///< detail's rest frame expressed in that joint's rest frame
+  int parentJoint = 0;    ///< joint of the parent chain whose deformed frame carries the detail
+  RigidTransform offset;  ///< detail's rest frame expressed in that joint's rest frame
   bool operator==(const Attachment&) const = default;
 };
 
 /// A drawn motion: the raw stroke, how it was processed, and the trajectory derived from both.
 struct Motion {
-  int effector = 1;            ///< joint number, root = 0
-  Stroke stroke;               ///< as drawn, part rest frame; never modified
+  int effector = 1;  ///< joint number, root = 0
+  Stroke stroke;     ///< as drawn, part rest frame; never modified
   StrokeProcessing processing;
-  double startTime = 0.0;      ///< scene time (s) at which the trajectory's first point plays
-  Trajectory trajectory;       ///< derived from stroke + processing by makeTrajectory
+  double startTime = 0.0;  ///< scene time (s) at which the trajectory's first point plays
+  Trajectory trajectory;   ///< derived from stroke + processing by makeTrajectory
 
   /// Cycle time at scene time t, in [0, period).
   double cycleTime(double t) const;
@@ -33,10 +33,10 @@ struct Motion {
 
 struct Part {
   std::string name;
-  int parent = -1;                ///< index in Creature::parts, -1 for the root; parents come first
-  RigidTransform restFrame;       ///< part frame in creature coordinates at rest (origin: root joint)
-  std::vector<Vec3> restJoints;   ///< part frame, root first, restJoints[0] = 0
-  Attachment attachment;          ///< ignored for the root
+  int parent = -1;               ///< index in Creature::parts, -1 for the root; parents come first
+  RigidTransform restFrame;      ///< part frame in creature coordinates at rest (origin: root joint)
+  std::vector<Vec3> restJoints;  ///< part frame, root first, restJoints[0] = 0
+  Attachment attachment;         ///< ignored for the root
   PartKind kind = PartKind::Outer;
   std::optional<Motion> motion;
 

@@ -9,7 +9,7 @@
 namespace polyp::anim {
 
 struct StrokeSample {
-  double t = 0.0;  ///< seconds, on the stroke's own clock (non-decreasing)
+  double t = 0.0;         ///< seconds, on the stroke's own clock (non-decreasing)
   Vec3 p = Vec3::Zero();  ///< target point, part rest frame (origin at the root joint)
 };
 

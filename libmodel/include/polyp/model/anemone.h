@@ -9,8 +9,8 @@ namespace polyp::model {
 /// body 75 units tall, tentacles about 0.4 of its height), so benchmarks compare like with like.
 struct AnemoneOptions {
   int tentacles = 8;
-  int joints = 21;              ///< per chain, body included
-  unsigned seed = 1;            ///< placement jitter (angles, tilts)
+  int joints = 21;    ///< per chain, body included
+  unsigned seed = 1;  ///< placement jitter (angles, tilts)
   double bodyHeight = 75.0;
   double bodyRadius = 20.0;
   double tentacleLength = 30.0;  ///< 0.4 of the body height
