@@ -19,7 +19,10 @@ using anim::message;
 
 void writeFileAtomically(const std::filesystem::path& path, std::string_view bytes) {
   const std::filesystem::path folder = path.has_parent_path() ? path.parent_path() : ".";
-  std::string pattern = (folder / ("." + path.filename().string() + ".XXXXXX")).string();
+  std::string hidden = ".";  // built piecewise: GCC 12 -O3 warns falsely (-Wrestrict) on "." + string
+  hidden += path.filename().string();
+  hidden += ".XXXXXX";
+  std::string pattern = (folder / hidden).string();
   const int fd = ::mkstemp(pattern.data());
   if (fd < 0) {
     throw Error(message("cannot write ", path.string(), ": ", std::strerror(errno)));
