@@ -133,6 +133,29 @@ TEST_F(Cli, StrokeThenPoseReproducesTheBendingLaw) {
   EXPECT_EQ(part(later, "body")["joints"], part(rest, "body")["joints"]);
 }
 
+// A stroke recorded in the original prototype's user study, replayed on the demo body.
+TEST_F(Cli, RecordedStrokeBendsTheBodyAndCarriesTheTentacles) {
+  ASSERT_EQ(run("demo anemone -o " + path("a.polyp").string()).code, 0);
+  const std::string stroke = std::string(POLYP_TEST_DATA) + "/strokes/bend_body.json";
+  const Result applied = run("stroke " + path("a.polyp").string() + " --part body --effector 15 --input " +
+                             stroke + " -o " + path("b.polyp").string());
+  ASSERT_EQ(applied.code, 0) << applied.err;
+  const Json rest = Json::parse(run("pose " + path("a.polyp").string() + " --time 0 --json").out);
+  const Json bent = Json::parse(run("pose " + path("b.polyp").string() + " --time 0.6 --json").out);
+  const auto moved = [](const Json& a, const Json& b) {
+    const auto d = sub(a, b);
+    return std::sqrt(d[0] * d[0] + d[1] * d[1] + d[2] * d[2]);
+  };
+  EXPECT_GT(moved(part(bent, "body")["joints"][20], part(rest, "body")["joints"][20]), 10.0);
+  for (int i = 0; i < 8; ++i) {
+    const std::string name = "tentacle_" + std::to_string(i);
+    EXPECT_GT(moved(part(bent, name)["joints"][0], part(rest, name)["joints"][0]), 5.0) << name;
+    // Carried rigidly: the tentacle keeps its shape.
+    EXPECT_NEAR(moved(part(bent, name)["joints"][20], part(bent, name)["joints"][0]),
+                moved(part(rest, name)["joints"][20], part(rest, name)["joints"][0]), 1e-9);
+  }
+}
+
 TEST_F(Cli, BenchPrintsTheMedianFrameTime) {
   ASSERT_EQ(run("demo anemone -o " + path("a.polyp").string()).code, 0);
   const Result r = run("bench " + path("a.polyp").string() + " --frames 20");
