@@ -42,6 +42,7 @@ class MainWindowTest : public QObject {
   Q_OBJECT
  private slots:
   void initTestCase() {
+    QStandardPaths::setTestModeEnabled(true);  // never read or write the user's settings
     QSurfaceFormat format;
     format.setVersion(3, 2);
     format.setProfile(QSurfaceFormat::CoreProfile);
