@@ -4,6 +4,7 @@ add_library(polyp_anim STATIC
   src/creature.cpp
   src/evaluate.cpp
   src/part.cpp
+  src/secondary.cpp
   src/skin.cpp
   src/stroke.cpp
   src/trajectory.cpp

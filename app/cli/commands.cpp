@@ -142,7 +142,7 @@ int bench(const Args& args) {
   for (int f = 0; f < frames; ++f) {
     const auto start = std::chrono::steady_clock::now();
     for (std::size_t c = 0; c < scene.creatures.size(); ++c) {
-      anim::evaluateCreature(scene.creatures[c], f / 60.0, poses[c]);
+      anim::evaluateCreature(scene.creatures[c], f / 60.0, poses[c], scene.secondary);
       anim::skinMatrices(scene.creatures[c], poses[c], matrices[c]);
       anim::skin(scene.creatures[c].skin, matrices[c], vertices[c]);
     }

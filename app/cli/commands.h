@@ -11,5 +11,6 @@ int info(const Args& args);
 int stroke(const Args& args);
 int pose(const Args& args);
 int bench(const Args& args);
+int set(const Args& args);
 
 }  // namespace polyp::cli

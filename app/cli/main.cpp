@@ -19,6 +19,12 @@ Commands:
       Apply a recorded stroke to a part as if drawn; its first sample plays at scene time T (s).
   pose FILE.polyp --time T [--json]
       World positions of every joint at scene time T (seconds).
+  set FILE.polyp (--part NAME | --all | --scene) KEY=VALUE... -o OUT.polyp
+      Secondary-motion settings. Part keys: secondary=on|off,
+      model=velocity_skinning|mass_spring, own_gain=K, induced_gain=K (how floppy: 0 = stiff),
+      blend_low=S, blend_high=S (attachment speeds, part lengths per second, between which the
+      induced motion takes over from the drawn one). Scene keys (--scene): secondary=on|off,
+      magnitude=X (scales every part's gains).
   bench FILE.polyp [--frames N]
       Median milliseconds per frame of evaluate + skin over N frames (default 200).
 
@@ -43,6 +49,7 @@ int main(int argc, char** argv) {
     if (command == "stroke") return stroke(Args(argc, argv, 2, {}));
     if (command == "pose") return pose(Args(argc, argv, 2, {"json"}));
     if (command == "bench") return bench(Args(argc, argv, 2, {}));
+    if (command == "set") return set(Args(argc, argv, 2, {"all", "scene"}));
     std::cerr << "polyp-cli: unknown command '" << command << "' (see polyp-cli --help)\n";
     return 2;
   } catch (const std::exception& e) {

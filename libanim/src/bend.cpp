@@ -37,3 +37,32 @@ void bendChain(std::span<const Vec3> restJoints, int effector, const Vec3& targe
 }
 
 }  // namespace polyp::anim
+
+namespace polyp::anim {
+
+void rebendChain(std::span<const Vec3> restJoints, std::span<const Vec3> targets, std::span<Vec3> joints,
+                 std::span<Quat> rotations) {
+  const std::size_t count = restJoints.size();
+  assert(targets.size() == count && joints.size() == count && rotations.size() == count);
+  Quat turn = Quat::Identity();
+  joints[0] = restJoints[0];
+  for (std::size_t k = 0; k + 1 < count; ++k) {
+    const Vec3 bone = restJoints[k + 1] - restJoints[k];
+    const Vec3 wanted = targets[k + 1] - joints[k];
+    if (wanted.squaredNorm() > 0.0 && bone.squaredNorm() > 0.0) {
+      turn = Quat::FromTwoVectors(turn * bone, wanted) * turn;
+    }
+    rotations[k] = turn;
+    joints[k + 1] = joints[k] + turn * bone;
+  }
+  rotations[count - 1] = turn;
+}
+
+void chainFromRotations(std::span<const Vec3> restJoints, std::span<const Quat> rotations, std::span<Vec3> joints) {
+  joints[0] = restJoints[0];
+  for (std::size_t k = 0; k + 1 < restJoints.size(); ++k) {
+    joints[k + 1] = joints[k] + rotations[k] * (restJoints[k + 1] - restJoints[k]);
+  }
+}
+
+}  // namespace polyp::anim

@@ -59,6 +59,15 @@ Json motionJson(const anim::Motion& m) {
           {"stroke", {{"samples", samples}}}};
 }
 
+const char* modelName(anim::SecondaryModel model) {
+  return model == anim::SecondaryModel::MassSpring ? "mass_spring" : "velocity_skinning";
+}
+
+Json secondaryJson(const anim::SecondarySettings& s) {
+  return {{"enabled", s.enabled},       {"model", modelName(s.model)},  {"own_gain", s.ownGain},
+          {"induced_gain", s.inducedGain}, {"blend_low", s.blendLow}, {"blend_high", s.blendHigh}};
+}
+
 Json partJson(const anim::Creature& c, const anim::Part& p) {
   Json joints = Json::array();
   for (const auto& j : p.restJoints) joints.push_back(vec(j));
@@ -66,7 +75,8 @@ Json partJson(const anim::Creature& c, const anim::Part& p) {
                {"parent", p.parent < 0 ? Json(nullptr) : Json(c.parts[p.parent].name)},
                {"kind", p.kind == anim::PartKind::Inner ? "inner" : "outer"},
                {"rest_frame", transform(p.restFrame)},
-               {"joints", joints}};
+               {"joints", joints},
+               {"secondary", secondaryJson(p.secondary)}};
   if (p.parent >= 0) {
     part["attachment"] = {{"parent_joint", p.attachment.parentJoint},
                           {"offset", transform(p.attachment.offset)}};
@@ -135,7 +145,28 @@ anim::Motion readMotion(const Node& n, const anim::Part& part) {
   }
 }
 
-anim::Part readPart(const Node& n, const anim::Creature& c) {
+anim::SecondaryModel readModel(const Node& n) {
+  const std::string& s = n.string();
+  if (s == "velocity_skinning") return anim::SecondaryModel::VelocitySkinning;
+  if (s == "mass_spring") return anim::SecondaryModel::MassSpring;
+  n.fail(message("unknown secondary-motion model \"", s, "\" (velocity_skinning or mass_spring)"));
+}
+
+/// Version 2 on; version 1 files get the defaults.
+anim::SecondarySettings readSecondary(const Node& n) {
+  anim::SecondarySettings s;
+  s.enabled = n["enabled"].boolean();
+  s.model = readModel(n["model"]);
+  s.ownGain = n["own_gain"].finite();
+  s.inducedGain = n["induced_gain"].finite();
+  s.blendLow = n["blend_low"].finite();
+  s.blendHigh = n["blend_high"].finite();
+  if (s.ownGain < 0 || s.inducedGain < 0) n.fail("gains must not be negative");
+  if (s.blendLow < 0 || s.blendHigh < s.blendLow) n.fail("blend speeds must satisfy 0 <= blend_low <= blend_high");
+  return s;
+}
+
+anim::Part readPart(const Node& n, const anim::Creature& c, long long version) {
   anim::Part p;
   p.name = n["name"].string();
   const Node parent = n["parent"];
@@ -153,6 +184,7 @@ anim::Part readPart(const Node& n, const anim::Creature& c) {
   for (std::size_t i = 0; i < joints.size(); ++i) p.restJoints.push_back(joints.item(i).vector<3>());
   if (p.restJoints.size() < 2) joints.fail("a chain needs at least 2 joints");
   if (n.has("motion")) p.motion = readMotion(n["motion"], p);
+  if (version >= 2) p.secondary = readSecondary(n["secondary"]);
   return p;
 }
 
@@ -168,12 +200,12 @@ anim::SkinBinding readMesh(const Node& n) {
   return s;
 }
 
-anim::Creature readCreature(const Node& n) {
+anim::Creature readCreature(const Node& n, long long version) {
   anim::Creature c;
   c.name = n["name"].string();
   c.placement = readTransform(n["placement"]);
   const Node parts = n["parts"];
-  for (std::size_t i = 0; i < parts.size(); ++i) c.parts.push_back(readPart(parts.item(i), c));
+  for (std::size_t i = 0; i < parts.size(); ++i) c.parts.push_back(readPart(parts.item(i), c, version));
   c.skin = readMesh(n["mesh"]);
   try {
     c.validate();
@@ -195,9 +227,11 @@ std::string serializeProject(const anim::Scene& scene) {
                          {"parts", parts},
                          {"mesh", meshJson(c.skin)}});
   }
-  const Json doc = {{"format", "polyp"},
-                    {"version", kProjectVersion},
-                    {"scene", {{"loop_length", scene.loopLength}, {"creatures", creatures}}}};
+  const Json secondary = {{"enabled", scene.secondary.enabled}, {"magnitude", scene.secondary.magnitude}};
+  const Json doc = {
+      {"format", "polyp"},
+      {"version", kProjectVersion},
+      {"scene", {{"loop_length", scene.loopLength}, {"secondary", secondary}, {"creatures", creatures}}}};
   return doc.dump(1) + "\n";
 }
 
@@ -216,9 +250,14 @@ anim::Scene parseProject(std::string_view bytes) {
   const Node s = root["scene"];
   scene.loopLength = s["loop_length"].finite();
   if (scene.loopLength < 0) s["loop_length"].fail("must not be negative");
+  if (version >= 2) {
+    scene.secondary.enabled = s["secondary"]["enabled"].boolean();
+    scene.secondary.magnitude = s["secondary"]["magnitude"].finite();
+    if (scene.secondary.magnitude < 0) s["secondary"]["magnitude"].fail("must not be negative");
+  }
   const Node creatures = s["creatures"];
   for (std::size_t i = 0; i < creatures.size(); ++i)
-    scene.creatures.push_back(readCreature(creatures.item(i)));
+    scene.creatures.push_back(readCreature(creatures.item(i), version));
   return scene;
 }
 

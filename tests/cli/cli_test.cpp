@@ -104,6 +104,8 @@ TEST_F(Cli, StrokeThenPoseReproducesTheBendingLaw) {
       run("stroke " + path("a.polyp").string() + " --part tentacle_2 --effector 15 --input " +
           path("s.json").string() + " --at 1.5 -o " + path("b.polyp").string());
   ASSERT_EQ(applied.code, 0) << applied.err;
+  // The bending law alone: secondary motion off for the scene.
+  ASSERT_EQ(run("set " + path("b.polyp").string() + " --scene secondary=off -o " + path("b.polyp").string()).code, 0);
 
   const Json info = Json::parse(run("info " + path("b.polyp").string() + " --json").out);
   EXPECT_EQ(info["parts"][3]["has_motion"], true);
@@ -140,6 +142,8 @@ TEST_F(Cli, RecordedStrokeBendsTheBodyAndCarriesTheTentacles) {
   const Result applied = run("stroke " + path("a.polyp").string() + " --part body --effector 15 --input " +
                              stroke + " -o " + path("b.polyp").string());
   ASSERT_EQ(applied.code, 0) << applied.err;
+  const Json swaying = Json::parse(run("pose " + path("b.polyp").string() + " --time 0.6 --json").out);
+  ASSERT_EQ(run("set " + path("b.polyp").string() + " --scene secondary=off -o " + path("b.polyp").string()).code, 0);
   const Json rest = Json::parse(run("pose " + path("a.polyp").string() + " --time 0 --json").out);
   const Json bent = Json::parse(run("pose " + path("b.polyp").string() + " --time 0.6 --json").out);
   const auto moved = [](const Json& a, const Json& b) {
@@ -153,6 +157,8 @@ TEST_F(Cli, RecordedStrokeBendsTheBodyAndCarriesTheTentacles) {
     // Carried rigidly: the tentacle keeps its shape.
     EXPECT_NEAR(moved(part(bent, name)["joints"][20], part(bent, name)["joints"][0]),
                 moved(part(rest, name)["joints"][20], part(rest, name)["joints"][0]), 1e-9);
+    // With secondary motion on (the default) the same tentacle sways off its rigid pose.
+    EXPECT_GT(moved(part(swaying, name)["joints"][20], part(bent, name)["joints"][20]), 0.5) << name;
   }
 }
 

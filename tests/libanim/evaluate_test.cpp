@@ -45,7 +45,7 @@ TEST(Evaluate, BendingTheBodyCarriesTentacleRootsRigidly) {
   Part& body = c.parts[0];
   body.motion = makeMotion(body, 15, swing(Vec3(0, 56, 0), Vec3(30, 50, 0), 1.0), {}, 0.0);
   CreaturePose pose;
-  evaluateCreature(c, 0.9, pose);
+  evaluateBending(c, 0.9, pose);  // without secondary motion, details ride rigidly
   const auto offsets = c.jointOffsets();
   const int top = offsets[0] + body.jointCount() - 1;
   const RigidTransform topFrame{pose.rotations[top], pose.positions[top]};

@@ -5,6 +5,9 @@
 #include <filesystem>
 #include <fstream>
 
+#include <nlohmann/json.hpp>
+
+#include "polyp/anim/evaluate.h"
 #include "polyp/model/anemone.h"
 #include "polyp/model/atomic_file.h"
 
@@ -62,8 +65,8 @@ TEST(ProjectFile, RefusesForeignTruncatedAndCorruptFiles) {
   EXPECT_NE(parseError("").find("not valid JSON"), std::string::npos);
 
   std::string newer = good;
-  newer.replace(newer.find("\"version\": 1"), 12, "\"version\": 9");
-  EXPECT_EQ(parseError(newer), "version 9 was written by a newer Polyp; this one reads up to 1");
+  newer.replace(newer.find("\"version\": 2"), 12, "\"version\": 9");
+  EXPECT_EQ(parseError(newer), "version 9 was written by a newer Polyp; this one reads up to 2");
 
   std::string badEffector = good;
   badEffector.replace(badEffector.find("\"effector\": 14"), 14, "\"effector\": 99");
@@ -115,4 +118,35 @@ TEST(ProjectFile, SaveIsAtomicAndAFailedSaveLeavesTheOldFile) {
     EXPECT_NE(std::string(e.what()).find("cannot open"), std::string::npos);
   }
   std::filesystem::remove_all(dir);
+}
+
+TEST(ProjectFile, SecondarySettingsRoundTrip) {
+  anim::Scene scene = animatedScene();
+  scene.secondary = {false, 0.5};
+  scene.creatures[0].parts[1].secondary = {false, anim::SecondaryModel::MassSpring, 0.25, 2.5, 0.1, 0.9};
+  const anim::Scene loaded = model::parseProject(model::serializeProject(scene));
+  EXPECT_EQ(loaded.secondary, scene.secondary);
+  EXPECT_EQ(loaded.creatures[0].parts[1].secondary, scene.creatures[0].parts[1].secondary);
+  EXPECT_EQ(loaded.creatures[0].parts[2].secondary, anim::SecondarySettings{});
+}
+
+// Every released version stays loadable: the version-1 fixture gives the pose it gave then.
+TEST(ProjectFile, Version1FixtureLoadsAndPosesAsItDid) {
+  const anim::Scene scene = model::loadProject(std::string(POLYP_TEST_DATA) + "/../tests/fixtures/v1_anemone.polyp");
+  ASSERT_EQ(scene.creatures.size(), 1u);
+  ASSERT_EQ(scene.creatures[0].parts.size(), 3u);
+  EXPECT_TRUE(scene.creatures[0].parts[2].motion.has_value());
+  EXPECT_EQ(scene.secondary, anim::SceneSecondary{});  // version 1 predates secondary motion: defaults
+  const auto expected = nlohmann::json::parse(
+      model::readFile(std::string(POLYP_TEST_DATA) + "/../tests/fixtures/v1_anemone.pose_t0.5.json"));
+  anim::CreaturePose pose;
+  anim::evaluateBending(scene.creatures[0], 0.5, pose);
+  std::size_t j = 0;
+  for (const auto& part : expected["parts"]) {
+    for (const auto& p : part["joints"]) {
+      EXPECT_NEAR((pose.positions[j] - anim::Vec3(p[0], p[1], p[2])).norm(), 0.0, 1e-12) << j;
+      ++j;
+    }
+  }
+  EXPECT_EQ(j, pose.positions.size());
 }

@@ -20,3 +20,19 @@ void bendChain(std::span<const Vec3> restJoints, int effector, const Vec3& targe
                std::span<Quat> rotations);
 
 }  // namespace polyp::anim
+
+namespace polyp::anim {
+
+/// Re-poses a chain so that each bone, from the root out, points at the target given for its far
+/// joint (report §3.3.1 step 4, §3.3.2: "rescale, then bend"). Bone lengths never change.
+/// @param[in]  restJoints  #J rest positions, root first
+/// @param[in]  targets     #J wanted positions (targets[0] is ignored: the root stays)
+/// @param[out] joints      #J re-posed positions
+/// @param[out] rotations   #J rotations of each joint's frame from rest
+void rebendChain(std::span<const Vec3> restJoints, std::span<const Vec3> targets, std::span<Vec3> joints,
+                 std::span<Quat> rotations);
+
+/// Positions of a chain from its joint rotations (forward kinematics from the rest chain).
+void chainFromRotations(std::span<const Vec3> restJoints, std::span<const Quat> rotations, std::span<Vec3> joints);
+
+}  // namespace polyp::anim

@@ -21,9 +21,15 @@ struct ScenePose {
 };
 
 /// Poses a creature at scene time t: parts in tree order, each bent toward its trajectory's
-/// target in the frame of its attachment on the already posed parent (report §3.1, §3.2.3).
-/// Reuses `out`'s storage; bit-identical results for the same (creature, t).
-void evaluateCreature(const Creature& creature, double t, CreaturePose& out);
+/// target in the frame of its attachment on the already posed parent (report §3.1, §3.2.3),
+/// then, unless `secondary` is off, its own velocity skinning and the motion its ancestors induce,
+/// blended by the speed of its attachment (report §3.2.4, §3.3). Velocities come from the same
+/// pure function at t ± kVelocityStep, so the result depends on t only: bit-identical for the
+/// same (creature, t), whatever was evaluated before. Reuses `out`'s storage.
+void evaluateCreature(const Creature& creature, double t, CreaturePose& out, const SceneSecondary& secondary = {});
+
+/// Bending only (no secondary motion): the pose the report's §3.2.3 alone gives.
+void evaluateBending(const Creature& creature, double t, CreaturePose& out);
 
 /// The pose of every creature at scene time t.
 ScenePose evaluate(const Scene& scene, double t);

@@ -6,6 +6,7 @@
 #include <string>
 #include <vector>
 
+#include "polyp/anim/secondary.h"
 #include "polyp/anim/trajectory.h"
 
 namespace polyp::anim {
@@ -39,6 +40,7 @@ struct Part {
   Attachment attachment;         ///< ignored for the root
   PartKind kind = PartKind::Outer;
   std::optional<Motion> motion;
+  SecondarySettings secondary;
 
   int jointCount() const { return static_cast<int>(restJoints.size()); }
   /// Sum of rest bone lengths.

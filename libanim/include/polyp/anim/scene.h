@@ -10,6 +10,7 @@ namespace polyp::anim {
 struct Scene {
   std::vector<Creature> creatures;
   double loopLength = 0.0;  ///< seconds; 0 = no scene-wide loop yet
+  SceneSecondary secondary;
 
   int partCount() const;
   int jointCount() const;

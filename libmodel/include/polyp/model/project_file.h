@@ -10,7 +10,8 @@
 namespace polyp::model {
 
 /// The version this build writes; every older version stays loadable.
-constexpr int kProjectVersion = 1;
+/// 1: scene, parts, strokes, mesh. 2: secondary-motion settings (scene and parts).
+constexpr int kProjectVersion = 2;
 
 /// The whole scene, raw strokes included; deterministic (same scene, same bytes).
 std::string serializeProject(const anim::Scene& scene);

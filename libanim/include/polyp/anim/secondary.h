@@ -1,0 +1,79 @@
+#pragma once
+/// Secondary motion (report §3.2.4, §3.3): a part's own velocity skinning, the motion its
+/// ancestors induce (hierarchical velocity skinning), and the blend between own and induced motion.
+
+#include <span>
+
+#include "polyp/anim/types.h"
+
+namespace polyp::anim {
+
+/// Which model produces a part's secondary motion.
+enum class SecondaryModel {
+  VelocitySkinning,  ///< analytic, a pure function of time (the default)
+  MassSpring,        ///< simulated over the loop and baked (report §3.3.1; see secondary_model.h)
+};
+
+/// Per-part settings ("how floppy it is").
+struct SecondarySettings {
+  bool enabled = true;
+  SecondaryModel model = SecondaryModel::VelocitySkinning;
+  double ownGain = 1.0;      ///< multiplies kOwnStiffness: lag of the joints past the effector
+  double inducedGain = 1.0;  ///< multiplies kInducedStiffness: response to the ancestors' motion
+  /// Blend own → induced motion (report eq. 6) as the attachment point's speed rises from
+  /// blendLow to blendHigh, in part lengths per second (smoothstep in between).
+  double blendLow = 0.4;
+  double blendHigh = 1.6;
+  bool operator==(const SecondarySettings&) const = default;
+};
+
+/// Scene-wide settings: one switch and one magnitude over every part's gains.
+struct SceneSecondary {
+  bool enabled = true;
+  double magnitude = 1.0;
+  bool operator==(const SceneSecondary&) const = default;
+};
+
+/// Base stiffness of own velocity skinning, in seconds: θ = −k ‖v‖ / L (report eq. 5, with v in
+/// part lengths per second so one value fits every size).
+constexpr double kOwnStiffness = 0.08;
+/// Base stiffness of induced motion, in seconds (report eq. 8, v in ancestor lengths per second).
+constexpr double kInducedStiffness = 0.35;
+/// Half-width of the central difference that gives velocities from the pose function (s).
+constexpr double kVelocityStep = 0.008;
+
+/// Angular velocity (axis × rad/s, in the frame the rotations are expressed in) turning
+/// `before` into `after` over `dt` seconds.
+Vec3 angularVelocity(const Quat& before, const Quat& after, double dt);
+
+/// Own velocity skinning (report §3.2.4, eq. 5): each joint past the effector turns by
+/// θ_i = −k ‖v_i‖ / L, v_i = ω_i × (p_i − p_0), about its angular velocity's axis, so the end of
+/// the chain lags behind its own motion. Softly clamped: the extra turns add up to at most 90°.
+/// @param[in]     restJoints  #J rest positions (part frame)
+/// @param[in]     effector    joints effector+1 … J−1 respond
+/// @param[in]     omega       #J angular velocity of each joint frame (part frame, rad/s)
+/// @param[in]     stiffness   k (s)
+/// @param[in,out] rotations   #J joint rotations from rest (part frame)
+/// @param[out]    joints      #J positions after the extra turns
+void ownVelocitySkinning(std::span<const Vec3> restJoints, int effector, std::span<const Vec3> omega,
+                         double stiffness, std::span<Quat> rotations, std::span<Vec3> joints);
+
+/// The motion an ancestor induces on a detail (report §3.3.2, eqs. 9–10), in world coordinates:
+/// joint i of the rigidly carried chain is turned about `pivot` by θ_i = −k ‖v_i‖ / L_a around the
+/// angular velocity's axis, with v_i = c ‖p_i − p_0‖/L ω × (p_i − pivot); the detail's root does
+/// not move. The caller then re-bends the chain through the displaced points (rebendChain).
+/// @param[in]  carried   #J joint positions of the detail carried rigidly (world)
+/// @param[in]  omega     angular velocity of the detail's root frame (world, rad/s)
+/// @param[in]  pivot     root of the first animated ancestor (world)
+/// @param[in]  closeness c ∈ (0, 1]: where on its parent the detail sits, root 0 → tip 1
+/// @param[in]  ancestorLength  L_a, chain length of the first animated ancestor
+/// @param[in]  stiffness k (s)
+/// @param[out] targets   #J displaced positions (world)
+void inducedDisplacement(std::span<const Vec3> carried, const Vec3& omega, const Vec3& pivot, double closeness,
+                         double ancestorLength, double stiffness, std::span<Vec3> targets);
+
+/// Blend weight α of induced motion (report eq. 6) for an attachment speed: 0 up to `low`,
+/// 1 from `high`, smoothstep in between.
+double inducedBlend(double speed, double low, double high);
+
+}  // namespace polyp::anim

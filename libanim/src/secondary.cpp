@@ -1,0 +1,78 @@
+#include "polyp/anim/secondary.h"
+
+#include <algorithm>
+#include <cassert>
+#include <cmath>
+
+#include "polyp/anim/bend.h"
+
+namespace polyp::anim {
+
+namespace {
+double length(std::span<const Vec3> joints) {
+  double sum = 0.0;
+  for (std::size_t i = 1; i < joints.size(); ++i) sum += (joints[i] - joints[i - 1]).norm();
+  return sum;
+}
+
+/// θmax · tanh(x / θmax): linear for small angles, never beyond θmax.
+double softClamp(double angle, double limit) { return limit * std::tanh(angle / limit); }
+}  // namespace
+
+Vec3 angularVelocity(const Quat& before, const Quat& after, double dt) {
+  Quat turn = after * before.conjugate();
+  if (turn.w() < 0.0) turn.coeffs() = -turn.coeffs();  // the short way round
+  const double s = turn.vec().norm();
+  if (s < 1e-15) return Vec3::Zero();
+  const double angle = 2.0 * std::atan2(s, turn.w());
+  return turn.vec() * (angle / (s * dt));
+}
+
+void ownVelocitySkinning(std::span<const Vec3> restJoints, int effector, std::span<const Vec3> omega,
+                         double stiffness, std::span<Quat> rotations, std::span<Vec3> joints) {
+  const int count = static_cast<int>(restJoints.size());
+  const int responding = count - 1 - effector;
+  if (responding <= 0 || stiffness <= 0.0) return;
+  const double chain = length(restJoints);
+  const double limit = 0.5 * M_PI / responding;
+  Quat extra = Quat::Identity();
+  for (int i = effector + 1; i < count; ++i) {
+    // report §3.2.4: v_i = ω_i × (p_i − p_0), θ = −k‖v_i‖ (here per part length).
+    const Vec3 v = omega[i].cross(joints[i] - joints[0]);
+    const double rate = omega[i].norm();
+    if (rate > 1e-12) {
+      const double theta = -softClamp(stiffness * v.norm() / chain, limit);
+      extra = Quat(Eigen::AngleAxisd(theta, omega[i] / rate)) * extra;
+    }
+    rotations[i] = extra * rotations[i];
+  }
+  chainFromRotations(restJoints, rotations, joints);
+}
+
+void inducedDisplacement(std::span<const Vec3> carried, const Vec3& omega, const Vec3& pivot, double closeness,
+                         double ancestorLength, double stiffness, std::span<Vec3> targets) {
+  assert(targets.size() == carried.size());
+  const double rate = omega.norm();
+  const double detail = length(carried);
+  targets[0] = carried[0];
+  for (std::size_t i = 1; i < carried.size(); ++i) {
+    if (rate < 1e-12 || detail <= 0.0 || ancestorLength <= 0.0) {
+      targets[i] = carried[i];
+      continue;
+    }
+    // report §3.3.2, eq. 9: v = c ‖p_i − p_0‖ ω × (p_i − p_pivot), lengths relative to the detail.
+    const Vec3 arm = carried[i] - pivot;
+    const Vec3 v = closeness * ((carried[i] - carried[0]).norm() / detail) * omega.cross(arm);
+    // eq. 8 and 10: d = (R − Id)(p_i − p_pivot), R turning by θ = −k‖v‖ about ω, softly within 60°.
+    const double theta = -softClamp(stiffness * v.norm() / ancestorLength, M_PI / 3.0);
+    targets[i] = pivot + Eigen::AngleAxisd(theta, omega / rate) * arm;
+  }
+}
+
+double inducedBlend(double speed, double low, double high) {
+  if (!(high > low)) return speed >= high ? 1.0 : 0.0;
+  const double x = std::clamp((speed - low) / (high - low), 0.0, 1.0);
+  return x * x * (3.0 - 2.0 * x);
+}
+
+}  // namespace polyp::anim
