@@ -4,6 +4,7 @@ add_library(polyp_model STATIC
   src/anemone.cpp
   src/atomic_file.cpp
   src/base64.cpp
+  src/coral.cpp
   src/project_file.cpp
   src/stroke_file.cpp
   src/tube.cpp

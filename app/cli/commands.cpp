@@ -8,6 +8,7 @@
 #include "polyp/anim/evaluate.h"
 #include "polyp/anim/message.h"
 #include "polyp/model/anemone.h"
+#include "polyp/model/coral.h"
 #include "polyp/model/project_file.h"
 #include "polyp/model/stroke_file.h"
 
@@ -27,18 +28,27 @@ std::string onlyInput(const Args& args, const char* what) {
 }  // namespace
 
 int demo(const Args& args) {
-  args.allow({"tentacles", "joints", "seed", "o"});
-  if (args.positional() != std::vector<std::string>{"anemone"}) {
-    throw Error("unknown demo; available: anemone");
-  }
-  model::AnemoneOptions options;
-  options.tentacles = static_cast<int>(args.integer("tentacles", options.tentacles, 0, 100000));
-  options.joints = static_cast<int>(args.integer("joints", options.joints, 2, 1000));
-  options.seed = static_cast<unsigned>(args.integer("seed", options.seed, 0, 4294967295LL));
-  const std::string out = args.required("o");
+  args.allow({"tentacles", "joints", "seed", "branches", "polyps", "o"});
+  const std::string kind = args.positional().size() == 1 ? args.positional()[0] : "";
   anim::Scene scene;
-  scene.creatures.push_back(model::buildAnemone(options));
-  model::saveProject(scene, out);
+  if (kind == "anemone") {
+    args.allow({"tentacles", "joints", "seed", "o"});
+    model::AnemoneOptions options;
+    options.tentacles = static_cast<int>(args.integer("tentacles", options.tentacles, 0, 100000));
+    options.joints = static_cast<int>(args.integer("joints", options.joints, 2, 1000));
+    options.seed = static_cast<unsigned>(args.integer("seed", options.seed, 0, 4294967295LL));
+    scene.creatures.push_back(model::buildAnemone(options));
+  } else if (kind == "coral") {
+    args.allow({"branches", "polyps", "seed", "o"});
+    model::CoralOptions options;
+    options.branches = static_cast<int>(args.integer("branches", options.branches, 0, 10000));
+    options.polyps = static_cast<int>(args.integer("polyps", options.polyps, 0, 1000));
+    options.seed = static_cast<unsigned>(args.integer("seed", options.seed, 0, 4294967295LL));
+    scene.creatures.push_back(model::buildCoral(options));
+  } else {
+    throw Error("unknown demo; available: anemone, coral");
+  }
+  model::saveProject(scene, args.required("o"));
   return 0;
 }
 

@@ -13,6 +13,8 @@ constexpr const char* kHelp = R"(usage: polyp-cli COMMAND [ARGS]
 Commands:
   demo anemone [--tentacles N] [--joints J] [--seed S] -o FILE.polyp
       Build the demo anemone (default 8 tentacles of 21 joints) and save it.
+  demo coral [--branches N] [--polyps M] [--seed S] -o FILE.polyp
+      Build the three-level demo coral: body, N branches (default 6), M polyps per branch (4).
   info FILE.polyp [--json]
       Parts, the parent of each, joint and vertex counts, which parts have motion.
   stroke FILE.polyp --part NAME --effector J --input STROKE.json [--at T] -o OUT.polyp

@@ -30,15 +30,23 @@ bool onOff(const std::string& key, const std::string& value) {
 }
 
 void setPart(anim::SecondarySettings& s, const std::string& key, const std::string& value) {
-  if (key == "secondary") s.enabled = onOff(key, value);
-  else if (key == "own_gain") s.ownGain = number(key, value, 0.0);
-  else if (key == "induced_gain") s.inducedGain = number(key, value, 0.0);
-  else if (key == "blend_low") s.blendLow = number(key, value, 0.0);
-  else if (key == "blend_high") s.blendHigh = number(key, value, 0.0);
+  if (key == "secondary")
+    s.enabled = onOff(key, value);
+  else if (key == "own_gain")
+    s.ownGain = number(key, value, 0.0);
+  else if (key == "induced_gain")
+    s.inducedGain = number(key, value, 0.0);
+  else if (key == "blend_low")
+    s.blendLow = number(key, value, 0.0);
+  else if (key == "blend_high")
+    s.blendHigh = number(key, value, 0.0);
   else if (key == "model") {
-    if (value == "velocity_skinning") s.model = anim::SecondaryModel::VelocitySkinning;
-    else if (value == "mass_spring") s.model = anim::SecondaryModel::MassSpring;
-    else throw Error(message("model expects velocity_skinning or mass_spring, got \"", value, "\""));
+    if (value == "velocity_skinning")
+      s.model = anim::SecondaryModel::VelocitySkinning;
+    else if (value == "mass_spring")
+      s.model = anim::SecondaryModel::MassSpring;
+    else
+      throw Error(message("model expects velocity_skinning or mass_spring, got \"", value, "\""));
   } else {
     throw Error(message("unknown part setting '", key,
                         "' (secondary, model, own_gain, induced_gain, blend_low, blend_high)"));
@@ -46,9 +54,12 @@ void setPart(anim::SecondarySettings& s, const std::string& key, const std::stri
 }
 
 void setScene(anim::SceneSecondary& s, const std::string& key, const std::string& value) {
-  if (key == "secondary") s.enabled = onOff(key, value);
-  else if (key == "magnitude") s.magnitude = number(key, value, 0.0);
-  else throw Error(message("unknown scene setting '", key, "' (secondary, magnitude)"));
+  if (key == "secondary")
+    s.enabled = onOff(key, value);
+  else if (key == "magnitude")
+    s.magnitude = number(key, value, 0.0);
+  else
+    throw Error(message("unknown scene setting '", key, "' (secondary, magnitude)"));
 }
 
 }  // namespace
@@ -57,7 +68,8 @@ int set(const Args& args) {
   args.allow({"part", "all", "scene", "o"});
   const auto& words = args.positional();
   if (words.size() < 2) throw Error("expected a project file and at least one KEY=VALUE");
-  const int targets = (args.value("part") ? 1 : 0) + (args.flag("all") ? 1 : 0) + (args.flag("scene") ? 1 : 0);
+  const int targets =
+      (args.value("part") ? 1 : 0) + (args.flag("all") ? 1 : 0) + (args.flag("scene") ? 1 : 0);
   if (targets != 1) throw Error("say exactly one of --part NAME, --all or --scene");
   const std::string out = args.required("o");
   anim::Scene scene = model::loadProject(words[0]);
@@ -65,13 +77,15 @@ int set(const Args& args) {
   std::vector<anim::SecondarySettings*> parts;
   for (auto& creature : scene.creatures) {
     for (auto& part : creature.parts) {
-      if (args.flag("all") || (args.value("part") && part.name == *args.value("part"))) parts.push_back(&part.secondary);
+      if (args.flag("all") || (args.value("part") && part.name == *args.value("part")))
+        parts.push_back(&part.secondary);
     }
   }
   if (args.value("part") && parts.empty()) throw Error(message("unknown part '", *args.value("part"), "'"));
   for (std::size_t i = 1; i < words.size(); ++i) {
     const auto eq = words[i].find('=');
-    if (eq == std::string::npos || eq == 0) throw Error(message("expected KEY=VALUE, got \"", words[i], "\""));
+    if (eq == std::string::npos || eq == 0)
+      throw Error(message("expected KEY=VALUE, got \"", words[i], "\""));
     const std::string key = words[i].substr(0, eq), value = words[i].substr(eq + 1);
     if (args.flag("scene")) setScene(scene.secondary, key, value);
     for (auto* s : parts) setPart(*s, key, value);

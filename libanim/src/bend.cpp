@@ -58,7 +58,8 @@ void rebendChain(std::span<const Vec3> restJoints, std::span<const Vec3> targets
   rotations[count - 1] = turn;
 }
 
-void chainFromRotations(std::span<const Vec3> restJoints, std::span<const Quat> rotations, std::span<Vec3> joints) {
+void chainFromRotations(std::span<const Vec3> restJoints, std::span<const Quat> rotations,
+                        std::span<Vec3> joints) {
   joints[0] = restJoints[0];
   for (std::size_t k = 0; k + 1 < restJoints.size(); ++k) {
     joints[k + 1] = joints[k] + rotations[k] * (restJoints[k + 1] - restJoints[k]);

@@ -77,7 +77,8 @@ void evaluateBending(const Creature& creature, double t, CreaturePose& out) {
   }
 }
 
-void evaluateCreature(const Creature& creature, double t, CreaturePose& out, const SceneSecondary& secondary) {
+void evaluateCreature(const Creature& creature, double t, CreaturePose& out,
+                      const SceneSecondary& secondary) {
   bool anyMotion = false;
   for (const auto& p : creature.parts) anyMotion = anyMotion || p.motion.has_value();
   if (!secondary.enabled || secondary.magnitude <= 0.0 || !anyMotion) {
@@ -115,7 +116,8 @@ void evaluateCreature(const Creature& creature, double t, CreaturePose& out, con
                           kOwnStiffness * secondary.magnitude * s.ownGain, w.rotations, w.positions);
     }
 
-    const int ancestor = s.enabled && s.inducedGain > 0.0 ? firstAnimatedAncestor(creature, static_cast<int>(i)) : -1;
+    const int ancestor =
+        s.enabled && s.inducedGain > 0.0 ? firstAnimatedAncestor(creature, static_cast<int>(i)) : -1;
     if (ancestor >= 0) {
       // The ancestors' motion, felt through this part's root frame (report §3.3.2).
       const RigidTransform& a = w.before.partFrames[i];
@@ -139,7 +141,9 @@ void evaluateCreature(const Creature& creature, double t, CreaturePose& out, con
         for (std::size_t k = 0; k < count; ++k) w.targets[k] = toPart * displaced[k];
         rebendChain(part.restJoints, w.targets, displaced, w.induced);
         // report eq. 6: q = q_own (q_own⁻¹ q_induced)^α, joint by joint.
-        for (std::size_t k = 0; k < count; ++k) w.rotations[k] = w.rotations[k].slerp(alpha, w.induced[k]);
+        // (Eigen lerps nearly equal quaternions without renormalizing: keep them unit, lengths exact.)
+        for (std::size_t k = 0; k < count; ++k)
+          w.rotations[k] = w.rotations[k].slerp(alpha, w.induced[k]).normalized();
         chainFromRotations(part.restJoints, w.rotations, w.positions);
       }
     }

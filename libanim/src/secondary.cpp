@@ -16,7 +16,9 @@ double length(std::span<const Vec3> joints) {
 }
 
 /// θmax · tanh(x / θmax): linear for small angles, never beyond θmax.
-double softClamp(double angle, double limit) { return limit * std::tanh(angle / limit); }
+double softClamp(double angle, double limit) {
+  return limit * std::tanh(angle / limit);
+}
 }  // namespace
 
 Vec3 angularVelocity(const Quat& before, const Quat& after, double dt) {
@@ -49,8 +51,8 @@ void ownVelocitySkinning(std::span<const Vec3> restJoints, int effector, std::sp
   chainFromRotations(restJoints, rotations, joints);
 }
 
-void inducedDisplacement(std::span<const Vec3> carried, const Vec3& omega, const Vec3& pivot, double closeness,
-                         double ancestorLength, double stiffness, std::span<Vec3> targets) {
+void inducedDisplacement(std::span<const Vec3> carried, const Vec3& omega, const Vec3& pivot,
+                         double closeness, double ancestorLength, double stiffness, std::span<Vec3> targets) {
   assert(targets.size() == carried.size());
   const double rate = omega.norm();
   const double detail = length(carried);
@@ -63,8 +65,10 @@ void inducedDisplacement(std::span<const Vec3> carried, const Vec3& omega, const
     // report §3.3.2, eq. 9: v = c ‖p_i − p_0‖ ω × (p_i − p_pivot), lengths relative to the detail.
     const Vec3 arm = carried[i] - pivot;
     const Vec3 v = closeness * ((carried[i] - carried[0]).norm() / detail) * omega.cross(arm);
-    // eq. 8 and 10: d = (R − Id)(p_i − p_pivot), R turning by θ = −k‖v‖ about ω, softly within 60°.
-    const double theta = -softClamp(stiffness * v.norm() / ancestorLength, M_PI / 3.0);
+    // eq. 8 and 10: d = (R − Id)(p_i − p_pivot), R turning by θ = −k‖v‖ about ω; the arm to the
+    // pivot can be long, so θ is kept where the displacement stays within 60% of the detail.
+    const double limit = std::min(M_PI / 3.0, 0.6 * detail / std::max(arm.norm(), 1e-12));
+    const double theta = -softClamp(stiffness * v.norm() / ancestorLength, limit);
     targets[i] = pivot + Eigen::AngleAxisd(theta, omega / rate) * arm;
   }
 }

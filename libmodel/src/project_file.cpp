@@ -64,8 +64,8 @@ const char* modelName(anim::SecondaryModel model) {
 }
 
 Json secondaryJson(const anim::SecondarySettings& s) {
-  return {{"enabled", s.enabled},       {"model", modelName(s.model)},  {"own_gain", s.ownGain},
-          {"induced_gain", s.inducedGain}, {"blend_low", s.blendLow}, {"blend_high", s.blendHigh}};
+  return {{"enabled", s.enabled},          {"model", modelName(s.model)}, {"own_gain", s.ownGain},
+          {"induced_gain", s.inducedGain}, {"blend_low", s.blendLow},     {"blend_high", s.blendHigh}};
 }
 
 Json partJson(const anim::Creature& c, const anim::Part& p) {
@@ -162,7 +162,8 @@ anim::SecondarySettings readSecondary(const Node& n) {
   s.blendLow = n["blend_low"].finite();
   s.blendHigh = n["blend_high"].finite();
   if (s.ownGain < 0 || s.inducedGain < 0) n.fail("gains must not be negative");
-  if (s.blendLow < 0 || s.blendHigh < s.blendLow) n.fail("blend speeds must satisfy 0 <= blend_low <= blend_high");
+  if (s.blendLow < 0 || s.blendHigh < s.blendLow)
+    n.fail("blend speeds must satisfy 0 <= blend_low <= blend_high");
   return s;
 }
 

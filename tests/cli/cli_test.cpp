@@ -105,7 +105,9 @@ TEST_F(Cli, StrokeThenPoseReproducesTheBendingLaw) {
           path("s.json").string() + " --at 1.5 -o " + path("b.polyp").string());
   ASSERT_EQ(applied.code, 0) << applied.err;
   // The bending law alone: secondary motion off for the scene.
-  ASSERT_EQ(run("set " + path("b.polyp").string() + " --scene secondary=off -o " + path("b.polyp").string()).code, 0);
+  ASSERT_EQ(
+      run("set " + path("b.polyp").string() + " --scene secondary=off -o " + path("b.polyp").string()).code,
+      0);
 
   const Json info = Json::parse(run("info " + path("b.polyp").string() + " --json").out);
   EXPECT_EQ(info["parts"][3]["has_motion"], true);
@@ -143,7 +145,9 @@ TEST_F(Cli, RecordedStrokeBendsTheBodyAndCarriesTheTentacles) {
                              stroke + " -o " + path("b.polyp").string());
   ASSERT_EQ(applied.code, 0) << applied.err;
   const Json swaying = Json::parse(run("pose " + path("b.polyp").string() + " --time 0.6 --json").out);
-  ASSERT_EQ(run("set " + path("b.polyp").string() + " --scene secondary=off -o " + path("b.polyp").string()).code, 0);
+  ASSERT_EQ(
+      run("set " + path("b.polyp").string() + " --scene secondary=off -o " + path("b.polyp").string()).code,
+      0);
   const Json rest = Json::parse(run("pose " + path("a.polyp").string() + " --time 0 --json").out);
   const Json bent = Json::parse(run("pose " + path("b.polyp").string() + " --time 0.6 --json").out);
   const auto moved = [](const Json& a, const Json& b) {

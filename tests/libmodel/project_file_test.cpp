@@ -132,7 +132,8 @@ TEST(ProjectFile, SecondarySettingsRoundTrip) {
 
 // Every released version stays loadable: the version-1 fixture gives the pose it gave then.
 TEST(ProjectFile, Version1FixtureLoadsAndPosesAsItDid) {
-  const anim::Scene scene = model::loadProject(std::string(POLYP_TEST_DATA) + "/../tests/fixtures/v1_anemone.polyp");
+  const anim::Scene scene =
+      model::loadProject(std::string(POLYP_TEST_DATA) + "/../tests/fixtures/v1_anemone.polyp");
   ASSERT_EQ(scene.creatures.size(), 1u);
   ASSERT_EQ(scene.creatures[0].parts.size(), 3u);
   EXPECT_TRUE(scene.creatures[0].parts[2].motion.has_value());

@@ -33,6 +33,7 @@ void rebendChain(std::span<const Vec3> restJoints, std::span<const Vec3> targets
                  std::span<Quat> rotations);
 
 /// Positions of a chain from its joint rotations (forward kinematics from the rest chain).
-void chainFromRotations(std::span<const Vec3> restJoints, std::span<const Quat> rotations, std::span<Vec3> joints);
+void chainFromRotations(std::span<const Vec3> restJoints, std::span<const Quat> rotations,
+                        std::span<Vec3> joints);
 
 }  // namespace polyp::anim

@@ -26,7 +26,8 @@ struct ScenePose {
 /// blended by the speed of its attachment (report §3.2.4, §3.3). Velocities come from the same
 /// pure function at t ± kVelocityStep, so the result depends on t only: bit-identical for the
 /// same (creature, t), whatever was evaluated before. Reuses `out`'s storage.
-void evaluateCreature(const Creature& creature, double t, CreaturePose& out, const SceneSecondary& secondary = {});
+void evaluateCreature(const Creature& creature, double t, CreaturePose& out,
+                      const SceneSecondary& secondary = {});
 
 /// Bending only (no secondary motion): the pose the report's §3.2.3 alone gives.
 void evaluateBending(const Creature& creature, double t, CreaturePose& out);

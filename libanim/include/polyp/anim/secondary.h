@@ -36,9 +36,9 @@ struct SceneSecondary {
 
 /// Base stiffness of own velocity skinning, in seconds: θ = −k ‖v‖ / L (report eq. 5, with v in
 /// part lengths per second so one value fits every size).
-constexpr double kOwnStiffness = 0.08;
+constexpr double kOwnStiffness = 0.02;
 /// Base stiffness of induced motion, in seconds (report eq. 8, v in ancestor lengths per second).
-constexpr double kInducedStiffness = 0.35;
+constexpr double kInducedStiffness = 0.03;
 /// Half-width of the central difference that gives velocities from the pose function (s).
 constexpr double kVelocityStep = 0.008;
 
@@ -61,7 +61,8 @@ void ownVelocitySkinning(std::span<const Vec3> restJoints, int effector, std::sp
 /// The motion an ancestor induces on a detail (report §3.3.2, eqs. 9–10), in world coordinates:
 /// joint i of the rigidly carried chain is turned about `pivot` by θ_i = −k ‖v_i‖ / L_a around the
 /// angular velocity's axis, with v_i = c ‖p_i − p_0‖/L ω × (p_i − pivot); the detail's root does
-/// not move. The caller then re-bends the chain through the displaced points (rebendChain).
+/// not move. Softly clamped so that no joint moves further than 60% of the detail's length.
+/// The caller then re-bends the chain through the displaced points (rebendChain).
 /// @param[in]  carried   #J joint positions of the detail carried rigidly (world)
 /// @param[in]  omega     angular velocity of the detail's root frame (world, rad/s)
 /// @param[in]  pivot     root of the first animated ancestor (world)
@@ -69,8 +70,8 @@ void ownVelocitySkinning(std::span<const Vec3> restJoints, int effector, std::sp
 /// @param[in]  ancestorLength  L_a, chain length of the first animated ancestor
 /// @param[in]  stiffness k (s)
 /// @param[out] targets   #J displaced positions (world)
-void inducedDisplacement(std::span<const Vec3> carried, const Vec3& omega, const Vec3& pivot, double closeness,
-                         double ancestorLength, double stiffness, std::span<Vec3> targets);
+void inducedDisplacement(std::span<const Vec3> carried, const Vec3& omega, const Vec3& pivot,
+                         double closeness, double ancestorLength, double stiffness, std::span<Vec3> targets);
 
 /// Blend weight α of induced motion (report eq. 6) for an attachment speed: 0 up to `low`,
 /// 1 from `high`, smoothstep in between.

@@ -1,0 +1,228 @@
+// Secondary motion (report §3.2.4, §3.3): own velocity skinning, induced motion, blending.
+
+#include "polyp/anim/secondary.h"
+
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <random>
+
+#include "polyp/anim/evaluate.h"
+#include "polyp/model/anemone.h"
+#include "polyp/model/coral.h"
+
+using namespace polyp::anim;
+
+namespace {
+
+/// A one-way sweep of the target, `seconds` long, then mirrored (ping-pong).
+Stroke sweep(const Vec3& from, const Vec3& to, double seconds) {
+  Stroke s;
+  for (int k = 0; k <= 60; ++k) s.samples.push_back({seconds * k / 60.0, from + (to - from) * (k / 60.0)});
+  return s;
+}
+
+Creature anemoneWithSwingingBody(double seconds, double gain = 1.0) {
+  Creature c = polyp::model::buildAnemone({});
+  c.parts[0].motion = makeMotion(c.parts[0], 15, sweep(Vec3(-25, 52, 0), Vec3(25, 52, 0), seconds), {}, 0.0);
+  for (auto& p : c.parts) p.secondary.inducedGain = gain;
+  return c;
+}
+
+/// How far a part's tip is from where its parent would carry it rigidly (its induced motion).
+Vec3 tipOffset(const Creature& c, int part, const CreaturePose& pose) {
+  const int tip = c.jointOffsets()[part] + c.parts[part].jointCount() - 1;
+  return pose.positions[tip] - pose.partFrames[part] * c.parts[part].restJoints.back();
+}
+
+double tipLag(const Creature& c, int part, double t) {
+  CreaturePose pose;
+  evaluateCreature(c, t, pose);
+  return tipOffset(c, part, pose).norm();
+}
+
+/// Velocity of the body's top joint (the tentacles' attachment) at t.
+Vec3 bodyTopVelocity(const Creature& c, double t) {
+  CreaturePose before, after;
+  evaluateBending(c, t - 0.01, before);
+  evaluateBending(c, t + 0.01, after);
+  return (after.positions[20] - before.positions[20]) / 0.02;
+}
+
+void expectBoneLengthsKept(const Creature& c, const CreaturePose& pose) {
+  const auto offsets = c.jointOffsets();
+  for (std::size_t i = 0; i < c.parts.size(); ++i) {
+    for (int j = 1; j < c.parts[i].jointCount(); ++j) {
+      const double rest = (c.parts[i].restJoints[j] - c.parts[i].restJoints[j - 1]).norm();
+      const double posed = (pose.positions[offsets[i] + j] - pose.positions[offsets[i] + j - 1]).norm();
+      EXPECT_NEAR(posed / rest, 1.0, 1e-9) << c.parts[i].name << " bone " << j;
+    }
+  }
+}
+
+}  // namespace
+
+TEST(Secondary, StillBodyInducesNothing) {
+  Creature c = polyp::model::buildAnemone({});
+  c.parts[3].motion = makeMotion(c.parts[3], 20, sweep(Vec3(0, 30, 0), Vec3(10, 25, 0), 0.5), {}, 0.0);
+  CreaturePose with, without;
+  for (double t : {0.1, 0.37, 0.8}) {
+    evaluateCreature(c, t, with);
+    evaluateBending(c, t, without);
+    const auto offsets = c.jointOffsets();
+    for (std::size_t j = 0; j < with.positions.size(); ++j) {
+      const bool own = static_cast<int>(j) >= offsets[3] && static_cast<int>(j) < offsets[4];
+      if (!own) {
+        EXPECT_EQ(with.positions[j], without.positions[j]);  // body and other tentacles at rest
+      }
+    }
+  }
+}
+
+TEST(Secondary, SwingingBodyMakesTentacleTipsLagBehind) {
+  const Creature c = anemoneWithSwingingBody(0.8);
+  CreaturePose pose;
+  const double t = 0.4;  // mid-sweep, the body's top moving toward +x
+  evaluateCreature(c, t, pose);
+  const Vec3 velocity = bodyTopVelocity(c, t);
+  ASSERT_GT(velocity.x(), 0.0);
+  for (int part = 1; part < 9; ++part) {
+    const Vec3 lag = tipOffset(c, part, pose);
+    EXPECT_GT(lag.norm(), 0.3) << c.parts[part].name;
+    EXPECT_LT(lag.dot(velocity), 0.0) << c.parts[part].name << ": the tip moves against the body's motion";
+    // The detail's root does not move from its attachment.
+    EXPECT_LT((pose.positions[c.jointOffsets()[part]] - pose.partFrames[part].translation).norm(), 1e-12);
+  }
+  expectBoneLengthsKept(c, pose);
+}
+
+TEST(Secondary, LagGrowsWithSpeedAndGain) {
+  const double slow = tipLag(anemoneWithSwingingBody(1.6), 2, 0.8);
+  const double fast = tipLag(anemoneWithSwingingBody(0.8), 2, 0.4);
+  const double floppy = tipLag(anemoneWithSwingingBody(1.6, 3.0), 2, 0.8);
+  EXPECT_GT(fast, 1.3 * slow);
+  EXPECT_GT(floppy, 1.3 * slow);
+  EXPECT_EQ(tipLag(anemoneWithSwingingBody(0.8, 0.0), 2, 0.4), 0.0);
+  Creature off = anemoneWithSwingingBody(0.8);
+  CreaturePose with, without;
+  evaluateCreature(off, 0.4, with, SceneSecondary{false, 1.0});
+  evaluateBending(off, 0.4, without);
+  EXPECT_EQ(with.positions, without.positions);
+}
+
+// Figure 37's fix: a detail lying along its parent's rotation axis still responds.
+TEST(Secondary, DetailAlongTheRotationAxisResponds) {
+  Creature c = polyp::model::buildAnemone({.tentacles = 0});
+  Part t;
+  t.name = "along_axis";
+  t.parent = 0;
+  t.restFrame.translation = Vec3(0, 75, 0);
+  t.restFrame.rotation = Quat::FromTwoVectors(Vec3::UnitY(), Vec3::UnitZ());  // along z
+  for (int k = 0; k < 21; ++k) t.restJoints.push_back(Vec3(0, 1.5 * k, 0));
+  t.attachment = {20, c.restJointFrame(0, 20).inverse() * t.restFrame};
+  c.parts.push_back(t);
+  // The body bends in the x-y plane: its top turns about z, the detail's own axis.
+  c.parts[0].motion = makeMotion(c.parts[0], 15, sweep(Vec3(-25, 52, 0), Vec3(25, 52, 0), 0.8), {}, 0.0);
+  EXPECT_GT(tipLag(c, 1, 0.4), 0.3);
+}
+
+// Figure 38's fix: with only the root animated, level-2 details move too.
+TEST(Secondary, ThreeLevelsRespondToTheRootAlone) {
+  Creature c = polyp::model::buildCoral({});
+  c.parts[0].motion = makeMotion(c.parts[0], 15, sweep(Vec3(-20, 42, 0), Vec3(20, 42, 5), 0.7), {}, 0.0);
+  CreaturePose with, without;
+  evaluateCreature(c, 0.35, with);
+  evaluateBending(c, 0.35, without);
+  const auto offsets = c.jointOffsets();
+  int moving = 0, polyps = 0;
+  for (std::size_t i = 0; i < c.parts.size(); ++i) {
+    if (c.parts[i].parent <= 0) continue;  // level 2 only
+    ++polyps;
+    moving += tipOffset(c, static_cast<int>(i), with).norm() > 0.05;
+  }
+  EXPECT_EQ(polyps, 24);
+  EXPECT_EQ(moving, polyps);
+  expectBoneLengthsKept(c, with);
+}
+
+// Report eq. 6: α = 0 below the low speed (own motion exactly), 1 above the high one (induced exactly).
+TEST(Secondary, BlendIsOwnBelowLowAndInducedAboveHigh) {
+  EXPECT_EQ(inducedBlend(0.1, 0.4, 1.6), 0.0);
+  EXPECT_EQ(inducedBlend(2.0, 0.4, 1.6), 1.0);
+  EXPECT_DOUBLE_EQ(inducedBlend(1.0, 0.4, 1.6), 0.5);
+  double last = 0.0;
+  for (double s = 0.4; s <= 1.6; s += 0.01) {
+    EXPECT_GE(inducedBlend(s, 0.4, 1.6), last);
+    last = inducedBlend(s, 0.4, 1.6);
+  }
+
+  const Stroke own = sweep(Vec3(0, 30, 0), Vec3(8, 25, 6), 0.6);
+  Creature c = anemoneWithSwingingBody(0.8);
+  c.parts[2].motion = makeMotion(c.parts[2], 20, own, {}, 0.0);
+  Creature ownOnly = c, inducedOnly = c;
+  ownOnly.parts[2].secondary.inducedGain = 0.0;
+  inducedOnly.parts[2].motion.reset();
+  CreaturePose pose, reference;
+  const int first = c.jointOffsets()[2];
+
+  c.parts[2].secondary.blendLow = 1e6;  // never fast enough: own motion
+  c.parts[2].secondary.blendHigh = 2e6;
+  evaluateCreature(c, 0.4, pose);
+  evaluateCreature(ownOnly, 0.4, reference);
+  for (int j = 0; j < 21; ++j) EXPECT_LT((pose.positions[first + j] - reference.positions[first + j]).norm(), 1e-12);
+
+  c.parts[2].secondary.blendLow = 0.0;  // always fast enough: induced motion replaces the drawn one
+  c.parts[2].secondary.blendHigh = 1e-9;
+  evaluateCreature(c, 0.4, pose);
+  evaluateCreature(inducedOnly, 0.4, reference);
+  for (int j = 0; j < 21; ++j) EXPECT_LT((pose.positions[first + j] - reference.positions[first + j]).norm(), 1e-9);
+}
+
+TEST(Secondary, OwnVelocitySkinningBendsOnlyPastTheEffectorAndIsZeroWhenStill) {
+  Creature c = polyp::model::buildAnemone({});
+  c.parts[5].motion = makeMotion(c.parts[5], 10, sweep(Vec3(-10, 15, 0), Vec3(10, 15, 0), 0.5), {}, 0.0);
+  CreaturePose with, without;
+  evaluateCreature(c, 0.25, with);
+  evaluateBending(c, 0.25, without);
+  const int first = c.jointOffsets()[5];
+  for (int j = 0; j <= 10; ++j) EXPECT_LT((with.positions[first + j] - without.positions[first + j]).norm(), 1e-12);
+  EXPECT_GT((with.positions[first + 20] - without.positions[first + 20]).norm(), 0.2);
+  expectBoneLengthsKept(c, with);
+
+  // The kernel itself: no angular velocity, no change.
+  std::vector<Vec3> rest(21), joints(21), omega(21, Vec3::Zero());
+  for (int k = 0; k < 21; ++k) rest[k] = joints[k] = Vec3(0, k, 0);
+  std::vector<Quat> rotations(21, Quat::Identity());
+  ownVelocitySkinning(rest, 10, omega, 10.0, rotations, joints);
+  EXPECT_EQ(joints, rest);
+  // Extreme speed never folds the chain: the extra turns add up to at most 90°.
+  std::fill(omega.begin(), omega.end(), Vec3(0, 0, 1e6));
+  ownVelocitySkinning(rest, 10, omega, 10.0, rotations, joints);
+  const Vec3 tipBone = joints[20] - joints[19];
+  EXPECT_GE(tipBone.y(), -1e-9);
+  EXPECT_NEAR(tipBone.norm(), 1.0, 1e-12);
+}
+
+TEST(Secondary, ScrubbingForwardBackwardOrRandomGivesTheSamePoses) {
+  Creature c = anemoneWithSwingingBody(0.9);
+  c.parts[4].motion = makeMotion(c.parts[4], 12, sweep(Vec3(0, 30, 0), Vec3(8, 25, 6), 0.6), {}, 0.2);
+  std::vector<double> times;
+  for (int k = 0; k < 40; ++k) times.push_back(k * 0.037);
+  std::vector<std::vector<Vec3>> forward;
+  CreaturePose pose;
+  for (double t : times) {
+    evaluateCreature(c, t, pose);
+    forward.push_back(pose.positions);
+  }
+  std::vector<std::size_t> order(times.size());
+  for (std::size_t i = 0; i < order.size(); ++i) order[i] = order.size() - 1 - i;
+  for (std::size_t i : order) {
+    evaluateCreature(c, times[i], pose);
+    EXPECT_EQ(pose.positions, forward[i]);
+  }
+  std::shuffle(order.begin(), order.end(), std::mt19937(3));
+  for (std::size_t i : order) {
+    evaluateCreature(c, times[i], pose);
+    EXPECT_EQ(pose.positions, forward[i]);
+  }
+}
