@@ -8,6 +8,7 @@
 
 #include "polyp/anim/evaluate.h"
 #include "polyp/model/anemone.h"
+#include "polyp/model/coral.h"
 
 using namespace polyp;
 
@@ -31,16 +32,34 @@ const anim::Creature& animatedAnemone(int tentacles) {
   return cache.emplace(tentacles, std::move(c)).first->second;
 }
 
-void evaluateAndSkin(benchmark::State& state) {
-  const anim::Creature& c = animatedAnemone(static_cast<int>(state.range(0)));
-  const int threads = static_cast<int>(state.range(1));
+/// The 1,001-part three-level coral (40 branches × 24 polyps), root and branches animated.
+const anim::Creature& animatedCoral() {
+  static const anim::Creature coral = [] {
+    anim::Creature c = model::buildCoral({.branches = 40, .polyps = 24});
+    for (auto& part : c.parts) {
+      if (part.parent > 0) continue;  // polyps move by induced motion only
+      const double length = part.chainLength();
+      anim::Stroke s;
+      for (int k = 0; k <= 40; ++k) {
+        s.samples.push_back(
+            {k * 0.025, anim::Vec3(0.4 * length * std::sin(k * 0.08), 0.75 * length, 0.1 * length)});
+      }
+      part.motion = anim::makeMotion(part, part.jointCount() * 3 / 4, s, {}, 0.0);
+    }
+    return c;
+  }();
+  return coral;
+}
+
+void run(benchmark::State& state, const anim::Creature& c, int threads, bool secondary) {
   omp_set_num_threads(threads == 0 ? omp_get_num_procs() : threads);
   anim::CreaturePose pose;
   anim::SkinMatrices matrices;
   std::vector<Eigen::Vector3f> vertices(c.skin.vertexCount());
   double t = 0.0;
+  const anim::SceneSecondary settings{secondary, 1.0};
   for (auto _ : state) {
-    anim::evaluateCreature(c, t, pose);
+    anim::evaluateCreature(c, t, pose, settings);
     anim::skinMatrices(c, pose, matrices);
     anim::skin(c.skin, matrices, vertices);
     benchmark::DoNotOptimize(vertices.data());
@@ -51,12 +70,21 @@ void evaluateAndSkin(benchmark::State& state) {
   state.counters["vertices"] = static_cast<double>(c.skin.vertexCount());
 }
 
+void evaluateAndSkin(benchmark::State& state) {
+  run(state, animatedAnemone(static_cast<int>(state.range(0))), static_cast<int>(state.range(1)),
+      state.range(2) != 0);
+}
+
+void coralEvaluateAndSkin(benchmark::State& state) {
+  run(state, animatedCoral(), static_cast<int>(state.range(0)), state.range(1) != 0);
+}
+
 void evaluateOnly(benchmark::State& state) {
   const anim::Creature& c = animatedAnemone(static_cast<int>(state.range(0)));
   anim::CreaturePose pose;
   double t = 0.0;
   for (auto _ : state) {
-    anim::evaluateCreature(c, t, pose);
+    anim::evaluateBending(c, t, pose);
     benchmark::DoNotOptimize(pose.positions.data());
     t += 1.0 / 60.0;
   }
@@ -64,14 +92,15 @@ void evaluateOnly(benchmark::State& state) {
 
 }  // namespace
 
-// Args: tentacles, threads (0 = all cores).
+// Args: tentacles, threads (0 = all cores), secondary motion (0 = bending only, 1 = on).
 BENCHMARK(evaluateAndSkin)
-    ->ArgNames({"tentacles", "threads"})
-    ->Args({8, 1})
-    ->Args({56, 1})
-    ->Args({56, 0})
-    ->Args({1000, 1})
-    ->Args({1000, 0})
+    ->ArgNames({"tentacles", "threads", "secondary"})
+    ->ArgsProduct({{8, 56, 1000}, {1, 0}, {0, 1}})
+    ->Unit(benchmark::kMillisecond)
+    ->UseRealTime();
+BENCHMARK(coralEvaluateAndSkin)
+    ->ArgNames({"threads", "secondary"})
+    ->ArgsProduct({{1, 0}, {0, 1}})
     ->Unit(benchmark::kMillisecond)
     ->UseRealTime();
 BENCHMARK(evaluateOnly)->ArgNames({"tentacles"})->Arg(56)->Arg(1000)->Unit(benchmark::kMillisecond);

@@ -5,12 +5,8 @@
 
 namespace polyp::anim {
 
-void bendChain(std::span<const Vec3> restJoints, int effector, const Vec3& target, std::span<Vec3> joints,
-               std::span<Quat> rotations) {
-  const std::size_t count = restJoints.size();
-  assert(count >= 2 && joints.size() == count && rotations.size() == count);
-  assert(effector >= 1 && static_cast<std::size_t>(effector) < count);
-
+BendAngle bendAngle(std::span<const Vec3> restJoints, int effector, const Vec3& target) {
+  assert(effector >= 1 && static_cast<std::size_t>(effector) < restJoints.size());
   const Vec3& root = restJoints[0];
   const Vec3 toEffector = restJoints[effector] - root;
   const Vec3 toTarget = target - root;
@@ -26,12 +22,18 @@ void bendChain(std::span<const Vec3> restJoints, int effector, const Vec3& targe
   } else {
     axis /= sine;
   }
-
   // report §3.2.3, eq. 4: α = 2θ/(N+1), N = bones between the root and the effector.
-  const double alpha = 2.0 * theta / (effector + 1);
-  joints[0] = root;
+  return {axis, 2.0 * theta / (effector + 1)};
+}
+
+void bendChain(std::span<const Vec3> restJoints, int effector, const Vec3& target, std::span<Vec3> joints,
+               std::span<Quat> rotations) {
+  const std::size_t count = restJoints.size();
+  assert(count >= 2 && joints.size() == count && rotations.size() == count);
+  const BendAngle bend = bendAngle(restJoints, effector, target);
+  joints[0] = restJoints[0];
   for (std::size_t k = 0; k < count; ++k) {
-    rotations[k] = Quat(Eigen::AngleAxisd(static_cast<double>(k + 1) * alpha, axis));
+    rotations[k] = Quat(Eigen::AngleAxisd(static_cast<double>(k + 1) * bend.alpha, bend.axis));
     if (k + 1 < count) joints[k + 1] = joints[k] + rotations[k] * (restJoints[k + 1] - restJoints[k]);
   }
 }
@@ -44,16 +46,27 @@ void rebendChain(std::span<const Vec3> restJoints, std::span<const Vec3> targets
                  std::span<Quat> rotations) {
   const std::size_t count = restJoints.size();
   assert(targets.size() == count && joints.size() == count && rotations.size() == count);
-  Quat turn = Quat::Identity();
   joints[0] = restJoints[0];
+  Quat turn = Quat::Identity();
   for (std::size_t k = 0; k + 1 < count; ++k) {
     const Vec3 bone = restJoints[k + 1] - restJoints[k];
+    const double length = bone.norm();
     const Vec3 wanted = targets[k + 1] - joints[k];
-    if (wanted.squaredNorm() > 0.0 && bone.squaredNorm() > 0.0) {
-      turn = Quat::FromTwoVectors(turn * bone, wanted) * turn;
+    const double reach = wanted.norm();
+    if (length > 0.0 && reach > 0.0) {
+      // The shortest turn from the rest bone to the wanted direction: q ∝ (1 + a·b, a × b).
+      const Vec3 a = bone / length, b = wanted / reach;
+      const double w = 1.0 + a.dot(b);
+      turn = w > 1e-9 ? Quat(w, 0.0, 0.0, 0.0) : Quat::FromTwoVectors(a, b);
+      if (w > 1e-9) {
+        turn.vec() = a.cross(b);
+        turn.normalize();
+      }
+      joints[k + 1] = joints[k] + b * length;
+    } else {
+      joints[k + 1] = joints[k] + turn * bone;
     }
     rotations[k] = turn;
-    joints[k + 1] = joints[k] + turn * bone;
   }
   rotations[count - 1] = turn;
 }

@@ -1,5 +1,6 @@
 #include "polyp/anim/evaluate.h"
 
+#include <algorithm>
 #include <span>
 
 #include "polyp/anim/bend.h"
@@ -10,8 +11,7 @@ namespace {
 
 /// Scratch arrays of one evaluation; thread-local so evaluation allocates once per thread.
 struct Workspace {
-  CreaturePose before, after;
-  std::vector<Vec3> positions, targets, omega;
+  std::vector<Vec3> positions, targets, displaced, omega;
   std::vector<Quat> rotations, induced;
 };
 
@@ -50,6 +50,15 @@ void resize(CreaturePose& pose, std::size_t joints, std::size_t parts) {
   pose.partFrames.resize(parts);
 }
 
+/// Normalized lerp from a to b (the short way), exact at both ends.
+Quat blendRotations(const Quat& a, const Quat& b, double alpha) {
+  if (alpha >= 1.0) return b;
+  const double sign = a.coeffs().dot(b.coeffs()) < 0.0 ? -1.0 : 1.0;
+  Quat q;
+  q.coeffs() = (1.0 - alpha) * a.coeffs() + (alpha * sign) * b.coeffs();
+  return q.normalized();
+}
+
 /// Index of the first ancestor of part i with a drawn motion (report Figure 38's fix), or -1.
 int firstAnimatedAncestor(const Creature& creature, int i) {
   for (int a = creature.parts[i].parent; a >= 0; a = creature.parts[a].parent) {
@@ -77,6 +86,114 @@ void evaluateBending(const Creature& creature, double t, CreaturePose& out) {
   }
 }
 
+namespace {
+
+/// What the central difference needs at t ± h (report §3.2.4, §3.3.2): every part's root frame,
+/// world joint frames of the parts that carry others, and, for the rest, the local rotations of
+/// the joints past the effector (all that own velocity skinning reads). Cheaper than a full pose.
+void velocityPass(const Creature& creature, double t, const std::vector<int>& offsets,
+                  const std::vector<char>& carries, CreaturePose& out, std::vector<BendAngle>& bends) {
+  resize(out, static_cast<std::size_t>(creature.jointCount()), creature.parts.size());
+  bends.assign(creature.parts.size(), BendAngle{Vec3::UnitZ(), 0.0});
+  thread_local std::vector<Vec3> positions;
+  thread_local std::vector<Quat> rotations;
+  for (std::size_t i = 0; i < creature.parts.size(); ++i) {
+    const Part& part = creature.parts[i];
+    const auto count = static_cast<std::size_t>(part.jointCount());
+    const RigidTransform root = rootFrame(creature, i, offsets, out);
+    out.partFrames[i] = root;
+    if (part.motion) {
+      const Motion& m = *part.motion;
+      bends[i] = bendAngle(part.restJoints, m.effector, m.trajectory.sample(m.cycleTime(t)));
+    }
+    if (carries[i]) {
+      positions.resize(count);
+      rotations.resize(count);
+      bendPart(part, t, positions, rotations);
+      toWorld(root, positions, rotations, &out.positions[offsets[i]], &out.rotations[offsets[i]]);
+    }
+  }
+}
+
+struct Context {
+  const Creature& creature;
+  const std::vector<int>& offsets;
+  const std::vector<char>& carries;
+  const SceneSecondary& secondary;
+  const std::vector<double>& lengths;  ///< chain length of every part
+  const CreaturePose& before;
+  const CreaturePose& after;
+  const std::vector<BendAngle>& bendsBefore;
+  const std::vector<BendAngle>& bendsAfter;
+};
+
+/// Final pose of part i at t: bending, own velocity skinning, induced motion, blend (eq. 6).
+void posePart(const Context& x, double t, std::size_t i, CreaturePose& out) {
+  thread_local Workspace w;
+  const Creature& creature = x.creature;
+  const Part& part = creature.parts[i];
+  const SecondarySettings& s = part.secondary;
+  const double h = kVelocityStep;
+  const auto count = static_cast<std::size_t>(part.jointCount());
+  const auto first = static_cast<std::size_t>(x.offsets[i]);
+  w.positions.resize(count);
+  w.rotations.resize(count);
+  const RigidTransform root = rootFrame(creature, i, x.offsets, out);
+  out.partFrames[i] = root;
+  bendPart(part, t, w.positions, w.rotations);
+
+  if (s.enabled && part.motion && s.ownGain > 0.0 && part.motion->effector + 1 < part.jointCount()) {
+    // Joint k of a bend turns by (k+1)α about the bend axis: its angular velocity is the central
+    // difference of (k+1)α·axis (first order in the axis' own turn, which is small over 2h).
+    const BendAngle& a = x.bendsBefore[i];
+    const BendAngle& b = x.bendsAfter[i];
+    const Vec3 rate = (b.alpha * b.axis - a.alpha * a.axis) / (2.0 * h);
+    w.omega.resize(count);
+    for (std::size_t k = 0; k < count; ++k) w.omega[k] = static_cast<double>(k + 1) * rate;
+    ownVelocitySkinning(part.restJoints, part.motion->effector, w.omega,
+                        kOwnStiffness * x.secondary.magnitude * s.ownGain, w.rotations, w.positions);
+  }
+
+  const int ancestor =
+      s.enabled && s.inducedGain > 0.0 ? firstAnimatedAncestor(creature, static_cast<int>(i)) : -1;
+  if (ancestor >= 0) {
+    // The ancestors' motion, felt through this part's root frame (report §3.3.2).
+    const RigidTransform& a = x.before.partFrames[i];
+    const RigidTransform& b = x.after.partFrames[i];
+    const Vec3 omega = angularVelocity(a.rotation, b.rotation, 2.0 * h);
+    const double length = x.lengths[i];
+    const double speed = (b.translation - a.translation).norm() / (2.0 * h) / length;
+    const double alpha = part.motion ? inducedBlend(speed, s.blendLow, s.blendHigh) : 1.0;
+    if (alpha > 0.0) {
+      w.targets.resize(count);
+      w.displaced.resize(count);
+      w.induced.resize(count);
+      for (std::size_t k = 0; k < count; ++k) w.targets[k] = root * part.restJoints[k];
+      const Part& parent = creature.parts[part.parent];
+      const double closeness = (part.attachment.parentJoint + 1.0) / parent.jointCount();
+      inducedDisplacement(w.targets, omega, out.partFrames[ancestor].translation, closeness, length,
+                          x.lengths[static_cast<std::size_t>(ancestor)],
+                          kInducedStiffness * x.secondary.magnitude * s.inducedGain, w.displaced);
+      const RigidTransform toPart = root.inverse();
+      for (std::size_t k = 0; k < count; ++k) w.targets[k] = toPart * w.displaced[k];
+      rebendChain(part.restJoints, w.targets, w.displaced, w.induced);
+      if (alpha >= 1.0) {
+        std::copy(w.induced.begin(), w.induced.end(), w.rotations.begin());
+      } else {
+        // report eq. 6: q = q_own (q_own⁻¹ q_induced)^α, joint by joint, as a normalized lerp:
+        // exact at α = 0 and 1, and within 0.5° of the slerp for the small angles between own
+        // and induced joint turns, at a fraction of its cost.
+        for (std::size_t k = 0; k < count; ++k)
+          w.rotations[k] = blendRotations(w.rotations[k], w.induced[k], alpha);
+      }
+      chainFromRotations(part.restJoints, w.rotations, w.positions);
+    }
+  }
+  toWorld(root, w.positions, w.rotations, &out.positions[first], &out.rotations[first]);
+}
+
+}  // namespace
+
 void evaluateCreature(const Creature& creature, double t, CreaturePose& out,
                       const SceneSecondary& secondary) {
   bool anyMotion = false;
@@ -85,69 +202,32 @@ void evaluateCreature(const Creature& creature, double t, CreaturePose& out,
     evaluateBending(creature, t, out);
     return;
   }
-  thread_local Workspace w;
-  const double h = kVelocityStep;
-  evaluateBending(creature, t - h, w.before);
-  evaluateBending(creature, t + h, w.after);
+  const std::vector<int> offsets = creature.jointOffsets();
+  std::vector<char> carries(creature.parts.size(), 0);
+  std::vector<int> depth(creature.parts.size(), 0);
+  int deepest = 0;
+  for (std::size_t i = 1; i < creature.parts.size(); ++i) {
+    carries[static_cast<std::size_t>(creature.parts[i].parent)] = 1;
+    depth[i] = depth[static_cast<std::size_t>(creature.parts[i].parent)] + 1;
+    deepest = std::max(deepest, depth[i]);
+  }
+  thread_local CreaturePose before, after;
+  thread_local std::vector<BendAngle> bendsBefore, bendsAfter;
+  velocityPass(creature, t - kVelocityStep, offsets, carries, before, bendsBefore);
+  velocityPass(creature, t + kVelocityStep, offsets, carries, after, bendsAfter);
 
   resize(out, static_cast<std::size_t>(creature.jointCount()), creature.parts.size());
-  const std::vector<int> offsets = creature.jointOffsets();
-  for (std::size_t i = 0; i < creature.parts.size(); ++i) {
-    const Part& part = creature.parts[i];
-    const SecondarySettings& s = part.secondary;
-    const auto count = static_cast<std::size_t>(part.jointCount());
-    const auto first = static_cast<std::size_t>(offsets[i]);
-    w.positions.resize(count);
-    w.rotations.resize(count);
-    const RigidTransform root = rootFrame(creature, i, offsets, out);
-    out.partFrames[i] = root;
-    bendPart(part, t, w.positions, w.rotations);
-
-    if (s.enabled && part.motion && s.ownGain > 0.0) {
-      // Own angular velocities, in the part frame, from the bending at t ± h.
-      w.omega.resize(count);
-      const Quat toPartBefore = w.before.partFrames[i].rotation.conjugate();
-      const Quat toPartAfter = w.after.partFrames[i].rotation.conjugate();
-      for (std::size_t k = 0; k < count; ++k) {
-        w.omega[k] = angularVelocity(toPartBefore * w.before.rotations[first + k],
-                                     toPartAfter * w.after.rotations[first + k], 2.0 * h);
-      }
-      ownVelocitySkinning(part.restJoints, part.motion->effector, w.omega,
-                          kOwnStiffness * secondary.magnitude * s.ownGain, w.rotations, w.positions);
-    }
-
-    const int ancestor =
-        s.enabled && s.inducedGain > 0.0 ? firstAnimatedAncestor(creature, static_cast<int>(i)) : -1;
-    if (ancestor >= 0) {
-      // The ancestors' motion, felt through this part's root frame (report §3.3.2).
-      const RigidTransform& a = w.before.partFrames[i];
-      const RigidTransform& b = w.after.partFrames[i];
-      const Vec3 omega = angularVelocity(a.rotation, b.rotation, 2.0 * h);
-      const double length = part.chainLength();
-      const double speed = (b.translation - a.translation).norm() / (2.0 * h) / length;
-      const double alpha = part.motion ? inducedBlend(speed, s.blendLow, s.blendHigh) : 1.0;
-      if (alpha > 0.0) {
-        w.targets.resize(count);
-        w.induced.resize(count);
-        for (std::size_t k = 0; k < count; ++k) w.targets[k] = root * part.restJoints[k];
-        const Part& parent = creature.parts[part.parent];
-        const double closeness = (part.attachment.parentJoint + 1.0) / parent.jointCount();
-        std::vector<Vec3>& displaced = w.omega;  // reused as scratch
-        displaced.resize(count);
-        inducedDisplacement(w.targets, omega, out.partFrames[ancestor].translation, closeness,
-                            creature.parts[ancestor].chainLength(),
-                            kInducedStiffness * secondary.magnitude * s.inducedGain, displaced);
-        const RigidTransform toPart = root.inverse();
-        for (std::size_t k = 0; k < count; ++k) w.targets[k] = toPart * displaced[k];
-        rebendChain(part.restJoints, w.targets, displaced, w.induced);
-        // report eq. 6: q = q_own (q_own⁻¹ q_induced)^α, joint by joint.
-        // (Eigen lerps nearly equal quaternions without renormalizing: keep them unit, lengths exact.)
-        for (std::size_t k = 0; k < count; ++k)
-          w.rotations[k] = w.rotations[k].slerp(alpha, w.induced[k]).normalized();
-        chainFromRotations(part.restJoints, w.rotations, w.positions);
-      }
-    }
-    toWorld(root, w.positions, w.rotations, &out.positions[first], &out.rotations[first]);
+  std::vector<double> lengths(creature.parts.size());
+  for (std::size_t i = 0; i < lengths.size(); ++i) lengths[i] = creature.parts[i].chainLength();
+  const Context context{creature, offsets, carries,     secondary, lengths,
+                        before,   after,   bendsBefore, bendsAfter};
+  // Parts of one depth depend only on shallower ones: pose each level in parallel.
+  std::vector<std::vector<int>> levels(static_cast<std::size_t>(deepest) + 1);
+  for (std::size_t i = 0; i < creature.parts.size(); ++i) levels[depth[i]].push_back(static_cast<int>(i));
+  for (const auto& level : levels) {
+    const auto n = static_cast<std::ptrdiff_t>(level.size());
+#pragma omp parallel for schedule(static) if (n >= 32)
+    for (std::ptrdiff_t k = 0; k < n; ++k) posePart(context, t, static_cast<std::size_t>(level[k]), out);
   }
 }
 

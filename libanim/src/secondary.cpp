@@ -15,9 +15,10 @@ double length(std::span<const Vec3> joints) {
   return sum;
 }
 
-/// θmax · tanh(x / θmax): linear for small angles, never beyond θmax.
+/// Linear for small angles, approaching but never reaching ±limit (a rational soft clamp,
+/// cheaper than tanh on the hot path).
 double softClamp(double angle, double limit) {
-  return limit * std::tanh(angle / limit);
+  return angle * limit / (limit + std::abs(angle));
 }
 }  // namespace
 
@@ -52,10 +53,10 @@ void ownVelocitySkinning(std::span<const Vec3> restJoints, int effector, std::sp
 }
 
 void inducedDisplacement(std::span<const Vec3> carried, const Vec3& omega, const Vec3& pivot,
-                         double closeness, double ancestorLength, double stiffness, std::span<Vec3> targets) {
+                         double closeness, double detail, double ancestorLength, double stiffness,
+                         std::span<Vec3> targets) {
   assert(targets.size() == carried.size());
   const double rate = omega.norm();
-  const double detail = length(carried);
   targets[0] = carried[0];
   for (std::size_t i = 1; i < carried.size(); ++i) {
     if (rate < 1e-12 || detail <= 0.0 || ancestorLength <= 0.0) {

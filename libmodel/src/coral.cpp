@@ -19,8 +19,8 @@ constexpr double kPolypLength = 8.0, kPolypRadius = 1.0;
 
 /// Adds a child part on `parent`'s joint `joint`, leaning `tilt` off the parent's axis toward
 /// `azimuth` (radians about that axis), its root pushed out to the parent's surface.
-int attach(anim::Creature& c, int parent, int joint, double tilt, double azimuth, double surface, double length,
-           int joints, std::string name) {
+int attach(anim::Creature& c, int parent, int joint, double tilt, double azimuth, double surface,
+           double length, int joints, std::string name) {
   const anim::RigidTransform at = c.restJointFrame(parent, joint);
   const Vec3 side = at.rotation * Vec3(std::cos(azimuth), 0.0, std::sin(azimuth));
   const Vec3 axis = at.rotation * Vec3::UnitY();
@@ -57,11 +57,13 @@ anim::Creature buildCoral(const CoralOptions& o) {
   for (int b = 0; b < o.branches; ++b) {
     const double f = o.branches > 1 ? static_cast<double>(b) / (o.branches - 1) : 1.0;
     const int joint = 10 + static_cast<int>(std::lround(10.0 * f));
-    const int branch = attach(c, 0, joint, (55.0 + 8.0 * jitter(rng)) * M_PI / 180.0, b * golden + 0.1 * jitter(rng),
-                              kBodyRadius, kBranchLength, 11, anim::message("branch_", b));
+    const int branch =
+        attach(c, 0, joint, (55.0 + 8.0 * jitter(rng)) * M_PI / 180.0, b * golden + 0.1 * jitter(rng),
+               kBodyRadius, kBranchLength, 11, anim::message("branch_", b));
     for (int p = 0; p < o.polyps; ++p) {
       const double g = o.polyps > 1 ? static_cast<double>(p) / (o.polyps - 1) : 1.0;
-      attach(c, branch, 5 + static_cast<int>(std::lround(5.0 * g)), (60.0 + 10.0 * jitter(rng)) * M_PI / 180.0,
+      attach(c, branch, 5 + static_cast<int>(std::lround(5.0 * g)),
+             (60.0 + 10.0 * jitter(rng)) * M_PI / 180.0,
              p * 2.0 * M_PI / std::max(1, o.polyps) + 0.3 * jitter(rng), kBranchRadius, kPolypLength, 6,
              anim::message("polyp_", b, "_", p));
     }
@@ -70,7 +72,9 @@ anim::Creature buildCoral(const CoralOptions& o) {
   for (int i = 0; i < static_cast<int>(c.parts.size()); ++i) {
     const double radius = i == 0 ? kBodyRadius : (c.parts[i].parent == 0 ? kBranchRadius : kPolypRadius);
     const double taper = i == 0 ? 0.3 : 0.6;
-    appendTube(c, i, {o.around, o.along, [=](double s) { return radius * (1.0 - taper * s); }, i == 0 ? 0.0 : radius});
+    appendTube(
+        c, i,
+        {o.around, o.along, [=](double s) { return radius * (1.0 - taper * s); }, i == 0 ? 0.0 : radius});
   }
   return c;
 }

@@ -169,13 +169,15 @@ TEST(Secondary, BlendIsOwnBelowLowAndInducedAboveHigh) {
   c.parts[2].secondary.blendHigh = 2e6;
   evaluateCreature(c, 0.4, pose);
   evaluateCreature(ownOnly, 0.4, reference);
-  for (int j = 0; j < 21; ++j) EXPECT_LT((pose.positions[first + j] - reference.positions[first + j]).norm(), 1e-12);
+  for (int j = 0; j < 21; ++j)
+    EXPECT_LT((pose.positions[first + j] - reference.positions[first + j]).norm(), 1e-12);
 
   c.parts[2].secondary.blendLow = 0.0;  // always fast enough: induced motion replaces the drawn one
   c.parts[2].secondary.blendHigh = 1e-9;
   evaluateCreature(c, 0.4, pose);
   evaluateCreature(inducedOnly, 0.4, reference);
-  for (int j = 0; j < 21; ++j) EXPECT_LT((pose.positions[first + j] - reference.positions[first + j]).norm(), 1e-9);
+  for (int j = 0; j < 21; ++j)
+    EXPECT_LT((pose.positions[first + j] - reference.positions[first + j]).norm(), 1e-9);
 }
 
 TEST(Secondary, OwnVelocitySkinningBendsOnlyPastTheEffectorAndIsZeroWhenStill) {
@@ -185,7 +187,8 @@ TEST(Secondary, OwnVelocitySkinningBendsOnlyPastTheEffectorAndIsZeroWhenStill) {
   evaluateCreature(c, 0.25, with);
   evaluateBending(c, 0.25, without);
   const int first = c.jointOffsets()[5];
-  for (int j = 0; j <= 10; ++j) EXPECT_LT((with.positions[first + j] - without.positions[first + j]).norm(), 1e-12);
+  for (int j = 0; j <= 10; ++j)
+    EXPECT_LT((with.positions[first + j] - without.positions[first + j]).norm(), 1e-12);
   EXPECT_GT((with.positions[first + 20] - without.positions[first + 20]).norm(), 0.2);
   expectBoneLengthsKept(c, with);
 

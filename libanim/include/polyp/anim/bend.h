@@ -7,6 +7,15 @@
 
 namespace polyp::anim {
 
+/// The constant turn of a bend: every joint turns by `alpha` about `axis` (report §3.2.3, eq. 4).
+struct BendAngle {
+  Vec3 axis = Vec3::UnitZ();
+  double alpha = 0.0;
+};
+
+/// θ between root→effector and root→target, the axis normal to both, and α = 2θ/(N+1).
+BendAngle bendAngle(std::span<const Vec3> restJoints, int effector, const Vec3& target);
+
 /// Bends a chain so that the effector lands on the root→target axis, every joint turning by the
 /// same angle α = 2θ/(N+1) about the axis normal to root→effector and root→target (report
 /// §3.2.3, eq. 4), applied from the root to the leaf. Bone lengths never change. Exact for a
@@ -24,7 +33,8 @@ void bendChain(std::span<const Vec3> restJoints, int effector, const Vec3& targe
 namespace polyp::anim {
 
 /// Re-poses a chain so that each bone, from the root out, points at the target given for its far
-/// joint (report §3.3.1 step 4, §3.3.2: "rescale, then bend"). Bone lengths never change.
+/// joint (report §3.3.1 step 4, §3.3.2: "rescale, then bend"). Bone lengths never change; each
+/// joint turns its rest bone the shortest way, so no twist builds up along the chain.
 /// @param[in]  restJoints  #J rest positions, root first
 /// @param[in]  targets     #J wanted positions (targets[0] is ignored: the root stays)
 /// @param[out] joints      #J re-posed positions

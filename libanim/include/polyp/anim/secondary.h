@@ -67,11 +67,13 @@ void ownVelocitySkinning(std::span<const Vec3> restJoints, int effector, std::sp
 /// @param[in]  omega     angular velocity of the detail's root frame (world, rad/s)
 /// @param[in]  pivot     root of the first animated ancestor (world)
 /// @param[in]  closeness c ∈ (0, 1]: where on its parent the detail sits, root 0 → tip 1
+/// @param[in]  detail    L, chain length of the detail
 /// @param[in]  ancestorLength  L_a, chain length of the first animated ancestor
 /// @param[in]  stiffness k (s)
 /// @param[out] targets   #J displaced positions (world)
 void inducedDisplacement(std::span<const Vec3> carried, const Vec3& omega, const Vec3& pivot,
-                         double closeness, double ancestorLength, double stiffness, std::span<Vec3> targets);
+                         double closeness, double detail, double ancestorLength, double stiffness,
+                         std::span<Vec3> targets);
 
 /// Blend weight α of induced motion (report eq. 6) for an attachment speed: 0 up to `low`,
 /// 1 from `high`, smoothstep in between.

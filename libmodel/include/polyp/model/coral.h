@@ -9,7 +9,7 @@ struct CoralOptions {
   int branches = 6;  ///< on the body, in a spiral over its upper half
   int polyps = 4;    ///< on each branch, over its outer half
   unsigned seed = 1;
-  int around = 16;   ///< tube segments around (the coral has many small parts)
+  int around = 16;  ///< tube segments around (the coral has many small parts)
   int along = 10;
 };
 
