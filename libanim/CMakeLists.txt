@@ -3,6 +3,7 @@ add_library(polyp_anim STATIC
   src/bend.cpp
   src/creature.cpp
   src/evaluate.cpp
+  src/mass_spring.cpp
   src/part.cpp
   src/secondary.cpp
   src/skin.cpp

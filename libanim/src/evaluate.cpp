@@ -4,6 +4,7 @@
 #include <span>
 
 #include "polyp/anim/bend.h"
+#include "polyp/anim/secondary_model.h"
 
 namespace polyp::anim {
 
@@ -141,6 +142,15 @@ void posePart(const Context& x, double t, std::size_t i, CreaturePose& out) {
   const RigidTransform root = rootFrame(creature, i, x.offsets, out);
   out.partFrames[i] = root;
   bendPart(part, t, w.positions, w.rotations);
+
+  if (s.enabled && s.model == SecondaryModel::MassSpring && part.baked &&
+      part.baked->joints == static_cast<int>(count)) {
+    // A stateful model's loop, baked (secondary_model.h): read it, like any function of t.
+    part.baked->sample(t, w.rotations);
+    chainFromRotations(part.restJoints, w.rotations, w.positions);
+    toWorld(root, w.positions, w.rotations, &out.positions[first], &out.rotations[first]);
+    return;
+  }
 
   if (s.enabled && part.motion && s.ownGain > 0.0 && part.motion->effector + 1 < part.jointCount()) {
     // Joint k of a bend turns by (k+1)α about the bend axis: its angular velocity is the central

@@ -5,6 +5,7 @@
 
 #include "base64.h"
 #include "json_read.h"
+#include "polyp/anim/secondary_model.h"
 #include "polyp/model/atomic_file.h"
 
 namespace polyp::model {
@@ -259,6 +260,11 @@ anim::Scene parseProject(std::string_view bytes) {
   const Node creatures = s["creatures"];
   for (std::size_t i = 0; i < creatures.size(); ++i)
     scene.creatures.push_back(readCreature(creatures.item(i), version));
+  try {
+    anim::refreshBakes(scene);  // derived, never stored: stateful secondary motion is re-simulated
+  } catch (const Error& e) {
+    throw Error(message("scene: ", e.what()));
+  }
   return scene;
 }
 

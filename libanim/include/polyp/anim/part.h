@@ -2,6 +2,7 @@
 /// A part (the report's *object*, §3.1): a linear skeleton with its own cyclic motion, attached
 /// to its parent so that it follows the parent's deformed shape rigidly.
 
+#include <memory>
 #include <optional>
 #include <string>
 #include <vector>
@@ -32,6 +33,8 @@ struct Motion {
   double cycleTime(double t) const;
 };
 
+struct BakedMotion;
+
 struct Part {
   std::string name;
   int parent = -1;               ///< index in Creature::parts, -1 for the root; parents come first
@@ -41,6 +44,8 @@ struct Part {
   PartKind kind = PartKind::Outer;
   std::optional<Motion> motion;
   SecondarySettings secondary;
+  /// Derived: the loop a stateful model baked (refreshBakes); never saved, rebuilt on load.
+  std::shared_ptr<const BakedMotion> baked;
 
   int jointCount() const { return static_cast<int>(restJoints.size()); }
   /// Sum of rest bone lengths.
