@@ -10,6 +10,7 @@ add_library(polyp_app_lib STATIC
   document.cpp
   main_window.cpp
   scene_actors.cpp
+  secondary_panel.cpp
   viewport.cpp
 )
 target_include_directories(polyp_app_lib PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})

@@ -21,3 +21,45 @@ void SetMotionCommand::undo() {
 }
 
 }  // namespace polyp::app
+
+namespace polyp::app {
+
+SetSecondaryCommand::SetSecondaryCommand(Document* document, int creature, int part,
+                                         const anim::SecondarySettings& settings)
+    : document_(document),
+      creature_(creature),
+      part_(part),
+      partBefore_(document->scene().creatures.at(creature).parts.at(part).secondary),
+      partAfter_(settings) {
+  setText(QObject::tr("Secondary motion of %1")
+              .arg(QString::fromStdString(document->scene().creatures[creature].parts[part].name)));
+}
+
+SetSecondaryCommand::SetSecondaryCommand(Document* document, const anim::SceneSecondary& settings)
+    : document_(document), sceneBefore_(document->scene().secondary), sceneAfter_(settings) {
+  setText(QObject::tr("Scene secondary motion"));
+}
+
+void SetSecondaryCommand::redo() {
+  if (part_ >= 0)
+    document_->setSecondary(creature_, part_, partAfter_);
+  else
+    document_->setSceneSecondary(sceneAfter_);
+}
+
+void SetSecondaryCommand::undo() {
+  if (part_ >= 0)
+    document_->setSecondary(creature_, part_, partBefore_);
+  else
+    document_->setSceneSecondary(sceneBefore_);
+}
+
+bool SetSecondaryCommand::mergeWith(const QUndoCommand* other) {
+  const auto* o = static_cast<const SetSecondaryCommand*>(other);
+  if (o->creature_ != creature_ || o->part_ != part_) return false;
+  partAfter_ = o->partAfter_;
+  sceneAfter_ = o->sceneAfter_;
+  return true;
+}
+
+}  // namespace polyp::app

@@ -24,3 +24,26 @@ class SetMotionCommand : public QUndoCommand {
 };
 
 }  // namespace polyp::app
+
+namespace polyp::app {
+
+/// Changes the secondary-motion settings of a part (part ≥ 0) or of the scene (part = -1).
+/// Consecutive changes of the same target merge, so a slider drag is one undo step.
+class SetSecondaryCommand : public QUndoCommand {
+ public:
+  SetSecondaryCommand(Document* document, int creature, int part, const anim::SecondarySettings& settings);
+  SetSecondaryCommand(Document* document, const anim::SceneSecondary& settings);
+  void redo() override;
+  void undo() override;
+  int id() const override { return 1; }
+  bool mergeWith(const QUndoCommand* other) override;
+
+ private:
+  Document* document_;
+  int creature_ = 0;
+  int part_ = -1;
+  anim::SecondarySettings partBefore_, partAfter_;
+  anim::SceneSecondary sceneBefore_, sceneAfter_;
+};
+
+}  // namespace polyp::app

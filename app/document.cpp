@@ -2,6 +2,8 @@
 
 #include <algorithm>
 
+#include "polyp/anim/secondary_model.h"
+
 namespace polyp::app {
 
 Document::Document(QObject* parent) : QObject(parent) {}
@@ -17,7 +19,31 @@ void Document::reset(anim::Scene scene, const QString& path) {
 
 void Document::setMotion(int creature, int part, std::optional<anim::Motion> motion) {
   scene_.creatures.at(creature).parts.at(part).motion = std::move(motion);
+  refreshBakes();
   emit motionChanged(creature, part);
+}
+
+void Document::setSecondary(int creature, int part, const anim::SecondarySettings& settings) {
+  scene_.creatures.at(creature).parts.at(part).secondary = settings;
+  refreshBakes();
+  emit secondaryChanged();
+}
+
+void Document::setSceneSecondary(const anim::SceneSecondary& settings) {
+  scene_.secondary = settings;
+  refreshBakes();
+  emit secondaryChanged();
+}
+
+void Document::refreshBakes() {
+  try {
+    anim::refreshBakes(scene_);
+  } catch (const anim::Error&) {
+    // A failed bake leaves that part on the analytic model (its bake is dropped); nothing is lost.
+    for (auto& c : scene_.creatures) {
+      for (auto& p : c.parts) p.baked.reset();
+    }
+  }
 }
 
 void Document::setTime(double t) {

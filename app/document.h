@@ -21,10 +21,16 @@ class Document : public QObject {
 
   /// Replaces the whole scene (new or opened file); clears the undo history.
   void reset(anim::Scene scene, const QString& path);
+  /// The bakes of stateful secondary-motion models are derived: rebuild them after an edit.
+  void refreshBakes();
   void setPath(const QString& path) { path_ = path; }
 
   /// Only for commands: sets or clears a part's motion.
   void setMotion(int creature, int part, std::optional<anim::Motion> motion);
+  /// Only for commands: a part's secondary-motion settings.
+  void setSecondary(int creature, int part, const anim::SecondarySettings& settings);
+  /// Only for commands: the scene-wide secondary-motion settings.
+  void setSceneSecondary(const anim::SceneSecondary& settings);
 
   // The scene clock, in seconds.
   double time() const { return time_; }
@@ -37,6 +43,7 @@ class Document : public QObject {
  signals:
   void sceneReset();
   void motionChanged(int creature, int part);
+  void secondaryChanged();
   void timeChanged(double t);
   void playingChanged(bool playing);
 

@@ -3,6 +3,7 @@
 #include <QAction>
 #include <QApplication>
 #include <QCloseEvent>
+#include <QDockWidget>
 #include <QFileDialog>
 #include <QFileInfo>
 #include <QLabel>
@@ -17,7 +18,9 @@
 
 #include "commands.h"
 #include "polyp/model/anemone.h"
+#include "polyp/model/coral.h"
 #include "polyp/model/project_file.h"
+#include "secondary_panel.h"
 #include "viewport.h"
 
 namespace polyp::app {
@@ -38,6 +41,14 @@ MainWindow::MainWindow(QWidget* parent) : QMainWindow(parent) {
   statusBar()->showMessage(tr(kHint));
 
   connect(viewport_, &Viewport::strokeDrawn, this, &MainWindow::applyStroke);
+  auto* secondary = new SecondaryPanel(&document_, this);
+  auto* dock = new QDockWidget(tr("Secondary Motion"), this);
+  dock->setObjectName("secondaryDock");
+  dock->setWidget(secondary);
+  addDockWidget(Qt::RightDockWidgetArea, dock);
+  connect(viewport_, &Viewport::pickChanged, secondary,
+          [secondary](const Viewport::Pick& pick) { secondary->setPart(pick.creature, pick.part); });
+  connect(&document_, &Document::secondaryChanged, viewport_, [this] { viewport_->refresh(); });
   connect(viewport_, &Viewport::statusMessage, this,
           [this](const QString& text) { statusBar()->showMessage(text); });
   connect(document_.undoStack(), &QUndoStack::cleanChanged, this, &MainWindow::updateTitle);
@@ -70,6 +81,12 @@ void MainWindow::buildActions() {
     if (maybeSave()) newDemo();
   });
   demo->setShortcut(QKeySequence::New);
+  file->addAction(tr("New Demo &Coral (three levels)"), this, [this] {
+    if (!maybeSave()) return;
+    anim::Scene scene;
+    scene.creatures.push_back(model::buildCoral({}));
+    document_.reset(std::move(scene), {});
+  });
   file->addAction(tr("&Open…"), QKeySequence::Open, this, [this] {
     if (!maybeSave()) return;
     const QString path =
@@ -242,8 +259,10 @@ void MainWindow::closeEvent(QCloseEvent* event) {
 }
 
 void MainWindow::updateTitle() {
-  const QString name =
-      document_.path().isEmpty() ? tr("Demo anemone") : QFileInfo(document_.path()).fileName();
+  const auto& creatures = document_.scene().creatures;
+  const QString demo =
+      tr("Demo %1").arg(creatures.empty() ? QString() : QString::fromStdString(creatures[0].name));
+  const QString name = document_.path().isEmpty() ? demo : QFileInfo(document_.path()).fileName();
   setWindowTitle(tr("%1[*] — Polyp").arg(name));
   setWindowModified(!document_.undoStack()->isClean());
 }

@@ -264,6 +264,7 @@ void Viewport::mousePressEvent(QMouseEvent* event) {
     }
     if (best.part >= 0) {
       d_->pick = best;
+      emit pickChanged(best);
       Impl::Drawing dr;
       dr.on = best;
       const int j = scene.creatures[best.creature].jointOffsets()[best.part] + best.joint;

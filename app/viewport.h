@@ -22,6 +22,8 @@ class Viewport : public QOpenGLWidget {
   const anim::ScenePose& pose() const;
   /// Fits the camera to the whole scene (key F).
   void frameAll();
+  /// Re-evaluates and redraws the pose at the document's time (after an edit).
+  void refresh() { updatePose(); }
   /// The joint picked for drawing, as (creature, part, joint), or part = -1.
   struct Pick {
     int creature = -1, part = -1, joint = -1;
@@ -32,6 +34,8 @@ class Viewport : public QOpenGLWidget {
   /// A stroke was drawn (part rest frame, seconds from the press); startTime = scene time at the press.
   void strokeDrawn(int creature, int part, int effector, const anim::Stroke& stroke, double startTime);
   void statusMessage(const QString& text);
+  /// A joint was picked (a press on it or on its part).
+  void pickChanged(const Viewport::Pick& pick);
 
  protected:
   void initializeGL() override;

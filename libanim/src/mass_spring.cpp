@@ -10,7 +10,8 @@ namespace polyp::anim {
 namespace {
 
 /// Part i's root frame at time t with every ancestor bent toward its own trajectory (report §3.1).
-RigidTransform rootAt(const Creature& creature, int i, double t, std::vector<Vec3>& joints, std::vector<Quat>& turns) {
+RigidTransform rootAt(const Creature& creature, int i, double t, std::vector<Vec3>& joints,
+                      std::vector<Quat>& turns) {
   const Part& part = creature.parts[i];
   if (part.parent < 0) return creature.placement * part.restFrame;
   const RigidTransform parentRoot = rootAt(creature, part.parent, t, joints, turns);
@@ -72,7 +73,8 @@ BakedMotion MassSpringModel::bake(const Creature& creature, int index, double lo
   const double frameStep = loop / frames;
   // Explicit springs stay stable while ω·dt is small: ω² ≈ 4 k (J−1) for the stiffest link.
   const double links = static_cast<double>(count);
-  const double stable = std::min(0.25 / std::sqrt(4.0 * shapeStiffness * links), 0.25 / (p.springDamping * links + 1e-12));
+  const double stable =
+      std::min(0.25 / std::sqrt(4.0 * shapeStiffness * links), 0.25 / (p.springDamping * links + 1e-12));
   const int substeps = std::max(1, static_cast<int>(std::ceil(frameStep / std::min(p.substep, stable))));
   const double dt = frameStep / substeps;
 
@@ -97,8 +99,9 @@ BakedMotion MassSpringModel::bake(const Creature& creature, int index, double lo
       // Each link carries every particle beyond it: scale its spring by their number, so the
       // chain bends as a whole instead of sagging at the root.
       const double carried = static_cast<double>(count - k);
-      const Vec3 f = carried * (shapeStiffness * (x[k - 1] + root.rotation * (shape[k] - shape[k - 1]) - x[k]) +
-                                p.springDamping * (v[k - 1] - v[k]));
+      const Vec3 f =
+          carried * (shapeStiffness * (x[k - 1] + root.rotation * (shape[k] - shape[k - 1]) - x[k]) +
+                     p.springDamping * (v[k - 1] - v[k]));
       force[k] += f - p.drag * v[k];
       force[k - 1] -= f;
       if (part.motion && static_cast<int>(k) == part.motion->effector) {
@@ -138,7 +141,8 @@ BakedMotion MassSpringModel::bake(const Creature& creature, int index, double lo
     local(end);
     double change = 0.0;
     for (std::size_t k = 0; k < count; ++k) {
-      if (!end[k].allFinite()) throw Error(message("part '", part.name, "': the mass-spring simulation diverged"));
+      if (!end[k].allFinite())
+        throw Error(message("part '", part.name, "': the mass-spring simulation diverged"));
       change = std::max(change, (end[k] - start[k]).norm());
     }
     baked.warmupLoops = pass;
@@ -178,8 +182,9 @@ void refreshBakes(Scene& scene) {
       const bool stateful = scene.secondary.enabled && part.secondary.enabled &&
                             part.secondary.model == SecondaryModel::MassSpring;
       const double loop = stateful ? bakeLoop(scene, creature, static_cast<int>(i)) : 0.0;
-      part.baked = loop > 0.0 ? std::make_shared<const BakedMotion>(model.bake(creature, static_cast<int>(i), loop))
-                              : nullptr;
+      part.baked = loop > 0.0
+                       ? std::make_shared<const BakedMotion>(model.bake(creature, static_cast<int>(i), loop))
+                       : nullptr;
     }
   }
 }

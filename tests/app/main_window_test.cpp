@@ -1,11 +1,14 @@
 // The app through its real widgets: it starts on the demo, a mouse drag on a tentacle joint
 // draws a motion, time runs, the tentacle moves on screen, undo takes it back.
 
+#include <QCheckBox>
 #include <QDir>
+#include <QSlider>
 #include <QSurfaceFormat>
 #include <QUndoStack>
 #include <QtTest>
 
+#include "commands.h"
 #include "main_window.h"
 #include "viewport.h"
 
@@ -125,6 +128,52 @@ class MainWindowTest : public QObject {
     QTest::mouseClick(viewport, Qt::LeftButton, {}, viewport->jointScreenPosition(0, joint).toPoint());
     for (const auto& p : window.document()->scene().creatures[0].parts) QVERIFY(!p.motion.has_value());
     QCOMPARE(window.document()->undoStack()->count(), 0);
+  }
+
+  // The secondary-motion panel: the picked part's floppiness and the scene switch, live and undoable.
+  void secondaryPanelChangesTheSwayLive() {
+    app::MainWindow window;
+    window.show();
+    QVERIFY(QTest::qWaitForWindowExposed(&window));
+    QTest::qWait(200);
+    app::Document* document = window.document();
+    app::Viewport* viewport = window.viewport();
+    const anim::Creature& anemone = document->scene().creatures.at(0);
+    // Animate the body: a side-to-side stroke.
+    anim::Stroke stroke;
+    for (int k = 0; k <= 40; ++k) stroke.samples.push_back({k * 0.02, anim::Vec3(-20.0 + k, 52.0, 0.0)});
+    document->undoStack()->push(
+        new app::SetMotionCommand(document, 0, 0, anim::makeMotion(anemone.parts[0], 15, stroke, {}, 0.0)));
+    document->setTime(0.4);
+
+    const int part = anemone.findPart("tentacle_2");
+    const int tip = anemone.jointOffsets()[part] + 20;
+    auto sway = [&] {
+      const auto& pose = viewport->pose().creatures[0];
+      return (pose.positions[tip] - pose.partFrames[part] * anemone.parts[part].restJoints[20]).norm();
+    };
+    QVERIFY2(sway() > 0.5, "secondary motion is on by default: the tentacle sways");
+
+    // Pick the tentacle (a click on a joint), then make it stiff with the floppiness slider.
+    QTest::mouseClick(viewport, Qt::LeftButton, {}, viewport->jointScreenPosition(0, tip - 5).toPoint());
+    auto* floppiness = window.findChild<QSlider*>("inducedGain");
+    QVERIFY(floppiness);
+    QVERIFY(floppiness->isEnabled());
+    QCOMPARE(floppiness->value(), 100);
+    floppiness->setValue(0);
+    QVERIFY(sway() < 1e-9);
+    const QImage panel = window.grab().toImage();
+    saveArtifact(panel, "secondary_panel.png");
+    document->undoStack()->undo();
+    QVERIFY(sway() > 0.5);
+
+    // The scene switch turns it all off.
+    auto* sceneSwitch = window.findChild<QCheckBox*>("sceneSecondaryEnabled");
+    QVERIFY(sceneSwitch && sceneSwitch->isChecked());
+    sceneSwitch->setChecked(false);
+    QVERIFY(sway() < 1e-9);
+    document->undoStack()->undo();
+    QVERIFY(sway() > 0.5);
   }
 
   void aCorruptProjectIsRefusedAndTheSceneKept() {

@@ -166,6 +166,64 @@ TEST_F(Cli, RecordedStrokeBendsTheBodyAndCarriesTheTentacles) {
   }
 }
 
+TEST_F(Cli, DemoCoralHasThreeLevels) {
+  ASSERT_EQ(run("demo coral --branches 3 --polyps 2 -o " + path("c.polyp").string()).code, 0);
+  const Json info = Json::parse(run("info " + path("c.polyp").string() + " --json").out);
+  ASSERT_EQ(info["parts"].size(), 10u);
+  EXPECT_EQ(info["parts"][1]["name"], "branch_0");
+  EXPECT_EQ(info["parts"][1]["parent"], "body");
+  EXPECT_EQ(info["parts"][2]["name"], "polyp_0_0");
+  EXPECT_EQ(info["parts"][2]["parent"], "branch_0");
+}
+
+// polyp-cli set: the secondary-motion settings, reflected by pose.
+TEST_F(Cli, SetChangesWhatPoseReports) {
+  ASSERT_EQ(run("demo anemone -o " + path("a.polyp").string()).code, 0);
+  const std::string stroke = std::string(POLYP_TEST_DATA) + "/strokes/bend_body.json";
+  ASSERT_EQ(run("stroke " + path("a.polyp").string() + " --part body --effector 15 --input " + stroke +
+                " -o " + path("b.polyp").string())
+                .code,
+            0);
+  auto tip = [&](const std::string& file) {
+    const Json pose = Json::parse(run("pose " + path(file).string() + " --time 0.6 --json").out);
+    return part(pose, "tentacle_3")["joints"][20];
+  };
+  ASSERT_EQ(
+      run("set " + path("b.polyp").string() + " --scene secondary=off -o " + path("rigid.polyp").string())
+          .code,
+      0);
+  ASSERT_EQ(run("set " + path("b.polyp").string() + " --all induced_gain=0 own_gain=0 -o " +
+                path("stiff.polyp").string())
+                .code,
+            0);
+  ASSERT_EQ(run("set " + path("b.polyp").string() + " --part tentacle_3 induced_gain=3 -o " +
+                path("floppy.polyp").string())
+                .code,
+            0);
+  EXPECT_EQ(tip("stiff.polyp"), tip("rigid.polyp"));  // no gain, no sway
+  EXPECT_NE(tip("b.polyp"), tip("rigid.polyp"));
+  const auto d = [](const Json& a, const Json& b) {
+    const auto v = sub(a, b);
+    return std::sqrt(v[0] * v[0] + v[1] * v[1] + v[2] * v[2]);
+  };
+  EXPECT_GT(d(tip("floppy.polyp"), tip("rigid.polyp")), d(tip("b.polyp"), tip("rigid.polyp")));
+
+  write("out.polyp", "precious");
+  const std::string out = " -o " + path("out.polyp").string();
+  for (const auto& [args, message] : std::vector<std::pair<std::string, std::string>>{
+           {"--part tentacle_3 wobble=2", "unknown part setting 'wobble'"},
+           {"--part nobody induced_gain=2", "unknown part 'nobody'"},
+           {"--all induced_gain=-1", "induced_gain expects a finite number >= 0"},
+           {"--all model=jelly", "model expects velocity_skinning or mass_spring"},
+           {"--scene magnitude=x", "magnitude expects a finite number"},
+           {"induced_gain=1", "say exactly one of --part NAME, --all or --scene"}}) {
+    const Result r = run("set " + path("b.polyp").string() + " " + args + out);
+    EXPECT_NE(r.code, 0) << args;
+    EXPECT_NE(r.err.find(message), std::string::npos) << r.err;
+    EXPECT_EQ(slurp(path("out.polyp")), "precious");
+  }
+}
+
 TEST_F(Cli, BenchPrintsTheMedianFrameTime) {
   ASSERT_EQ(run("demo anemone -o " + path("a.polyp").string()).code, 0);
   const Result r = run("bench " + path("a.polyp").string() + " --frames 20");

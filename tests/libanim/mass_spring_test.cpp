@@ -20,7 +20,8 @@ Scene swingingAnemone(SecondaryModel model) {
   // A smooth side-to-side swing drawn as one closed loop (springs feel accelerations: a ping-pong
   // sweep at constant speed would crack them like a whip at every turn).
   for (int k = 0; k <= 100; ++k) {
-    s.samples.push_back({k * 0.016, Vec3(20.0 * std::sin(2 * M_PI * k / 100), 52.0, 3.0 * std::sin(4 * M_PI * k / 100))});
+    s.samples.push_back(
+        {k * 0.016, Vec3(20.0 * std::sin(2 * M_PI * k / 100), 52.0, 3.0 * std::sin(4 * M_PI * k / 100))});
   }
   c.parts[0].motion = makeMotion(c.parts[0], 15, s, {}, 0.0);
   for (std::size_t i = 1; i < c.parts.size(); ++i) c.parts[i].secondary.model = model;
@@ -46,7 +47,9 @@ TEST(MassSpring, BakedLoopIsPeriodicAndKeepsBoneLengths) {
   for (std::size_t i = 1; i < c.parts.size(); ++i) {
     for (int k = 1; k < c.parts[i].jointCount(); ++k) {
       const double rest = (c.parts[i].restJoints[k] - c.parts[i].restJoints[k - 1]).norm();
-      const double posed = (mid.creatures[0].positions[offsets[i] + k] - mid.creatures[0].positions[offsets[i] + k - 1]).norm();
+      const double posed =
+          (mid.creatures[0].positions[offsets[i] + k] - mid.creatures[0].positions[offsets[i] + k - 1])
+              .norm();
       EXPECT_NEAR(posed / rest, 1.0, 1e-9);
     }
   }
@@ -75,7 +78,7 @@ TEST(MassSpring, StaysStableOverAHundredLoops) {
     return largest;
   };
   const double early = largestTurn(10), late = largestTurn(100);
-  EXPECT_GT(late, 0.01);               // it sways
+  EXPECT_GT(late, 0.01);                 // it sways
   EXPECT_LT(late, 1.05 * early + 1e-9);  // and a hundred loops later it has not grown
   EXPECT_LT(late, M_PI / 2);
 }
@@ -97,15 +100,18 @@ TEST(MassSpring, ComparesWithVelocitySkinningOnTheSameMotion) {
       ++samples;
     }
     const int tip = offsets[1] + 20;
-    largestSway = std::max(largestSway, (a.creatures[0].positions[tip] -
-                                         a.creatures[0].partFrames[1] * c.parts[1].restJoints[20]).norm());
+    largestSway = std::max(
+        largestSway,
+        (a.creatures[0].positions[tip] - a.creatures[0].partFrames[1] * c.parts[1].restJoints[20]).norm());
   }
   const double mean = sum / samples;
   const double tentacle = c.parts[1].chainLength();
   RecordProperty("mean_joint_difference", std::to_string(mean));
   RecordProperty("mean_joint_difference_per_tentacle_length", std::to_string(mean / tentacle));
-  std::printf("mass-spring vs velocity skinning: mean joint distance %.3f (%.1f%% of a tentacle), "
-              "largest mass-spring tip sway %.3f\n", mean, 100.0 * mean / tentacle, largestSway);
+  std::printf(
+      "mass-spring vs velocity skinning: mean joint distance %.3f (%.1f%% of a tentacle), "
+      "largest mass-spring tip sway %.3f\n",
+      mean, 100.0 * mean / tentacle, largestSway);
   EXPECT_GT(largestSway, 0.05 * tentacle);  // the springs do swing the tentacles
   EXPECT_LT(mean, 0.5 * tentacle);          // and stay in the same family of motion
 }

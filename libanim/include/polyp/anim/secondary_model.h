@@ -14,7 +14,7 @@ namespace polyp::anim {
 
 /// Joint rotations of one part over one loop, sampled at equal steps; the loop wraps exactly.
 struct BakedMotion {
-  double loop = 0.0;            ///< seconds
+  double loop = 0.0;  ///< seconds
   int joints = 0;
   std::vector<Quat> rotations;  ///< frames × joints, each joint's turn from rest in the part frame
   int warmupLoops = 0;          ///< loops simulated before the recorded one
@@ -45,7 +45,7 @@ class MassSpringModel : public SecondaryMotionModel {
     double springDamping = 20.0;      ///< 1/s per carried particle: damping of neighbours' relative motion
     double substep = 0.002;           ///< s
     int maxWarmupLoops = 30;
-    double repeatTolerance = 1e-5;    ///< loop start states closer than this × part length: repeated
+    double repeatTolerance = 1e-5;  ///< loop start states closer than this × part length: repeated
   };
   MassSpringModel() = default;
   explicit MassSpringModel(Parameters p) : parameters_(p) {}
