@@ -2,6 +2,7 @@
 add_library(polyp_anim STATIC
   src/bend.cpp
   src/creature.cpp
+  src/cycles.cpp
   src/evaluate.cpp
   src/mass_spring.cpp
   src/part.cpp

@@ -84,13 +84,29 @@ int info(const Args& args) {
 }
 
 int stroke(const Args& args) {
-  args.allow({"part", "effector", "input", "at", "o"});
+  args.allow({"part", "effector", "input", "at", "clean-path", "cycles", "loop", "speed", "o"});
   const std::string input = onlyInput(args, "project file");
   const std::string partName = args.required("part");
   const auto effector = static_cast<int>(args.integer("effector", -1, -1000000, 1000000));
   if (!args.value("effector")) throw Error("missing option --effector");
   const std::string strokePath = args.required("input");
   const double at = args.number("at", 0.0);
+  anim::StrokeProcessing processing;
+  processing.cleanPath = args.flag("clean-path");
+  const std::string cycles = args.value("cycles").value_or("none");
+  if (cycles != "none" && cycles != "extract")
+    throw Error("--cycles expects extract or none, got \"" + cycles + "\"");
+  processing.cycles = cycles == "extract" ? anim::CycleMode::Extract : anim::CycleMode::None;
+  const std::string loop = args.value("loop").value_or("auto");
+  if (loop == "auto")
+    processing.loop = anim::LoopMode::Auto;
+  else if (loop == "closed")
+    processing.loop = anim::LoopMode::Closed;
+  else if (loop == "pingpong")
+    processing.loop = anim::LoopMode::PingPong;
+  else
+    throw Error("--loop expects auto, closed or pingpong, got \"" + loop + "\"");
+  processing.speed = args.number("speed", 1.0);
   const std::string out = args.required("o");
 
   anim::Scene scene = model::loadProject(input);
@@ -99,7 +115,8 @@ int stroke(const Args& args) {
     if (part < 0) continue;
     const model::StrokeFile file = model::loadStrokeFile(strokePath);
     anim::Stroke s = model::strokeInPartFrame(file, creature, part);
-    creature.parts[part].motion = anim::makeMotion(creature.parts[part], effector, std::move(s), {}, at);
+    creature.parts[part].motion =
+        anim::makeMotion(creature.parts[part], effector, std::move(s), processing, at);
     model::saveProject(scene, out);
     return 0;
   }

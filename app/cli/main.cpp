@@ -17,8 +17,12 @@ Commands:
       Build the three-level demo coral: body, N branches (default 6), M polyps per branch (4).
   info FILE.polyp [--json]
       Parts, the parent of each, joint and vertex counts, which parts have motion.
-  stroke FILE.polyp --part NAME --effector J --input STROKE.json [--at T] -o OUT.polyp
+  stroke FILE.polyp --part NAME --effector J --input STROKE.json [--at T] [--clean-path]
+         [--cycles extract|none] [--loop auto|closed|pingpong] [--speed X] -o OUT.polyp
       Apply a recorded stroke to a part as if drawn; its first sample plays at scene time T (s).
+      --clean-path drops the approach before the real motion (cut at a pause of 120 ms or more,
+      else at the first turn); --cycles extract averages several drawn repetitions into one
+      cycle (back-and-forth or loop, chosen by --loop auto); --speed 2 plays twice as fast.
   pose FILE.polyp --time T [--json]
       World positions of every joint at scene time T (seconds).
   set FILE.polyp (--part NAME | --all | --scene) KEY=VALUE... -o OUT.polyp
@@ -48,7 +52,7 @@ int main(int argc, char** argv) {
     using namespace polyp::cli;
     if (command == "demo") return demo(Args(argc, argv, 2, {}));
     if (command == "info") return info(Args(argc, argv, 2, {"json"}));
-    if (command == "stroke") return stroke(Args(argc, argv, 2, {}));
+    if (command == "stroke") return stroke(Args(argc, argv, 2, {"clean-path"}));
     if (command == "pose") return pose(Args(argc, argv, 2, {"json"}));
     if (command == "bench") return bench(Args(argc, argv, 2, {}));
     if (command == "set") return set(Args(argc, argv, 2, {"all", "scene"}));

@@ -3,6 +3,9 @@
 #include <algorithm>
 #include <cmath>
 
+#include "polyp/anim/cycles.h"
+#include "polyp/anim/message.h"
+
 namespace polyp::anim {
 
 namespace {
@@ -71,9 +74,23 @@ bool isClosedStroke(std::span<const Vec3> points, double closeFraction) {
 
 Trajectory makeTrajectory(const Stroke& stroke, const StrokeProcessing& processing) {
   validateStroke(stroke);
-  std::vector<Vec3> points =
-      resampleStroke(smoothStroke(stroke, std::max(0, processing.smoothing)), Trajectory::kStep);
+  if (!(processing.speed > 0.0 && processing.speed <= 100.0)) {
+    throw Error(message("speed ", processing.speed, " is out of range (0, 100]"));
+  }
+  const double step = Trajectory::kStep * processing.speed;
+  std::vector<Vec3> points = resampleStroke(smoothStroke(stroke, std::max(0, processing.smoothing)), step);
+  if (processing.cleanPath) {
+    points.erase(points.begin(), points.begin() + approachEnd(points, step));
+    if (points.size() < 2) throw Error("nothing is left of the stroke once its approach is removed");
+  }
   Trajectory trajectory;
+  if (processing.cycles == CycleMode::Extract) {
+    const bool loops =
+        processing.loop == LoopMode::Closed || (processing.loop == LoopMode::Auto && isLoopingStroke(points));
+    trajectory.points = loops ? extractClosedCycle(points) : extractPingPongCycle(points, step);
+    trajectory.closed = true;  // an extracted cycle comes back to its start by itself
+    return trajectory;
+  }
   trajectory.closed = processing.loop == LoopMode::Closed ||
                       (processing.loop == LoopMode::Auto && isClosedStroke(points, processing.closeFraction));
   if (!trajectory.closed) {

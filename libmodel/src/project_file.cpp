@@ -56,7 +56,10 @@ Json motionJson(const anim::Motion& m) {
           {"processing",
            {{"smoothing", m.processing.smoothing},
             {"loop", loopName(m.processing.loop)},
-            {"close_fraction", m.processing.closeFraction}}},
+            {"close_fraction", m.processing.closeFraction},
+            {"clean_path", m.processing.cleanPath},
+            {"cycles", m.processing.cycles == anim::CycleMode::Extract ? "extract" : "none"},
+            {"speed", m.processing.speed}}},
           {"stroke", {{"samples", samples}}}};
 }
 
@@ -125,7 +128,7 @@ anim::LoopMode readLoop(const Node& n) {
   n.fail(message("unknown loop mode \"", s, "\" (auto, closed or pingpong)"));
 }
 
-anim::Motion readMotion(const Node& n, const anim::Part& part) {
+anim::Motion readMotion(const Node& n, const anim::Part& part, long long version) {
   anim::Stroke stroke;
   const Node samples = n["stroke"]["samples"];
   for (std::size_t i = 0; i < samples.size(); ++i) {
@@ -137,6 +140,13 @@ anim::Motion readMotion(const Node& n, const anim::Part& part) {
   processing.smoothing = static_cast<int>(proc["smoothing"].integer(0, 1000));
   processing.loop = readLoop(proc["loop"]);
   processing.closeFraction = proc["close_fraction"].finite();
+  if (version >= 3) {
+    processing.cleanPath = proc["clean_path"].boolean();
+    const std::string& cycles = proc["cycles"].string();
+    if (cycles != "none" && cycles != "extract") proc["cycles"].fail("expected \"none\" or \"extract\"");
+    processing.cycles = cycles == "extract" ? anim::CycleMode::Extract : anim::CycleMode::None;
+    processing.speed = proc["speed"].finite();
+  }
   const Node effector = n["effector"];
   try {
     return anim::makeMotion(part, static_cast<int>(effector.integer(0, 1 << 20)), std::move(stroke),
@@ -185,7 +195,7 @@ anim::Part readPart(const Node& n, const anim::Creature& c, long long version) {
   const Node joints = n["joints"];
   for (std::size_t i = 0; i < joints.size(); ++i) p.restJoints.push_back(joints.item(i).vector<3>());
   if (p.restJoints.size() < 2) joints.fail("a chain needs at least 2 joints");
-  if (n.has("motion")) p.motion = readMotion(n["motion"], p);
+  if (n.has("motion")) p.motion = readMotion(n["motion"], p, version);
   if (version >= 2) p.secondary = readSecondary(n["secondary"]);
   return p;
 }

@@ -166,6 +166,38 @@ TEST_F(Cli, RecordedStrokeBendsTheBodyAndCarriesTheTentacles) {
   }
 }
 
+TEST_F(Cli, StrokeProcessingOptions) {
+  ASSERT_EQ(run("demo anemone -o " + path("a.polyp").string()).code, 0);
+  // Three back-and-forth swings of 0.8 s, drawn in the body's frame.
+  Json samples = Json::array();
+  for (int k = 0; k <= 150; ++k) {
+    const double t = k * 0.016, a = 0.4 * std::sin(2.0 * M_PI * t / 0.8);
+    samples.push_back({t * 1000.0, 56.0 * std::sin(a), 56.0 * std::cos(a), 0.0});
+  }
+  write("swing.json", Json{{"polyp_stroke", 1}, {"frame", "part"}, {"samples", samples}}.dump());
+  const std::string base = "stroke " + path("a.polyp").string() + " --part body --effector 15 --input " +
+                           path("swing.json").string();
+  ASSERT_EQ(run(base + " --cycles extract --clean-path --speed 2 -o " + path("b.polyp").string()).code, 0);
+  ASSERT_EQ(run(base + " --loop pingpong -o " + path("c.polyp").string()).code, 0);
+  // Extracted and played twice as fast, one cycle lasts 0.4 s: the pose repeats after 0.4 s.
+  const auto body = [&](const std::string& file, double t) {
+    return part(
+        Json::parse(run("pose " + path(file).string() + " --time " + std::to_string(t) + " --json").out),
+        "body")["joints"][20];
+  };
+  EXPECT_LT(std::sqrt(std::pow(sub(body("b.polyp", 0.1), body("b.polyp", 0.5))[0], 2)), 0.5);
+  EXPECT_GT(std::sqrt(std::pow(sub(body("b.polyp", 0.1), body("b.polyp", 0.3))[0], 2)), 3.0);
+  for (const auto& [args, message] : std::vector<std::pair<std::string, std::string>>{
+           {" --cycles some", "--cycles expects extract or none"},
+           {" --loop spiral", "--loop expects auto, closed or pingpong"},
+           {" --speed 0", "speed 0 is out of range (0, 100]"}}) {
+    const Result r = run(base + args + " -o " + path("d.polyp").string());
+    EXPECT_NE(r.code, 0) << args;
+    EXPECT_NE(r.err.find(message), std::string::npos) << r.err;
+    EXPECT_FALSE(fs::exists(path("d.polyp")));
+  }
+}
+
 TEST_F(Cli, DemoCoralHasThreeLevels) {
   ASSERT_EQ(run("demo coral --branches 3 --polyps 2 -o " + path("c.polyp").string()).code, 0);
   const Json info = Json::parse(run("info " + path("c.polyp").string() + " --json").out);

@@ -65,8 +65,8 @@ TEST(ProjectFile, RefusesForeignTruncatedAndCorruptFiles) {
   EXPECT_NE(parseError("").find("not valid JSON"), std::string::npos);
 
   std::string newer = good;
-  newer.replace(newer.find("\"version\": 2"), 12, "\"version\": 9");
-  EXPECT_EQ(parseError(newer), "version 9 was written by a newer Polyp; this one reads up to 2");
+  newer.replace(newer.find("\"version\": 3"), 12, "\"version\": 9");
+  EXPECT_EQ(parseError(newer), "version 9 was written by a newer Polyp; this one reads up to 3");
 
   std::string badEffector = good;
   badEffector.replace(badEffector.find("\"effector\": 14"), 14, "\"effector\": 99");
@@ -150,4 +150,40 @@ TEST(ProjectFile, Version1FixtureLoadsAndPosesAsItDid) {
     }
   }
   EXPECT_EQ(j, pose.positions.size());
+}
+
+TEST(ProjectFile, Version2FixtureKeepsItsSecondarySettings) {
+  const anim::Scene scene =
+      model::loadProject(std::string(POLYP_TEST_DATA) + "/../tests/fixtures/v2_anemone.polyp");
+  const auto& parts = scene.creatures.at(0).parts;
+  EXPECT_EQ(parts[1].secondary.inducedGain, 2.5);
+  EXPECT_EQ(parts[1].secondary.blendLow, 0.2);
+  EXPECT_EQ(parts[2].secondary, anim::SecondarySettings{});
+  ASSERT_TRUE(parts[2].motion.has_value());
+  EXPECT_EQ(parts[2].motion->processing,
+            anim::StrokeProcessing{});  // version 2 predates clean path, cycles, speed
+  const auto expected = nlohmann::json::parse(
+      model::readFile(std::string(POLYP_TEST_DATA) + "/../tests/fixtures/v2_anemone.pose_t0.5.json"));
+  // The motion it played when it was saved, secondary motion included.
+  const anim::ScenePose pose = anim::evaluate(scene, 0.5);
+  std::size_t j = 0;
+  for (const auto& part : expected["parts"]) {
+    for (const auto& p : part["joints"]) {
+      EXPECT_LT((pose.creatures[0].positions[j] - anim::Vec3(p[0], p[1], p[2])).norm(), 1e-9) << j;
+      ++j;
+    }
+  }
+  EXPECT_EQ(j, pose.creatures[0].positions.size());
+}
+
+TEST(ProjectFile, StrokeProcessingRoundTrips) {
+  anim::Scene scene = animatedScene();
+  anim::Part& t = scene.creatures[0].parts[2];
+  anim::StrokeProcessing p = t.motion->processing;
+  p.cleanPath = true;
+  p.speed = 1.5;
+  t.motion = anim::makeMotion(t, 14, t.motion->stroke, p, 0.75);
+  const anim::Scene loaded = model::parseProject(model::serializeProject(scene));
+  EXPECT_EQ(loaded.creatures[0].parts[2].motion->processing, p);
+  EXPECT_EQ(loaded.creatures[0].parts[2].motion->trajectory.points, t.motion->trajectory.points);
 }

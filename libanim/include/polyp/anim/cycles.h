@@ -30,11 +30,11 @@ std::vector<Vec3> extractPingPongCycle(std::span<const Vec3> points, double step
 int repetitionPeriod(std::span<const Vec3> points);
 
 /// One cycle from several repetitions of a closed loop: cut at the period, median of the
-/// periods phase by phase. Throws Error when the stroke does not repeat.
+/// periods phase by phase. A stroke that does not repeat is one loop, kept as drawn.
 std::vector<Vec3> extractClosedCycle(std::span<const Vec3> points);
 
 /// Whether a repeated stroke goes round a loop (true) rather than back and forth on one path:
-/// its forward and backward halves differ by more than a quarter of the swing's size.
+/// its forward and backward halves differ by more than 15% of the stroke's size.
 bool isLoopingStroke(std::span<const Vec3> points);
 
 /// How the approach before the real motion is found (report §3.2.2, "clean path"): the pointer

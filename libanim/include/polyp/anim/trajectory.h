@@ -16,10 +16,19 @@ enum class LoopMode {
   PingPong,  ///< play forward, then mirrored backward (report §3.2.1)
 };
 
+/// Whether several drawn repetitions are turned into one averaged cycle (report §3.2.2).
+enum class CycleMode {
+  None,     ///< the stroke is one cycle (closed or mirrored)
+  Extract,  ///< average its repetitions: back-and-forth curves, or loops for closed strokes
+};
+
 /// The processing choices stored with every motion, so a trajectory can always be re-derived.
 struct StrokeProcessing {
-  int smoothing = 1;  ///< moving-average half-width, in samples, on positions and times
-  LoopMode loop = LoopMode::Auto;
+  int smoothing = 1;               ///< moving-average half-width, in samples, on positions and times
+  LoopMode loop = LoopMode::Auto;  ///< with Extract, chooses back-and-forth or loop averaging
+  bool cleanPath = false;          ///< drop the approach before the real motion (cycles.h)
+  CycleMode cycles = CycleMode::None;
+  double speed = 1.0;  ///< retiming: 2 plays twice as fast as drawn
   /// Auto loop: closed when |end - start| < closeFraction * (largest distance from the start).
   double closeFraction = 0.15;
   bool operator==(const StrokeProcessing&) const = default;
@@ -47,7 +56,8 @@ std::vector<Vec3> resampleStroke(const Stroke& stroke, double step);
 /// Whether an Auto loop would close this resampled stroke (its end returns near its start).
 bool isClosedStroke(std::span<const Vec3> points, double closeFraction);
 
-/// The whole pipeline: validate, smooth, resample at kStep, close or mirror. Throws Error.
+/// The whole pipeline: validate, smooth, resample (every kStep × speed of drawing time, played
+/// every kStep), drop the approach, extract a cycle or close/mirror the stroke. Throws Error.
 Trajectory makeTrajectory(const Stroke& stroke, const StrokeProcessing& processing);
 
 }  // namespace polyp::anim
