@@ -2,7 +2,7 @@
 
 #include <algorithm>
 
-#include "polyp/anim/secondary_model.h"
+#include "polyp/anim/sync.h"
 
 namespace polyp::app {
 
@@ -37,7 +37,7 @@ void Document::setSceneSecondary(const anim::SceneSecondary& settings) {
 
 void Document::refreshBakes() {
   try {
-    anim::refreshBakes(scene_);
+    anim::refreshDerived(scene_);
   } catch (const anim::Error&) {
     // A failed bake leaves that part on the analytic model (its bake is dropped); nothing is lost.
     for (auto& c : scene_.creatures) {
@@ -62,7 +62,7 @@ double Document::timelineLength() const {
   double longest = 2.0;
   for (const auto& c : scene_.creatures) {
     for (const auto& p : c.parts) {
-      if (p.motion) longest = std::max(longest, p.motion->startTime + p.motion->trajectory.period());
+      if (p.motion) longest = std::max(longest, p.motion->startTime + p.motion->played().period());
     }
   }
   return longest;

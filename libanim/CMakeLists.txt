@@ -9,6 +9,7 @@ add_library(polyp_anim STATIC
   src/secondary.cpp
   src/skin.cpp
   src/stroke.cpp
+  src/sync.cpp
   src/trajectory.cpp
 )
 add_library(polyp::anim ALIAS polyp_anim)

@@ -12,5 +12,6 @@ int stroke(const Args& args);
 int pose(const Args& args);
 int bench(const Args& args);
 int set(const Args& args);
+int sync(const Args& args);
 
 }  // namespace polyp::cli

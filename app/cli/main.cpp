@@ -31,6 +31,9 @@ Commands:
       blend_low=S, blend_high=S (attachment speeds, part lengths per second, between which the
       induced motion takes over from the drawn one). Scene keys (--scene): secondary=on|off,
       magnitude=X (scales every part's gains).
+  sync FILE.polyp --part NAME [--off] -o OUT.polyp
+      Synchronize a part's motion to its parent's: its turns are time-warped onto the parent's
+      turns, whatever number of back-and-forths each has (--off plays it as drawn again).
   bench FILE.polyp [--frames N]
       Median milliseconds per frame of evaluate + skin over N frames (default 200).
 
@@ -56,6 +59,7 @@ int main(int argc, char** argv) {
     if (command == "pose") return pose(Args(argc, argv, 2, {"json"}));
     if (command == "bench") return bench(Args(argc, argv, 2, {}));
     if (command == "set") return set(Args(argc, argv, 2, {"all", "scene"}));
+    if (command == "sync") return sync(Args(argc, argv, 2, {"off"}));
     std::cerr << "polyp-cli: unknown command '" << command << "' (see polyp-cli --help)\n";
     return 2;
   } catch (const std::exception& e) {

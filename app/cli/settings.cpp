@@ -5,6 +5,7 @@
 
 #include "commands.h"
 #include "polyp/anim/message.h"
+#include "polyp/anim/sync.h"
 #include "polyp/model/project_file.h"
 
 namespace polyp::cli {
@@ -95,6 +96,35 @@ int set(const Args& args) {
   }
   model::saveProject(scene, out);
   return 0;
+}
+
+}  // namespace polyp::cli
+
+namespace polyp::cli {
+
+int sync(const Args& args) {
+  args.allow({"part", "off", "o"});
+  if (args.positional().size() != 1) throw Error("expected one project file");
+  const std::string name = args.required("part");
+  const std::string out = args.required("o");
+  anim::Scene scene = model::loadProject(args.positional()[0]);
+  for (auto& creature : scene.creatures) {
+    const int i = creature.findPart(name);
+    if (i < 0) continue;
+    anim::Part& part = creature.parts[static_cast<std::size_t>(i)];
+    if (!part.motion) throw Error(message("part '", name, "' has no motion to synchronize"));
+    part.motion->syncToParent = !args.flag("off");
+    if (part.motion->syncToParent) {
+      if (part.parent < 0 || !creature.parts[static_cast<std::size_t>(part.parent)].motion) {
+        throw Error(message("part '", name, "' has no animated parent to synchronize with"));
+      }
+      anim::refreshDerived(scene);  // parents first, so the parent's own sync is in place
+      (void)anim::syncToParent(*part.motion, *creature.parts[static_cast<std::size_t>(part.parent)].motion);
+    }
+    model::saveProject(scene, out);
+    return 0;
+  }
+  throw Error(message("unknown part '", name, "'"));
 }
 
 }  // namespace polyp::cli

@@ -53,7 +53,9 @@ MedianCurve medianCurve(std::span<const Vec3> points, const std::vector<std::pai
   return m;
 }
 
-Vec3 shapeAt(const std::vector<Vec3>& shape, double u) { return at(shape, u * (shape.size() - 1)); }
+Vec3 shapeAt(const std::vector<Vec3>& shape, double u) {
+  return at(shape, u * (shape.size() - 1));
+}
 
 /// A cycle smoothed by a centred moving average that wraps around (drawn cycles are smooth;
 /// what is left of the pointer noise after the median is not).
@@ -82,14 +84,11 @@ std::vector<double> robustSwing(std::span<const Vec3> points) {
   return out;
 }
 
-/// Forward and backward median curves of a back-and-forth stroke, the first being the direction
-/// of its first whole curve. Throws Error when it does not turn often enough.
-std::pair<MedianCurve, MedianCurve> forwardAndBack(std::span<const Vec3> points) {
+}  // namespace
+
+std::vector<double> refinedTurns(std::span<const Vec3> points) {
   const std::vector<double> robust = robustSwing(points);
   const std::vector<int> turns = turningPoints(robust);
-  if (turns.empty()) {
-    throw Error("cannot extract a cycle: the stroke never turns back; draw it back and forth");
-  }
   // Each turn to a fraction of a sample: the vertex of the parabola through the swing angles
   // around it (so curves of few samples still match point for point).
   std::vector<double> raw(robust.size());  // the robust angles, smoothed again so peaks are round
@@ -102,17 +101,32 @@ std::pair<MedianCurve, MedianCurve> forwardAndBack(std::span<const Vec3> points)
   for (std::size_t j = 0; j < turns.size(); ++j) {
     // The running median flattens peaks: find the raw extreme near the turn first.
     int i = turns[j];
-    const double neighbour = j + 1 < turns.size() ? raw[turns[j + 1]] : (j > 0 ? raw[turns[j - 1]] : raw.front());
+    const double neighbour =
+        j + 1 < turns.size() ? raw[turns[j + 1]] : (j > 0 ? raw[turns[j - 1]] : raw.front());
     const bool maximum = neighbour < raw[i];
-    for (int k = std::max(1, turns[j] - 3); k <= std::min(static_cast<int>(raw.size()) - 2, turns[j] + 3); ++k) {
+    for (int k = std::max(1, turns[j] - 3); k <= std::min(static_cast<int>(raw.size()) - 2, turns[j] + 3);
+         ++k) {
       if (maximum ? raw[k] > raw[i] : raw[k] < raw[i]) i = k;
     }
     double shift = 0.0;
     if (i > 0 && i + 1 < static_cast<int>(raw.size())) {
       const double curvature = raw[i - 1] - 2.0 * raw[i] + raw[i + 1];
-      if (std::abs(curvature) > 1e-12) shift = std::clamp(0.5 * (raw[i - 1] - raw[i + 1]) / curvature, -0.5, 0.5);
+      if (std::abs(curvature) > 1e-12)
+        shift = std::clamp(0.5 * (raw[i - 1] - raw[i + 1]) / curvature, -0.5, 0.5);
     }
     at.push_back(i + shift);
+  }
+  return at;
+}
+
+namespace {
+
+/// Forward and backward median curves of a back-and-forth stroke, the first being the direction
+/// of its first whole curve. Throws Error when it does not turn often enough.
+std::pair<MedianCurve, MedianCurve> forwardAndBack(std::span<const Vec3> points) {
+  const std::vector<double> at = refinedTurns(points);
+  if (at.empty()) {
+    throw Error("cannot extract a cycle: the stroke never turns back; draw it back and forth");
   }
   std::vector<std::pair<double, double>> first, second;
   if (at.size() == 1) {
@@ -303,7 +317,8 @@ int approachEnd(std::span<const Vec3> points, double step) {
     if (run >= still) {
       const int pauseStart = i - run + 1;
       int end = i;
-      while (end + 1 < n - 1 && speeds[static_cast<std::size_t>(end + 1)] < kPauseSpeedFraction * typical) ++end;
+      while (end + 1 < n - 1 && speeds[static_cast<std::size_t>(end + 1)] < kPauseSpeedFraction * typical)
+        ++end;
       // A pause that begins before (or right at) the first turn marks the start: the motion
       // starts from its last still sample.
       if (reversal < 0 || pauseStart <= reversal + still) return end + 1;

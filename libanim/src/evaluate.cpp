@@ -30,7 +30,7 @@ RigidTransform rootFrame(const Creature& creature, std::size_t i, const std::vec
 void bendPart(const Part& part, double t, std::span<Vec3> positions, std::span<Quat> rotations) {
   if (part.motion) {
     const Motion& m = *part.motion;
-    bendChain(part.restJoints, m.effector, m.trajectory.sample(m.cycleTime(t)), positions, rotations);
+    bendChain(part.restJoints, m.effector, m.target(t), positions, rotations);
   } else {
     std::copy(part.restJoints.begin(), part.restJoints.end(), positions.begin());
     std::fill(rotations.begin(), rotations.end(), Quat::Identity());
@@ -105,7 +105,7 @@ void velocityPass(const Creature& creature, double t, const std::vector<int>& of
     out.partFrames[i] = root;
     if (part.motion) {
       const Motion& m = *part.motion;
-      bends[i] = bendAngle(part.restJoints, m.effector, m.trajectory.sample(m.cycleTime(t)));
+      bends[i] = bendAngle(part.restJoints, m.effector, m.target(t));
     }
     if (carries[i]) {
       positions.resize(count);

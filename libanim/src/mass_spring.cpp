@@ -23,7 +23,7 @@ RigidTransform rootAt(const Creature& creature, int i, double t, std::vector<Vec
   joints.resize(parent.restJoints.size());
   turns.resize(parent.restJoints.size());
   const Motion& m = *parent.motion;
-  bendChain(parent.restJoints, m.effector, m.trajectory.sample(m.cycleTime(t)), joints, turns);
+  bendChain(parent.restJoints, m.effector, m.target(t), joints, turns);
   return parentRoot * RigidTransform{turns[j], joints[j]} * part.attachment.offset;
 }
 
@@ -36,7 +36,7 @@ void shapeAt(const Part& part, double t, std::vector<Vec3>& joints, std::vector<
     return;
   }
   const Motion& m = *part.motion;
-  bendChain(part.restJoints, m.effector, m.trajectory.sample(m.cycleTime(t)), joints, turns);
+  bendChain(part.restJoints, m.effector, m.target(t), joints, turns);
 }
 
 }  // namespace
@@ -169,7 +169,7 @@ double bakeLoop(const Scene& scene, const Creature& creature, int part) {
   double loop = 0.0;
   for (int i = part; i >= 0; i = creature.parts[static_cast<std::size_t>(i)].parent) {
     const auto& m = creature.parts[static_cast<std::size_t>(i)].motion;
-    if (m) loop = std::max(loop, m->trajectory.period());
+    if (m) loop = std::max(loop, m->played().period());
   }
   return loop;
 }

@@ -7,9 +7,9 @@
 namespace polyp::anim {
 
 double Motion::cycleTime(double t) const {
-  const double period = trajectory.period();
+  const double period = played().period();
   if (period <= 0.0) return 0.0;
-  double r = std::fmod(t - startTime, period);
+  double r = std::fmod(t - (synced ? syncedStart : startTime), period);
   if (r < 0.0) r += period;
   return r >= period ? 0.0 : r;
 }

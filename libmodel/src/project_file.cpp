@@ -5,7 +5,7 @@
 
 #include "base64.h"
 #include "json_read.h"
-#include "polyp/anim/secondary_model.h"
+#include "polyp/anim/sync.h"
 #include "polyp/model/atomic_file.h"
 
 namespace polyp::model {
@@ -60,6 +60,7 @@ Json motionJson(const anim::Motion& m) {
             {"clean_path", m.processing.cleanPath},
             {"cycles", m.processing.cycles == anim::CycleMode::Extract ? "extract" : "none"},
             {"speed", m.processing.speed}}},
+          {"sync_to_parent", m.syncToParent},
           {"stroke", {{"samples", samples}}}};
 }
 
@@ -149,8 +150,10 @@ anim::Motion readMotion(const Node& n, const anim::Part& part, long long version
   }
   const Node effector = n["effector"];
   try {
-    return anim::makeMotion(part, static_cast<int>(effector.integer(0, 1 << 20)), std::move(stroke),
-                            processing, n["start_time"].finite());
+    anim::Motion motion = anim::makeMotion(part, static_cast<int>(effector.integer(0, 1 << 20)),
+                                           std::move(stroke), processing, n["start_time"].finite());
+    if (version >= 3) motion.syncToParent = n["sync_to_parent"].boolean();
+    return motion;
   } catch (const Error& e) {
     n.fail(e.what());
   }
@@ -271,7 +274,7 @@ anim::Scene parseProject(std::string_view bytes) {
   for (std::size_t i = 0; i < creatures.size(); ++i)
     scene.creatures.push_back(readCreature(creatures.item(i), version));
   try {
-    anim::refreshBakes(scene);  // derived, never stored: stateful secondary motion is re-simulated
+    anim::refreshDerived(scene);  // derived, never stored: syncs and stateful secondary motion
   } catch (const Error& e) {
     throw Error(message("scene: ", e.what()));
   }

@@ -198,6 +198,55 @@ TEST_F(Cli, StrokeProcessingOptions) {
   }
 }
 
+TEST_F(Cli, SyncWarpsAPartOntoItsParent) {
+  ASSERT_EQ(run("demo anemone -o " + path("a.polyp").string()).code, 0);
+  auto swing = [&](const std::string& name, int turns, double seconds, double radius) {
+    Json samples = Json::array();
+    for (int k = 0; k * 0.016 <= seconds; ++k) {
+      const double a = 0.4 * std::sin(M_PI * turns * k * 0.016 / seconds + 0.3);
+      samples.push_back({k * 16.0, radius * std::sin(a), radius * std::cos(a), 0.0});
+    }
+    write(name, Json{{"polyp_stroke", 1}, {"frame", "part"}, {"samples", samples}}.dump());
+  };
+  swing("body.json", 4, 1.5, 56.0);
+  swing("tentacle.json", 3, 0.8, 22.0);
+  ASSERT_EQ(run("stroke " + path("a.polyp").string() + " --part body --effector 15 --input " +
+                path("body.json").string() + " -o " + path("b.polyp").string())
+                .code,
+            0);
+  ASSERT_EQ(run("stroke " + path("b.polyp").string() + " --part tentacle_0 --effector 15 --input " +
+                path("tentacle.json").string() + " --at 0.3 -o " + path("c.polyp").string())
+                .code,
+            0);
+  // Own motion only: with secondary motion the body's fast swing would hand the tentacle over to
+  // its induced sway, whatever its timing.
+  ASSERT_EQ(
+      run("set " + path("c.polyp").string() + " --scene secondary=off -o " + path("c.polyp").string()).code,
+      0);
+  const Result synced =
+      run("sync " + path("c.polyp").string() + " --part tentacle_0 -o " + path("d.polyp").string());
+  ASSERT_EQ(synced.code, 0) << synced.err;
+  const auto tip = [&](const std::string& file, double t) {
+    return part(
+        Json::parse(run("pose " + path(file).string() + " --time " + std::to_string(t) + " --json").out),
+        "tentacle_0")["joints"][20];
+  };
+  EXPECT_NE(tip("c.polyp", 1.0), tip("d.polyp", 1.0));  // the timing changed
+  const Result back =
+      run("sync " + path("d.polyp").string() + " --part tentacle_0 --off -o " + path("e.polyp").string());
+  ASSERT_EQ(back.code, 0) << back.err;
+  EXPECT_EQ(tip("c.polyp", 1.0), tip("e.polyp", 1.0));  // and back as drawn
+  const Result orphan =
+      run("sync " + path("c.polyp").string() + " --part body -o " + path("f.polyp").string());
+  EXPECT_NE(orphan.code, 0);
+  EXPECT_NE(orphan.err.find("part 'body' has no animated parent to synchronize with"), std::string::npos)
+      << orphan.err;
+  const Result still =
+      run("sync " + path("c.polyp").string() + " --part tentacle_1 -o " + path("f.polyp").string());
+  EXPECT_NE(still.err.find("part 'tentacle_1' has no motion to synchronize"), std::string::npos) << still.err;
+  EXPECT_FALSE(fs::exists(path("f.polyp")));
+}
+
 TEST_F(Cli, DemoCoralHasThreeLevels) {
   ASSERT_EQ(run("demo coral --branches 3 --polyps 2 -o " + path("c.polyp").string()).code, 0);
   const Json info = Json::parse(run("info " + path("c.polyp").string() + " --json").out);

@@ -18,7 +18,9 @@ namespace {
 
 constexpr double kRadius = 20.0;  // target distance from the root
 constexpr double kSwing = 0.5;    // swing half-angle (rad)
-double amplitude() { return 2.0 * kRadius * std::sin(kSwing); }
+double amplitude() {
+  return 2.0 * kRadius * std::sin(kSwing);
+}
 double phaseAt(double u);
 
 /// Ground truth, by phase φ ∈ [0, 2π): a back-and-forth swing (same path both ways) or a loop.
@@ -26,8 +28,12 @@ Vec3 swing(double phi) {
   const double a = kSwing * std::sin(phi);
   return kRadius * Vec3(std::sin(a), std::cos(a), 0.15 * std::sin(a) * std::sin(a));
 }
-Vec3 circle(double phi) { return Vec3(6.0 * std::cos(phi), kRadius, 6.0 * std::sin(phi)); }
-Vec3 figureEight(double phi) { return Vec3(6.0 * std::sin(phi), kRadius, 4.0 * std::sin(2.0 * phi)); }
+Vec3 circle(double phi) {
+  return Vec3(6.0 * std::cos(phi), kRadius, 6.0 * std::sin(phi));
+}
+Vec3 figureEight(double phi) {
+  return Vec3(6.0 * std::sin(phi), kRadius, 4.0 * std::sin(2.0 * phi));
+}
 
 /// `k` repetitions of a cycle of period `period`, drawn like a person would: tempo easing ±20%
 /// within each repetition, durations ±2%, positional noise (σ = 4% of the amplitude per axis, up to
@@ -54,7 +60,9 @@ Stroke drawn(Vec3 (*truth)(double), int k, double period, unsigned seed, double 
 
 /// Phase of the known cycle at fraction u of a repetition, tempo easing included (the drawn
 /// cycle's own timing, which extraction keeps).
-double phaseAt(double u) { return 2.0 * M_PI * (u + 0.2 / (2.0 * M_PI) * std::sin(2.0 * M_PI * u)); }
+double phaseAt(double u) {
+  return 2.0 * M_PI * (u + 0.2 / (2.0 * M_PI) * std::sin(2.0 * M_PI * u));
+}
 
 /// Mean distance between a cycle and the known one, at the best time alignment.
 double meanError(const std::vector<Vec3>& cycle, Vec3 (*truth)(double)) {
@@ -105,7 +113,8 @@ TEST(Cycles, LoopRepetitionsGiveOneCleanLoop) {
 
 TEST(Cycles, BackAndForthIsNotTakenForALoop) {
   for (int k = 2; k <= 6; ++k) {
-    EXPECT_FALSE(isLoopingStroke(resampleStroke(drawn(swing, k, 1.0, 300 + k, amplitude()), Trajectory::kStep)));
+    EXPECT_FALSE(
+        isLoopingStroke(resampleStroke(drawn(swing, k, 1.0, 300 + k, amplitude()), Trajectory::kStep)));
   }
 }
 
@@ -129,14 +138,16 @@ TEST(CleanPath, ApproachIsDroppedWithinTwoSamples) {
     std::vector<Vec3> points;
     // Approach: from off to the side toward where the motion starts (the rest pose, φ = 0) …
     const double from = c.sameDirection ? -0.7 : 0.7;
-    for (int i = 0; i < 25; ++i) points.push_back(kRadius * Vec3(std::sin(from * (1.0 - i / 25.0)), 1.0, 0.0));
+    for (int i = 0; i < 25; ++i)
+      points.push_back(kRadius * Vec3(std::sin(from * (1.0 - i / 25.0)), 1.0, 0.0));
     const int pauseSamples = c.pause ? 15 : 0;  // 240 ms still
     for (int i = 0; i < pauseSamples; ++i) points.push_back(points.back());
     const int start = static_cast<int>(points.size());
     // … then two back-and-forth swings that start going +x.
     for (int i = 0; i <= 120; ++i) points.push_back(swing(2.0 * M_PI * 2.0 * i / 120.0));
     const int found = approachEnd(points, Trajectory::kStep);
-    EXPECT_LE(std::abs(found - start), 2) << "same direction " << c.sameDirection << ", pause " << c.pause << ": found " << found << ", start " << start;
+    EXPECT_LE(std::abs(found - start), 2) << "same direction " << c.sameDirection << ", pause " << c.pause
+                                          << ": found " << found << ", start " << start;
   }
 }
 
@@ -151,7 +162,8 @@ TEST(RecordedStrokes, EveryOptionGivesAFinitePeriodicTrajectory) {
     for (const auto& recorded : log["strokes"]) {
       Stroke s;
       const double t0 = recorded["samples"][0][0];
-      for (const auto& x : recorded["samples"]) s.samples.push_back({(x[0].get<double>() - t0) * 1e-3, Vec3(x[1], x[2], x[3])});
+      for (const auto& x : recorded["samples"])
+        s.samples.push_back({(x[0].get<double>() - t0) * 1e-3, Vec3(x[1], x[2], x[3])});
       ++strokes;
       for (bool clean : {false, true}) {
         for (CycleMode cycles : {CycleMode::None, CycleMode::Extract}) {
@@ -166,12 +178,14 @@ TEST(RecordedStrokes, EveryOptionGivesAFinitePeriodicTrajectory) {
               } catch (const Error& e) {
                 // Only a stroke that never turns back may refuse extraction, with its message.
                 EXPECT_EQ(cycles, CycleMode::Extract) << what << ": " << e.what();
-                EXPECT_NE(std::string(e.what()).find("never turns back"), std::string::npos) << what << ": " << e.what();
+                EXPECT_NE(std::string(e.what()).find("never turns back"), std::string::npos)
+                    << what << ": " << e.what();
                 continue;
               }
               ASSERT_GE(t.points.size(), 2u) << what;
               for (const auto& q : t.points) ASSERT_TRUE(q.allFinite()) << what;
-              for (double x : {0.013, 0.5, 1.7}) EXPECT_LT((t.sample(x) - t.sample(x + t.period())).norm(), 1e-9);
+              for (double x : {0.013, 0.5, 1.7})
+                EXPECT_LT((t.sample(x) - t.sample(x + t.period())).norm(), 1e-9);
             }
           }
         }

@@ -18,6 +18,10 @@ std::vector<double> swingAngles(std::span<const Vec3> points);
 /// `hysteresis` × the whole angle range. The first and last samples are not included.
 std::vector<int> turningPoints(std::span<const double> angles, double hysteresis = 0.2);
 
+/// The turning points to a fraction of a sample: a running median ignores stray samples, then
+/// the vertex of a parabola through the smoothed swing around each turn.
+std::vector<double> refinedTurns(std::span<const Vec3> points);
+
 /// One cycle from a stroke of several back-and-forth repetitions, sampled every `step`:
 /// the stroke is split at its turning points into forward and backward curves, each curve is
 /// matched point by point at equal fractions of its duration, and positions and durations are

@@ -26,11 +26,19 @@ struct Motion {
   int effector = 1;  ///< joint number, root = 0
   Stroke stroke;     ///< as drawn, part rest frame; never modified
   StrokeProcessing processing;
-  double startTime = 0.0;  ///< scene time (s) at which the trajectory's first point plays
-  Trajectory trajectory;   ///< derived from stroke + processing by makeTrajectory
+  double startTime = 0.0;     ///< scene time (s) at which the trajectory's first point plays
+  Trajectory trajectory;      ///< derived from stroke + processing by makeTrajectory
+  bool syncToParent = false;  ///< play time-warped onto the parent's turns (sync.h)
+  /// Derived by refreshDerived when syncToParent: the warped cycle and the scene time it starts.
+  std::shared_ptr<const Trajectory> synced;
+  double syncedStart = 0.0;
 
-  /// Cycle time at scene time t, in [0, period).
+  /// The cycle that plays: the synchronized one when there is one, else the drawn one.
+  const Trajectory& played() const { return synced ? *synced : trajectory; }
+  /// Cycle time at scene time t, in [0, period of the played cycle).
   double cycleTime(double t) const;
+  /// The target at scene time t.
+  Vec3 target(double t) const { return played().sample(cycleTime(t)); }
 };
 
 struct BakedMotion;

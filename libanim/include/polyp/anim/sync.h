@@ -1,0 +1,33 @@
+#pragma once
+/// Synchronizing a detail to its parent (report §3.3.3, generalized chunk-wise as its §5 asks):
+/// the detail's cycle is time-warped, piece by piece, so that each of its turns lands on a turn
+/// of its parent. The path is unchanged; only its timing is, monotonically.
+
+#include <vector>
+
+#include "polyp/anim/scene.h"
+
+namespace polyp::anim {
+
+struct SyncedCycle {
+  Trajectory trajectory;   ///< the warped cycle (closed), sampled every kStep
+  double startTime = 0.0;  ///< scene time of its first point (a turn, on a parent turn)
+  std::vector<double> warp;  ///< per sample, the drawn cycle's time it shows (increasing)
+};
+
+/// Turn times of a motion's played cycle, in [0, period) of its cycle time, ascending.
+std::vector<double> cycleTurnTimes(const Trajectory& trajectory);
+
+/// The child's cycle warped onto the parent's turns. With m child turns and q parent turns per
+/// cycle, the warped cycle spans lcm(m, q) turns — lcm/m child cycles over lcm/q parent cycles —
+/// so every child turn meets a parent turn, cycle after cycle, instead of drifting. The first
+/// child turn goes to the parent turn nearest to it in time. Throws Error when either motion has
+/// no turn, or when the turn counts would need a cycle of more than 64 turns.
+SyncedCycle syncToParent(const Motion& child, const Motion& parent);
+
+/// Re-derives what is derived from the scene: synchronized cycles (parents first), then the
+/// bakes of stateful secondary-motion models. Call after any edit. A part whose sync cannot be
+/// made (its parent no longer turns) plays as drawn until it can.
+void refreshDerived(Scene& scene);
+
+}  // namespace polyp::anim
