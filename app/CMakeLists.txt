@@ -9,6 +9,7 @@ add_library(polyp_app_lib STATIC
   commands.cpp
   document.cpp
   main_window.cpp
+  motion_panel.cpp
   scene_actors.cpp
   secondary_panel.cpp
   viewport.cpp

@@ -4,6 +4,7 @@
 #include <QApplication>
 #include <QCloseEvent>
 #include <QDockWidget>
+#include <QDoubleSpinBox>
 #include <QFileDialog>
 #include <QFileInfo>
 #include <QLabel>
@@ -17,6 +18,7 @@
 #include <QToolBar>
 
 #include "commands.h"
+#include "motion_panel.h"
 #include "polyp/model/anemone.h"
 #include "polyp/model/coral.h"
 #include "polyp/model/project_file.h"
@@ -46,8 +48,17 @@ MainWindow::MainWindow(QWidget* parent) : QMainWindow(parent) {
   dock->setObjectName("secondaryDock");
   dock->setWidget(secondary);
   addDockWidget(Qt::RightDockWidgetArea, dock);
-  connect(viewport_, &Viewport::pickChanged, secondary,
-          [secondary](const Viewport::Pick& pick) { secondary->setPart(pick.creature, pick.part); });
+  auto* motion = new MotionPanel(&document_, this);
+  auto* motionDock = new QDockWidget(tr("Motion"), this);
+  motionDock->setObjectName("motionDock");
+  motionDock->setWidget(motion);
+  addDockWidget(Qt::RightDockWidgetArea, motionDock);
+  connect(motion, &MotionPanel::statusMessage, this,
+          [this](const QString& text) { statusBar()->showMessage(text); });
+  connect(viewport_, &Viewport::pickChanged, this, [secondary, motion](const Viewport::Pick& pick) {
+    secondary->setPart(pick.creature, pick.part);
+    motion->setPart(pick.creature, pick.part);
+  });
   connect(&document_, &Document::secondaryChanged, viewport_, [this] { viewport_->refresh(); });
   connect(viewport_, &Viewport::statusMessage, this,
           [this](const QString& text) { statusBar()->showMessage(text); });
@@ -156,6 +167,14 @@ void MainWindow::buildPlaybackBar() {
   timeLabel_ = new QLabel(bar);
   timeLabel_->setMinimumWidth(90);
   bar->addWidget(timeLabel_);
+  playbackSpeed_ = new QDoubleSpinBox(bar);
+  playbackSpeed_->setObjectName("playbackSpeed");
+  playbackSpeed_->setRange(0.1, 4.0);
+  playbackSpeed_->setSingleStep(0.25);
+  playbackSpeed_->setValue(1.0);
+  playbackSpeed_->setSuffix(tr("× speed"));
+  playbackSpeed_->setToolTip(tr("Playback speed, to study a motion: the trajectories do not change"));
+  bar->addWidget(playbackSpeed_);
   connect(slider_, &QSlider::sliderMoved, this, [this](int value) {
     document_.setPlaying(false);
     document_.setTime(static_cast<double>(value) / kSliderTicksPerSecond);
@@ -168,7 +187,7 @@ void MainWindow::tick() {
   lastTick_ = now;
   if (!document_.playing()) return;
   const double length = document_.timelineLength();
-  double t = document_.time() + static_cast<double>(elapsed) * 1e-3;
+  double t = document_.time() + static_cast<double>(elapsed) * 1e-3 * playbackSpeed_->value();
   if (t > length) t = std::fmod(t, length);
   document_.setTime(t);
 }

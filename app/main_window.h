@@ -9,6 +9,7 @@
 
 class QLabel;
 class QSlider;
+class QDoubleSpinBox;
 class QAction;
 
 namespace polyp::app {
@@ -45,6 +46,7 @@ class MainWindow : public QMainWindow {
   Viewport* viewport_ = nullptr;
   QSlider* slider_ = nullptr;
   QLabel* timeLabel_ = nullptr;
+  QDoubleSpinBox* playbackSpeed_ = nullptr;
   QAction* playAction_ = nullptr;
   QTimer timer_;
   QElapsedTimer wallClock_;

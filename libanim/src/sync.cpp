@@ -13,7 +13,8 @@ std::vector<double> cycleTurnTimes(const Trajectory& trajectory) {
   // Three laps of the cycle, so turns at its seam are seen whole; keep those of the middle lap.
   const auto n = static_cast<double>(trajectory.points.size());
   std::vector<Vec3> laps;
-  for (int lap = 0; lap < 3; ++lap) laps.insert(laps.end(), trajectory.points.begin(), trajectory.points.end());
+  for (int lap = 0; lap < 3; ++lap)
+    laps.insert(laps.end(), trajectory.points.begin(), trajectory.points.end());
   std::vector<double> times;
   for (const double at : refinedTurns(laps)) {
     if (at >= n && at < 2.0 * n) times.push_back((at - n) * Trajectory::kStep);
@@ -30,8 +31,8 @@ SyncedCycle syncToParent(const Motion& child, const Motion& parent) {
   const auto m = static_cast<long>(own.size()), q = static_cast<long>(theirs.size());
   const long turns = std::lcm(m, q);
   if (turns > 64) {
-    throw Error(message("cannot synchronize: ", m, " turns against the parent's ", q, " would need a cycle of ",
-                        turns, " turns"));
+    throw Error(message("cannot synchronize: ", m, " turns against the parent's ", q,
+                        " would need a cycle of ", turns, " turns"));
   }
   const double childPeriod = drawn.period(), parentPeriod = lead.period();
   // Scene time of the parent's k-th turn (k counts on across its cycles), and the child's
@@ -39,9 +40,12 @@ SyncedCycle syncToParent(const Motion& child, const Motion& parent) {
   const double parentStart = parent.synced ? parent.syncedStart : parent.startTime;
   auto parentTurn = [&](long k) {
     const long lap = k >= 0 ? k / q : -((-k + q - 1) / q);
-    return parentStart + theirs[static_cast<std::size_t>(k - lap * q)] + static_cast<double>(lap) * parentPeriod;
+    return parentStart + theirs[static_cast<std::size_t>(k - lap * q)] +
+           static_cast<double>(lap) * parentPeriod;
   };
-  auto childTurn = [&](long i) { return own[static_cast<std::size_t>(i % m)] + static_cast<double>(i / m) * childPeriod; };
+  auto childTurn = [&](long i) {
+    return own[static_cast<std::size_t>(i % m)] + static_cast<double>(i / m) * childPeriod;
+  };
 
   // The parent turn nearest to the child's first turn (as it plays now) takes it.
   const double firstTurn = child.startTime + own[0];
@@ -76,7 +80,8 @@ void refreshDerived(Scene& scene) {
       if (!part.motion) continue;
       Motion& m = *part.motion;
       m.synced.reset();
-      const Part* parent = part.parent >= 0 ? &creature.parts[static_cast<std::size_t>(part.parent)] : nullptr;
+      const Part* parent =
+          part.parent >= 0 ? &creature.parts[static_cast<std::size_t>(part.parent)] : nullptr;
       if (!m.syncToParent || !parent || !parent->motion) continue;
       try {
         SyncedCycle synced = syncToParent(m, *parent->motion);

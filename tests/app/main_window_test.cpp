@@ -176,6 +176,55 @@ class MainWindowTest : public QObject {
     QVERIFY(sway() > 0.5);
   }
 
+  // The motion panel: stroke processing and sync to parent, re-derived from the raw stroke.
+  void motionPanelReprocessesTheStroke() {
+    app::MainWindow window;
+    window.show();
+    QVERIFY(QTest::qWaitForWindowExposed(&window));
+    QTest::qWait(200);
+    app::Document* document = window.document();
+    app::Viewport* viewport = window.viewport();
+    const anim::Creature& anemone = document->scene().creatures.at(0);
+    auto swings = [](int turns, double seconds, double radius) {
+      anim::Stroke s;
+      for (int k = 0; k * 0.016 <= seconds; ++k) {
+        const double a = 0.4 * std::sin(M_PI * turns * k * 0.016 / seconds + 0.3);
+        s.samples.push_back({k * 0.016, radius * anim::Vec3(std::sin(a), std::cos(a), 0.0)});
+      }
+      return s;
+    };
+    document->undoStack()->push(new app::SetMotionCommand(
+        document, 0, 0, anim::makeMotion(anemone.parts[0], 15, swings(4, 1.5, 56.0), {}, 0.0)));
+    const int part = anemone.findPart("tentacle_4");
+    document->undoStack()->push(new app::SetMotionCommand(
+        document, 0, part, anim::makeMotion(anemone.parts[part], 15, swings(6, 1.8, 22.0), {}, 0.2)));
+    const int joint = anemone.jointOffsets()[part] + 10;
+    QTest::mouseClick(viewport, Qt::LeftButton, {}, viewport->jointScreenPosition(0, joint).toPoint());
+    QCOMPARE(viewport->picked().part, part);
+
+    const auto& motion = [&]() -> const anim::Motion& {
+      return *document->scene().creatures[0].parts[part].motion;
+    };
+    const double drawnPeriod = motion().trajectory.period();
+    auto* extract = window.findChild<QCheckBox*>("extractCycles");
+    QVERIFY(extract && extract->isEnabled());
+    extract->setChecked(true);  // six turns averaged into one back-and-forth of ~0.6 s
+    QCOMPARE(motion().processing.cycles, anim::CycleMode::Extract);
+    QVERIFY(motion().trajectory.period() < 0.5 * drawnPeriod);
+
+    auto* sync = window.findChild<QCheckBox*>("syncToParent");
+    QVERIFY(sync && sync->isEnabled());
+    sync->setChecked(true);
+    QVERIFY(motion().syncToParent);
+    QVERIFY(motion().synced != nullptr);
+    document->undoStack()->undo();
+    QVERIFY(!motion().syncToParent);
+    QVERIFY(motion().synced == nullptr);
+    document->undoStack()->undo();
+    QCOMPARE(motion().processing.cycles, anim::CycleMode::None);
+    QCOMPARE(motion().trajectory.period(), drawnPeriod);
+  }
+
   void aCorruptProjectIsRefusedAndTheSceneKept() {
     app::MainWindow window;
     const QString path = QDir::temp().filePath("polyp_corrupt_test.polyp");

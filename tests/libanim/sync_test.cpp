@@ -46,8 +46,10 @@ TEST_P(Sync, EveryChildTurnLandsOnAParentTurn) {
   Scene scene;
   scene.creatures.push_back(polyp::model::buildAnemone({.tentacles = 1}));
   Creature& c = scene.creatures[0];
-  c.parts[0].motion = makeMotion(c.parts[0], 15, backAndForth(parentTurns, 0.35 * parentTurns + 0.2, 56.0), {}, 0.1);
-  c.parts[1].motion = makeMotion(c.parts[1], 20, backAndForth(childTurns, 0.27 * childTurns + 0.1, 30.0), {}, 0.37);
+  c.parts[0].motion =
+      makeMotion(c.parts[0], 15, backAndForth(parentTurns, 0.35 * parentTurns + 0.2, 56.0), {}, 0.1);
+  c.parts[1].motion =
+      makeMotion(c.parts[1], 20, backAndForth(childTurns, 0.27 * childTurns + 0.1, 30.0), {}, 0.37);
   const Motion drawn = *c.parts[1].motion;
   c.parts[1].motion->syncToParent = true;
   refreshDerived(scene);
@@ -57,7 +59,8 @@ TEST_P(Sync, EveryChildTurnLandsOnAParentTurn) {
 
   // Over two whole synchronized cycles, every child turn is within one 16 ms step of a parent turn.
   const double from = child.syncedStart, to = from + 2.0 * child.played().period();
-  const std::vector<double> own = turnTimes(child, from, to), theirs = turnTimes(parent, from - 1.0, to + 1.0);
+  const std::vector<double> own = turnTimes(child, from, to),
+                            theirs = turnTimes(parent, from - 1.0, to + 1.0);
   ASSERT_GE(own.size(), 2u);
   for (double t : own) {
     double nearest = INFINITY;
@@ -81,7 +84,8 @@ TEST_P(Sync, EveryChildTurnLandsOnAParentTurn) {
 }
 
 INSTANTIATE_TEST_SUITE_P(CurveCounts, Sync,
-                         ::testing::Values(std::pair{1, 1}, std::pair{2, 2}, std::pair{4, 5}, std::pair{5, 4}));
+                         ::testing::Values(std::pair{1, 1}, std::pair{2, 2}, std::pair{4, 5},
+                                           std::pair{5, 4}));
 
 TEST(SyncErrors, MotionsWithoutTurnsCannotSync) {
   Creature c = polyp::model::buildAnemone({.tentacles = 1});

@@ -10,8 +10,8 @@
 namespace polyp::anim {
 
 struct SyncedCycle {
-  Trajectory trajectory;   ///< the warped cycle (closed), sampled every kStep
-  double startTime = 0.0;  ///< scene time of its first point (a turn, on a parent turn)
+  Trajectory trajectory;     ///< the warped cycle (closed), sampled every kStep
+  double startTime = 0.0;    ///< scene time of its first point (a turn, on a parent turn)
   std::vector<double> warp;  ///< per sample, the drawn cycle's time it shows (increasing)
 };
 
