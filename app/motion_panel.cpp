@@ -18,7 +18,8 @@ MotionPanel::MotionPanel(Document* document, QWidget* parent) : QWidget(parent),
   title_ = new QLabel(this);
   cleanPath_ = new QCheckBox(tr("Clean path"), this);
   cleanPath_->setObjectName("cleanPath");
-  cleanPath_->setToolTip(tr("Drop the approach before the real motion: up to a pause (120 ms), else the first turn"));
+  cleanPath_->setToolTip(
+      tr("Drop the approach before the real motion: up to a pause (120 ms), else the first turn"));
   extract_ = new QCheckBox(tr("Extract one cycle"), this);
   extract_->setObjectName("extractCycles");
   extract_->setToolTip(tr("Average several drawn repetitions into one clean cycle"));
@@ -42,7 +43,8 @@ MotionPanel::MotionPanel(Document* document, QWidget* parent) : QWidget(parent),
   form->addRow(tr("Loop"), loop_);
   form->addRow(tr("Speed"), speed_);
   form->addRow(sync_);
-  for (QCheckBox* box : {cleanPath_, extract_, sync_}) connect(box, &QCheckBox::toggled, this, &MotionPanel::commit);
+  for (QCheckBox* box : {cleanPath_, extract_, sync_})
+    connect(box, &QCheckBox::toggled, this, &MotionPanel::commit);
   connect(loop_, &QComboBox::currentIndexChanged, this, &MotionPanel::commit);
   connect(speed_, &QDoubleSpinBox::valueChanged, this, &MotionPanel::commit);
   connect(document_, &Document::motionChanged, this, &MotionPanel::refresh);
@@ -59,14 +61,18 @@ void MotionPanel::setPart(int creature, int part) {
 void MotionPanel::refresh() {
   refreshing_ = true;
   const anim::Scene& scene = document_->scene();
-  const anim::Part* part = creature_ >= 0 && part_ >= 0 && creature_ < static_cast<int>(scene.creatures.size()) &&
+  const anim::Part* part = creature_ >= 0 && part_ >= 0 &&
+                                   creature_ < static_cast<int>(scene.creatures.size()) &&
                                    part_ < static_cast<int>(scene.creatures[creature_].parts.size())
                                ? &scene.creatures[creature_].parts[part_]
                                : nullptr;
   const bool has = part && part->motion;
-  for (QWidget* w : std::initializer_list<QWidget*>{cleanPath_, extract_, loop_, speed_, sync_}) w->setEnabled(has);
-  title_->setText(!part ? tr("<b>Motion</b>: click a joint") : has ? tr("<b>Motion of %1</b>").arg(QString::fromStdString(part->name))
-                                                               : tr("<b>%1</b> has no motion: drag from a joint").arg(QString::fromStdString(part->name)));
+  for (QWidget* w : std::initializer_list<QWidget*>{cleanPath_, extract_, loop_, speed_, sync_})
+    w->setEnabled(has);
+  title_->setText(
+      !part ? tr("<b>Motion</b>: click a joint")
+      : has ? tr("<b>Motion of %1</b>").arg(QString::fromStdString(part->name))
+            : tr("<b>%1</b> has no motion: drag from a joint").arg(QString::fromStdString(part->name)));
   if (has) {
     const anim::Motion& m = *part->motion;
     cleanPath_->setChecked(m.processing.cleanPath);
@@ -98,7 +104,8 @@ void MotionPanel::commit() {
     }
     document_->undoStack()->push(new SetMotionCommand(document_, creature_, part_, std::move(motion)));
   } catch (const anim::Error& e) {
-    emit statusMessage(tr("Motion of %1 unchanged: %2").arg(QString::fromStdString(part.name), QString::fromStdString(e.what())));
+    emit statusMessage(tr("Motion of %1 unchanged: %2")
+                           .arg(QString::fromStdString(part.name), QString::fromStdString(e.what())));
     refresh();
   }
 }

@@ -72,7 +72,15 @@ SceneActors::SceneActors(vtkRenderer* renderer) : renderer_(renderer) {
   strokeActor_->GetProperty()->SetColor(0.35, 0.95, 1.0);
   strokeActor_->GetProperty()->SetLineWidth(3.0f);
   strokeActor_->GetProperty()->LightingOff();
-  for (vtkActor* a : {jointsActor_.Get(), highlightActor_.Get(), strokeActor_.Get()}) renderer_->AddActor(a);
+  ghostActor_->SetMapper(mapperFor(ghost_));
+  ghostActor_->GetProperty()->SetColor(1.0, 0.9, 0.6);
+  ghostActor_->GetProperty()->SetOpacity(0.45);
+  ghostActor_->GetProperty()->SetLineWidth(2.0f);
+  ghostActor_->GetProperty()->LightingOff();
+  for (vtkActor* a : {jointsActor_.Get(), highlightActor_.Get(), strokeActor_.Get(), ghostActor_.Get()}) {
+    renderer_->AddActor(a);
+  }
+  setGhost({});
   setHighlight(nullptr);
   setStroke({});
 }
@@ -148,6 +156,11 @@ void SceneActors::setHighlight(const anim::Vec3* position) {
 void SceneActors::setStroke(const std::vector<anim::Vec3>& points) {
   setPoints(stroke_, points, false);
   strokeActor_->SetVisibility(points.size() >= 2);
+}
+
+void SceneActors::setGhost(const std::vector<anim::Vec3>& points) {
+  setPoints(ghost_, points, false);
+  ghostActor_->SetVisibility(points.size() >= 2);
 }
 
 std::pair<int, int> SceneActors::partOfCell(vtkActor* actor, vtkIdType cell) const {

@@ -26,6 +26,8 @@ class SceneActors {
   void setHighlight(const anim::Vec3* position);
   /// The polyline of the stroke being drawn, in world coordinates (empty: hidden).
   void setStroke(const std::vector<anim::Vec3>& points);
+  /// The parent's ghost while drawing: its effector's path over its cycle (empty: hidden).
+  void setGhost(const std::vector<anim::Vec3>& points);
   /// Which creature and part own a cell of a creature actor (for picking), or {-1, -1}.
   std::pair<int, int> partOfCell(vtkActor* actor, vtkIdType cell) const;
   std::vector<vtkActor*> meshActors() const;
@@ -40,6 +42,8 @@ class SceneActors {
   vtkNew<vtkActor> highlightActor_;
   vtkNew<vtkPolyData> stroke_;
   vtkNew<vtkActor> strokeActor_;
+  vtkNew<vtkPolyData> ghost_;
+  vtkNew<vtkActor> ghostActor_;
 };
 
 }  // namespace polyp::app

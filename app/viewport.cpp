@@ -275,6 +275,23 @@ void Viewport::mousePressEvent(QMouseEvent* event) {
       dr.partFrame = d_->pose.creatures[best.creature].partFrames[best.part];
       dr.startTime = document_->time();
       dr.clock.start();
+      // The parent's ghost: its effector's path over its cycle, so the new motion can be drawn in
+      // step with it (the scene runs on while drawing).
+      const anim::Part& drawnPart = scene.creatures[best.creature].parts[best.part];
+      if (drawnPart.parent >= 0 && scene.creatures[best.creature].parts[drawnPart.parent].motion) {
+        const anim::Part& parent = scene.creatures[best.creature].parts[drawnPart.parent];
+        const int effector =
+            scene.creatures[best.creature].jointOffsets()[drawnPart.parent] + parent.motion->effector;
+        std::vector<Vec3> ghost;
+        anim::CreaturePose pose;
+        const double period = parent.motion->played().period();
+        for (int k = 0; k <= 48; ++k) {
+          anim::evaluateCreature(scene.creatures[best.creature], dr.startTime + period * k / 48.0, pose,
+                                 scene.secondary);
+          ghost.push_back(pose.positions[effector]);
+        }
+        d_->actors->setGhost(ghost);
+      }
       d_->drawing = std::move(dr);
       document_->setPlaying(false);
       emit statusMessage(
@@ -308,7 +325,7 @@ void Viewport::mouseMoveEvent(QMouseEvent* event) {
     dr.stroke.samples.push_back({t, dr.partFrame.inverse() * world});
     dr.world.push_back(world);
     d_->actors->setStroke(dr.world);
-    updatePose();
+    document_->setTime(dr.startTime + t);  // everything else plays on as the stroke is drawn
     return;
   }
   switch (d_->drag) {
@@ -348,6 +365,7 @@ void Viewport::mouseReleaseEvent(QMouseEvent*) {
   Impl::Drawing dr = std::move(*d_->drawing);
   d_->drawing.reset();
   d_->actors->setStroke({});
+  d_->actors->setGhost({});
   updatePose();
   emit strokeDrawn(dr.on.creature, dr.on.part, dr.on.joint, dr.stroke, dr.startTime);
 }
