@@ -200,13 +200,26 @@ void MainWindow::syncSlider() {
 }
 
 void MainWindow::applyStroke(int creature, int part, int effector, const anim::Stroke& stroke,
-                             double startTime) {
+                             double startTime, int edit) {
   if (stroke.samples.size() < 2) {
     statusBar()->showMessage(tr("Joint picked: drag beside it to draw a motion"));
     return;
   }
   try {
     const anim::Part& p = document_.scene().creatures.at(creature).parts.at(part);
+    if (edit >= 0 && p.motion) {
+      // A fix over the existing motion: continue it, or redraw it from where it was in its cycle.
+      const anim::Motion& old = *p.motion;
+      const double drawnLength =
+          old.trajectory.closed ? old.trajectory.period() : 0.5 * old.trajectory.period();
+      const double from = std::min(old.cycleTime(startTime), drawnLength - anim::Trajectory::kStep);
+      anim::Motion fixed =
+          anim::withEdit(p, old, {static_cast<anim::StrokeEdit::Kind>(edit), stroke, std::max(0.0, from)});
+      document_.undoStack()->push(new SetMotionCommand(&document_, creature, part, std::move(fixed)));
+      document_.setTime(startTime);
+      document_.setPlaying(true);
+      return;
+    }
     anim::Motion motion = anim::makeMotion(p, effector, stroke, {}, startTime);
     document_.undoStack()->push(new SetMotionCommand(&document_, creature, part, std::move(motion)));
     document_.setTime(startTime);

@@ -35,7 +35,8 @@ class MainWindow : public QMainWindow {
   void buildActions();
   void buildPlaybackBar();
   void tick();
-  void applyStroke(int creature, int part, int effector, const anim::Stroke& stroke, double startTime);
+  void applyStroke(int creature, int part, int effector, const anim::Stroke& stroke, double startTime,
+                   int edit);
   bool save(const QString& path);
   bool saveAs();
   bool maybeSave();

@@ -96,7 +96,7 @@ void MotionPanel::commit() {
   p.loop = static_cast<anim::LoopMode>(loop_->currentData().toInt());
   p.speed = speed_->value();
   try {
-    anim::Motion motion = anim::makeMotion(part, old.effector, old.stroke, p, old.startTime);
+    anim::Motion motion = anim::makeMotion(part, old.effector, old.stroke, p, old.startTime, old.edits);
     motion.syncToParent = sync_->isChecked();
     if (motion.syncToParent) {
       const anim::Part& parent = document_->scene().creatures[creature_].parts.at(part.parent);

@@ -39,6 +39,7 @@ struct Viewport::Impl {
   /// The stroke being drawn: in the plane through the effector facing the camera (report §3.2.1).
   struct Drawing {
     Pick on;
+    int edit = -1;  ///< -1: a new motion; else the StrokeEdit::Kind being drawn
     Vec3 planePoint, planeNormal;
     anim::RigidTransform partFrame;  ///< the part's root frame at the press (the stroke's frame)
     QElapsedTimer clock;
@@ -226,7 +227,8 @@ void Viewport::frameAll() {
 
 void Viewport::mousePressEvent(QMouseEvent* event) {
   d_->last = event->position();
-  if (event->button() == Qt::LeftButton && !(event->modifiers() & Qt::ShiftModifier)) {
+  if (event->button() == Qt::LeftButton &&
+      (!(event->modifiers() & Qt::ShiftModifier) || (event->modifiers() & Qt::ControlModifier))) {
     // A joint under the pointer (or the nearest joint of the part under it) starts a stroke.
     const anim::Scene& scene = document_->scene();
     Pick best;
@@ -292,6 +294,11 @@ void Viewport::mousePressEvent(QMouseEvent* event) {
         }
         d_->actors->setGhost(ghost);
       }
+      if (event->modifiers() & Qt::ControlModifier) {
+        dr.edit =
+            static_cast<int>((event->modifiers() & Qt::ShiftModifier) ? anim::StrokeEdit::Kind::Redraw
+                                                                      : anim::StrokeEdit::Kind::Continue);
+      }
       d_->drawing = std::move(dr);
       document_->setPlaying(false);
       emit statusMessage(
@@ -303,7 +310,8 @@ void Viewport::mousePressEvent(QMouseEvent* event) {
     }
     d_->drag = Impl::Drag::Orbit;
   } else if (event->button() == Qt::MiddleButton ||
-             (event->button() == Qt::LeftButton && (event->modifiers() & Qt::ShiftModifier))) {
+             (event->button() == Qt::LeftButton && (event->modifiers() & Qt::ShiftModifier) &&
+              !(event->modifiers() & Qt::ControlModifier))) {
     d_->drag = Impl::Drag::Pan;
   } else if (event->button() == Qt::RightButton) {
     d_->drag = Impl::Drag::Zoom;
@@ -367,7 +375,7 @@ void Viewport::mouseReleaseEvent(QMouseEvent*) {
   d_->actors->setStroke({});
   d_->actors->setGhost({});
   updatePose();
-  emit strokeDrawn(dr.on.creature, dr.on.part, dr.on.joint, dr.stroke, dr.startTime);
+  emit strokeDrawn(dr.on.creature, dr.on.part, dr.on.joint, dr.stroke, dr.startTime, dr.edit);
 }
 
 void Viewport::wheelEvent(QWheelEvent* event) {

@@ -32,7 +32,10 @@ class Viewport : public QOpenGLWidget {
 
  signals:
   /// A stroke was drawn (part rest frame, seconds from the press); startTime = scene time at the press.
-  void strokeDrawn(int creature, int part, int effector, const anim::Stroke& stroke, double startTime);
+  /// `edit`: -1 for a new motion, else the StrokeEdit::Kind of a fix drawn over the existing one
+  /// (Ctrl-drag continues it, Ctrl+Shift-drag redraws it from the current time).
+  void strokeDrawn(int creature, int part, int effector, const anim::Stroke& stroke, double startTime,
+                   int edit);
   void statusMessage(const QString& text);
   /// A joint was picked (a press on it or on its part).
   void pickChanged(const Viewport::Pick& pick);

@@ -21,7 +21,7 @@ double Part::chainLength() const {
 }
 
 Motion makeMotion(const Part& part, int effector, Stroke stroke, StrokeProcessing processing,
-                  double startTime) {
+                  double startTime, std::vector<StrokeEdit> edits) {
   if (effector < 1 || effector >= part.jointCount()) {
     throw Error(message("effector ", effector, " is out of range: part '", part.name, "' has joints 1..",
                         part.jointCount() - 1, " (0 is its root)"));
@@ -29,11 +29,21 @@ Motion makeMotion(const Part& part, int effector, Stroke stroke, StrokeProcessin
   if (!std::isfinite(startTime)) throw Error("stroke start time is NaN or infinite");
   Motion motion;
   motion.effector = effector;
-  motion.trajectory = makeTrajectory(stroke, processing);
+  motion.trajectory = makeTrajectory(stroke, processing, edits);
+  motion.edits = std::move(edits);
   motion.stroke = std::move(stroke);
   motion.processing = processing;
   motion.startTime = startTime;
   return motion;
+}
+
+Motion withEdit(const Part& part, const Motion& motion, StrokeEdit edit) {
+  std::vector<StrokeEdit> edits = motion.edits;
+  edits.push_back(std::move(edit));
+  Motion edited =
+      makeMotion(part, motion.effector, motion.stroke, motion.processing, motion.startTime, std::move(edits));
+  edited.syncToParent = motion.syncToParent;
+  return edited;
 }
 
 }  // namespace polyp::anim

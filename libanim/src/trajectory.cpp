@@ -72,7 +72,42 @@ bool isClosedStroke(std::span<const Vec3> points, double closeFraction) {
   return extent > 0.0 && (points.back() - points.front()).norm() < closeFraction * extent;
 }
 
-Trajectory makeTrajectory(const Stroke& stroke, const StrokeProcessing& processing) {
+void applyEdit(std::vector<Vec3>& points, const StrokeEdit& edit, double step) {
+  validateStroke(edit.stroke);
+  std::vector<Vec3> added = resampleStroke(smoothStroke(edit.stroke, 1), step);
+  const int seam = kEditSeamSamples;
+  if (edit.kind == StrokeEdit::Kind::Continue) {
+    // Start where the motion ended: the offset fades out over the first samples of the addition.
+    const Vec3 offset = points.back() - added.front();
+    for (int k = 0; k < static_cast<int>(added.size()); ++k) {
+      added[k] += offset * std::max(0.0, 1.0 - static_cast<double>(k) / seam);
+    }
+    points.insert(points.end(), added.begin() + 1, added.end());
+    return;
+  }
+  const double length = static_cast<double>(points.size() - 1) * step;
+  if (!(edit.from >= 0.0 && edit.from < length)) {
+    throw Error(message("redraw starts at ", edit.from, " s, outside the motion (0 to ", length, " s)"));
+  }
+  const auto first = static_cast<std::size_t>(std::lround(edit.from / step));
+  const std::size_t count = added.size(), resume = first + count;  // old samples come back at resume
+  // Blend into the old samples at both seams so the replacement joins without a jump.
+  const Vec3 startOffset = points[first] - added.front();
+  const Vec3 endOffset = resume < points.size() ? Vec3(points[resume] - added.back()) : Vec3::Zero();
+  for (std::size_t k = 0; k < count; ++k) {
+    const double in = std::max(0.0, 1.0 - static_cast<double>(k) / seam);
+    const double out = std::max(0.0, 1.0 - static_cast<double>(count - 1 - k) / seam);
+    added[k] += in * startOffset + out * endOffset;
+  }
+  std::vector<Vec3> edited(points.begin(), points.begin() + static_cast<std::ptrdiff_t>(first));
+  edited.insert(edited.end(), added.begin(), added.end());
+  if (resume < points.size())
+    edited.insert(edited.end(), points.begin() + static_cast<std::ptrdiff_t>(resume), points.end());
+  points = std::move(edited);
+}
+
+Trajectory makeTrajectory(const Stroke& stroke, const StrokeProcessing& processing,
+                          std::span<const StrokeEdit> edits) {
   validateStroke(stroke);
   if (!(processing.speed > 0.0 && processing.speed <= 100.0)) {
     throw Error(message("speed ", processing.speed, " is out of range (0, 100]"));
@@ -83,6 +118,7 @@ Trajectory makeTrajectory(const Stroke& stroke, const StrokeProcessing& processi
     points.erase(points.begin(), points.begin() + approachEnd(points, step));
     if (points.size() < 2) throw Error("nothing is left of the stroke once its approach is removed");
   }
+  for (const StrokeEdit& edit : edits) applyEdit(points, edit, step);
   Trajectory trajectory;
   if (processing.cycles == CycleMode::Extract) {
     const bool loops =

@@ -48,9 +48,20 @@ const char* loopName(anim::LoopMode mode) {
   return "auto";
 }
 
-Json motionJson(const anim::Motion& m) {
+Json samplesJson(const anim::Stroke& stroke) {
   Json samples = Json::array();
-  for (const auto& s : m.stroke.samples) samples.push_back({s.t, s.p.x(), s.p.y(), s.p.z()});
+  for (const auto& s : stroke.samples) samples.push_back({s.t, s.p.x(), s.p.y(), s.p.z()});
+  return samples;
+}
+
+Json motionJson(const anim::Motion& m) {
+  const Json samples = samplesJson(m.stroke);
+  Json edits = Json::array();
+  for (const auto& e : m.edits) {
+    edits.push_back({{"kind", e.kind == anim::StrokeEdit::Kind::Redraw ? "redraw" : "continue"},
+                     {"from", e.from},
+                     {"samples", samplesJson(e.stroke)}});
+  }
   return {{"effector", m.effector},
           {"start_time", m.startTime},
           {"processing",
@@ -61,6 +72,7 @@ Json motionJson(const anim::Motion& m) {
             {"cycles", m.processing.cycles == anim::CycleMode::Extract ? "extract" : "none"},
             {"speed", m.processing.speed}}},
           {"sync_to_parent", m.syncToParent},
+          {"edits", edits},
           {"stroke", {{"samples", samples}}}};
 }
 
@@ -129,13 +141,29 @@ anim::LoopMode readLoop(const Node& n) {
   n.fail(message("unknown loop mode \"", s, "\" (auto, closed or pingpong)"));
 }
 
-anim::Motion readMotion(const Node& n, const anim::Part& part, long long version) {
+anim::Stroke readSamples(const Node& samples) {
   anim::Stroke stroke;
-  const Node samples = n["stroke"]["samples"];
   for (std::size_t i = 0; i < samples.size(); ++i) {
     const Eigen::Vector4d s = samples.item(i).vector<4>();
     stroke.samples.push_back({s[0], s.tail<3>()});
   }
+  return stroke;
+}
+
+std::vector<anim::StrokeEdit> readEdits(const Node& n) {
+  std::vector<anim::StrokeEdit> edits;
+  for (std::size_t i = 0; i < n.size(); ++i) {
+    const Node e = n.item(i);
+    const std::string& kind = e["kind"].string();
+    if (kind != "redraw" && kind != "continue") e["kind"].fail("expected \"redraw\" or \"continue\"");
+    edits.push_back({kind == "redraw" ? anim::StrokeEdit::Kind::Redraw : anim::StrokeEdit::Kind::Continue,
+                     readSamples(e["samples"]), e["from"].finite()});
+  }
+  return edits;
+}
+
+anim::Motion readMotion(const Node& n, const anim::Part& part, long long version) {
+  anim::Stroke stroke = readSamples(n["stroke"]["samples"]);
   const Node proc = n["processing"];
   anim::StrokeProcessing processing;
   processing.smoothing = static_cast<int>(proc["smoothing"].integer(0, 1000));
@@ -150,8 +178,9 @@ anim::Motion readMotion(const Node& n, const anim::Part& part, long long version
   }
   const Node effector = n["effector"];
   try {
-    anim::Motion motion = anim::makeMotion(part, static_cast<int>(effector.integer(0, 1 << 20)),
-                                           std::move(stroke), processing, n["start_time"].finite());
+    anim::Motion motion = anim::makeMotion(
+        part, static_cast<int>(effector.integer(0, 1 << 20)), std::move(stroke), processing,
+        n["start_time"].finite(), version >= 3 ? readEdits(n["edits"]) : std::vector<anim::StrokeEdit>{});
     if (version >= 3) motion.syncToParent = n["sync_to_parent"].boolean();
     return motion;
   } catch (const Error& e) {

@@ -225,6 +225,41 @@ class MainWindowTest : public QObject {
     QCOMPARE(motion().trajectory.period(), drawnPeriod);
   }
 
+  // Fixing a stroke is a gesture: Ctrl-drag from the joint continues the motion, undoably.
+  void ctrlDragContinuesAMotion() {
+    app::MainWindow window;
+    window.show();
+    QVERIFY(QTest::qWaitForWindowExposed(&window));
+    QTest::qWait(200);
+    app::Viewport* viewport = window.viewport();
+    app::Document* document = window.document();
+    const anim::Creature& anemone = document->scene().creatures.at(0);
+    const int part = anemone.findPart("tentacle_5");
+    const int joint = anemone.jointOffsets()[part] + 15;
+    auto drag = [&](Qt::KeyboardModifiers modifiers, QPointF direction) {
+      const QPointF from = viewport->jointScreenPosition(0, joint);
+      QTest::mousePress(viewport, Qt::LeftButton, modifiers, from.toPoint());
+      for (int k = 1; k <= 8; ++k) {
+        QTest::qWait(20);
+        QTest::mouseMove(viewport, (from + k * direction).toPoint());
+      }
+      QTest::mouseRelease(viewport, Qt::LeftButton, modifiers, (from + 8 * direction).toPoint());
+      document->setPlaying(false);
+    };
+    drag({}, QPointF(8, 0));
+    QVERIFY(document->scene().creatures[0].parts[part].motion.has_value());
+    const std::size_t drawn = document->scene().creatures[0].parts[part].motion->trajectory.points.size();
+    document->setTime(0.0);
+    QTest::qWait(50);
+    drag(Qt::ControlModifier, QPointF(0, -8));
+    const auto& motion = *document->scene().creatures[0].parts[part].motion;
+    QCOMPARE(motion.edits.size(), std::size_t(1));
+    QCOMPARE(motion.edits[0].kind, anim::StrokeEdit::Kind::Continue);
+    QVERIFY(motion.trajectory.points.size() > drawn);
+    document->undoStack()->undo();
+    QVERIFY(document->scene().creatures[0].parts[part].motion->edits.empty());
+  }
+
   void aCorruptProjectIsRefusedAndTheSceneKept() {
     app::MainWindow window;
     const QString path = QDir::temp().filePath("polyp_corrupt_test.polyp");

@@ -187,3 +187,16 @@ TEST(ProjectFile, StrokeProcessingRoundTrips) {
   EXPECT_EQ(loaded.creatures[0].parts[2].motion->processing, p);
   EXPECT_EQ(loaded.creatures[0].parts[2].motion->trajectory.points, t.motion->trajectory.points);
 }
+
+TEST(ProjectFile, EditsRoundTrip) {
+  anim::Scene scene = animatedScene();
+  anim::Part& t = scene.creatures[0].parts[2];
+  anim::Stroke more;
+  for (int k = 0; k <= 10; ++k) more.samples.push_back({k * 0.02, anim::Vec3(10.0 + k * 0.3, 18.0, 6.0)});
+  t.motion = anim::withEdit(t, *t.motion, {anim::StrokeEdit::Kind::Continue, more, 0.0});
+  const anim::Scene loaded = model::parseProject(model::serializeProject(scene));
+  const auto& m = *loaded.creatures[0].parts[2].motion;
+  ASSERT_EQ(m.edits.size(), 1u);
+  EXPECT_EQ(m.edits[0], t.motion->edits[0]);
+  EXPECT_EQ(m.trajectory.points, t.motion->trajectory.points);
+}

@@ -26,9 +26,10 @@ struct Motion {
   int effector = 1;  ///< joint number, root = 0
   Stroke stroke;     ///< as drawn, part rest frame; never modified
   StrokeProcessing processing;
-  double startTime = 0.0;     ///< scene time (s) at which the trajectory's first point plays
-  Trajectory trajectory;      ///< derived from stroke + processing by makeTrajectory
-  bool syncToParent = false;  ///< play time-warped onto the parent's turns (sync.h)
+  std::vector<StrokeEdit> edits;  ///< fixes drawn over it, in order (redraw a window, continue)
+  double startTime = 0.0;         ///< scene time (s) at which the trajectory's first point plays
+  Trajectory trajectory;          ///< derived from stroke + processing by makeTrajectory
+  bool syncToParent = false;      ///< play time-warped onto the parent's turns (sync.h)
   /// Derived by refreshDerived when syncToParent: the warped cycle and the scene time it starts.
   std::shared_ptr<const Trajectory> synced;
   double syncedStart = 0.0;
@@ -63,6 +64,10 @@ struct Part {
 /// Builds a motion from a stroke drawn on `part`, or throws Error naming what is wrong
 /// (bad effector, degenerate stroke). Nothing is modified.
 Motion makeMotion(const Part& part, int effector, Stroke stroke, StrokeProcessing processing,
-                  double startTime);
+                  double startTime, std::vector<StrokeEdit> edits = {});
+
+/// The motion with one more edit, re-derived; throws Error (leaving `motion` as it was) when
+/// the edit cannot apply.
+Motion withEdit(const Part& part, const Motion& motion, StrokeEdit edit);
 
 }  // namespace polyp::anim

@@ -34,6 +34,20 @@ struct StrokeProcessing {
   bool operator==(const StrokeProcessing&) const = default;
 };
 
+/// A fix drawn over an existing motion (issue: "fixing a stroke is a gesture, not a redo").
+/// Edits are kept with the motion and applied in order to the drawn sequence before it becomes
+/// a cycle, so the trajectory can always be re-derived.
+struct StrokeEdit {
+  enum class Kind {
+    Redraw,    ///< the new samples replace the drawn sequence from `from` on, for their duration
+    Continue,  ///< the new samples are appended after the end of the drawn sequence
+  };
+  Kind kind = Kind::Continue;
+  Stroke stroke;      ///< as drawn, part rest frame, on its own clock
+  double from = 0.0;  ///< Redraw: time (s) in the drawn sequence where the replacement starts
+  bool operator==(const StrokeEdit&) const = default;
+};
+
 /// One cycle sampled at a fixed step; the cycle wraps from the last point to the first in one step.
 struct Trajectory {
   static constexpr double kStep = 0.016;  ///< seconds (report §3.2.1: 16 ms)
@@ -58,6 +72,13 @@ bool isClosedStroke(std::span<const Vec3> points, double closeFraction);
 
 /// The whole pipeline: validate, smooth, resample (every kStep × speed of drawing time, played
 /// every kStep), drop the approach, extract a cycle or close/mirror the stroke. Throws Error.
-Trajectory makeTrajectory(const Stroke& stroke, const StrokeProcessing& processing);
+Trajectory makeTrajectory(const Stroke& stroke, const StrokeProcessing& processing,
+                          std::span<const StrokeEdit> edits = {});
+
+/// The drawn sequence with one edit applied, seams blended over kEditSeamSamples on each side.
+/// Throws Error on a degenerate edit stroke or a window outside the sequence.
+void applyEdit(std::vector<Vec3>& points, const StrokeEdit& edit, double step);
+
+constexpr int kEditSeamSamples = 3;
 
 }  // namespace polyp::anim
