@@ -28,6 +28,8 @@ class SceneActors {
   void setStroke(const std::vector<anim::Vec3>& points);
   /// The parent's ghost while drawing: its effector's path over its cycle (empty: hidden).
   void setGhost(const std::vector<anim::Vec3>& points);
+  /// Points of the ghost shown now (0 when hidden).
+  vtkIdType ghostPoints() const { return ghostActor_->GetVisibility() ? ghost_->GetNumberOfPoints() : 0; }
   /// Which creature and part own a cell of a creature actor (for picking), or {-1, -1}.
   std::pair<int, int> partOfCell(vtkActor* actor, vtkIdType cell) const;
   std::vector<vtkActor*> meshActors() const;

@@ -204,6 +204,10 @@ Viewport::Pick Viewport::picked() const {
   return d_->pick;
 }
 
+long Viewport::ghostPoints() const {
+  return static_cast<long>(d_->actors->ghostPoints());
+}
+
 QPointF Viewport::jointScreenPosition(int creature, int joint) const {
   const Vec3& p = d_->pose.creatures.at(creature).positions.at(joint);
   d_->renderer->SetWorldPoint(p.x(), p.y(), p.z(), 1.0);

@@ -29,6 +29,8 @@ class Viewport : public QOpenGLWidget {
     int creature = -1, part = -1, joint = -1;
   };
   Pick picked() const;
+  /// Points of the parent's ghost shown while drawing (0 when none).
+  long ghostPoints() const;
 
  signals:
   /// A stroke was drawn (part rest frame, seconds from the press); startTime = scene time at the press.

@@ -199,7 +199,11 @@ class MainWindowTest : public QObject {
     document->undoStack()->push(new app::SetMotionCommand(
         document, 0, part, anim::makeMotion(anemone.parts[part], 15, swings(6, 1.8, 22.0), {}, 0.2)));
     const int joint = anemone.jointOffsets()[part] + 10;
-    QTest::mouseClick(viewport, Qt::LeftButton, {}, viewport->jointScreenPosition(0, joint).toPoint());
+    // Pressing on the joint shows the parent's ghost (the body is animated); releasing hides it.
+    QTest::mousePress(viewport, Qt::LeftButton, {}, viewport->jointScreenPosition(0, joint).toPoint());
+    QVERIFY(viewport->ghostPoints() > 10);
+    QTest::mouseRelease(viewport, Qt::LeftButton, {}, viewport->jointScreenPosition(0, joint).toPoint());
+    QCOMPARE(viewport->ghostPoints(), 0L);
     QCOMPARE(viewport->picked().part, part);
 
     const auto& motion = [&]() -> const anim::Motion& {

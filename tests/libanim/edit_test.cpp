@@ -11,7 +11,8 @@ namespace {
 Stroke line(const Vec3& from, const Vec3& to, double seconds) {
   Stroke s;
   const int n = static_cast<int>(seconds / 0.016);
-  for (int k = 0; k <= n; ++k) s.samples.push_back({k * 0.016, from + (to - from) * (static_cast<double>(k) / n)});
+  for (int k = 0; k <= n; ++k)
+    s.samples.push_back({k * 0.016, from + (to - from) * (static_cast<double>(k) / n)});
   return s;
 }
 }  // namespace
@@ -21,7 +22,8 @@ TEST(Edit, ContinueAppendsFromWhereTheMotionEnded) {
   StrokeProcessing closed;
   closed.loop = LoopMode::Closed;
   const Motion drawn = makeMotion(part, 15, line(Vec3(0, 20, 0), Vec3(8, 19, 0), 0.48), closed, 0.0);
-  const Motion continued = withEdit(part, drawn, {StrokeEdit::Kind::Continue, line(Vec3(9, 19, 0), Vec3(9, 19, 8), 0.32), 0.0});
+  const Motion continued =
+      withEdit(part, drawn, {StrokeEdit::Kind::Continue, line(Vec3(9, 19, 0), Vec3(9, 19, 8), 0.32), 0.0});
   ASSERT_EQ(continued.edits.size(), 1u);
   EXPECT_EQ(continued.stroke, drawn.stroke);  // the raw stroke is kept as drawn
   const auto& a = drawn.trajectory.points;
@@ -42,11 +44,13 @@ TEST(Edit, RedrawReplacesAWindowAndBlendsItsSeams) {
   const auto& a = drawn.trajectory.points;
   const auto& b = fixed.trajectory.points;
   ASSERT_EQ(b.size(), a.size());
-  for (std::size_t i = 0; i < 20; ++i) EXPECT_EQ(b[i], a[i]);            // before the window: as drawn
-  for (std::size_t i = 41; i < a.size(); ++i) EXPECT_EQ(b[i], a[i]);     // after it: as drawn
-  EXPECT_GT(b[30].z(), 5.0);                                             // inside: the new stroke
+  for (std::size_t i = 0; i < 20; ++i) EXPECT_EQ(b[i], a[i]);         // before the window: as drawn
+  for (std::size_t i = 41; i < a.size(); ++i) EXPECT_EQ(b[i], a[i]);  // after it: as drawn
+  EXPECT_GT(b[30].z(), 5.0);                                          // inside: the new stroke
   for (std::size_t i = 1; i < b.size(); ++i) EXPECT_LT((b[i] - b[i - 1]).norm(), 2.5) << i;  // seams blended
   // A window outside the motion is refused, and the motion is untouched.
-  EXPECT_THROW(withEdit(part, drawn, {StrokeEdit::Kind::Redraw, line(Vec3(0, 19, 0), Vec3(1, 19, 0), 0.2), 5.0}), Error);
+  EXPECT_THROW(
+      withEdit(part, drawn, {StrokeEdit::Kind::Redraw, line(Vec3(0, 19, 0), Vec3(1, 19, 0), 0.2), 5.0}),
+      Error);
   EXPECT_EQ(drawn.trajectory.points, a);
 }
