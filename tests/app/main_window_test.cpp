@@ -33,6 +33,25 @@ double differingFraction(const QImage& a, const QImage& b) {
   return static_cast<double>(differing) / (static_cast<double>(x.width()) * x.height());
 }
 
+/// Shows the window and lets it paint its first frames.
+bool shown(app::MainWindow& window) {
+  window.show();
+  if (!QTest::qWaitForWindowExposed(&window)) return false;
+  QTest::qWait(250);
+  return true;
+}
+
+/// A mouse stroke on the viewport: press at `from`, `steps` moves of `step` 20 ms apart, release.
+void drag(app::Viewport* viewport, QPointF from, QPointF step, int steps,
+          Qt::KeyboardModifiers modifiers = {}) {
+  QTest::mousePress(viewport, Qt::LeftButton, modifiers, from.toPoint());
+  for (int k = 1; k <= steps; ++k) {
+    QTest::qWait(20);
+    QTest::mouseMove(viewport, (from + k * step).toPoint());
+  }
+  QTest::mouseRelease(viewport, Qt::LeftButton, modifiers, (from + steps * step).toPoint());
+}
+
 void saveArtifact(const QImage& image, const QString& name) {
   const QString dir = qEnvironmentVariable("POLYP_ARTIFACTS", QDir::tempPath());
   QDir().mkpath(dir);
@@ -56,9 +75,7 @@ class MainWindowTest : public QObject {
 
   void startsOnTheDemoAndADragDrawsAMotion() {
     app::MainWindow window;
-    window.show();
-    QVERIFY(QTest::qWaitForWindowExposed(&window));
-    QTest::qWait(300);
+    QVERIFY(shown(window));
     app::Viewport* viewport = window.viewport();
     app::Document* document = window.document();
 
@@ -77,14 +94,9 @@ class MainWindowTest : public QObject {
     QVERIFY(viewport->rect().contains(grab.toPoint()));
 
     // Press on the joint, drag sideways beside it, release.
-    QTest::mousePress(viewport, Qt::LeftButton, {}, grab.toPoint());
+    drag(viewport, grab, QPointF(9.0, -2.0), 12);
     QCOMPARE(viewport->picked().part, part);
     QCOMPARE(viewport->picked().joint, 15);
-    for (int k = 1; k <= 12; ++k) {
-      QTest::qWait(20);
-      QTest::mouseMove(viewport, (grab + QPointF(9.0 * k, -2.0 * k)).toPoint());
-    }
-    QTest::mouseRelease(viewport, Qt::LeftButton, {}, (grab + QPointF(108, -24)).toPoint());
 
     const auto& motion = document->scene().creatures[0].parts[part].motion;
     QVERIFY(motion.has_value());
@@ -119,9 +131,7 @@ class MainWindowTest : public QObject {
 
   void aClickWithoutDragLeavesTheSceneAsItWas() {
     app::MainWindow window;
-    window.show();
-    QVERIFY(QTest::qWaitForWindowExposed(&window));
-    QTest::qWait(200);
+    QVERIFY(shown(window));
     app::Viewport* viewport = window.viewport();
     const anim::Creature& anemone = window.document()->scene().creatures.at(0);
     const int joint = anemone.jointOffsets()[3] + 10;
@@ -133,9 +143,7 @@ class MainWindowTest : public QObject {
   // The secondary-motion panel: the picked part's floppiness and the scene switch, live and undoable.
   void secondaryPanelChangesTheSwayLive() {
     app::MainWindow window;
-    window.show();
-    QVERIFY(QTest::qWaitForWindowExposed(&window));
-    QTest::qWait(200);
+    QVERIFY(shown(window));
     app::Document* document = window.document();
     app::Viewport* viewport = window.viewport();
     const anim::Creature& anemone = document->scene().creatures.at(0);
@@ -179,9 +187,7 @@ class MainWindowTest : public QObject {
   // The motion panel: stroke processing and sync to parent, re-derived from the raw stroke.
   void motionPanelReprocessesTheStroke() {
     app::MainWindow window;
-    window.show();
-    QVERIFY(QTest::qWaitForWindowExposed(&window));
-    QTest::qWait(200);
+    QVERIFY(shown(window));
     app::Document* document = window.document();
     app::Viewport* viewport = window.viewport();
     const anim::Creature& anemone = document->scene().creatures.at(0);
@@ -232,30 +238,22 @@ class MainWindowTest : public QObject {
   // Fixing a stroke is a gesture: Ctrl-drag from the joint continues the motion, undoably.
   void ctrlDragContinuesAMotion() {
     app::MainWindow window;
-    window.show();
-    QVERIFY(QTest::qWaitForWindowExposed(&window));
-    QTest::qWait(200);
+    QVERIFY(shown(window));
     app::Viewport* viewport = window.viewport();
     app::Document* document = window.document();
     const anim::Creature& anemone = document->scene().creatures.at(0);
     const int part = anemone.findPart("tentacle_5");
     const int joint = anemone.jointOffsets()[part] + 15;
-    auto drag = [&](Qt::KeyboardModifiers modifiers, QPointF direction) {
-      const QPointF from = viewport->jointScreenPosition(0, joint);
-      QTest::mousePress(viewport, Qt::LeftButton, modifiers, from.toPoint());
-      for (int k = 1; k <= 8; ++k) {
-        QTest::qWait(20);
-        QTest::mouseMove(viewport, (from + k * direction).toPoint());
-      }
-      QTest::mouseRelease(viewport, Qt::LeftButton, modifiers, (from + 8 * direction).toPoint());
+    auto strokeFromJoint = [&](Qt::KeyboardModifiers modifiers, QPointF step) {
+      drag(viewport, viewport->jointScreenPosition(0, joint), step, 8, modifiers);
       document->setPlaying(false);
     };
-    drag({}, QPointF(8, 0));
+    strokeFromJoint({}, QPointF(8, 0));
     QVERIFY(document->scene().creatures[0].parts[part].motion.has_value());
     const std::size_t drawn = document->scene().creatures[0].parts[part].motion->trajectory.points.size();
     document->setTime(0.0);
     QTest::qWait(50);
-    drag(Qt::ControlModifier, QPointF(0, -8));
+    strokeFromJoint(Qt::ControlModifier, QPointF(0, -8));
     const auto& motion = *document->scene().creatures[0].parts[part].motion;
     QCOMPARE(motion.edits.size(), std::size_t(1));
     QCOMPARE(motion.edits[0].kind, anim::StrokeEdit::Kind::Continue);
