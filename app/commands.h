@@ -47,3 +47,22 @@ class SetSecondaryCommand : public QUndoCommand {
 };
 
 }  // namespace polyp::app
+
+namespace polyp::app {
+
+/// Sets the scene loop: every cycle is retimed to repeat a whole number of times within it.
+class SetLoopCommand : public QUndoCommand {
+ public:
+  SetLoopCommand(Document* document, double seconds)
+      : document_(document), before_(document->scene().loopLength), after_(seconds) {
+    setText(seconds > 0.0 ? QObject::tr("Scene loop of %1 s").arg(seconds) : QObject::tr("No scene loop"));
+  }
+  void redo() override { document_->setLoopLength(after_); }
+  void undo() override { document_->setLoopLength(before_); }
+
+ private:
+  Document* document_;
+  double before_, after_;
+};
+
+}  // namespace polyp::app

@@ -35,6 +35,12 @@ void Document::setSceneSecondary(const anim::SceneSecondary& settings) {
   emit secondaryChanged();
 }
 
+void Document::setLoopLength(double seconds) {
+  scene_.loopLength = seconds;
+  refreshBakes();
+  emit loopChanged();
+}
+
 void Document::refreshBakes() {
   try {
     anim::refreshDerived(scene_);

@@ -31,6 +31,8 @@ class Document : public QObject {
   void setSecondary(int creature, int part, const anim::SecondarySettings& settings);
   /// Only for commands: the scene-wide secondary-motion settings.
   void setSceneSecondary(const anim::SceneSecondary& settings);
+  /// Only for commands: the scene loop length (0: none).
+  void setLoopLength(double seconds);
 
   // The scene clock, in seconds.
   double time() const { return time_; }
@@ -44,6 +46,7 @@ class Document : public QObject {
   void sceneReset();
   void motionChanged(int creature, int part);
   void secondaryChanged();
+  void loopChanged();
   void timeChanged(double t);
   void playingChanged(bool playing);
 

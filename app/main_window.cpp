@@ -66,6 +66,10 @@ MainWindow::MainWindow(QWidget* parent) : QMainWindow(parent) {
   connect(&document_, &Document::sceneReset, this, [this] {
     updateTitle();
     syncSlider();
+    if (loopLength_) {
+      const QSignalBlocker block(loopLength_);
+      loopLength_->setValue(document_.scene().loopLength);
+    }
   });
   connect(&document_, &Document::motionChanged, this, &MainWindow::syncSlider);
   connect(&document_, &Document::timeChanged, this, &MainWindow::syncSlider);
@@ -175,6 +179,28 @@ void MainWindow::buildPlaybackBar() {
   playbackSpeed_->setSuffix(tr("× speed"));
   playbackSpeed_->setToolTip(tr("Playback speed, to study a motion: the trajectories do not change"));
   bar->addWidget(playbackSpeed_);
+  loopLength_ = new QDoubleSpinBox(bar);
+  loopLength_->setObjectName("loopLength");
+  loopLength_->setRange(0.0, 600.0);
+  loopLength_->setSingleStep(0.5);
+  loopLength_->setSpecialValueText(tr("no loop"));
+  loopLength_->setPrefix(tr("loop "));
+  loopLength_->setSuffix(tr(" s"));
+  loopLength_->setToolTip(
+      tr("Scene loop: every cycle is retimed to repeat a whole number of times, so the whole scene loops "
+         "seamlessly"));
+  bar->addWidget(loopLength_);
+  connect(loopLength_, &QDoubleSpinBox::editingFinished, this, [this] {
+    if (loopLength_->value() != document_.scene().loopLength) {
+      document_.undoStack()->push(new SetLoopCommand(&document_, loopLength_->value()));
+    }
+  });
+  connect(&document_, &Document::loopChanged, this, [this] {
+    const QSignalBlocker block(loopLength_);
+    loopLength_->setValue(document_.scene().loopLength);
+    syncSlider();
+    viewport_->refresh();
+  });
   connect(slider_, &QSlider::sliderMoved, this, [this](int value) {
     document_.setPlaying(false);
     document_.setTime(static_cast<double>(value) / kSliderTicksPerSecond);

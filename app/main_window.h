@@ -48,6 +48,7 @@ class MainWindow : public QMainWindow {
   QSlider* slider_ = nullptr;
   QLabel* timeLabel_ = nullptr;
   QDoubleSpinBox* playbackSpeed_ = nullptr;
+  QDoubleSpinBox* loopLength_ = nullptr;
   QAction* playAction_ = nullptr;
   QTimer timer_;
   QElapsedTimer wallClock_;

@@ -13,5 +13,6 @@ int pose(const Args& args);
 int bench(const Args& args);
 int set(const Args& args);
 int sync(const Args& args);
+int loop(const Args& args);
 
 }  // namespace polyp::cli

@@ -34,6 +34,9 @@ Commands:
   sync FILE.polyp --part NAME [--off] -o OUT.polyp
       Synchronize a part's motion to its parent's: its turns are time-warped onto the parent's
       turns, whatever number of back-and-forths each has (--off plays it as drawn again).
+  loop FILE.polyp --length SECONDS -o OUT.polyp
+      Set the scene loop: every cycle is retimed by the least change that repeats it a whole
+      number of times within it, so pose(0) = pose(loop) for the whole scene (0 turns it off).
   bench FILE.polyp [--frames N]
       Median milliseconds per frame of evaluate + skin over N frames (default 200).
 
@@ -60,6 +63,7 @@ int main(int argc, char** argv) {
     if (command == "bench") return bench(Args(argc, argv, 2, {}));
     if (command == "set") return set(Args(argc, argv, 2, {"all", "scene"}));
     if (command == "sync") return sync(Args(argc, argv, 2, {"off"}));
+    if (command == "loop") return loop(Args(argc, argv, 2, {}));
     std::cerr << "polyp-cli: unknown command '" << command << "' (see polyp-cli --help)\n";
     return 2;
   } catch (const std::exception& e) {

@@ -128,3 +128,22 @@ int sync(const Args& args) {
 }
 
 }  // namespace polyp::cli
+
+namespace polyp::cli {
+
+int loop(const Args& args) {
+  args.allow({"length", "o"});
+  if (args.positional().size() != 1) throw Error("expected one project file");
+  if (!args.value("length")) throw Error("missing option --length");
+  const double length = args.number("length", 0.0);
+  if (length < 0.0 || length > 3600.0)
+    throw Error(message("--length ", length, " is out of range 0..3600 s"));
+  const std::string out = args.required("o");
+  anim::Scene scene = model::loadProject(args.positional()[0]);
+  scene.loopLength = length;
+  anim::refreshDerived(scene);
+  model::saveProject(scene, out);
+  return 0;
+}
+
+}  // namespace polyp::cli

@@ -9,7 +9,7 @@ namespace polyp::anim {
 double Motion::cycleTime(double t) const {
   const double period = played().period();
   if (period <= 0.0) return 0.0;
-  double r = std::fmod(t - (synced ? syncedStart : startTime), period);
+  double r = std::fmod((t - (synced ? syncedStart : startTime)) * loopRate, period);
   if (r < 0.0) r += period;
   return r >= period ? 0.0 : r;
 }

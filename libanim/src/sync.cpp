@@ -74,19 +74,37 @@ SyncedCycle syncToParent(const Motion& child, const Motion& parent) {
   return out;
 }
 
+int repetitionsInLoop(double period, double loop) {
+  // The smallest change of duration: compare the two whole counts around loop / period.
+  const int below = std::max(1, static_cast<int>(std::floor(loop / period)));
+  const int above = below + 1;
+  return std::abs(loop / below - period) <= std::abs(loop / above - period) ? below : above;
+}
+
 void refreshDerived(Scene& scene) {
   for (auto& creature : scene.creatures) {
-    for (auto& part : creature.parts) {  // parents come first: a parent is synced before its details
+    for (auto& part : creature.parts) {  // parents come first: a parent is done before its details
       if (!part.motion) continue;
       Motion& m = *part.motion;
       m.synced.reset();
+      const double period = m.trajectory.period();
+      m.loopRate = scene.loopLength > 0.0 && period > 0.0
+                       ? repetitionsInLoop(period, scene.loopLength) * period / scene.loopLength
+                       : 1.0;
       const Part* parent =
           part.parent >= 0 ? &creature.parts[static_cast<std::size_t>(part.parent)] : nullptr;
       if (!m.syncToParent || !parent || !parent->motion) continue;
+      const Motion& lead = *parent->motion;
       try {
-        SyncedCycle synced = syncToParent(m, *parent->motion);
+        // Warp on the parent's own clock, then share its loop rate, scaling about its start so
+        // the turns still meet in scene time.
+        Motion unscaled = lead;
+        unscaled.loopRate = 1.0;
+        const double leadStart = lead.synced ? lead.syncedStart : lead.startTime;
+        SyncedCycle synced = syncToParent(m, unscaled);
         m.synced = std::make_shared<const Trajectory>(std::move(synced.trajectory));
-        m.syncedStart = synced.startTime;
+        m.loopRate = lead.loopRate;
+        m.syncedStart = leadStart + (synced.startTime - leadStart) / lead.loopRate;
       } catch (const Error&) {
         // The parent's motion changed so that no sync exists (no turns): play as drawn; the
         // choice is kept and applies again once it can.

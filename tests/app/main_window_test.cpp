@@ -3,6 +3,7 @@
 
 #include <QCheckBox>
 #include <QDir>
+#include <QDoubleSpinBox>
 #include <QSlider>
 #include <QSurfaceFormat>
 #include <QUndoStack>
@@ -260,6 +261,20 @@ class MainWindowTest : public QObject {
     QVERIFY(motion.trajectory.points.size() > drawn);
     document->undoStack()->undo();
     QVERIFY(document->scene().creatures[0].parts[part].motion->edits.empty());
+  }
+
+  void loopBoxSetsTheSceneLoopUndoably() {
+    app::MainWindow window;
+    QVERIFY(shown(window));
+    auto* loop = window.findChild<QDoubleSpinBox*>("loopLength");
+    QVERIFY(loop);
+    loop->setValue(4.0);
+    emit loop->editingFinished();
+    QCOMPARE(window.document()->scene().loopLength, 4.0);
+    QCOMPARE(window.document()->timelineLength(), 4.0);
+    window.document()->undoStack()->undo();
+    QCOMPARE(window.document()->scene().loopLength, 0.0);
+    QCOMPARE(loop->value(), 0.0);
   }
 
   void aCorruptProjectIsRefusedAndTheSceneKept() {

@@ -247,6 +247,31 @@ TEST_F(Cli, SyncWarpsAPartOntoItsParent) {
   EXPECT_FALSE(fs::exists(path("f.polyp")));
 }
 
+TEST_F(Cli, LoopMakesTheWholeSceneRepeat) {
+  ASSERT_EQ(run("demo anemone -o " + path("a.polyp").string()).code, 0);
+  const std::string stroke = std::string(POLYP_TEST_DATA) + "/strokes/bend_body.json";
+  ASSERT_EQ(run("stroke " + path("a.polyp").string() + " --part body --effector 15 --input " + stroke +
+                " -o " + path("b.polyp").string())
+                .code,
+            0);
+  ASSERT_EQ(run("loop " + path("b.polyp").string() + " --length 3.5 -o " + path("c.polyp").string()).code, 0);
+  const auto joints = [&](double t) {
+    return Json::parse(
+        run("pose " + path("c.polyp").string() + " --time " + std::to_string(t) + " --json").out)["parts"];
+  };
+  const Json a = joints(0.25), b = joints(3.75);
+  for (std::size_t p = 0; p < a.size(); ++p) {
+    for (std::size_t j = 0; j < a[p]["joints"].size(); ++j) {
+      const auto d = sub(a[p]["joints"][j], b[p]["joints"][j]);
+      EXPECT_LT(std::sqrt(d[0] * d[0] + d[1] * d[1] + d[2] * d[2]), 1e-6);  // 1e-8 of the creature
+    }
+  }
+  const Result bad = run("loop " + path("b.polyp").string() + " --length -2 -o " + path("d.polyp").string());
+  EXPECT_NE(bad.code, 0);
+  EXPECT_NE(bad.err.find("--length -2 is out of range"), std::string::npos) << bad.err;
+  EXPECT_FALSE(fs::exists(path("d.polyp")));
+}
+
 TEST_F(Cli, DemoCoralHasThreeLevels) {
   ASSERT_EQ(run("demo coral --branches 3 --polyps 2 -o " + path("c.polyp").string()).code, 0);
   const Json info = Json::parse(run("info " + path("c.polyp").string() + " --json").out);

@@ -33,10 +33,13 @@ struct Motion {
   /// Derived by refreshDerived when syncToParent: the warped cycle and the scene time it starts.
   std::shared_ptr<const Trajectory> synced;
   double syncedStart = 0.0;
+  /// Derived from the scene loop by refreshDerived: the playback rate that makes this cycle repeat
+  /// a whole number of times within the loop (1 when there is no loop).
+  double loopRate = 1.0;
 
   /// The cycle that plays: the synchronized one when there is one, else the drawn one.
   const Trajectory& played() const { return synced ? *synced : trajectory; }
-  /// Cycle time at scene time t, in [0, period of the played cycle).
+  /// Cycle time at scene time t, in [0, period of the played cycle), at the loop rate.
   double cycleTime(double t) const;
   /// The target at scene time t.
   Vec3 target(double t) const { return played().sample(cycleTime(t)); }

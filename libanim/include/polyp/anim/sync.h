@@ -25,7 +25,12 @@ std::vector<double> cycleTurnTimes(const Trajectory& trajectory);
 /// no turn, or when the turn counts would need a cycle of more than 64 turns.
 SyncedCycle syncToParent(const Motion& child, const Motion& parent);
 
-/// Re-derives what is derived from the scene: synchronized cycles (parents first), then the
+/// The number of whole repetitions of a cycle of `period` s that fits a scene loop best: the
+/// one whose period changes least (report §3.4, "a scene-wide loop length").
+int repetitionsInLoop(double period, double loop);
+
+/// Re-derives what is derived from the scene: synchronized cycles (parents first), the rate that
+/// fits each cycle to the scene loop (pose(0) = pose(loop) for the whole scene), then the
 /// bakes of stateful secondary-motion models. Call after any edit. A part whose sync cannot be
 /// made (its parent no longer turns) plays as drawn until it can.
 void refreshDerived(Scene& scene);
