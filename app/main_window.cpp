@@ -19,6 +19,7 @@
 
 #include "commands.h"
 #include "motion_panel.h"
+#include "polyp/anim/group.h"
 #include "polyp/model/anemone.h"
 #include "polyp/model/coral.h"
 #include "polyp/model/project_file.h"
@@ -132,6 +133,42 @@ void MainWindow::buildActions() {
     document_.undoStack()->push(new SetMotionCommand(&document_, pick.creature, pick.part, std::nullopt));
   });
   clear->setShortcut(QKeySequence::Delete);
+  // report §3.4.1: copy the picked part's motion onto its siblings or similar parts, one undo step.
+  auto pasteTo = [this](bool siblings) {
+    const Viewport::Pick pick = viewport_->picked();
+    if (pick.part < 0) {
+      statusBar()->showMessage(tr("Pick the part whose motion to copy: click one of its joints"));
+      return;
+    }
+    const anim::Creature& c = document_.scene().creatures[pick.creature];
+    const anim::Part& reference = c.parts[pick.part];
+    if (!reference.motion) {
+      statusBar()->showMessage(tr("%1 has no motion to copy").arg(QString::fromStdString(reference.name)));
+      return;
+    }
+    const std::vector<int> targets =
+        siblings ? anim::siblingsOf(c, pick.part) : anim::similarTo(c, pick.part);
+    document_.undoStack()->beginMacro(
+        tr("Paste motion of %1 to %2 parts").arg(QString::fromStdString(reference.name)).arg(targets.size()));
+    for (const int i : targets) {
+      const anim::Part& ref = document_.scene().creatures[pick.creature].parts[pick.part];
+      const anim::Part& target = document_.scene().creatures[pick.creature].parts[i];
+      document_.undoStack()->push(
+          new SetMotionCommand(&document_, pick.creature, i, anim::pasteMotion(ref, target)));
+    }
+    document_.undoStack()->endMacro();
+    statusBar()->showMessage(
+        tr("Motion of %1 pasted to %2 parts").arg(QString::fromStdString(reference.name)).arg(targets.size()),
+        4000);
+  };
+  QAction* toSiblings = edit->addAction(tr("Paste Motion to &Siblings"), this, [pasteTo] { pasteTo(true); });
+  toSiblings->setObjectName("pasteToSiblings");
+  toSiblings->setShortcut(QKeySequence(Qt::CTRL | Qt::SHIFT | Qt::Key_V));
+  toSiblings->setToolTip(
+      tr("Copy the picked part's motion to every part sharing its parent, scaled to each"));
+  QAction* toSimilar =
+      edit->addAction(tr("Paste Motion to Si&milar Parts"), this, [pasteTo] { pasteTo(false); });
+  toSimilar->setObjectName("pasteToSimilar");
 
   QMenu* view = menuBar()->addMenu(tr("&View"));
   QAction* frame = view->addAction(tr("&Frame All"), this, [this] { viewport_->frameAll(); });

@@ -4,6 +4,7 @@ add_library(polyp_anim STATIC
   src/creature.cpp
   src/cycles.cpp
   src/evaluate.cpp
+  src/group.cpp
   src/mass_spring.cpp
   src/part.cpp
   src/secondary.cpp

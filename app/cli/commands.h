@@ -14,5 +14,6 @@ int bench(const Args& args);
 int set(const Args& args);
 int sync(const Args& args);
 int loop(const Args& args);
+int paste(const Args& args);
 
 }  // namespace polyp::cli

@@ -34,6 +34,11 @@ Commands:
   sync FILE.polyp --part NAME [--off] -o OUT.polyp
       Synchronize a part's motion to its parent's: its turns are time-warped onto the parent's
       turns, whatever number of back-and-forths each has (--off plays it as drawn again).
+  paste FILE.polyp --from NAME (--to NAME[,NAME...] | --to-siblings | --to-similar)
+        [--with-secondary] -o OUT.polyp
+      Copy a part's motion onto others (report §3.4.1): the stroke scaled by the ratio of chain
+      lengths, the effector chosen at the closest rest distance from the root; similar parts are
+      those within 20% of the reference's chain length and joint count.
   loop FILE.polyp --length SECONDS -o OUT.polyp
       Set the scene loop: every cycle is retimed by the least change that repeats it a whole
       number of times within it, so pose(0) = pose(loop) for the whole scene (0 turns it off).
@@ -64,6 +69,8 @@ int main(int argc, char** argv) {
     if (command == "set") return set(Args(argc, argv, 2, {"all", "scene"}));
     if (command == "sync") return sync(Args(argc, argv, 2, {"off"}));
     if (command == "loop") return loop(Args(argc, argv, 2, {}));
+    if (command == "paste")
+      return paste(Args(argc, argv, 2, {"to-siblings", "to-similar", "with-secondary"}));
     std::cerr << "polyp-cli: unknown command '" << command << "' (see polyp-cli --help)\n";
     return 2;
   } catch (const std::exception& e) {

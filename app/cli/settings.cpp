@@ -4,6 +4,7 @@
 #include <cmath>
 
 #include "commands.h"
+#include "polyp/anim/group.h"
 #include "polyp/anim/message.h"
 #include "polyp/anim/sync.h"
 #include "polyp/model/project_file.h"
@@ -144,6 +145,48 @@ int loop(const Args& args) {
   anim::refreshDerived(scene);
   model::saveProject(scene, out);
   return 0;
+}
+
+}  // namespace polyp::cli
+
+namespace polyp::cli {
+
+int paste(const Args& args) {
+  args.allow({"from", "to", "to-siblings", "to-similar", "with-secondary", "o"});
+  if (args.positional().size() != 1) throw Error("expected one project file");
+  const std::string from = args.required("from");
+  const std::string out = args.required("o");
+  const int targets =
+      (args.value("to") ? 1 : 0) + (args.flag("to-siblings") ? 1 : 0) + (args.flag("to-similar") ? 1 : 0);
+  if (targets != 1) throw Error("say exactly one of --to NAME[,NAME…], --to-siblings or --to-similar");
+  anim::Scene scene = model::loadProject(args.positional()[0]);
+  for (auto& creature : scene.creatures) {
+    const int reference = creature.findPart(from);
+    if (reference < 0) continue;
+    std::vector<int> to;
+    if (args.flag("to-siblings")) to = anim::siblingsOf(creature, reference);
+    if (args.flag("to-similar")) to = anim::similarTo(creature, reference);
+    if (const auto names = args.value("to")) {
+      for (std::size_t start = 0; start <= names->size();) {
+        const std::size_t comma = std::min(names->find(',', start), names->size());
+        const std::string name = names->substr(start, comma - start);
+        const int i = creature.findPart(name);
+        if (i < 0) throw Error(message("unknown part '", name, "'"));
+        to.push_back(i);
+        start = comma + 1;
+      }
+    }
+    const anim::Part& ref = creature.parts[static_cast<std::size_t>(reference)];
+    for (const int i : to) {
+      anim::Part& target = creature.parts[static_cast<std::size_t>(i)];
+      target.motion = anim::pasteMotion(ref, target);
+      if (args.flag("with-secondary")) target.secondary = ref.secondary;
+    }
+    anim::refreshDerived(scene);
+    model::saveProject(scene, out);
+    return 0;
+  }
+  throw Error(message("unknown part '", from, "'"));
 }
 
 }  // namespace polyp::cli

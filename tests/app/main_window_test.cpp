@@ -263,6 +263,27 @@ class MainWindowTest : public QObject {
     QVERIFY(document->scene().creatures[0].parts[part].motion->edits.empty());
   }
 
+  void pasteToSiblingsIsOneUndoStep() {
+    app::MainWindow window;
+    QVERIFY(shown(window));
+    app::Viewport* viewport = window.viewport();
+    app::Document* document = window.document();
+    const anim::Creature& anemone = document->scene().creatures.at(0);
+    const int joint = anemone.jointOffsets()[3] + 15;
+    drag(viewport, viewport->jointScreenPosition(0, joint), QPointF(8, -3), 10);
+    QVERIFY(document->scene().creatures[0].parts[3].motion.has_value());
+    auto* paste = window.findChild<QAction*>("pasteToSiblings");
+    QVERIFY(paste);
+    paste->trigger();
+    for (std::size_t i = 1; i < anemone.parts.size(); ++i)
+      QVERIFY(document->scene().creatures[0].parts[i].motion.has_value());
+    QVERIFY(!document->scene().creatures[0].parts[0].motion.has_value());
+    document->undoStack()->undo();  // the whole paste at once
+    QCOMPARE(int(std::count_if(anemone.parts.begin(), anemone.parts.end(),
+                               [](const anim::Part& p) { return p.motion.has_value(); })),
+             1);
+  }
+
   void loopBoxSetsTheSceneLoopUndoably() {
     app::MainWindow window;
     QVERIFY(shown(window));

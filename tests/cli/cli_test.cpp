@@ -272,6 +272,32 @@ TEST_F(Cli, LoopMakesTheWholeSceneRepeat) {
   EXPECT_FALSE(fs::exists(path("d.polyp")));
 }
 
+TEST_F(Cli, PasteCopiesAMotionToSiblings) {
+  ASSERT_EQ(run("demo anemone -o " + path("a.polyp").string()).code, 0);
+  write(
+      "s.json",
+      R"({"polyp_stroke": 1, "frame": "part", "samples": [[0, 0, 22, 0], [300, 6, 21, 0], [600, 12, 19, 2]]})");
+  ASSERT_EQ(run("stroke " + path("a.polyp").string() + " --part tentacle_0 --effector 15 --input " +
+                path("s.json").string() + " -o " + path("b.polyp").string())
+                .code,
+            0);
+  const Result r = run("paste " + path("b.polyp").string() + " --from tentacle_0 --to-siblings -o " +
+                       path("c.polyp").string());
+  ASSERT_EQ(r.code, 0) << r.err;
+  const Json info = Json::parse(run("info " + path("c.polyp").string() + " --json").out);
+  for (const auto& p : info["parts"]) EXPECT_EQ(p["has_motion"], p["name"] != "body") << p["name"];
+  const Result some = run("paste " + path("b.polyp").string() +
+                          " --from tentacle_0 --to tentacle_3,tentacle_5 -o " + path("d.polyp").string());
+  ASSERT_EQ(some.code, 0) << some.err;
+  const Json partial = Json::parse(run("info " + path("d.polyp").string() + " --json").out);
+  EXPECT_EQ(partial["parts"][4]["has_motion"], true);
+  EXPECT_EQ(partial["parts"][5]["has_motion"], false);
+  const Result bad = run("paste " + path("b.polyp").string() + " --from tentacle_1 --to-siblings -o " +
+                         path("e.polyp").string());
+  EXPECT_NE(bad.err.find("part 'tentacle_1' has no motion to copy"), std::string::npos) << bad.err;
+  EXPECT_FALSE(fs::exists(path("e.polyp")));
+}
+
 TEST_F(Cli, DemoCoralHasThreeLevels) {
   ASSERT_EQ(run("demo coral --branches 3 --polyps 2 -o " + path("c.polyp").string()).code, 0);
   const Json info = Json::parse(run("info " + path("c.polyp").string() + " --json").out);

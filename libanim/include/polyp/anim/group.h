@@ -1,0 +1,28 @@
+#pragma once
+/// Group tools (report §3.4): copy-paste retargeting of a motion onto similar parts, and the
+/// selections they apply to.
+
+#include <vector>
+
+#include "polyp/anim/creature.h"
+
+namespace polyp::anim {
+
+/// The target's joint whose rest distance to its root is closest to that of the reference's
+/// effector (report §3.4.1), never the root itself.
+int retargetedEffector(const Part& reference, int effector, const Part& target);
+
+/// report §3.4.1: the reference's motion put in the target's local frame — its raw stroke (and
+/// edits) scaled by the ratio of chain lengths, its processing, timing and sync choice kept —
+/// with the effector chosen by distance along the chain. Works across joint counts and sizes.
+/// Throws Error when the reference has no motion.
+Motion pasteMotion(const Part& reference, const Part& target);
+
+/// Parts sharing the reference's parent (not the reference itself).
+std::vector<int> siblingsOf(const Creature& creature, int reference);
+
+/// Parts whose chain length and joint count are both within `tolerance` (relative) of the
+/// reference's (not the reference itself).
+std::vector<int> similarTo(const Creature& creature, int reference, double tolerance = 0.2);
+
+}  // namespace polyp::anim
