@@ -98,6 +98,8 @@ void MotionPanel::commit() {
   try {
     anim::Motion motion = anim::makeMotion(part, old.effector, old.stroke, p, old.startTime, old.edits);
     motion.syncToParent = sync_->isChecked();
+    motion.orientation = old.orientation;
+    motion.mirror = old.mirror;
     if (motion.syncToParent) {
       const anim::Part& parent = document_->scene().creatures[creature_].parts.at(part.parent);
       (void)anim::syncToParent(motion, *parent.motion);  // refuse here, with its reason

@@ -15,5 +15,6 @@ int set(const Args& args);
 int sync(const Args& args);
 int loop(const Args& args);
 int paste(const Args& args);
+int orient(const Args& args);
 
 }  // namespace polyp::cli

@@ -39,6 +39,11 @@ Commands:
       Copy a part's motion onto others (report §3.4.1): the stroke scaled by the ratio of chain
       lengths, the effector chosen at the closest rest distance from the root; similar parts are
       those within 20% of the reference's chain length and joint count.
+  orient FILE.polyp --parts NAME[,NAME...] --mode local|random|target|global|mirror
+         [--seed S] [--target x,y,z] [--reference NAME] [--normal x,y,z] [--point x,y,z] -o OUT.polyp
+      Turn motions about each part's rest axis (report §3.4.2): local (the reference's, else
+      none), random (seeded), toward a target point, aligned with a reference in world space;
+      or mirror them across a plane (default x = 0; mirroring twice gives the original back).
   loop FILE.polyp --length SECONDS -o OUT.polyp
       Set the scene loop: every cycle is retimed by the least change that repeats it a whole
       number of times within it, so pose(0) = pose(loop) for the whole scene (0 turns it off).
@@ -69,6 +74,7 @@ int main(int argc, char** argv) {
     if (command == "set") return set(Args(argc, argv, 2, {"all", "scene"}));
     if (command == "sync") return sync(Args(argc, argv, 2, {"off"}));
     if (command == "loop") return loop(Args(argc, argv, 2, {}));
+    if (command == "orient") return orient(Args(argc, argv, 2, {}));
     if (command == "paste")
       return paste(Args(argc, argv, 2, {"to-siblings", "to-similar", "with-secondary"}));
     std::cerr << "polyp-cli: unknown command '" << command << "' (see polyp-cli --help)\n";

@@ -190,3 +190,79 @@ int paste(const Args& args) {
 }
 
 }  // namespace polyp::cli
+
+namespace polyp::cli {
+
+namespace {
+
+anim::Vec3 vectorOption(const Args& args, const std::string& name, const anim::Vec3& fallback) {
+  const auto v = args.value(name);
+  if (!v) return fallback;
+  anim::Vec3 out;
+  std::size_t start = 0;
+  for (int k = 0; k < 3; ++k) {
+    const std::size_t comma = k < 2 ? v->find(',', start) : v->size();
+    if (comma == std::string::npos) throw Error(message("--", name, " expects x,y,z, got \"", *v, "\""));
+    out[k] = number("--" + name, v->substr(start, comma - start), -1e300);
+    start = comma + 1;
+  }
+  return out;
+}
+
+std::vector<int> partList(const anim::Creature& creature, const std::string& names) {
+  std::vector<int> out;
+  for (std::size_t start = 0; start <= names.size();) {
+    const std::size_t comma = std::min(names.find(',', start), names.size());
+    const std::string name = names.substr(start, comma - start);
+    const int i = creature.findPart(name);
+    if (i < 0) throw Error(message("unknown part '", name, "'"));
+    out.push_back(i);
+    start = comma + 1;
+  }
+  return out;
+}
+
+}  // namespace
+
+int orient(const Args& args) {
+  args.allow({"parts", "mode", "seed", "target", "reference", "normal", "point", "o"});
+  if (args.positional().size() != 1) throw Error("expected one project file");
+  const std::string mode = args.required("mode");
+  const std::string out = args.required("o");
+  anim::Scene scene = model::loadProject(args.positional()[0]);
+  if (scene.creatures.empty()) throw Error("the project has no creature");
+  anim::Creature& creature = scene.creatures[0];
+  const std::vector<int> parts = partList(creature, args.required("parts"));
+  const int reference = args.value("reference") ? partList(creature, *args.value("reference")).front() : -1;
+  for (const int i : parts) {
+    auto& motion = creature.parts[static_cast<std::size_t>(i)].motion;
+    if (!motion)
+      throw Error(
+          message("part '", creature.parts[static_cast<std::size_t>(i)].name, "' has no motion to orient"));
+    if (mode == "local") {
+      motion->orientation = reference >= 0 && creature.parts[static_cast<std::size_t>(reference)].motion
+                                ? creature.parts[static_cast<std::size_t>(reference)].motion->orientation
+                                : 0.0;
+    } else if (mode == "random") {
+      motion->orientation =
+          anim::randomOrientation(static_cast<std::uint64_t>(args.integer("seed", 1, 0, 1LL << 62)), i);
+    } else if (mode == "target") {
+      if (!args.value("target")) throw Error("--mode target needs --target x,y,z");
+      motion->orientation =
+          anim::orientationToward(creature, i, vectorOption(args, "target", anim::Vec3::Zero()));
+    } else if (mode == "global") {
+      if (reference < 0) throw Error("--mode global needs --reference NAME");
+      motion->orientation = anim::globalOrientation(creature, reference, i);
+    } else if (mode == "mirror") {
+      anim::mirrorMotion(creature, i, vectorOption(args, "normal", anim::Vec3::UnitX()),
+                         vectorOption(args, "point", anim::Vec3::Zero()), *motion);
+    } else {
+      throw Error(message("--mode expects local, random, target, global or mirror, got \"", mode, "\""));
+    }
+  }
+  anim::refreshDerived(scene);
+  model::saveProject(scene, out);
+  return 0;
+}
+
+}  // namespace polyp::cli

@@ -34,6 +34,7 @@ Motion pasteMotion(const Part& reference, const Part& target) {
   Motion pasted = makeMotion(target, retargetedEffector(reference, m.effector, target), scaled(m.stroke),
                              m.processing, m.startTime, std::move(edits));
   pasted.syncToParent = m.syncToParent;
+  pasted.orientation = m.orientation;  // local space: the same orientation in the target's frame
   return pasted;
 }
 
@@ -56,6 +57,78 @@ std::vector<int> similarTo(const Creature& creature, int reference, double toler
     if (i != reference && length && joints) out.push_back(i);
   }
   return out;
+}
+
+}  // namespace polyp::anim
+
+namespace polyp::anim {
+
+namespace {
+/// The turn about +y taking the direction of `from` to that of `to`, on the plane normal to y.
+double turnAboutRestAxis(const Vec3& from, const Vec3& to) {
+  // About +y, (z, x) turns counter-clockwise: compare the angles of the two (z, x) projections.
+  return std::atan2(to.x(), to.z()) - std::atan2(from.x(), from.z());
+}
+
+const Motion& motionOf(const Creature& creature, int part) {
+  const Part& p = creature.parts.at(static_cast<std::size_t>(part));
+  if (!p.motion) throw Error(message("part '", p.name, "' has no motion to orient"));
+  return *p.motion;
+}
+
+/// The stroke point as it would play with no orientation (mirror only).
+Vec3 unturned(const Motion& m, const Vec3& p) {
+  Motion plain = m;
+  plain.orientation = 0.0;
+  return plain.oriented(p);
+}
+}  // namespace
+
+double randomOrientation(std::uint64_t seed, int part) {
+  // SplitMix64 of (seed, part): reproducible, and different for every part.
+  std::uint64_t z = seed + 0x9E3779B97F4A7C15ULL * static_cast<std::uint64_t>(part + 1);
+  z = (z ^ (z >> 30)) * 0xBF58476D1CE4E5B9ULL;
+  z = (z ^ (z >> 27)) * 0x94D049BB133111EBULL;
+  z ^= z >> 31;
+  return 2.0 * M_PI * static_cast<double>(z >> 11) / 9007199254740992.0;
+}
+
+double orientationToward(const Creature& creature, int part, const Vec3& worldTarget) {
+  const Motion& m = motionOf(creature, part);
+  const RigidTransform frame = creature.placement * creature.parts[static_cast<std::size_t>(part)].restFrame;
+  return turnAboutRestAxis(unturned(m, m.stroke.samples.back().p), frame.inverse() * worldTarget);
+}
+
+double globalOrientation(const Creature& creature, int reference, int part) {
+  const Motion& r = motionOf(creature, reference);
+  const Motion& m = motionOf(creature, part);
+  const Quat toWorldR =
+      creature.placement.rotation * creature.parts[static_cast<std::size_t>(reference)].restFrame.rotation;
+  const Quat toWorldM =
+      creature.placement.rotation * creature.parts[static_cast<std::size_t>(part)].restFrame.rotation;
+  const Vec3 axisR = r.oriented(r.stroke.samples.back().p) - r.oriented(r.stroke.samples.front().p);
+  const Vec3 axisM = unturned(m, m.stroke.samples.back().p) - unturned(m, m.stroke.samples.front().p);
+  return turnAboutRestAxis(axisM, toWorldM.conjugate() * (toWorldR * axisR));
+}
+
+void mirrorMotion(const Creature& creature, int part, const Vec3& normal, const Vec3& point, Motion& motion) {
+  const RigidTransform frame =
+      creature.placement * creature.parts.at(static_cast<std::size_t>(part)).restFrame;
+  const Vec3 n = normal.normalized();
+  // The plane in the part frame, then in the frame before the orientation turn (mirror first).
+  const Vec3 inPart = frame.rotation.conjugate() * n;
+  const double offset = n.dot(point - frame.translation);
+  const Vec3 beforeTurn = Eigen::AngleAxisd(-motion.orientation, Vec3::UnitY()) * inPart;
+  const Eigen::Vector4d plane(beforeTurn.x(), beforeTurn.y(), beforeTurn.z(), offset);
+  // The played motion is R·M0·p; reflecting it by S gives R·(R⁻¹SR)·M0·p. Two reflections across
+  // the same plane cancel.
+  if (motion.mirror && (*motion.mirror - plane).norm() < 1e-9) {
+    motion.mirror.reset();
+  } else if (!motion.mirror) {
+    motion.mirror = plane;
+  } else {
+    throw Error("the motion is already mirrored across another plane: mirror it back first");
+  }
 }
 
 }  // namespace polyp::anim

@@ -14,6 +14,15 @@ double Motion::cycleTime(double t) const {
   return r >= period ? 0.0 : r;
 }
 
+Vec3 Motion::oriented(const Vec3& p) const {
+  Vec3 q = p;
+  if (mirror) {
+    const Vec3 n = mirror->head<3>();
+    q -= 2.0 * (n.dot(q) - (*mirror)[3]) * n;
+  }
+  return orientation == 0.0 ? q : Vec3(Eigen::AngleAxisd(orientation, Vec3::UnitY()) * q);
+}
+
 double Part::chainLength() const {
   double length = 0.0;
   for (std::size_t i = 1; i < restJoints.size(); ++i) length += (restJoints[i] - restJoints[i - 1]).norm();
@@ -43,6 +52,8 @@ Motion withEdit(const Part& part, const Motion& motion, StrokeEdit edit) {
   Motion edited =
       makeMotion(part, motion.effector, motion.stroke, motion.processing, motion.startTime, std::move(edits));
   edited.syncToParent = motion.syncToParent;
+  edited.orientation = motion.orientation;
+  edited.mirror = motion.mirror;
   return edited;
 }
 

@@ -73,6 +73,9 @@ Json motionJson(const anim::Motion& m) {
             {"speed", m.processing.speed}}},
           {"sync_to_parent", m.syncToParent},
           {"edits", edits},
+          {"orientation", m.orientation},
+          {"mirror", m.mirror ? Json::array({(*m.mirror)[0], (*m.mirror)[1], (*m.mirror)[2], (*m.mirror)[3]})
+                              : Json(nullptr)},
           {"stroke", {{"samples", samples}}}};
 }
 
@@ -182,6 +185,13 @@ anim::Motion readMotion(const Node& n, const anim::Part& part, long long version
         part, static_cast<int>(effector.integer(0, 1 << 20)), std::move(stroke), processing,
         n["start_time"].finite(), version >= 3 ? readEdits(n["edits"]) : std::vector<anim::StrokeEdit>{});
     if (version >= 3) motion.syncToParent = n["sync_to_parent"].boolean();
+    if (n.has("orientation")) motion.orientation = n["orientation"].finite();
+    if (n.has("mirror") && !n["mirror"].value.is_null()) {
+      const Eigen::Vector4d plane = n["mirror"].vector<4>();
+      if (std::abs(plane.head<3>().norm() - 1.0) > 1e-6)
+        n["mirror"].fail("the plane normal must be a unit vector");
+      motion.mirror = plane;
+    }
     return motion;
   } catch (const Error& e) {
     n.fail(e.what());

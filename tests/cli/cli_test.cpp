@@ -298,6 +298,43 @@ TEST_F(Cli, PasteCopiesAMotionToSiblings) {
   EXPECT_FALSE(fs::exists(path("e.polyp")));
 }
 
+TEST_F(Cli, OrientTurnsAndMirrorsMotions) {
+  ASSERT_EQ(run("demo anemone -o " + path("a.polyp").string()).code, 0);
+  write(
+      "s.json",
+      R"({"polyp_stroke": 1, "frame": "part", "samples": [[0, 0, 22, 0], [300, 6, 21, 0], [600, 12, 19, 2]]})");
+  ASSERT_EQ(run("stroke " + path("a.polyp").string() + " --part tentacle_0 --effector 15 --input " +
+                path("s.json").string() + " -o " + path("b.polyp").string())
+                .code,
+            0);
+  ASSERT_EQ(
+      run("set " + path("b.polyp").string() + " --scene secondary=off -o " + path("b.polyp").string()).code,
+      0);
+  const auto tip = [&](const std::string& file) {
+    return part(Json::parse(run("pose " + path(file).string() + " --time 0.3 --json").out),
+                "tentacle_0")["joints"][20];
+  };
+  ASSERT_EQ(run("orient " + path("b.polyp").string() + " --parts tentacle_0 --mode random --seed 4 -o " +
+                path("r.polyp").string())
+                .code,
+            0);
+  EXPECT_NE(tip("r.polyp"), tip("b.polyp"));
+  ASSERT_EQ(run("orient " + path("b.polyp").string() + " --parts tentacle_0 --mode mirror -o " +
+                path("m.polyp").string())
+                .code,
+            0);
+  ASSERT_EQ(run("orient " + path("m.polyp").string() + " --parts tentacle_0 --mode mirror -o " +
+                path("mm.polyp").string())
+                .code,
+            0);
+  const auto d = sub(tip("mm.polyp"), tip("b.polyp"));
+  EXPECT_LT(std::sqrt(d[0] * d[0] + d[1] * d[1] + d[2] * d[2]), 1e-9);  // mirroring twice: the original
+  const Result bad = run("orient " + path("b.polyp").string() + " --parts tentacle_1 --mode random -o " +
+                         path("x.polyp").string());
+  EXPECT_NE(bad.err.find("part 'tentacle_1' has no motion to orient"), std::string::npos) << bad.err;
+  EXPECT_FALSE(fs::exists(path("x.polyp")));
+}
+
 TEST_F(Cli, DemoCoralHasThreeLevels) {
   ASSERT_EQ(run("demo coral --branches 3 --polyps 2 -o " + path("c.polyp").string()).code, 0);
   const Json info = Json::parse(run("info " + path("c.polyp").string() + " --json").out);

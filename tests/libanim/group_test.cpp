@@ -48,3 +48,84 @@ TEST(Paste, SiblingsAndSimilarParts) {
   EXPECT_EQ(similarTo(c, 1), (std::vector<int>{2, 3, 4, 5}));  // the body is 2.5 times longer
   EXPECT_EQ(similarTo(c, 0), std::vector<int>{});
 }
+
+namespace {
+Creature animatedAnemone() {
+  Creature c = polyp::model::buildAnemone({.tentacles = 6});
+  for (int i = 1; i <= 6; ++i) c.parts[i].motion = makeMotion(c.parts[i], 15, sweep(22.0), {}, 0.0);
+  return c;
+}
+Vec3 worldEnd(const Creature& c, int part) {
+  const Motion& m = *c.parts[part].motion;
+  return c.placement * (c.parts[part].restFrame * m.oriented(m.stroke.samples.back().p));
+}
+}  // namespace
+
+TEST(Orientation, RandomOffsetsAreReproducibleAndDiffer) {
+  EXPECT_EQ(randomOrientation(7, 3), randomOrientation(7, 3));
+  EXPECT_NE(randomOrientation(7, 3), randomOrientation(7, 4));
+  EXPECT_NE(randomOrientation(7, 3), randomOrientation(8, 3));
+  for (int i = 0; i < 100; ++i) {
+    EXPECT_GE(randomOrientation(1, i), 0.0);
+    EXPECT_LT(randomOrientation(1, i), 2.0 * M_PI);
+  }
+}
+
+TEST(Orientation, TargetMatchesABruteForceSearchAndFollowsTheHandle) {
+  Creature c = animatedAnemone();
+  for (const Vec3& target : {Vec3(40, 90, 10), Vec3(-30, 80, -25), Vec3(0, 120, 0.5)}) {
+    for (int part = 1; part <= 6; ++part) {
+      Motion& m = *c.parts[part].motion;
+      m.orientation = orientationToward(c, part, target);
+      const double chosen = (worldEnd(c, part) - target).norm();
+      double best = INFINITY;
+      for (int k = 0; k < 3600; ++k) {
+        m.orientation = 2.0 * M_PI * k / 3600;
+        best = std::min(best, (worldEnd(c, part) - target).norm());
+      }
+      EXPECT_LE(chosen, 1.01 * best + 1e-9) << "part " << part;
+    }
+  }
+  EXPECT_NE(orientationToward(c, 1, Vec3(40, 90, 10)), orientationToward(c, 1, Vec3(-40, 90, 10)));
+}
+
+TEST(Orientation, GlobalAlignsOrientationAxesInWorldSpace) {
+  Creature c = animatedAnemone();
+  c.parts[1].motion->orientation = 0.4;
+  auto axis = [&](int part) {
+    const Motion& m = *c.parts[part].motion;
+    const Quat r = c.placement.rotation * c.parts[part].restFrame.rotation;
+    return Vec3(r * (m.oriented(m.stroke.samples.back().p) - m.oriented(m.stroke.samples.front().p)))
+        .normalized();
+  };
+  for (int part = 2; part <= 6; ++part) {
+    // As aligned with the reference, in world space, as a turn about the part's rest axis allows.
+    Motion& m = *c.parts[part].motion;
+    m.orientation = globalOrientation(c, 1, part);
+    const double chosen = axis(part).dot(axis(1));
+    double best = -1.0;
+    for (int k = 0; k < 3600; ++k) {
+      m.orientation = 2.0 * M_PI * k / 3600;
+      best = std::max(best, axis(part).dot(axis(1)));
+    }
+    EXPECT_GE(chosen, best - 1e-5) << part;
+    EXPECT_GT(chosen, 0.5) << part;
+  }
+}
+
+TEST(Orientation, MirroringTwiceIsTheIdentityAndMirrorsTheWorldTrajectory) {
+  Creature c = animatedAnemone();
+  Motion& m = *c.parts[2].motion;
+  m.orientation = 0.7;
+  const Motion before = m;
+  const Vec3 normal(1, 0, 0), point(0, 0, 0);  // the sagittal plane x = 0
+  mirrorMotion(c, 2, normal, point, m);
+  const RigidTransform frame = c.placement * c.parts[2].restFrame;
+  for (double t : {0.0, 0.13, 0.4}) {
+    const Vec3 original = frame * before.target(t), mirrored = frame * m.target(t);
+    EXPECT_LT((mirrored - Vec3(-original.x(), original.y(), original.z())).norm(), 1e-9);
+  }
+  mirrorMotion(c, 2, normal, point, m);
+  EXPECT_FALSE(m.mirror.has_value());
+  for (double t : {0.0, 0.13, 0.4}) EXPECT_LT((m.target(t) - before.target(t)).norm(), 1e-12);
+}

@@ -200,3 +200,16 @@ TEST(ProjectFile, EditsRoundTrip) {
   EXPECT_EQ(m.edits[0], t.motion->edits[0]);
   EXPECT_EQ(m.trajectory.points, t.motion->trajectory.points);
 }
+
+TEST(ProjectFile, OrientationAndMirrorRoundTrip) {
+  anim::Scene scene = animatedScene();
+  anim::Motion& m = *scene.creatures[0].parts[2].motion;
+  m.orientation = 1.25;
+  m.mirror = Eigen::Vector4d(1.0, 0.0, 0.0, 2.5);
+  const anim::Scene loaded = model::parseProject(model::serializeProject(scene));
+  const anim::Motion& l = *loaded.creatures[0].parts[2].motion;
+  EXPECT_EQ(l.orientation, 1.25);
+  ASSERT_TRUE(l.mirror.has_value());
+  EXPECT_EQ(*l.mirror, *m.mirror);
+  EXPECT_FALSE(loaded.creatures[0].parts[1].motion.has_value());
+}

@@ -2,6 +2,7 @@
 /// Group tools (report §3.4): copy-paste retargeting of a motion onto similar parts, and the
 /// selections they apply to.
 
+#include <cstdint>
 #include <vector>
 
 #include "polyp/anim/creature.h"
@@ -24,5 +25,24 @@ std::vector<int> siblingsOf(const Creature& creature, int reference);
 /// Parts whose chain length and joint count are both within `tolerance` (relative) of the
 /// reference's (not the reference itself).
 std::vector<int> similarTo(const Creature& creature, int reference, double tolerance = 0.2);
+
+}  // namespace polyp::anim
+
+namespace polyp::anim {
+
+/// report §3.4.2, random orientation offset: a reproducible angle in [0, 2π) for a part.
+double randomOrientation(std::uint64_t seed, int part);
+
+/// report §3.4.2, target: the turn about the part's rest axis that brings the end of its drawn
+/// stroke closest to a world point (closed form: the angle between their projections).
+double orientationToward(const Creature& creature, int part, const Vec3& worldTarget);
+
+/// Global orientation (the report's unimplemented tool): the turn that aligns the part's
+/// orientation axis (its stroke's first → last point) with the reference's, in world space.
+double globalOrientation(const Creature& creature, int reference, int part);
+
+/// Mirroring (unimplemented in the report): reflects the part's played trajectory across a world
+/// plane; mirroring again across the same plane gives the original back.
+void mirrorMotion(const Creature& creature, int part, const Vec3& normal, const Vec3& point, Motion& motion);
 
 }  // namespace polyp::anim

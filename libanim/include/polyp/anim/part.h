@@ -30,6 +30,12 @@ struct Motion {
   double startTime = 0.0;         ///< scene time (s) at which the trajectory's first point plays
   Trajectory trajectory;          ///< derived from stroke + processing by makeTrajectory
   bool syncToParent = false;      ///< play time-warped onto the parent's turns (sync.h)
+  /// report §3.4.2: the trajectory turned by this angle (rad) about the part's rest axis (+y of
+  /// its frame, through the root), so the part never stretches.
+  double orientation = 0.0;
+  /// A mirror plane in the part frame (unit normal, offset: n·p = offset), applied before the
+  /// orientation; absent when not mirrored.
+  std::optional<Eigen::Vector4d> mirror;
   /// Derived by refreshDerived when syncToParent: the warped cycle and the scene time it starts.
   std::shared_ptr<const Trajectory> synced;
   double syncedStart = 0.0;
@@ -42,7 +48,9 @@ struct Motion {
   /// Cycle time at scene time t, in [0, period of the played cycle), at the loop rate.
   double cycleTime(double t) const;
   /// The target at scene time t.
-  Vec3 target(double t) const { return played().sample(cycleTime(t)); }
+  Vec3 target(double t) const { return oriented(played().sample(cycleTime(t))); }
+  /// A trajectory point as it plays: mirrored, then turned about the rest axis.
+  Vec3 oriented(const Vec3& p) const;
 };
 
 struct BakedMotion;
