@@ -16,5 +16,6 @@ int sync(const Args& args);
 int loop(const Args& args);
 int paste(const Args& args);
 int orient(const Args& args);
+int timing(const Args& args);
 
 }  // namespace polyp::cli

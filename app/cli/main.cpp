@@ -44,6 +44,11 @@ Commands:
       Turn motions about each part's rest axis (report §3.4.2): local (the reference's, else
       none), random (seeded), toward a target point, aligned with a reference in world space;
       or mirror them across a plane (default x = 0; mirroring twice gives the original back).
+  timing FILE.polyp --parts NAME[,NAME...] --mode same|random|stroke|anchor [--reference NAME]
+         [--seed S] [--stroke WORLD_STROKE.json] [--at T] -o OUT.polyp
+      Timing patterns (report §3.4.3), from the reference's start (default: the first part):
+      the same start, a random offset within each cycle (seeded), the time of a drawn gradient
+      stroke at the point nearest each part's effector, or anchored to start at scene time T.
   loop FILE.polyp --length SECONDS -o OUT.polyp
       Set the scene loop: every cycle is retimed by the least change that repeats it a whole
       number of times within it, so pose(0) = pose(loop) for the whole scene (0 turns it off).
@@ -75,6 +80,7 @@ int main(int argc, char** argv) {
     if (command == "sync") return sync(Args(argc, argv, 2, {"off"}));
     if (command == "loop") return loop(Args(argc, argv, 2, {}));
     if (command == "orient") return orient(Args(argc, argv, 2, {}));
+    if (command == "timing") return timing(Args(argc, argv, 2, {}));
     if (command == "paste")
       return paste(Args(argc, argv, 2, {"to-siblings", "to-similar", "with-secondary"}));
     std::cerr << "polyp-cli: unknown command '" << command << "' (see polyp-cli --help)\n";

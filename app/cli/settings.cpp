@@ -2,12 +2,14 @@
 
 #include <charconv>
 #include <cmath>
+#include <optional>
 
 #include "commands.h"
 #include "polyp/anim/group.h"
 #include "polyp/anim/message.h"
 #include "polyp/anim/sync.h"
 #include "polyp/model/project_file.h"
+#include "polyp/model/stroke_file.h"
 
 namespace polyp::cli {
 
@@ -258,6 +260,58 @@ int orient(const Args& args) {
                          vectorOption(args, "point", anim::Vec3::Zero()), *motion);
     } else {
       throw Error(message("--mode expects local, random, target, global or mirror, got \"", mode, "\""));
+    }
+  }
+  anim::refreshDerived(scene);
+  model::saveProject(scene, out);
+  return 0;
+}
+
+}  // namespace polyp::cli
+
+namespace polyp::cli {
+
+int timing(const Args& args) {
+  args.allow({"parts", "mode", "seed", "stroke", "reference", "at", "o"});
+  if (args.positional().size() != 1) throw Error("expected one project file");
+  const std::string mode = args.required("mode");
+  const std::string out = args.required("o");
+  anim::Scene scene = model::loadProject(args.positional()[0]);
+  if (scene.creatures.empty()) throw Error("the project has no creature");
+  anim::Creature& creature = scene.creatures[0];
+  const std::vector<int> parts = partList(creature, args.required("parts"));
+  const int reference =
+      args.value("reference") ? partList(creature, *args.value("reference")).front() : parts.front();
+  const auto& ref = creature.parts[static_cast<std::size_t>(reference)].motion;
+  if (!ref)
+    throw Error(
+        message("part '", creature.parts[static_cast<std::size_t>(reference)].name, "' has no motion"));
+  const double base = ref->startTime;
+  std::optional<anim::Stroke> gradient;
+  if (mode == "stroke") {
+    const model::StrokeFile file = model::loadStrokeFile(args.required("stroke"));
+    if (file.frame != model::StrokeFrame::World) throw Error("--stroke must be a world-frame stroke file");
+    gradient = file.stroke;
+  }
+  for (const int i : parts) {
+    auto& motion = creature.parts[static_cast<std::size_t>(i)].motion;
+    if (!motion)
+      throw Error(
+          message("part '", creature.parts[static_cast<std::size_t>(i)].name, "' has no motion to time"));
+    if (mode == "same") {
+      motion->startTime = base;
+    } else if (mode == "random") {
+      motion->startTime =
+          base + anim::randomTimingOffset(static_cast<std::uint64_t>(args.integer("seed", 1, 0, 1LL << 62)),
+                                          i, motion->played().period());
+    } else if (mode == "stroke") {
+      motion->startTime = base + anim::strokeTimingOffset(creature, i, *gradient);
+    } else if (mode == "anchor") {
+      // The part starts its cycle at the reference's current time.
+      if (!args.value("at")) throw Error("--mode anchor needs --at SECONDS (the reference's current time)");
+      motion->startTime = args.number("at", 0.0);
+    } else {
+      throw Error(message("--mode expects same, random, stroke or anchor, got \"", mode, "\""));
     }
   }
   anim::refreshDerived(scene);

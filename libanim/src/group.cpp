@@ -1,5 +1,6 @@
 #include "polyp/anim/group.h"
 
+#include <algorithm>
 #include <cmath>
 
 #include "polyp/anim/message.h"
@@ -129,6 +130,36 @@ void mirrorMotion(const Creature& creature, int part, const Vec3& normal, const 
   } else {
     throw Error("the motion is already mirrored across another plane: mirror it back first");
   }
+}
+
+}  // namespace polyp::anim
+
+namespace polyp::anim {
+
+double randomTimingOffset(std::uint64_t seed, int part, double period) {
+  return randomOrientation(seed ^ 0xA5A5A5A5A5A5A5A5ULL, part) / (2.0 * M_PI) * period;
+}
+
+double strokeTimingOffset(const Creature& creature, int part, const Stroke& worldStroke) {
+  validateStroke(worldStroke);
+  const Part& p = creature.parts.at(static_cast<std::size_t>(part));
+  const int effector = p.motion ? p.motion->effector : p.jointCount() - 1;
+  const Vec3 at = creature.placement * (p.restFrame * p.restJoints[static_cast<std::size_t>(effector)]);
+  double best = INFINITY, time = 0.0;
+  for (std::size_t i = 0; i + 1 < worldStroke.samples.size(); ++i) {
+    // The nearest point on each segment, its time interpolated.
+    const StrokeSample& a = worldStroke.samples[i];
+    const StrokeSample& b = worldStroke.samples[i + 1];
+    const Vec3 ab = b.p - a.p;
+    const double f =
+        ab.squaredNorm() > 0.0 ? std::clamp((at - a.p).dot(ab) / ab.squaredNorm(), 0.0, 1.0) : 0.0;
+    const double d = (a.p + f * ab - at).norm();
+    if (d < best) {
+      best = d;
+      time = a.t + f * (b.t - a.t);
+    }
+  }
+  return time - worldStroke.samples.front().t;
 }
 
 }  // namespace polyp::anim

@@ -335,6 +335,53 @@ TEST_F(Cli, OrientTurnsAndMirrorsMotions) {
   EXPECT_FALSE(fs::exists(path("x.polyp")));
 }
 
+TEST_F(Cli, TimingPatterns) {
+  ASSERT_EQ(run("demo anemone -o " + path("a.polyp").string()).code, 0);
+  write(
+      "s.json",
+      R"({"polyp_stroke": 1, "frame": "part", "samples": [[0, 0, 22, 0], [300, 6, 21, 0], [600, 12, 19, 2]]})");
+  std::string file = path("a.polyp").string();
+  for (int i = 0; i < 3; ++i) {
+    const std::string next = path("m" + std::to_string(i) + ".polyp").string();
+    ASSERT_EQ(run("stroke " + file + " --part tentacle_" + std::to_string(i) + " --effector 15 --input " +
+                  path("s.json").string() + " -o " + next)
+                  .code,
+              0);
+    file = next;
+  }
+  ASSERT_EQ(run("set " + file + " --scene secondary=off -o " + file).code, 0);
+  const auto tip = [&](const std::string& f, const std::string& name, double t) {
+    return part(Json::parse(run("pose " + f + " --time " + std::to_string(t) + " --json").out),
+                name)["joints"][20];
+  };
+  // Anchor: tentacle_1 starts its cycle at the reference's current time, 1.25 s.
+  ASSERT_EQ(run("timing " + file + " --parts tentacle_1 --mode anchor --at 1.25 -o " +
+                path("anchor.polyp").string())
+                .code,
+            0);
+  EXPECT_EQ(tip(path("anchor.polyp").string(), "tentacle_1", 1.25), tip(file, "tentacle_1", 0.0));
+  // Random: reproducible from the seed, different between parts.
+  ASSERT_EQ(run("timing " + file + " --parts tentacle_0,tentacle_1,tentacle_2 --mode random --seed 5 -o " +
+                path("r1.polyp").string())
+                .code,
+            0);
+  ASSERT_EQ(run("timing " + file + " --parts tentacle_0,tentacle_1,tentacle_2 --mode random --seed 5 -o " +
+                path("r2.polyp").string())
+                .code,
+            0);
+  EXPECT_EQ(tip(path("r1.polyp").string(), "tentacle_2", 0.4),
+            tip(path("r2.polyp").string(), "tentacle_2", 0.4));
+  int shifted = 0;  // each part gets its own offset: they no longer move in step
+  for (const char* name : {"tentacle_0", "tentacle_1", "tentacle_2"}) {
+    shifted += tip(path("r1.polyp").string(), name, 0.4) != tip(file, name, 0.4);
+  }
+  EXPECT_GE(shifted, 2);
+  const Result bad =
+      run("timing " + file + " --parts tentacle_0 --mode anchor -o " + path("x.polyp").string());
+  EXPECT_NE(bad.err.find("--mode anchor needs --at"), std::string::npos) << bad.err;
+  EXPECT_FALSE(fs::exists(path("x.polyp")));
+}
+
 TEST_F(Cli, DemoCoralHasThreeLevels) {
   ASSERT_EQ(run("demo coral --branches 3 --polyps 2 -o " + path("c.polyp").string()).code, 0);
   const Json info = Json::parse(run("info " + path("c.polyp").string() + " --json").out);

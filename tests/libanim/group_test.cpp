@@ -129,3 +129,27 @@ TEST(Orientation, MirroringTwiceIsTheIdentityAndMirrorsTheWorldTrajectory) {
   EXPECT_FALSE(m.mirror.has_value());
   for (double t : {0.0, 0.13, 0.4}) EXPECT_LT((m.target(t) - before.target(t)).norm(), 1e-12);
 }
+
+TEST(Timing, RandomOffsetsAreReproducibleWithinTheCycle) {
+  EXPECT_EQ(randomTimingOffset(3, 2, 1.5), randomTimingOffset(3, 2, 1.5));
+  EXPECT_NE(randomTimingOffset(3, 2, 1.5), randomTimingOffset(3, 5, 1.5));
+  for (int i = 0; i < 50; ++i) {
+    EXPECT_GE(randomTimingOffset(9, i, 1.5), 0.0);
+    EXPECT_LT(randomTimingOffset(9, i, 1.5), 1.5);
+  }
+}
+
+TEST(Timing, StrokeOffsetsIncreaseAlongTheGradient) {
+  // Tentacles on one ring; a gradient stroke drawn across the top from -x to +x over 2 s.
+  const Creature c = polyp::model::buildAnemone({.tentacles = 8});
+  Stroke gradient;
+  for (int k = 0; k <= 50; ++k) gradient.samples.push_back({k * 0.04, Vec3(-40.0 + 1.6 * k, 95.0, 0.0)});
+  std::vector<std::pair<double, double>> byX;  // (effector x at rest, offset)
+  for (int i = 1; i <= 8; ++i) {
+    const Vec3 tip = c.placement * (c.parts[i].restFrame * c.parts[i].restJoints.back());
+    byX.emplace_back(tip.x(), strokeTimingOffset(c, i, gradient));
+  }
+  std::sort(byX.begin(), byX.end());
+  for (std::size_t k = 1; k < byX.size(); ++k) EXPECT_GE(byX[k].second, byX[k - 1].second);
+  EXPECT_GT(byX.back().second - byX.front().second, 1.0);
+}

@@ -46,3 +46,14 @@ double globalOrientation(const Creature& creature, int reference, int part);
 void mirrorMotion(const Creature& creature, int part, const Vec3& normal, const Vec3& point, Motion& motion);
 
 }  // namespace polyp::anim
+
+namespace polyp::anim {
+
+/// report §3.4.3, random timing offset: a reproducible offset in [0, period) for a part.
+double randomTimingOffset(std::uint64_t seed, int part, double period);
+
+/// report §3.4.3, stroke offset: the time (s) of the gradient stroke's point nearest to the
+/// part's effector at rest (world), counted from the stroke's first sample.
+double strokeTimingOffset(const Creature& creature, int part, const Stroke& worldStroke);
+
+}  // namespace polyp::anim
