@@ -66,6 +66,33 @@ void setScene(anim::SceneSecondary& s, const std::string& key, const std::string
     throw Error(message("unknown scene setting '", key, "' (secondary, magnitude)"));
 }
 
+anim::Vec3 vectorOption(const Args& args, const std::string& name, const anim::Vec3& fallback) {
+  const auto v = args.value(name);
+  if (!v) return fallback;
+  anim::Vec3 out;
+  std::size_t start = 0;
+  for (int k = 0; k < 3; ++k) {
+    const std::size_t comma = k < 2 ? v->find(',', start) : v->size();
+    if (comma == std::string::npos) throw Error(message("--", name, " expects x,y,z, got \"", *v, "\""));
+    out[k] = number("--" + name, v->substr(start, comma - start), -1e300);
+    start = comma + 1;
+  }
+  return out;
+}
+
+std::vector<int> partList(const anim::Creature& creature, const std::string& names) {
+  std::vector<int> out;
+  for (std::size_t start = 0; start <= names.size();) {
+    const std::size_t comma = std::min(names.find(',', start), names.size());
+    const std::string name = names.substr(start, comma - start);
+    const int i = creature.findPart(name);
+    if (i < 0) throw Error(message("unknown part '", name, "'"));
+    out.push_back(i);
+    start = comma + 1;
+  }
+  return out;
+}
+
 }  // namespace
 
 int set(const Args& args) {
@@ -101,10 +128,6 @@ int set(const Args& args) {
   return 0;
 }
 
-}  // namespace polyp::cli
-
-namespace polyp::cli {
-
 int sync(const Args& args) {
   args.allow({"part", "off", "o"});
   if (args.positional().size() != 1) throw Error("expected one project file");
@@ -130,10 +153,6 @@ int sync(const Args& args) {
   throw Error(message("unknown part '", name, "'"));
 }
 
-}  // namespace polyp::cli
-
-namespace polyp::cli {
-
 int loop(const Args& args) {
   args.allow({"length", "o"});
   if (args.positional().size() != 1) throw Error("expected one project file");
@@ -148,10 +167,6 @@ int loop(const Args& args) {
   model::saveProject(scene, out);
   return 0;
 }
-
-}  // namespace polyp::cli
-
-namespace polyp::cli {
 
 int paste(const Args& args) {
   args.allow({"from", "to", "to-siblings", "to-similar", "with-secondary", "o"});
@@ -168,16 +183,7 @@ int paste(const Args& args) {
     std::vector<int> to;
     if (args.flag("to-siblings")) to = anim::siblingsOf(creature, reference);
     if (args.flag("to-similar")) to = anim::similarTo(creature, reference);
-    if (const auto names = args.value("to")) {
-      for (std::size_t start = 0; start <= names->size();) {
-        const std::size_t comma = std::min(names->find(',', start), names->size());
-        const std::string name = names->substr(start, comma - start);
-        const int i = creature.findPart(name);
-        if (i < 0) throw Error(message("unknown part '", name, "'"));
-        to.push_back(i);
-        start = comma + 1;
-      }
-    }
+    if (const auto names = args.value("to")) to = partList(creature, *names);
     const anim::Part& ref = creature.parts[static_cast<std::size_t>(reference)];
     for (const int i : to) {
       anim::Part& target = creature.parts[static_cast<std::size_t>(i)];
@@ -190,41 +196,6 @@ int paste(const Args& args) {
   }
   throw Error(message("unknown part '", from, "'"));
 }
-
-}  // namespace polyp::cli
-
-namespace polyp::cli {
-
-namespace {
-
-anim::Vec3 vectorOption(const Args& args, const std::string& name, const anim::Vec3& fallback) {
-  const auto v = args.value(name);
-  if (!v) return fallback;
-  anim::Vec3 out;
-  std::size_t start = 0;
-  for (int k = 0; k < 3; ++k) {
-    const std::size_t comma = k < 2 ? v->find(',', start) : v->size();
-    if (comma == std::string::npos) throw Error(message("--", name, " expects x,y,z, got \"", *v, "\""));
-    out[k] = number("--" + name, v->substr(start, comma - start), -1e300);
-    start = comma + 1;
-  }
-  return out;
-}
-
-std::vector<int> partList(const anim::Creature& creature, const std::string& names) {
-  std::vector<int> out;
-  for (std::size_t start = 0; start <= names.size();) {
-    const std::size_t comma = std::min(names.find(',', start), names.size());
-    const std::string name = names.substr(start, comma - start);
-    const int i = creature.findPart(name);
-    if (i < 0) throw Error(message("unknown part '", name, "'"));
-    out.push_back(i);
-    start = comma + 1;
-  }
-  return out;
-}
-
-}  // namespace
 
 int orient(const Args& args) {
   args.allow({"parts", "mode", "seed", "target", "reference", "normal", "point", "o"});
@@ -266,10 +237,6 @@ int orient(const Args& args) {
   model::saveProject(scene, out);
   return 0;
 }
-
-}  // namespace polyp::cli
-
-namespace polyp::cli {
 
 int timing(const Args& args) {
   args.allow({"parts", "mode", "seed", "stroke", "reference", "at", "o"});

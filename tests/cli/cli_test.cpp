@@ -43,6 +43,16 @@ class Cli : public ::testing::Test {
     return {WIFEXITED(status) ? WEXITSTATUS(status) : -1, slurp(out), slurp(err)};
   }
   fs::path path(const std::string& name) const { return dir_ / name; }
+  /// The demo anemone (a.polyp) with a short sweep (s.json) drawn on tentacle_0, saved as `out`.
+  bool demoWithStroke(const std::string& out) {
+    write(
+        "s.json",
+        R"({"polyp_stroke": 1, "frame": "part", "samples": [[0, 0, 22, 0], [300, 6, 21, 0], [600, 12, 19, 2]]})");
+    return run("demo anemone -o " + path("a.polyp").string()).code == 0 &&
+           run("stroke " + path("a.polyp").string() + " --part tentacle_0 --effector 15 --input " +
+               path("s.json").string() + " -o " + path(out).string())
+                   .code == 0;
+  }
   void write(const std::string& name, const std::string& text) const { std::ofstream(path(name)) << text; }
 
   fs::path dir_;
@@ -273,14 +283,7 @@ TEST_F(Cli, LoopMakesTheWholeSceneRepeat) {
 }
 
 TEST_F(Cli, PasteCopiesAMotionToSiblings) {
-  ASSERT_EQ(run("demo anemone -o " + path("a.polyp").string()).code, 0);
-  write(
-      "s.json",
-      R"({"polyp_stroke": 1, "frame": "part", "samples": [[0, 0, 22, 0], [300, 6, 21, 0], [600, 12, 19, 2]]})");
-  ASSERT_EQ(run("stroke " + path("a.polyp").string() + " --part tentacle_0 --effector 15 --input " +
-                path("s.json").string() + " -o " + path("b.polyp").string())
-                .code,
-            0);
+  ASSERT_TRUE(demoWithStroke("b.polyp"));
   const Result r = run("paste " + path("b.polyp").string() + " --from tentacle_0 --to-siblings -o " +
                        path("c.polyp").string());
   ASSERT_EQ(r.code, 0) << r.err;
@@ -299,14 +302,7 @@ TEST_F(Cli, PasteCopiesAMotionToSiblings) {
 }
 
 TEST_F(Cli, OrientTurnsAndMirrorsMotions) {
-  ASSERT_EQ(run("demo anemone -o " + path("a.polyp").string()).code, 0);
-  write(
-      "s.json",
-      R"({"polyp_stroke": 1, "frame": "part", "samples": [[0, 0, 22, 0], [300, 6, 21, 0], [600, 12, 19, 2]]})");
-  ASSERT_EQ(run("stroke " + path("a.polyp").string() + " --part tentacle_0 --effector 15 --input " +
-                path("s.json").string() + " -o " + path("b.polyp").string())
-                .code,
-            0);
+  ASSERT_TRUE(demoWithStroke("b.polyp"));
   ASSERT_EQ(
       run("set " + path("b.polyp").string() + " --scene secondary=off -o " + path("b.polyp").string()).code,
       0);
