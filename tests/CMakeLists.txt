@@ -21,13 +21,13 @@ polyp_add_gtest(libanim_tests LABEL unit
   SOURCES libanim/bend_test.cpp libanim/trajectory_test.cpp libanim/evaluate_test.cpp libanim/skin_test.cpp
     libanim/secondary_test.cpp libanim/mass_spring_test.cpp libanim/cycles_test.cpp
     libanim/sync_test.cpp libanim/edit_test.cpp libanim/loop_test.cpp
-    libanim/group_test.cpp
+    libanim/group_test.cpp libanim/groups_test.cpp
   LIBS polyp::model nlohmann_json::nlohmann_json)
 polyp_add_gtest(libmodel_tests LABEL io
   SOURCES libmodel/anemone_test.cpp libmodel/project_file_test.cpp libmodel/stroke_file_test.cpp
   LIBS polyp::model nlohmann_json::nlohmann_json)
 polyp_add_gtest(cli_tests LABEL io
-  SOURCES cli/cli_test.cpp
+  SOURCES cli/cli_test.cpp cli/cli_group_test.cpp
   LIBS polyp::model nlohmann_json::nlohmann_json)
 add_dependencies(cli_tests polyp-cli)
 

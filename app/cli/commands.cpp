@@ -68,8 +68,17 @@ int info(const Args& args) {
                        {"has_motion", p.motion.has_value()}});
     }
   }
+  Json groups = Json::array();
+  for (const auto& c : scene.creatures) {
+    for (const auto& g : c.groups) {
+      Json members = Json::array(), subgroups = Json::array();
+      for (const int p : g.parts) members.push_back(c.parts[static_cast<std::size_t>(p)].name);
+      for (const int sub : g.groups) subgroups.push_back(c.groups[static_cast<std::size_t>(sub)].name);
+      groups.push_back({{"name", g.name}, {"parts", members}, {"groups", subgroups}});
+    }
+  }
   if (args.flag("json")) {
-    std::cout << Json{{"parts", parts}}.dump() << "\n";
+    std::cout << Json{{"parts", parts}, {"groups", groups}}.dump() << "\n";
     return 0;
   }
   std::cout << scene.partCount() << " parts, " << scene.jointCount() << " joints, " << scene.vertexCount()

@@ -17,5 +17,6 @@ int loop(const Args& args);
 int paste(const Args& args);
 int orient(const Args& args);
 int timing(const Args& args);
+int group(const Args& args);
 
 }  // namespace polyp::cli

@@ -39,16 +39,24 @@ Commands:
       Copy a part's motion onto others (report §3.4.1): the stroke scaled by the ratio of chain
       lengths, the effector chosen at the closest rest distance from the root; similar parts are
       those within 20% of the reference's chain length and joint count.
-  orient FILE.polyp --parts NAME[,NAME...] --mode local|random|target|global|mirror
+  orient FILE.polyp (--parts NAME[,NAME...] | --group NAME) --mode local|random|target|global|mirror
          [--seed S] [--target x,y,z] [--reference NAME] [--normal x,y,z] [--point x,y,z] -o OUT.polyp
       Turn motions about each part's rest axis (report §3.4.2): local (the reference's, else
       none), random (seeded), toward a target point, aligned with a reference in world space;
       or mirror them across a plane (default x = 0; mirroring twice gives the original back).
-  timing FILE.polyp --parts NAME[,NAME...] --mode same|random|stroke|anchor [--reference NAME]
+  timing FILE.polyp (--parts NAME[,NAME...] | --group NAME) --mode same|random|stroke|anchor
+         [--reference NAME]
          [--seed S] [--stroke WORLD_STROKE.json] [--at T] -o OUT.polyp
       Timing patterns (report §3.4.3), from the reference's start (default: the first part):
       the same start, a random offset within each cycle (seeded), the time of a drawn gradient
       stroke at the point nearest each part's effector, or anchored to start at scene time T.
+      With --group, a group of groups is treated per sub-group: its members share one random
+      orientation or timing offset (their mean stroke time), while the sub-groups differ.
+  group FILE.polyp [--name NAME (--parts NAME[,NAME...]) (--groups NAME[,NAME...]) | --remove NAME]
+        -o OUT.polyp
+      Named groups of parts and of groups (groups of groups: e.g. one group per flower's petals,
+      then a group of the flowers). --name creates or replaces a group; --remove deletes one
+      (groups containing it lose it). Without --name or --remove, lists the groups.
   loop FILE.polyp --length SECONDS -o OUT.polyp
       Set the scene loop: every cycle is retimed by the least change that repeats it a whole
       number of times within it, so pose(0) = pose(loop) for the whole scene (0 turns it off).
@@ -81,6 +89,7 @@ int main(int argc, char** argv) {
     if (command == "loop") return loop(Args(argc, argv, 2, {}));
     if (command == "orient") return orient(Args(argc, argv, 2, {}));
     if (command == "timing") return timing(Args(argc, argv, 2, {}));
+    if (command == "group") return group(Args(argc, argv, 2, {}));
     if (command == "paste")
       return paste(Args(argc, argv, 2, {"to-siblings", "to-similar", "with-secondary"}));
     std::cerr << "polyp-cli: unknown command '" << command << "' (see polyp-cli --help)\n";

@@ -2,12 +2,15 @@
 
 #include <charconv>
 #include <cmath>
+#include <cstdio>
 #include <optional>
 
 #include "commands.h"
 #include "polyp/anim/group.h"
+#include "polyp/anim/groups.h"
 #include "polyp/anim/message.h"
 #include "polyp/anim/sync.h"
+#include "polyp/anim/tools.h"
 #include "polyp/model/project_file.h"
 #include "polyp/model/stroke_file.h"
 
@@ -197,91 +200,141 @@ int paste(const Args& args) {
   throw Error(message("unknown part '", from, "'"));
 }
 
+namespace {
+
+/// The units a tool applies to: --parts A,B… (one unit per part) or --group NAME (per sub-group
+/// for a group of groups).
+std::vector<std::vector<int>> toolUnits(const Args& args, const anim::Creature& creature) {
+  if (args.value("parts").has_value() == args.value("group").has_value())
+    throw Error("say exactly one of --parts NAME[,NAME…] or --group NAME");
+  if (const auto parts = args.value("parts")) return anim::singleUnits(partList(creature, *parts));
+  const int g = creature.findGroup(*args.value("group"));
+  if (g < 0) throw Error(message("unknown group '", *args.value("group"), "'"));
+  return anim::groupUnits(creature, g);
+}
+
+int referencePart(const Args& args, const anim::Creature& creature) {
+  return args.value("reference") ? partList(creature, *args.value("reference")).front() : -1;
+}
+
+std::uint64_t seedOption(const Args& args) {
+  return static_cast<std::uint64_t>(args.integer("seed", 1, 0, 1LL << 62));
+}
+
+void applyChanges(anim::Scene& scene, const anim::MotionChanges& changes, const std::string& out) {
+  for (const auto& [part, motion] : changes)
+    scene.creatures[0].parts[static_cast<std::size_t>(part)].motion = motion;
+  anim::refreshDerived(scene);
+  model::saveProject(scene, out);
+}
+
+}  // namespace
+
 int orient(const Args& args) {
-  args.allow({"parts", "mode", "seed", "target", "reference", "normal", "point", "o"});
+  args.allow({"parts", "group", "mode", "seed", "target", "reference", "normal", "point", "o"});
   if (args.positional().size() != 1) throw Error("expected one project file");
   const std::string mode = args.required("mode");
   const std::string out = args.required("o");
   anim::Scene scene = model::loadProject(args.positional()[0]);
   if (scene.creatures.empty()) throw Error("the project has no creature");
-  anim::Creature& creature = scene.creatures[0];
-  const std::vector<int> parts = partList(creature, args.required("parts"));
-  const int reference = args.value("reference") ? partList(creature, *args.value("reference")).front() : -1;
-  for (const int i : parts) {
-    auto& motion = creature.parts[static_cast<std::size_t>(i)].motion;
-    if (!motion)
-      throw Error(
-          message("part '", creature.parts[static_cast<std::size_t>(i)].name, "' has no motion to orient"));
-    if (mode == "local") {
-      motion->orientation = reference >= 0 && creature.parts[static_cast<std::size_t>(reference)].motion
-                                ? creature.parts[static_cast<std::size_t>(reference)].motion->orientation
-                                : 0.0;
-    } else if (mode == "random") {
-      motion->orientation =
-          anim::randomOrientation(static_cast<std::uint64_t>(args.integer("seed", 1, 0, 1LL << 62)), i);
-    } else if (mode == "target") {
-      if (!args.value("target")) throw Error("--mode target needs --target x,y,z");
-      motion->orientation =
-          anim::orientationToward(creature, i, vectorOption(args, "target", anim::Vec3::Zero()));
-    } else if (mode == "global") {
-      if (reference < 0) throw Error("--mode global needs --reference NAME");
-      motion->orientation = anim::globalOrientation(creature, reference, i);
-    } else if (mode == "mirror") {
-      anim::mirrorMotion(creature, i, vectorOption(args, "normal", anim::Vec3::UnitX()),
-                         vectorOption(args, "point", anim::Vec3::Zero()), *motion);
-    } else {
-      throw Error(message("--mode expects local, random, target, global or mirror, got \"", mode, "\""));
-    }
+  const anim::Creature& creature = scene.creatures[0];
+  anim::OrientationTool tool;
+  tool.reference = referencePart(args, creature);
+  tool.seed = seedOption(args);
+  if (mode == "local") {
+    tool.mode = anim::OrientationMode::Local;
+  } else if (mode == "random") {
+    tool.mode = anim::OrientationMode::Random;
+  } else if (mode == "target") {
+    if (!args.value("target")) throw Error("--mode target needs --target x,y,z");
+    tool.mode = anim::OrientationMode::Target;
+    tool.target = vectorOption(args, "target", anim::Vec3::Zero());
+  } else if (mode == "global") {
+    if (tool.reference < 0) throw Error("--mode global needs --reference NAME");
+    tool.mode = anim::OrientationMode::Global;
+  } else if (mode == "mirror") {
+    tool.mode = anim::OrientationMode::Mirror;
+    tool.normal = vectorOption(args, "normal", anim::Vec3::UnitX());
+    tool.point = vectorOption(args, "point", anim::Vec3::Zero());
+  } else {
+    throw Error(message("--mode expects local, random, target, global or mirror, got \"", mode, "\""));
   }
-  anim::refreshDerived(scene);
-  model::saveProject(scene, out);
+  applyChanges(scene, anim::applyOrientation(creature, toolUnits(args, creature), tool), out);
   return 0;
 }
 
 int timing(const Args& args) {
-  args.allow({"parts", "mode", "seed", "stroke", "reference", "at", "o"});
+  args.allow({"parts", "group", "mode", "seed", "stroke", "reference", "at", "o"});
   if (args.positional().size() != 1) throw Error("expected one project file");
   const std::string mode = args.required("mode");
   const std::string out = args.required("o");
   anim::Scene scene = model::loadProject(args.positional()[0]);
   if (scene.creatures.empty()) throw Error("the project has no creature");
-  anim::Creature& creature = scene.creatures[0];
-  const std::vector<int> parts = partList(creature, args.required("parts"));
-  const int reference =
-      args.value("reference") ? partList(creature, *args.value("reference")).front() : parts.front();
-  const auto& ref = creature.parts[static_cast<std::size_t>(reference)].motion;
-  if (!ref)
-    throw Error(
-        message("part '", creature.parts[static_cast<std::size_t>(reference)].name, "' has no motion"));
-  const double base = ref->startTime;
-  std::optional<anim::Stroke> gradient;
-  if (mode == "stroke") {
+  const anim::Creature& creature = scene.creatures[0];
+  anim::TimingTool tool;
+  tool.reference = referencePart(args, creature);
+  tool.seed = seedOption(args);
+  if (mode == "same") {
+    tool.mode = anim::TimingMode::Same;
+  } else if (mode == "random") {
+    tool.mode = anim::TimingMode::Random;
+  } else if (mode == "stroke") {
     const model::StrokeFile file = model::loadStrokeFile(args.required("stroke"));
     if (file.frame != model::StrokeFrame::World) throw Error("--stroke must be a world-frame stroke file");
-    gradient = file.stroke;
+    tool.mode = anim::TimingMode::Stroke;
+    tool.stroke = file.stroke;
+  } else if (mode == "anchor") {
+    // The parts start their cycles at the reference's current time.
+    if (!args.value("at")) throw Error("--mode anchor needs --at SECONDS (the reference's current time)");
+    tool.mode = anim::TimingMode::Anchor;
+    tool.at = args.number("at", 0.0);
+  } else {
+    throw Error(message("--mode expects same, random, stroke or anchor, got \"", mode, "\""));
   }
-  for (const int i : parts) {
-    auto& motion = creature.parts[static_cast<std::size_t>(i)].motion;
-    if (!motion)
-      throw Error(
-          message("part '", creature.parts[static_cast<std::size_t>(i)].name, "' has no motion to time"));
-    if (mode == "same") {
-      motion->startTime = base;
-    } else if (mode == "random") {
-      motion->startTime =
-          base + anim::randomTimingOffset(static_cast<std::uint64_t>(args.integer("seed", 1, 0, 1LL << 62)),
-                                          i, motion->played().period());
-    } else if (mode == "stroke") {
-      motion->startTime = base + anim::strokeTimingOffset(creature, i, *gradient);
-    } else if (mode == "anchor") {
-      // The part starts its cycle at the reference's current time.
-      if (!args.value("at")) throw Error("--mode anchor needs --at SECONDS (the reference's current time)");
-      motion->startTime = args.number("at", 0.0);
-    } else {
-      throw Error(message("--mode expects same, random, stroke or anchor, got \"", mode, "\""));
+  applyChanges(scene, anim::applyTiming(creature, toolUnits(args, creature), tool), out);
+  return 0;
+}
+
+int group(const Args& args) {
+  args.allow({"name", "parts", "groups", "remove", "o"});
+  if (args.positional().size() != 1) throw Error("expected one project file");
+  anim::Scene scene = model::loadProject(args.positional()[0]);
+  if (scene.creatures.empty()) throw Error("the project has no creature");
+  anim::Creature& creature = scene.creatures[0];
+  if (!args.value("name") && !args.value("remove")) {
+    // No edit: list the groups.
+    for (std::size_t g = 0; g < creature.groups.size(); ++g) {
+      std::string line = creature.groups[g].name + ":";
+      for (const int p : creature.groups[g].parts)
+        line += " " + creature.parts[static_cast<std::size_t>(p)].name;
+      for (const int sub : creature.groups[g].groups)
+        line += " [" + creature.groups[static_cast<std::size_t>(sub)].name + "]";
+      std::printf("%s\n", line.c_str());
     }
+    return 0;
   }
-  anim::refreshDerived(scene);
+  const std::string out = args.required("o");
+  if (const auto name = args.value("remove")) {
+    const int g = creature.findGroup(*name);
+    if (g < 0) throw Error(message("unknown group '", *name, "'"));
+    creature.groups = anim::withoutGroup(creature, g);
+  } else {
+    anim::Group group;
+    group.name = *args.value("name");
+    if (!args.value("parts") && !args.value("groups")) throw Error("a group needs --parts and/or --groups");
+    if (const auto parts = args.value("parts")) group.parts = partList(creature, *parts);
+    if (const auto groups = args.value("groups")) {
+      for (std::size_t start = 0; start <= groups->size();) {
+        const std::size_t comma = std::min(groups->find(',', start), groups->size());
+        const std::string sub = groups->substr(start, comma - start);
+        const int g = creature.findGroup(sub);
+        if (g < 0) throw Error(message("unknown group '", sub, "'"));
+        group.groups.push_back(g);
+        start = comma + 1;
+      }
+    }
+    creature.groups = anim::withGroup(creature, std::move(group));
+  }
   model::saveProject(scene, out);
   return 0;
 }

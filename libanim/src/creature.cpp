@@ -2,6 +2,7 @@
 
 #include <cmath>
 
+#include "polyp/anim/groups.h"
 #include "polyp/anim/message.h"
 #include "polyp/anim/scene.h"
 
@@ -26,6 +27,13 @@ std::vector<int> Creature::jointOffsets() const {
 int Creature::findPart(const std::string& partName) const {
   for (std::size_t i = 0; i < parts.size(); ++i) {
     if (parts[i].name == partName) return static_cast<int>(i);
+  }
+  return -1;
+}
+
+int Creature::findGroup(const std::string& groupName) const {
+  for (std::size_t i = 0; i < groups.size(); ++i) {
+    if (groups[i].name == groupName) return static_cast<int>(i);
   }
   return -1;
 }
@@ -57,6 +65,7 @@ void Creature::validate() const {
       throw Error(where + message(": effector ", p.motion->effector, " does not exist"));
     }
   }
+  validateGroups(*this);
   const auto& s = skin;
   const std::size_t v = s.restVertices.size();
   if (s.joints.size() != v || s.weights.size() != v || s.vertexPart.size() != v) {

@@ -254,6 +254,44 @@ anim::SkinBinding readMesh(const Node& n) {
   return s;
 }
 
+Json groupsJson(const anim::Creature& c) {
+  Json groups = Json::array();
+  for (const auto& g : c.groups) {
+    Json parts = Json::array(), subgroups = Json::array();
+    for (const int p : g.parts) parts.push_back(c.parts.at(static_cast<std::size_t>(p)).name);
+    for (const int sub : g.groups) subgroups.push_back(c.groups.at(static_cast<std::size_t>(sub)).name);
+    groups.push_back({{"name", g.name}, {"parts", parts}, {"groups", subgroups}});
+  }
+  return groups;
+}
+
+/// Version 4 on: groups name their parts and sub-groups (sub-groups may be listed later).
+std::vector<anim::Group> readGroups(const Node& n, const anim::Creature& c) {
+  std::vector<anim::Group> groups(n.size());
+  for (std::size_t g = 0; g < groups.size(); ++g) groups[g].name = n.item(g)["name"].string();
+  auto findGroup = [&groups](const std::string& name) {
+    for (std::size_t g = 0; g < groups.size(); ++g) {
+      if (groups[g].name == name) return static_cast<int>(g);
+    }
+    return -1;
+  };
+  for (std::size_t g = 0; g < groups.size(); ++g) {
+    const Node item = n.item(g);
+    const Node parts = item["parts"], subgroups = item["groups"];
+    for (std::size_t k = 0; k < parts.size(); ++k) {
+      const int p = c.findPart(parts.item(k).string());
+      if (p < 0) parts.item(k).fail(message("no part named '", parts.item(k).string(), "'"));
+      groups[g].parts.push_back(p);
+    }
+    for (std::size_t k = 0; k < subgroups.size(); ++k) {
+      const int sub = findGroup(subgroups.item(k).string());
+      if (sub < 0) subgroups.item(k).fail(message("no group named '", subgroups.item(k).string(), "'"));
+      groups[g].groups.push_back(sub);
+    }
+  }
+  return groups;
+}
+
 anim::Creature readCreature(const Node& n, long long version) {
   anim::Creature c;
   c.name = n["name"].string();
@@ -261,6 +299,7 @@ anim::Creature readCreature(const Node& n, long long version) {
   const Node parts = n["parts"];
   for (std::size_t i = 0; i < parts.size(); ++i) c.parts.push_back(readPart(parts.item(i), c, version));
   c.skin = readMesh(n["mesh"]);
+  if (version >= 4) c.groups = readGroups(n["groups"], c);
   try {
     c.validate();
   } catch (const Error& e) {
@@ -279,7 +318,8 @@ std::string serializeProject(const anim::Scene& scene) {
     creatures.push_back({{"name", c.name},
                          {"placement", transform(c.placement)},
                          {"parts", parts},
-                         {"mesh", meshJson(c.skin)}});
+                         {"mesh", meshJson(c.skin)},
+                         {"groups", groupsJson(c)}});
   }
   const Json secondary = {{"enabled", scene.secondary.enabled}, {"magnitude", scene.secondary.magnitude}};
   const Json doc = {

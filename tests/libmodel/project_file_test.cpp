@@ -65,8 +65,8 @@ TEST(ProjectFile, RefusesForeignTruncatedAndCorruptFiles) {
   EXPECT_NE(parseError("").find("not valid JSON"), std::string::npos);
 
   std::string newer = good;
-  newer.replace(newer.find("\"version\": 3"), 12, "\"version\": 9");
-  EXPECT_EQ(parseError(newer), "version 9 was written by a newer Polyp; this one reads up to 3");
+  newer.replace(newer.find("\"version\": 4"), 12, "\"version\": 9");
+  EXPECT_EQ(parseError(newer), "version 9 was written by a newer Polyp; this one reads up to 4");
 
   std::string badEffector = good;
   badEffector.replace(badEffector.find("\"effector\": 14"), 14, "\"effector\": 99");
@@ -174,6 +174,62 @@ TEST(ProjectFile, Version2FixtureKeepsItsSecondarySettings) {
     }
   }
   EXPECT_EQ(j, pose.creatures[0].positions.size());
+}
+
+// Version 3 (stroke processing, edits, sync, orientation, mirror, scene loop; no groups).
+TEST(ProjectFile, Version3FixtureLoadsWithoutGroupsAndPosesAsItDid) {
+  const anim::Scene scene =
+      model::loadProject(std::string(POLYP_TEST_DATA) + "/../tests/fixtures/v3_anemone.polyp");
+  const auto& c = scene.creatures.at(0);
+  EXPECT_TRUE(c.groups.empty());
+  EXPECT_EQ(scene.loopLength, 3.0);
+  ASSERT_TRUE(c.parts.at(2).motion.has_value());
+  EXPECT_TRUE(c.parts[2].motion->mirror.has_value());
+  EXPECT_TRUE(c.parts[0].motion->processing.cleanPath);
+  const auto expected = nlohmann::json::parse(
+      model::readFile(std::string(POLYP_TEST_DATA) + "/../tests/fixtures/v3_anemone.pose_t0.5.json"));
+  const anim::ScenePose pose = anim::evaluate(scene, 0.5);
+  std::size_t j = 0;
+  for (const auto& part : expected["parts"]) {
+    for (const auto& p : part["joints"]) {
+      EXPECT_LT((pose.creatures[0].positions[j] - anim::Vec3(p[0], p[1], p[2])).norm(), 1e-9) << j;
+      ++j;
+    }
+  }
+  EXPECT_EQ(j, pose.creatures[0].positions.size());
+}
+
+TEST(ProjectFile, GroupsOfGroupsRoundTrip) {
+  anim::Scene scene = animatedScene();
+  auto& c = scene.creatures[0];
+  c.groups = {{"left", {1}, {}}, {"right", {2}, {}}, {"both", {0}, {0, 1}}};
+  const std::string bytes = model::serializeProject(scene);
+  const anim::Scene loaded = model::parseProject(bytes);
+  EXPECT_EQ(loaded.creatures[0].groups, c.groups);
+  EXPECT_EQ(model::serializeProject(loaded), bytes);
+}
+
+TEST(ProjectFile, BadGroupsAreRefusedWithWhere) {
+  anim::Scene scene = animatedScene();
+  scene.creatures[0].groups = {{"a", {1}, {}}, {"b", {2}, {0}}};
+  auto doc = nlohmann::json::parse(model::serializeProject(scene));
+  auto refused = [&](const nlohmann::json& bad, const std::string& why) {
+    try {
+      (void)model::parseProject(bad.dump());
+      ADD_FAILURE() << "accepted: " << why;
+    } catch (const anim::Error& e) {
+      EXPECT_NE(std::string(e.what()).find(why), std::string::npos) << e.what();
+    }
+  };
+  auto cycle = doc;
+  cycle["scene"]["creatures"][0]["groups"][0]["groups"] = {"b"};  // a ⊃ b ⊃ a
+  refused(cycle, "contains itself");
+  auto unknownPart = doc;
+  unknownPart["scene"]["creatures"][0]["groups"][0]["parts"] = {"no_such_part"};
+  refused(unknownPart, "scene.creatures[0].groups[0].parts[0]: no part named 'no_such_part'");
+  auto unknownGroup = doc;
+  unknownGroup["scene"]["creatures"][0]["groups"][1]["groups"] = {"zzz"};
+  refused(unknownGroup, "no group named 'zzz'");
 }
 
 TEST(ProjectFile, StrokeProcessingRoundTrips) {

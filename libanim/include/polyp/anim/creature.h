@@ -24,17 +24,29 @@ struct SkinBinding {
   std::size_t vertexCount() const { return restVertices.size(); }
 };
 
+/// A named group of parts and of other groups (groups of groups, e.g. the petals of each flower,
+/// then the flowers). Tools apply to a group's members or, when it has sub-groups, per sub-group.
+struct Group {
+  std::string name;
+  std::vector<int> parts;   ///< indices in Creature::parts
+  std::vector<int> groups;  ///< indices in Creature::groups (sub-groups), never itself, no cycles
+  bool operator==(const Group&) const = default;
+};
+
 struct Creature {
   std::string name;
   RigidTransform placement;  ///< creature frame → world
   std::vector<Part> parts;   ///< a tree: parts[i].parent < i
   SkinBinding skin;
+  std::vector<Group> groups;
 
   int jointCount() const;
   /// Index of the part's first joint in the creature-wide numbering.
   std::vector<int> jointOffsets() const;
   /// Index of the part with this name, or -1.
   int findPart(const std::string& name) const;
+  /// Index of the group with this name, or -1.
+  int findGroup(const std::string& name) const;
   /// Rest frame of a part's joint j in creature coordinates (part orientation, joint position).
   RigidTransform restJointFrame(int part, int joint) const;
   /// Throws Error when the structure is inconsistent (parents, joints, skin indices, weights).
