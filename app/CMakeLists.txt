@@ -8,10 +8,13 @@ set(CMAKE_AUTOMOC ON)
 add_library(polyp_app_lib STATIC
   commands.cpp
   document.cpp
+  group_tools.cpp
+  groups_panel.cpp
   main_window.cpp
   motion_panel.cpp
   scene_actors.cpp
   secondary_panel.cpp
+  selection.cpp
   viewport.cpp
 )
 target_include_directories(polyp_app_lib PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})

@@ -63,3 +63,35 @@ bool SetSecondaryCommand::mergeWith(const QUndoCommand* other) {
 }
 
 }  // namespace polyp::app
+
+namespace polyp::app {
+
+SetMotionsCommand::SetMotionsCommand(Document* document, int creature, const anim::MotionChanges& changes,
+                                     const QString& text, int dragSession)
+    : document_(document), creature_(creature), session_(dragSession) {
+  const auto& parts = document->scene().creatures.at(creature).parts;
+  for (const auto& [part, motion] : changes) {
+    before_.emplace_back(part, parts.at(part).motion);
+    after_.emplace_back(part, motion);
+  }
+  setText(text);
+}
+
+void SetMotionsCommand::redo() {
+  document_->setMotions(creature_, after_);
+}
+void SetMotionsCommand::undo() {
+  document_->setMotions(creature_, before_);
+}
+
+bool SetMotionsCommand::mergeWith(const QUndoCommand* other) {
+  const auto* o = static_cast<const SetMotionsCommand*>(other);
+  if (o->session_ != session_ || o->creature_ != creature_ || o->after_.size() != after_.size()) return false;
+  for (std::size_t i = 0; i < after_.size(); ++i) {
+    if (o->after_[i].first != after_[i].first) return false;
+  }
+  after_ = o->after_;
+  return true;
+}
+
+}  // namespace polyp::app

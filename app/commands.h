@@ -5,6 +5,7 @@
 #include <optional>
 
 #include "document.h"
+#include "polyp/anim/tools.h"
 
 namespace polyp::app {
 
@@ -63,6 +64,48 @@ class SetLoopCommand : public QUndoCommand {
  private:
   Document* document_;
   double before_, after_;
+};
+
+}  // namespace polyp::app
+
+namespace polyp::app {
+
+/// Gives several parts of one creature new motions at once (a tool: paste, orientation, timing),
+/// as one undo step. Commands of the same non-negative drag session on the same parts merge, so
+/// a whole target-handle drag is one step.
+class SetMotionsCommand : public QUndoCommand {
+ public:
+  SetMotionsCommand(Document* document, int creature, const anim::MotionChanges& changes, const QString& text,
+                    int dragSession = -1);
+  void redo() override;
+  void undo() override;
+  int id() const override { return session_ >= 0 ? 2 : -1; }
+  bool mergeWith(const QUndoCommand* other) override;
+
+ private:
+  Document* document_;
+  int creature_;
+  std::vector<std::pair<int, std::optional<anim::Motion>>> before_, after_;
+  int session_;
+};
+
+/// Replaces a creature's groups (create, rename, delete, group groups).
+class SetGroupsCommand : public QUndoCommand {
+ public:
+  SetGroupsCommand(Document* document, int creature, std::vector<anim::Group> groups, const QString& text)
+      : document_(document),
+        creature_(creature),
+        before_(document->scene().creatures.at(creature).groups),
+        after_(std::move(groups)) {
+    setText(text);
+  }
+  void redo() override { document_->setGroups(creature_, after_); }
+  void undo() override { document_->setGroups(creature_, before_); }
+
+ private:
+  Document* document_;
+  int creature_;
+  std::vector<anim::Group> before_, after_;
 };
 
 }  // namespace polyp::app

@@ -8,12 +8,20 @@ namespace polyp::app {
 
 Document::Document(QObject* parent) : QObject(parent) {}
 
+bool Selection::contains(int part) const {
+  return std::binary_search(parts.begin(), parts.end(), part);
+}
+
 void Document::reset(anim::Scene scene, const QString& path) {
   scene_ = std::move(scene);
   path_ = path;
   undo_.clear();
   time_ = 0.0;
+  selection_ = {};
+  handle_.reset();
   emit sceneReset();
+  emit selectionChanged();
+  emit handleChanged();
   emit timeChanged(time_);
 }
 
@@ -39,6 +47,41 @@ void Document::setLoopLength(double seconds) {
   scene_.loopLength = seconds;
   refreshBakes();
   emit loopChanged();
+}
+
+void Document::setMotions(int creature,
+                          const std::vector<std::pair<int, std::optional<anim::Motion>>>& motions) {
+  auto& parts = scene_.creatures.at(creature).parts;
+  for (const auto& [part, motion] : motions) parts.at(part).motion = motion;
+  refreshBakes();
+  for (const auto& change : motions) emit motionChanged(creature, change.first);
+}
+
+void Document::setGroups(int creature, std::vector<anim::Group> groups) {
+  scene_.creatures.at(creature).groups = std::move(groups);
+  if (selection_.group >= static_cast<int>(scene_.creatures[creature].groups.size())) selection_.group = -1;
+  emit groupsChanged();
+}
+
+void Document::setSelection(Selection selection) {
+  if (selection.creature < 0 || selection.creature >= static_cast<int>(scene_.creatures.size())) {
+    selection = {};
+  } else {
+    const int count = static_cast<int>(scene_.creatures[selection.creature].parts.size());
+    std::erase_if(selection.parts, [count](int p) { return p < 0 || p >= count; });
+    std::sort(selection.parts.begin(), selection.parts.end());
+    selection.parts.erase(std::unique(selection.parts.begin(), selection.parts.end()), selection.parts.end());
+    if (!selection.contains(selection.active))
+      selection.active = selection.parts.empty() ? -1 : selection.parts.front();
+  }
+  if (selection == selection_) return;
+  selection_ = std::move(selection);
+  emit selectionChanged();
+}
+
+void Document::setTargetHandle(std::optional<TargetHandle> handle) {
+  handle_ = std::move(handle);
+  emit handleChanged();
 }
 
 void Document::refreshBakes() {

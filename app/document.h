@@ -10,6 +10,25 @@
 
 namespace polyp::app {
 
+/// What the group tools apply to: some parts of one creature, the active one (the reference of
+/// copy, global orientation and anchor), and the group they were selected as (-1: none), so a
+/// group of groups is treated per sub-group.
+struct Selection {
+  int creature = 0;
+  std::vector<int> parts;  ///< sorted, each once
+  int active = -1;         ///< a member of parts, or -1
+  int group = -1;
+  bool contains(int part) const;
+  bool operator==(const Selection&) const = default;
+};
+
+/// A movable target for "orient toward a target" (report §3.4.2): the parts it steers.
+struct TargetHandle {
+  int creature = 0;
+  std::vector<int> parts;
+  anim::Vec3 position = anim::Vec3::Zero();  ///< world
+};
+
 class Document : public QObject {
   Q_OBJECT
  public:
@@ -33,6 +52,16 @@ class Document : public QObject {
   void setSceneSecondary(const anim::SceneSecondary& settings);
   /// Only for commands: the scene loop length (0: none).
   void setLoopLength(double seconds);
+  /// Only for commands: sets several motions at once (one refresh).
+  void setMotions(int creature, const std::vector<std::pair<int, std::optional<anim::Motion>>>& motions);
+  /// Only for commands: a creature's groups.
+  void setGroups(int creature, std::vector<anim::Group> groups);
+
+  const Selection& selection() const { return selection_; }
+  /// Selects parts (indices checked; sorted; the active part kept only when selected).
+  void setSelection(Selection selection);
+  const std::optional<TargetHandle>& targetHandle() const { return handle_; }
+  void setTargetHandle(std::optional<TargetHandle> handle);
 
   // The scene clock, in seconds.
   double time() const { return time_; }
@@ -47,6 +76,9 @@ class Document : public QObject {
   void motionChanged(int creature, int part);
   void secondaryChanged();
   void loopChanged();
+  void groupsChanged();
+  void selectionChanged();
+  void handleChanged();
   void timeChanged(double t);
   void playingChanged(bool playing);
 
@@ -54,6 +86,8 @@ class Document : public QObject {
   anim::Scene scene_;
   QString path_;
   QUndoStack undo_;
+  Selection selection_;
+  std::optional<TargetHandle> handle_;
   double time_ = 0.0;
   bool playing_ = false;
 };

@@ -18,8 +18,9 @@
 #include <QToolBar>
 
 #include "commands.h"
+#include "group_tools.h"
+#include "groups_panel.h"
 #include "motion_panel.h"
-#include "polyp/anim/group.h"
 #include "polyp/model/anemone.h"
 #include "polyp/model/coral.h"
 #include "polyp/model/project_file.h"
@@ -31,14 +32,16 @@ namespace polyp::app {
 namespace {
 constexpr int kSliderTicksPerSecond = 1000;
 const char* kHint =
-    "Click a joint and drag beside it to draw a motion · left-drag: orbit · shift-drag: pan · "
-    "wheel: zoom · F: frame all · Space: play/pause";
+    "Drag from a joint to draw a motion · click: select (shift adds, ctrl toggles) · ctrl-drag or L: lasso · "
+    "left-drag: orbit · shift-drag: pan · wheel: zoom · F: frame all · Space: play";
 }  // namespace
 
 MainWindow::MainWindow(QWidget* parent) : QMainWindow(parent) {
   setObjectName("mainWindow");
   viewport_ = new Viewport(&document_, this);
   setCentralWidget(viewport_);
+  tools_ = new GroupTools(&document_, viewport_, this);
+  groups_ = new GroupsPanel(&document_, this);
   buildActions();
   buildPlaybackBar();
   statusBar()->showMessage(tr(kHint));
@@ -56,9 +59,19 @@ MainWindow::MainWindow(QWidget* parent) : QMainWindow(parent) {
   addDockWidget(Qt::RightDockWidgetArea, motionDock);
   connect(motion, &MotionPanel::statusMessage, this,
           [this](const QString& text) { statusBar()->showMessage(text); });
-  connect(viewport_, &Viewport::pickChanged, this, [secondary, motion](const Viewport::Pick& pick) {
-    secondary->setPart(pick.creature, pick.part);
-    motion->setPart(pick.creature, pick.part);
+  auto* groupsDock = new QDockWidget(tr("Groups"), this);
+  groupsDock->setObjectName("groupsDock");
+  groupsDock->setWidget(groups_);
+  addDockWidget(Qt::LeftDockWidgetArea, groupsDock);
+  resizeDocks({groupsDock}, {190}, Qt::Horizontal);
+  const auto showStatus = [this](const QString& text) { statusBar()->showMessage(text); };
+  connect(tools_, &GroupTools::statusMessage, this, showStatus);
+  connect(groups_, &GroupsPanel::statusMessage, this, showStatus);
+  // The panels show the active part of the selection.
+  connect(&document_, &Document::selectionChanged, this, [this, secondary, motion] {
+    const Selection& s = document_.selection();
+    secondary->setPart(s.creature, s.active);
+    motion->setPart(s.creature, s.active);
   });
   connect(&document_, &Document::secondaryChanged, viewport_, [this] { viewport_->refresh(); });
   connect(viewport_, &Viewport::statusMessage, this,
@@ -133,42 +146,10 @@ void MainWindow::buildActions() {
     document_.undoStack()->push(new SetMotionCommand(&document_, pick.creature, pick.part, std::nullopt));
   });
   clear->setShortcut(QKeySequence::Delete);
-  // report §3.4.1: copy the picked part's motion onto its siblings or similar parts, one undo step.
-  auto pasteTo = [this](bool siblings) {
-    const Viewport::Pick pick = viewport_->picked();
-    if (pick.part < 0) {
-      statusBar()->showMessage(tr("Pick the part whose motion to copy: click one of its joints"));
-      return;
-    }
-    const anim::Creature& c = document_.scene().creatures[pick.creature];
-    const anim::Part& reference = c.parts[pick.part];
-    if (!reference.motion) {
-      statusBar()->showMessage(tr("%1 has no motion to copy").arg(QString::fromStdString(reference.name)));
-      return;
-    }
-    const std::vector<int> targets =
-        siblings ? anim::siblingsOf(c, pick.part) : anim::similarTo(c, pick.part);
-    document_.undoStack()->beginMacro(
-        tr("Paste motion of %1 to %2 parts").arg(QString::fromStdString(reference.name)).arg(targets.size()));
-    for (const int i : targets) {
-      const anim::Part& ref = document_.scene().creatures[pick.creature].parts[pick.part];
-      const anim::Part& target = document_.scene().creatures[pick.creature].parts[i];
-      document_.undoStack()->push(
-          new SetMotionCommand(&document_, pick.creature, i, anim::pasteMotion(ref, target)));
-    }
-    document_.undoStack()->endMacro();
-    statusBar()->showMessage(
-        tr("Motion of %1 pasted to %2 parts").arg(QString::fromStdString(reference.name)).arg(targets.size()),
-        4000);
-  };
-  QAction* toSiblings = edit->addAction(tr("Paste Motion to &Siblings"), this, [pasteTo] { pasteTo(true); });
-  toSiblings->setObjectName("pasteToSiblings");
-  toSiblings->setShortcut(QKeySequence(Qt::CTRL | Qt::SHIFT | Qt::Key_V));
-  toSiblings->setToolTip(
-      tr("Copy the picked part's motion to every part sharing its parent, scaled to each"));
-  QAction* toSimilar =
-      edit->addAction(tr("Paste Motion to Si&milar Parts"), this, [pasteTo] { pasteTo(false); });
-  toSimilar->setObjectName("pasteToSimilar");
+  tools_->buildMenus(menuBar(), edit);
+  QAction* group = edit->addAction(tr("&Group Selected Parts"), this, [this] { groups_->groupSelection(); });
+  group->setObjectName("groupSelection");
+  group->setShortcut(QKeySequence(Qt::CTRL | Qt::Key_G));
 
   QMenu* view = menuBar()->addMenu(tr("&View"));
   QAction* frame = view->addAction(tr("&Frame All"), this, [this] { viewport_->frameAll(); });

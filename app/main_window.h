@@ -15,6 +15,8 @@ class QAction;
 namespace polyp::app {
 
 class Viewport;
+class GroupTools;
+class GroupsPanel;
 
 class MainWindow : public QMainWindow {
   Q_OBJECT
@@ -23,6 +25,8 @@ class MainWindow : public QMainWindow {
 
   Document* document() { return &document_; }
   Viewport* viewport() { return viewport_; }
+  GroupTools* tools() { return tools_; }
+  GroupsPanel* groups() { return groups_; }
   /// Opens a project; on error shows a message and keeps the current scene. Returns success.
   bool openProject(const QString& path, bool interactive = true);
   /// Replaces the scene with the demo anemone.
@@ -45,6 +49,8 @@ class MainWindow : public QMainWindow {
 
   Document document_;
   Viewport* viewport_ = nullptr;
+  GroupTools* tools_ = nullptr;
+  GroupsPanel* groups_ = nullptr;
   QSlider* slider_ = nullptr;
   QLabel* timeLabel_ = nullptr;
   QDoubleSpinBox* playbackSpeed_ = nullptr;

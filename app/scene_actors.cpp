@@ -72,14 +72,20 @@ SceneActors::SceneActors(vtkRenderer* renderer) : renderer_(renderer) {
   strokeActor_->GetProperty()->SetColor(0.35, 0.95, 1.0);
   strokeActor_->GetProperty()->SetLineWidth(3.0f);
   strokeActor_->GetProperty()->LightingOff();
+  handleActor_->SetMapper(mapperFor(handle_));
+  handleActor_->GetProperty()->SetColor(0.3, 1.0, 0.45);
+  handleActor_->GetProperty()->SetPointSize(18.0f);
+  handleActor_->GetProperty()->RenderPointsAsSpheresOn();
   ghostActor_->SetMapper(mapperFor(ghost_));
   ghostActor_->GetProperty()->SetColor(1.0, 0.9, 0.6);
   ghostActor_->GetProperty()->SetOpacity(0.45);
   ghostActor_->GetProperty()->SetLineWidth(2.0f);
   ghostActor_->GetProperty()->LightingOff();
-  for (vtkActor* a : {jointsActor_.Get(), highlightActor_.Get(), strokeActor_.Get(), ghostActor_.Get()}) {
+  for (vtkActor* a : {jointsActor_.Get(), highlightActor_.Get(), strokeActor_.Get(), ghostActor_.Get(),
+                      handleActor_.Get()}) {
     renderer_->AddActor(a);
   }
+  setHandle(nullptr);
   setGhost({});
   setHighlight(nullptr);
   setStroke({});
@@ -151,6 +157,32 @@ void SceneActors::update(const anim::Scene& scene, const anim::ScenePose& pose) 
 void SceneActors::setHighlight(const anim::Vec3* position) {
   setPoints(highlight_, position ? std::vector<anim::Vec3>{*position} : std::vector<anim::Vec3>{}, true);
   highlightActor_->SetVisibility(position != nullptr);
+}
+
+void SceneActors::setSelection(const anim::Scene& scene, int creature, const std::vector<int>& parts) {
+  for (std::size_t i = 0; i < creatures_.size() && i < scene.creatures.size(); ++i) {
+    const anim::SkinBinding& skin = scene.creatures[i].skin;
+    std::vector<bool> selected(scene.creatures[i].parts.size(), false);
+    if (static_cast<int>(i) == creature) {
+      for (const int p : parts) selected.at(static_cast<std::size_t>(p)) = true;
+    }
+    auto* colours = vtkUnsignedCharArray::SafeDownCast(creatures_[i].mesh->GetPointData()->GetScalars());
+    for (std::size_t v = 0; v < skin.vertexCount(); ++v) {
+      auto rgb = partColour(skin.vertexPart[v]);
+      if (selected[static_cast<std::size_t>(skin.vertexPart[v])]) {
+        // Selected: toward a warm yellow, clearly apart from every part colour.
+        rgb = {static_cast<unsigned char>((rgb[0] + 255) / 2), static_cast<unsigned char>((rgb[1] + 236) / 2),
+               static_cast<unsigned char>(rgb[2] / 4)};
+      }
+      colours->SetTypedTuple(static_cast<vtkIdType>(v), rgb.data());
+    }
+    colours->Modified();
+  }
+}
+
+void SceneActors::setHandle(const anim::Vec3* position) {
+  setPoints(handle_, position ? std::vector<anim::Vec3>{*position} : std::vector<anim::Vec3>{}, true);
+  handleActor_->SetVisibility(position != nullptr);
 }
 
 void SceneActors::setStroke(const std::vector<anim::Vec3>& points) {

@@ -26,6 +26,11 @@ class SceneActors {
   void setHighlight(const anim::Vec3* position);
   /// The polyline of the stroke being drawn, in world coordinates (empty: hidden).
   void setStroke(const std::vector<anim::Vec3>& points);
+  /// Tints the selected parts of the creature (the others get their own colours back).
+  void setSelection(const anim::Scene& scene, int creature, const std::vector<int>& parts);
+  /// The target handle (world position), or none.
+  void setHandle(const anim::Vec3* position);
+  bool handleVisible() const { return handleActor_->GetVisibility(); }
   /// The parent's ghost while drawing: its effector's path over its cycle (empty: hidden).
   void setGhost(const std::vector<anim::Vec3>& points);
   /// Points of the ghost shown now (0 when hidden).
@@ -44,6 +49,8 @@ class SceneActors {
   vtkNew<vtkActor> highlightActor_;
   vtkNew<vtkPolyData> stroke_;
   vtkNew<vtkActor> strokeActor_;
+  vtkNew<vtkPolyData> handle_;
+  vtkNew<vtkActor> handleActor_;
   vtkNew<vtkPolyData> ghost_;
   vtkNew<vtkActor> ghostActor_;
 };

@@ -19,6 +19,7 @@
 
 #include "polyp/anim/bend.h"
 #include "scene_actors.h"
+#include "selection.h"
 
 namespace polyp::app {
 
@@ -49,9 +50,39 @@ struct Viewport::Impl {
   };
   std::optional<Drawing> drawing;
 
-  enum class Drag { None, Orbit, Pan, Zoom };
+  enum class Drag { None, Orbit, Pan, Zoom, Lasso, Gradient, Handle };
   Drag drag = Drag::None;
-  QPointF last;
+  QPointF last, pressed;
+  Tool tool = Tool::Draw;
+  /// A press on a part that becomes a selection click when the pointer hardly moves.
+  Pick pending;
+  Qt::KeyboardModifiers pendingModifiers;
+  std::vector<QPointF> lasso;    ///< widget points of the loop being drawn
+  std::vector<Vec3> lassoWorld;  ///< the same on the focal plane, to show it
+  Vec3 planePoint, planeNormal;  ///< the view plane a gradient stroke or handle moves in
+  QElapsedTimer gradientClock;
+  anim::Stroke gradient;  ///< world
+  std::vector<Vec3> gradientWorld;
+
+  bool moved(const QPointF& p) const { return std::hypot(p.x() - pressed.x(), p.y() - pressed.y()) > 4.0; }
+  Vec3 viewDirection() {
+    double d[3];
+    renderer->GetActiveCamera()->GetDirectionOfProjection(d);
+    return Vec3(d[0], d[1], d[2]).normalized();
+  }
+  Vec3 focalPoint() {
+    double f[3];
+    renderer->GetActiveCamera()->GetFocalPoint(f);
+    return Vec3(f[0], f[1], f[2]);
+  }
+  /// The point under a widget position on the plane through `point` facing the camera.
+  std::optional<Vec3> onViewPlane(const QPointF& at, const QWidget* w, const Vec3& point,
+                                  const Vec3& normal) {
+    const auto [origin, direction] = ray(toDisplay(at, w));
+    const double denominator = direction.dot(normal);
+    if (std::abs(denominator) < 1e-9) return std::nullopt;
+    return origin + direction * ((point - origin).dot(normal) / denominator);
+  }
 
   /// Display coordinates (VTK: device pixels, origin bottom-left) of a widget position.
   Eigen::Vector2d toDisplay(const QPointF& p, const QWidget* w) const {
@@ -117,6 +148,16 @@ Viewport::Viewport(Document* document, QWidget* parent)
   });
   connect(document_, &Document::timeChanged, this, [this] { updatePose(); });
   connect(document_, &Document::motionChanged, this, [this] { updatePose(); });
+  connect(document_, &Document::selectionChanged, this, [this] {
+    const Selection& selection = document_->selection();
+    d_->actors->setSelection(document_->scene(), selection.creature, selection.parts);
+    update();
+  });
+  connect(document_, &Document::handleChanged, this, [this] {
+    const auto& handle = document_->targetHandle();
+    d_->actors->setHandle(handle ? &handle->position : nullptr);
+    update();
+  });
   rebuildScene();
 }
 
@@ -209,7 +250,21 @@ long Viewport::ghostPoints() const {
 }
 
 QPointF Viewport::jointScreenPosition(int creature, int joint) const {
-  const Vec3& p = d_->pose.creatures.at(creature).positions.at(joint);
+  return screenPosition(d_->pose.creatures.at(creature).positions.at(joint));
+}
+
+Viewport::Tool Viewport::tool() const {
+  return d_->tool;
+}
+
+void Viewport::setTool(Tool tool) {
+  if (d_->tool == tool) return;
+  d_->tool = tool;
+  setCursor(tool == Tool::Draw ? Qt::ArrowCursor : Qt::CrossCursor);
+  emit toolChanged(tool);
+}
+
+QPointF Viewport::screenPosition(const Vec3& p) const {
   d_->renderer->SetWorldPoint(p.x(), p.y(), p.z(), 1.0);
   d_->renderer->WorldToDisplay();
   double display[3];
@@ -229,97 +284,159 @@ void Viewport::frameAll() {
   update();
 }
 
+Viewport::Pick Viewport::pickAt(const QPointF& position) {
+  // A joint under the pointer, else the nearest joint of the part under it.
+  const anim::Scene& scene = document_->scene();
+  Pick best;
+  double bestDistance = kJointPickPixels;
+  for (std::size_t c = 0; c < scene.creatures.size(); ++c) {
+    const auto offsets = scene.creatures[c].jointOffsets();
+    for (std::size_t i = 0; i < scene.creatures[c].parts.size(); ++i) {
+      for (int j = 1; j < scene.creatures[c].parts[i].jointCount(); ++j) {
+        const QPointF s = jointScreenPosition(static_cast<int>(c), offsets[i] + j);
+        const double distance = std::hypot(s.x() - position.x(), s.y() - position.y());
+        if (distance < bestDistance) {
+          bestDistance = distance;
+          best = {static_cast<int>(c), static_cast<int>(i), j};
+        }
+      }
+    }
+  }
+  if (best.part >= 0) return best;
+  const Eigen::Vector2d at = d_->toDisplay(position, this);
+  if (!d_->picker->Pick(at.x(), at.y(), 0.0, d_->renderer)) return best;
+  const auto [creature, part] = d_->actors->partOfCell(d_->picker->GetActor(), d_->picker->GetCellId());
+  if (part < 0) return best;
+  const Vec3 hit = Eigen::Map<const Vec3>(d_->picker->GetPickPosition());
+  const auto offset = scene.creatures[creature].jointOffsets()[part];
+  double nearest = INFINITY;
+  for (int j = 1; j < scene.creatures[creature].parts[part].jointCount(); ++j) {
+    const double distance = (d_->pose.creatures[creature].positions[offset + j] - hit).norm();
+    if (distance < nearest) {
+      nearest = distance;
+      best = {creature, part, j};
+    }
+  }
+  return best;
+}
+
+void Viewport::clickPart(const Pick& pick, Qt::KeyboardModifiers modifiers) {
+  Selection next = document_->selection();
+  if (next.creature != pick.creature || !(modifiers & (Qt::ShiftModifier | Qt::ControlModifier))) {
+    next = {pick.creature, {pick.part}, pick.part, -1};
+  } else if ((modifiers & Qt::ControlModifier) && next.contains(pick.part)) {
+    std::erase(next.parts, pick.part);  // ctrl-click toggles
+    next.group = -1;
+  } else {
+    next.parts.push_back(pick.part);  // shift-click (or ctrl-click on an unselected part) adds
+    next.active = pick.part;
+    next.group = -1;
+  }
+  document_->setSelection(std::move(next));
+}
+
 void Viewport::mousePressEvent(QMouseEvent* event) {
-  d_->last = event->position();
-  if (event->button() == Qt::LeftButton &&
-      (!(event->modifiers() & Qt::ShiftModifier) || (event->modifiers() & Qt::ControlModifier))) {
-    // A joint under the pointer (or the nearest joint of the part under it) starts a stroke.
-    const anim::Scene& scene = document_->scene();
-    Pick best;
-    double bestDistance = kJointPickPixels;
-    for (std::size_t c = 0; c < scene.creatures.size(); ++c) {
-      const auto offsets = scene.creatures[c].jointOffsets();
-      for (std::size_t i = 0; i < scene.creatures[c].parts.size(); ++i) {
-        for (int j = 1; j < scene.creatures[c].parts[i].jointCount(); ++j) {
-          const QPointF s = jointScreenPosition(static_cast<int>(c), offsets[i] + j);
-          const double distance = std::hypot(s.x() - event->position().x(), s.y() - event->position().y());
-          if (distance < bestDistance) {
-            bestDistance = distance;
-            best = {static_cast<int>(c), static_cast<int>(i), j};
-          }
-        }
-      }
+  d_->last = d_->pressed = event->position();
+  d_->pending = {};
+  const auto modifiers = event->modifiers();
+  const bool shift = modifiers & Qt::ShiftModifier, ctrl = modifiers & Qt::ControlModifier;
+  if (event->button() == Qt::MiddleButton) {
+    d_->drag = Impl::Drag::Pan;
+    return;
+  }
+  if (event->button() == Qt::RightButton) {
+    d_->drag = Impl::Drag::Zoom;
+    return;
+  }
+  if (event->button() != Qt::LeftButton) return;
+  const anim::Scene& scene = document_->scene();
+  if (d_->tool == Tool::Gradient) {
+    // The timing tool's gradient stroke, in the view plane through the selection's centre.
+    Vec3 centre = d_->focalPoint();
+    const Selection& selection = document_->selection();
+    if (!selection.parts.empty() && selection.creature < static_cast<int>(d_->pose.creatures.size())) {
+      centre.setZero();
+      for (const int p : selection.parts)
+        centre += d_->pose.creatures[selection.creature].partFrames[p].translation;
+      centre /= static_cast<double>(selection.parts.size());
     }
-    if (best.part < 0) {
-      const Eigen::Vector2d at = d_->toDisplay(event->position(), this);
-      if (d_->picker->Pick(at.x(), at.y(), 0.0, d_->renderer)) {
-        const auto [creature, part] = d_->actors->partOfCell(d_->picker->GetActor(), d_->picker->GetCellId());
-        if (part >= 0) {
-          const Vec3 hit = Eigen::Map<const Vec3>(d_->picker->GetPickPosition());
-          const auto offset = scene.creatures[creature].jointOffsets()[part];
-          double nearest = INFINITY;
-          for (int j = 1; j < scene.creatures[creature].parts[part].jointCount(); ++j) {
-            const double distance = (d_->pose.creatures[creature].positions[offset + j] - hit).norm();
-            if (distance < nearest) {
-              nearest = distance;
-              best = {creature, part, j};
-            }
-          }
-        }
-      }
-    }
-    if (best.part >= 0) {
-      d_->pick = best;
-      emit pickChanged(best);
-      Impl::Drawing dr;
-      dr.on = best;
-      const int j = scene.creatures[best.creature].jointOffsets()[best.part] + best.joint;
-      dr.planePoint = d_->pose.creatures[best.creature].positions[j];
-      double direction[3];
-      d_->renderer->GetActiveCamera()->GetDirectionOfProjection(direction);
-      dr.planeNormal = Vec3(direction[0], direction[1], direction[2]).normalized();
-      dr.partFrame = d_->pose.creatures[best.creature].partFrames[best.part];
-      dr.startTime = document_->time();
-      dr.clock.start();
-      // The parent's ghost: its effector's path over its cycle, so the new motion can be drawn in
-      // step with it (the scene runs on while drawing).
-      const anim::Part& drawnPart = scene.creatures[best.creature].parts[best.part];
-      if (drawnPart.parent >= 0 && scene.creatures[best.creature].parts[drawnPart.parent].motion) {
-        const anim::Part& parent = scene.creatures[best.creature].parts[drawnPart.parent];
-        const int effector =
-            scene.creatures[best.creature].jointOffsets()[drawnPart.parent] + parent.motion->effector;
-        std::vector<Vec3> ghost;
-        anim::CreaturePose pose;
-        const double period = parent.motion->played().period();
-        for (int k = 0; k <= 48; ++k) {
-          anim::evaluateCreature(scene.creatures[best.creature], dr.startTime + period * k / 48.0, pose,
-                                 scene.secondary);
-          ghost.push_back(pose.positions[effector]);
-        }
-        d_->actors->setGhost(ghost);
-      }
-      if (event->modifiers() & Qt::ControlModifier) {
-        dr.edit =
-            static_cast<int>((event->modifiers() & Qt::ShiftModifier) ? anim::StrokeEdit::Kind::Redraw
-                                                                      : anim::StrokeEdit::Kind::Continue);
-      }
-      d_->drawing = std::move(dr);
-      document_->setPlaying(false);
-      emit statusMessage(
-          tr("Drawing on %1, joint %2: drag beside it, release to play")
-              .arg(QString::fromStdString(scene.creatures[best.creature].parts[best.part].name))
-              .arg(best.joint));
-      updatePose();
+    d_->planePoint = centre;
+    d_->planeNormal = d_->viewDirection();
+    d_->gradient = {};
+    d_->gradientWorld.clear();
+    d_->gradientClock.start();
+    d_->drag = Impl::Drag::Gradient;
+    return;
+  }
+  if (d_->tool == Tool::Lasso) {
+    d_->drag = Impl::Drag::Lasso;
+    d_->lasso = {event->position()};
+    d_->lassoWorld.clear();
+    return;
+  }
+  if (const auto& handle = document_->targetHandle(); handle && d_->actors->handleVisible()) {
+    const QPointF s = screenPosition(handle->position);
+    if (std::hypot(s.x() - event->position().x(), s.y() - event->position().y()) < kJointPickPixels) {
+      d_->planePoint = handle->position;
+      d_->planeNormal = d_->viewDirection();
+      d_->drag = Impl::Drag::Handle;
       return;
     }
-    d_->drag = Impl::Drag::Orbit;
-  } else if (event->button() == Qt::MiddleButton ||
-             (event->button() == Qt::LeftButton && (event->modifiers() & Qt::ShiftModifier) &&
-              !(event->modifiers() & Qt::ControlModifier))) {
-    d_->drag = Impl::Drag::Pan;
-  } else if (event->button() == Qt::RightButton) {
-    d_->drag = Impl::Drag::Zoom;
   }
+  const Pick best = pickAt(event->position());
+  if (best.part < 0) {
+    if (ctrl) {
+      d_->drag = Impl::Drag::Lasso;
+      d_->lasso = {event->position()};
+      d_->lassoWorld.clear();
+    } else {
+      d_->drag = shift ? Impl::Drag::Pan : Impl::Drag::Orbit;
+    }
+    return;
+  }
+  d_->pending = best;
+  d_->pendingModifiers = modifiers;
+  if (shift && !ctrl) {  // shift: a click adds the part, a drag pans
+    d_->drag = Impl::Drag::Pan;
+    return;
+  }
+  d_->pick = best;
+  emit pickChanged(best);
+  if (!ctrl) clickPart(best, {});
+  Impl::Drawing dr;
+  dr.on = best;
+  const int j = scene.creatures[best.creature].jointOffsets()[best.part] + best.joint;
+  dr.planePoint = d_->pose.creatures[best.creature].positions[j];
+  dr.planeNormal = d_->viewDirection();
+  dr.partFrame = d_->pose.creatures[best.creature].partFrames[best.part];
+  dr.startTime = document_->time();
+  dr.clock.start();
+  // The parent's ghost: its effector's path over its cycle, so the new motion can be drawn in
+  // step with it (the scene runs on while drawing).
+  const anim::Part& drawnPart = scene.creatures[best.creature].parts[best.part];
+  if (drawnPart.parent >= 0 && scene.creatures[best.creature].parts[drawnPart.parent].motion) {
+    const anim::Part& parent = scene.creatures[best.creature].parts[drawnPart.parent];
+    const int effector =
+        scene.creatures[best.creature].jointOffsets()[drawnPart.parent] + parent.motion->effector;
+    std::vector<Vec3> ghost;
+    anim::CreaturePose pose;
+    const double period = parent.motion->played().period();
+    for (int k = 0; k <= 48; ++k) {
+      anim::evaluateCreature(scene.creatures[best.creature], dr.startTime + period * k / 48.0, pose,
+                             scene.secondary);
+      ghost.push_back(pose.positions[effector]);
+    }
+    d_->actors->setGhost(ghost);
+  }
+  if (ctrl) {
+    dr.edit = static_cast<int>(shift ? anim::StrokeEdit::Kind::Redraw : anim::StrokeEdit::Kind::Continue);
+  }
+  d_->drawing = std::move(dr);
+  document_->setPlaying(false);
+  emit statusMessage(tr("Drawing on %1, joint %2: drag beside it, release to play")
+                         .arg(QString::fromStdString(drawnPart.name))
+                         .arg(best.joint));
+  updatePose();
 }
 
 void Viewport::mouseMoveEvent(QMouseEvent* event) {
@@ -328,14 +445,12 @@ void Viewport::mouseMoveEvent(QMouseEvent* event) {
   vtkCamera* camera = d_->renderer->GetActiveCamera();
   if (d_->drawing) {
     Impl::Drawing& dr = *d_->drawing;
-    const auto [origin, direction] = d_->ray(d_->toDisplay(event->position(), this));
-    const double denominator = direction.dot(dr.planeNormal);
-    if (std::abs(denominator) < 1e-9) return;
-    const Vec3 world = origin + direction * ((dr.planePoint - origin).dot(dr.planeNormal) / denominator);
+    const auto world = d_->onViewPlane(event->position(), this, dr.planePoint, dr.planeNormal);
+    if (!world) return;
     const double t = static_cast<double>(dr.clock.nsecsElapsed()) * 1e-9;
     if (!dr.stroke.samples.empty() && t <= dr.stroke.samples.back().t) return;
-    dr.stroke.samples.push_back({t, dr.partFrame.inverse() * world});
-    dr.world.push_back(world);
+    dr.stroke.samples.push_back({t, dr.partFrame.inverse() * *world});
+    dr.world.push_back(*world);
     d_->actors->setStroke(dr.world);
     document_->setTime(dr.startTime + t);  // everything else plays on as the stroke is drawn
     return;
@@ -347,6 +462,8 @@ void Viewport::mouseMoveEvent(QMouseEvent* event) {
       camera->OrthogonalizeViewUp();
       break;
     case Impl::Drag::Pan: {
+      if (d_->pending.part >= 0 && !d_->moved(event->position())) return;  // may still be a click
+      d_->pending = {};
       double focal[3], position[3], up[3];
       camera->GetFocalPoint(focal);
       camera->GetPosition(position);
@@ -364,6 +481,33 @@ void Viewport::mouseMoveEvent(QMouseEvent* event) {
     case Impl::Drag::Zoom:
       camera->Dolly(std::pow(1.01, -delta.y()));
       break;
+    case Impl::Drag::Lasso: {
+      d_->lasso.push_back(event->position());
+      if (const auto w = d_->onViewPlane(event->position(), this, d_->focalPoint(), d_->viewDirection())) {
+        d_->lassoWorld.push_back(*w);
+        std::vector<Vec3> closed = d_->lassoWorld;
+        closed.push_back(closed.front());
+        d_->actors->setStroke(closed);
+      }
+      update();
+      return;
+    }
+    case Impl::Drag::Gradient: {
+      const auto w = d_->onViewPlane(event->position(), this, d_->planePoint, d_->planeNormal);
+      const double t = static_cast<double>(d_->gradientClock.nsecsElapsed()) * 1e-9;
+      if (!w || (!d_->gradient.samples.empty() && t <= d_->gradient.samples.back().t)) return;
+      d_->gradient.samples.push_back({t, *w});
+      d_->gradientWorld.push_back(*w);
+      d_->actors->setStroke(d_->gradientWorld);
+      update();
+      return;
+    }
+    case Impl::Drag::Handle: {
+      if (const auto w = d_->onViewPlane(event->position(), this, d_->planePoint, d_->planeNormal)) {
+        emit handleDragged(*w);
+      }
+      return;
+    }
     case Impl::Drag::None:
       return;
   }
@@ -371,15 +515,85 @@ void Viewport::mouseMoveEvent(QMouseEvent* event) {
   update();
 }
 
-void Viewport::mouseReleaseEvent(QMouseEvent*) {
+void Viewport::mouseReleaseEvent(QMouseEvent* event) {
+  const Impl::Drag drag = d_->drag;
   d_->drag = Impl::Drag::None;
+  const bool click = !d_->moved(event->position());
+  if (drag == Impl::Drag::Lasso) {
+    finishLasso(event->modifiers() & Qt::ShiftModifier);
+    return;
+  }
+  if (drag == Impl::Drag::Gradient) {
+    d_->actors->setStroke({});
+    setTool(Tool::Draw);
+    update();
+    if (d_->gradient.samples.size() >= 2) emit gradientDrawn(d_->gradient);
+    return;
+  }
+  if (drag == Impl::Drag::Handle) {
+    emit handleReleased();
+    return;
+  }
+  if (drag == Impl::Drag::Orbit && click && !(event->modifiers() & Qt::ShiftModifier)) {
+    document_->setSelection({});  // a click on empty space clears the selection
+    return;
+  }
+  if (drag == Impl::Drag::Pan && click && d_->pending.part >= 0) {
+    clickPart(d_->pending, d_->pendingModifiers);
+    return;
+  }
   if (!d_->drawing) return;
   Impl::Drawing dr = std::move(*d_->drawing);
   d_->drawing.reset();
   d_->actors->setStroke({});
   d_->actors->setGhost({});
   updatePose();
+  if (click) {  // a click on a part selects it (ctrl toggles); no stroke
+    if (dr.edit >= 0) clickPart(dr.on, d_->pendingModifiers);
+    emit statusMessage(tr("%1 selected: drag beside a joint to draw its motion")
+                           .arg(QString::fromStdString(
+                               document_->scene().creatures[dr.on.creature].parts[dr.on.part].name)));
+    return;
+  }
   emit strokeDrawn(dr.on.creature, dr.on.part, dr.on.joint, dr.stroke, dr.startTime, dr.edit);
+}
+
+void Viewport::lasso(const std::vector<QPointF>& loop, bool add) {
+  d_->lasso = loop;
+  finishLasso(add);
+}
+
+void Viewport::finishLasso(bool add) {
+  d_->actors->setStroke({});
+  update();
+  if (d_->lasso.size() < 3) return;
+  const QPolygonF loop(QList<QPointF>(d_->lasso.begin(), d_->lasso.end()));
+  const anim::Scene& scene = document_->scene();
+  Selection next = add ? document_->selection() : Selection{};
+  next.group = -1;
+  // One creature at a time: the one with the most parts inside.
+  std::vector<std::vector<int>> inside(scene.creatures.size());
+  for (std::size_t c = 0; c < scene.creatures.size(); ++c) {
+    const auto offsets = scene.creatures[c].jointOffsets();
+    for (std::size_t i = 0; i < scene.creatures[c].parts.size(); ++i) {
+      std::vector<QPointF> skeleton;
+      for (int j = 0; j < scene.creatures[c].parts[i].jointCount(); ++j) {
+        skeleton.push_back(jointScreenPosition(static_cast<int>(c), offsets[i] + j));
+      }
+      if (fractionInside(skeleton, loop) >= kLassoFraction) inside[c].push_back(static_cast<int>(i));
+    }
+  }
+  std::size_t best = 0;
+  for (std::size_t c = 1; c < inside.size(); ++c) best = inside[c].size() > inside[best].size() ? c : best;
+  if (inside.empty() || inside[best].empty()) {
+    if (!add) document_->setSelection({});
+    emit statusMessage(tr("No part lies mostly inside the lasso"));
+    return;
+  }
+  if (next.creature != static_cast<int>(best)) next = {static_cast<int>(best), {}, -1, -1};
+  next.parts.insert(next.parts.end(), inside[best].begin(), inside[best].end());
+  document_->setSelection(std::move(next));
+  emit statusMessage(tr("%1 parts selected").arg(document_->selection().parts.size()));
 }
 
 void Viewport::wheelEvent(QWheelEvent* event) {
@@ -391,6 +605,17 @@ void Viewport::wheelEvent(QWheelEvent* event) {
 void Viewport::keyPressEvent(QKeyEvent* event) {
   if (event->key() == Qt::Key_F) {
     frameAll();
+    return;
+  }
+  if (event->key() == Qt::Key_Escape && d_->tool == Tool::Draw && document_->targetHandle()) {
+    document_->setTargetHandle(std::nullopt);
+    return;
+  }
+  if (event->key() == Qt::Key_Escape && d_->tool != Tool::Draw) {
+    d_->drag = Impl::Drag::None;
+    d_->actors->setStroke({});
+    setTool(Tool::Draw);
+    update();
     return;
   }
   QOpenGLWidget::keyPressEvent(event);

@@ -32,6 +32,17 @@ class Viewport : public QOpenGLWidget {
   /// Points of the parent's ghost shown while drawing (0 when none).
   long ghostPoints() const;
 
+  /// What a left drag does. Draw (the default): on a joint, draw a motion; a click selects (shift
+  /// adds, ctrl toggles); Ctrl-drag on empty space lassoes. Lasso: every left drag lassoes.
+  /// Gradient: the next drag draws a world-space stroke for the timing tool (then back to Draw).
+  enum class Tool { Draw, Lasso, Gradient };
+  Tool tool() const;
+  void setTool(Tool tool);
+  /// Where a world point appears, in widget coordinates.
+  QPointF screenPosition(const anim::Vec3& world) const;
+  /// Lassoes with a closed loop of widget points (as a mouse lasso does); `add` keeps the selection.
+  void lasso(const std::vector<QPointF>& loop, bool add);
+
  signals:
   /// A stroke was drawn (part rest frame, seconds from the press); startTime = scene time at the press.
   /// `edit`: -1 for a new motion, else the StrokeEdit::Kind of a fix drawn over the existing one
@@ -41,6 +52,12 @@ class Viewport : public QOpenGLWidget {
   void statusMessage(const QString& text);
   /// A joint was picked (a press on it or on its part).
   void pickChanged(const Viewport::Pick& pick);
+  void toolChanged(Viewport::Tool tool);
+  /// The gradient stroke of the timing tool was drawn (world, seconds from the press).
+  void gradientDrawn(const anim::Stroke& worldStroke);
+  /// The target handle is being dragged to a new world position (many per drag), then released.
+  void handleDragged(const anim::Vec3& position);
+  void handleReleased();
 
  protected:
   void initializeGL() override;
@@ -54,6 +71,9 @@ class Viewport : public QOpenGLWidget {
 
  private:
   void rebuildScene();
+  Pick pickAt(const QPointF& position);
+  void finishLasso(bool add);
+  void clickPart(const Pick& pick, Qt::KeyboardModifiers modifiers);
   void updatePose();
   struct Impl;
   std::unique_ptr<Impl> d_;

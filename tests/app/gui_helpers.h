@@ -1,0 +1,67 @@
+#pragma once
+// Shared helpers of the GUI tests: showing the window, mouse strokes, frame comparison, artifacts.
+
+#include <QDir>
+#include <QImage>
+#include <QSurfaceFormat>
+#include <QtTest>
+
+#include "main_window.h"
+#include "viewport.h"
+
+namespace gui_test {
+
+/// Fraction of pixels that differ noticeably between two frames of the same size.
+inline double differingFraction(const QImage& a, const QImage& b) {
+  if (a.size() != b.size()) return 1.0;
+  const QImage x = a.convertToFormat(QImage::Format_RGB32), y = b.convertToFormat(QImage::Format_RGB32);
+  qint64 differing = 0;
+  for (int row = 0; row < x.height(); ++row) {
+    const auto* p = reinterpret_cast<const QRgb*>(x.constScanLine(row));
+    const auto* q = reinterpret_cast<const QRgb*>(y.constScanLine(row));
+    for (int col = 0; col < x.width(); ++col) {
+      const int d = std::abs(qRed(p[col]) - qRed(q[col])) + std::abs(qGreen(p[col]) - qGreen(q[col])) +
+                    std::abs(qBlue(p[col]) - qBlue(q[col]));
+      differing += d > 30;
+    }
+  }
+  return static_cast<double>(differing) / (static_cast<double>(x.width()) * x.height());
+}
+
+/// Shows the window and lets it paint its first frames.
+inline bool shown(polyp::app::MainWindow& window) {
+  window.show();
+  if (!QTest::qWaitForWindowExposed(&window)) return false;
+  QTest::qWait(250);
+  return true;
+}
+
+/// A mouse stroke on the viewport: press at `from`, `steps` moves of `step` 20 ms apart, release.
+inline void drag(polyp::app::Viewport* viewport, QPointF from, QPointF step, int steps,
+                 Qt::KeyboardModifiers modifiers = {}) {
+  QTest::mousePress(viewport, Qt::LeftButton, modifiers, from.toPoint());
+  for (int k = 1; k <= steps; ++k) {
+    QTest::qWait(20);
+    QTest::mouseMove(viewport, (from + k * step).toPoint());
+  }
+  QTest::mouseRelease(viewport, Qt::LeftButton, modifiers, (from + steps * step).toPoint());
+}
+
+inline void saveArtifact(const QImage& image, const QString& name) {
+  const QString dir = qEnvironmentVariable("POLYP_ARTIFACTS", QDir::tempPath());
+  QDir().mkpath(dir);
+  image.save(dir + "/" + name);
+}
+
+/// The OpenGL format VTK needs; call in initTestCase before any window exists.
+inline void useVtkSurfaceFormat() {
+  QStandardPaths::setTestModeEnabled(true);  // never read or write the user's settings
+  QSurfaceFormat format;
+  format.setVersion(3, 2);
+  format.setProfile(QSurfaceFormat::CoreProfile);
+  format.setDepthBufferSize(24);
+  format.setStencilBufferSize(8);
+  QSurfaceFormat::setDefaultFormat(format);
+}
+
+}  // namespace gui_test
