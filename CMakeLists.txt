@@ -29,6 +29,9 @@ include(PolypWarnings)
 find_package(Eigen3 3.3 CONFIG REQUIRED)
 find_package(nlohmann_json 3 CONFIG REQUIRED)
 find_package(OpenMP REQUIRED COMPONENTS CXX)
+find_package(OpenMesh CONFIG REQUIRED)
+# Last: CGAL puts its own Find modules on the module path (build facts).
+find_package(CGAL CONFIG REQUIRED)
 
 if(POLYP_SANITIZE)
   add_compile_options(-fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=undefined)

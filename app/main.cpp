@@ -31,6 +31,9 @@ int main(int argc, char** argv) {
   parser.addPositionalArgument("project", "A .polyp project to open (default: the demo anemone).");
   QCommandLineOption screenshot("screenshot", "Render one frame to <png> and quit.", "png");
   QCommandLineOption time("time", "Scene time of the screenshot, in seconds.", "seconds", "0");
+  QCommandLineOption view("view", "Camera direction for the screenshot: x,y,z (looking toward the origin).",
+                          "x,y,z");
+  parser.addOption(view);
   parser.addOption(screenshot);
   parser.addOption(time);
   parser.process(app);
@@ -46,6 +49,10 @@ int main(int argc, char** argv) {
   window.show();
   if (parser.isSet(screenshot)) {
     window.document()->setTime(parser.value(time).toDouble());
+    if (parser.isSet(view)) {
+      const QStringList xyz = parser.value(view).split(',');
+      if (xyz.size() == 3) window.viewport()->frameAll({xyz[0].toDouble(), xyz[1].toDouble(), xyz[2].toDouble()});
+    }
     QTimer::singleShot(300, &window, [&] {
       const bool ok = window.viewport()->grabFramebuffer().save(parser.value(screenshot));
       if (!ok) std::cerr << "polyp: cannot write " << parser.value(screenshot).toStdString() << "\n";

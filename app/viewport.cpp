@@ -274,10 +274,17 @@ QPointF Viewport::screenPosition(const Vec3& p) const {
 }
 
 void Viewport::frameAll() {
+  frameAll(Vec3(0.0, 0.6, 1.0));
+}
+
+void Viewport::frameAll(const Vec3& from) {
   vtkCamera* camera = d_->renderer->GetActiveCamera();
   camera->SetFocalPoint(0.0, 0.0, 0.0);
-  camera->SetPosition(0.0, 0.6, 1.0);
-  camera->SetViewUp(0.0, 1.0, 0.0);
+  camera->SetPosition(from.x(), from.y(), from.z());
+  if (std::abs(from.normalized().y()) > 0.99)
+    camera->SetViewUp(0.0, 0.0, 1.0);
+  else
+    camera->SetViewUp(0.0, 1.0, 0.0);
   d_->renderer->ResetCamera();
   camera->Dolly(1.15);
   d_->renderer->ResetCameraClippingRange();

@@ -20,8 +20,10 @@ class Viewport : public QOpenGLWidget {
   QPointF jointScreenPosition(int creature, int joint) const;
   /// The pose currently shown.
   const anim::ScenePose& pose() const;
-  /// Fits the camera to the whole scene (key F).
+  /// Fits the camera to the whole scene (key F), looking along -`from` (default: from the front,
+  /// a little above).
   void frameAll();
+  void frameAll(const anim::Vec3& from);
   /// Re-evaluates and redraws the pose at the document's time (after an edit).
   void refresh() { updatePose(); }
   /// The joint picked for drawing, as (creature, part, joint), or part = -1.

@@ -10,6 +10,7 @@
 #include "polyp/model/anemone.h"
 #include "polyp/model/coral.h"
 #include "polyp/model/project_file.h"
+#include "polyp/model/rig.h"
 #include "polyp/model/stroke_file.h"
 
 namespace polyp::cli {
@@ -59,13 +60,15 @@ int info(const Args& args) {
   for (const auto& c : scene.creatures) {
     std::vector<std::size_t> vertices(c.parts.size(), 0);
     for (const auto p : c.skin.vertexPart) ++vertices[static_cast<std::size_t>(p)];
+    const std::vector<int> depths = model::partDepths(c);
     for (std::size_t i = 0; i < c.parts.size(); ++i) {
       const auto& p = c.parts[i];
       parts.push_back({{"name", p.name},
                        {"parent", p.parent < 0 ? Json(nullptr) : Json(c.parts[p.parent].name)},
                        {"joints", p.jointCount()},
                        {"vertices", vertices[i]},
-                       {"has_motion", p.motion.has_value()}});
+                       {"has_motion", p.motion.has_value()},
+                       {"depth", depths[i]}});
     }
   }
   Json groups = Json::array();
@@ -84,7 +87,7 @@ int info(const Args& args) {
   std::cout << scene.partCount() << " parts, " << scene.jointCount() << " joints, " << scene.vertexCount()
             << " vertices\n";
   for (const auto& p : parts) {
-    std::cout << "  " << p["name"].get<std::string>()
+    std::cout << std::string(2 * (1 + p["depth"].get<int>()), ' ') << p["name"].get<std::string>()
               << "  parent=" << (p["parent"].is_null() ? "-" : p["parent"].get<std::string>())
               << "  joints=" << p["joints"] << "  vertices=" << p["vertices"]
               << (p["has_motion"].get<bool>() ? "  motion" : "") << "\n";

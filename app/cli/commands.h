@@ -18,5 +18,6 @@ int paste(const Args& args);
 int orient(const Args& args);
 int timing(const Args& args);
 int group(const Args& args);
+int rig(const Args& args);
 
 }  // namespace polyp::cli

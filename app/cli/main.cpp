@@ -16,7 +16,8 @@ Commands:
   demo coral [--branches N] [--polyps M] [--seed S] -o FILE.polyp
       Build the three-level demo coral: body, N branches (default 6), M polyps per branch (4).
   info FILE.polyp [--json]
-      Parts, the parent of each, joint and vertex counts, which parts have motion.
+      The part hierarchy (indented by depth), the parent of each, joint and vertex counts, which
+      parts have motion, and the groups.
   stroke FILE.polyp --part NAME --effector J --input STROKE.json [--at T] [--clean-path]
          [--cycles extract|none] [--loop auto|closed|pingpong] [--speed X] -o OUT.polyp
       Apply a recorded stroke to a part as if drawn; its first sample plays at scene time T (s).
@@ -60,6 +61,13 @@ Commands:
   loop FILE.polyp --length SECONDS -o OUT.polyp
       Set the scene loop: every cycle is retimed by the least change that repeats it a whole
       number of times within it, so pose(0) = pose(loop) for the whole scene (0 turns it off).
+  rig MESH.obj|.off|.ply|.stl [--progress] [--name NAME] [--max-hole EDGES] -o OUT.polyp
+      Rig a mesh: repair it (weld, drop degenerate faces, orient, close holes of up to EDGES
+      edges, default 200, keep the largest piece), take its curve skeleton (mean curvature flow),
+      cut loops where thinnest, split it into linear parts, root = the part of largest volume,
+      details breadth-first over junctions, joints along each part, bone-heat skin weights.
+      What was repaired and decided is printed on stderr; a mesh that cannot be repaired is
+      refused with the reason (non-manifold edge, hole too large, no volume, …).
   bench FILE.polyp [--frames N]
       Median milliseconds per frame of evaluate + skin over N frames (default 200).
 
@@ -90,6 +98,7 @@ int main(int argc, char** argv) {
     if (command == "orient") return orient(Args(argc, argv, 2, {}));
     if (command == "timing") return timing(Args(argc, argv, 2, {}));
     if (command == "group") return group(Args(argc, argv, 2, {}));
+    if (command == "rig") return rig(Args(argc, argv, 2, {"progress"}));
     if (command == "paste")
       return paste(Args(argc, argv, 2, {"to-siblings", "to-similar", "with-secondary"}));
     std::cerr << "polyp-cli: unknown command '" << command << "' (see polyp-cli --help)\n";

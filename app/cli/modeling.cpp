@@ -1,0 +1,58 @@
+// polyp-cli rig (and later model): meshes in, rigged creatures out.
+
+#include <chrono>
+#include <cstdio>
+#include <iostream>
+
+#include "commands.h"
+#include "polyp/anim/message.h"
+#include "polyp/model/mesh_io.h"
+#include "polyp/model/mesh_repair.h"
+#include "polyp/model/project_file.h"
+#include "polyp/model/rig.h"
+
+namespace polyp::cli {
+
+using anim::Error;
+using anim::message;
+
+int rig(const Args& args) {
+  args.allow({"o", "progress", "name", "max-hole"});
+  if (args.positional().size() != 1) throw Error("expected one mesh file (OBJ, OFF, PLY or STL)");
+  const std::string input = args.positional()[0];
+  const std::string out = args.required("o");
+  const bool verbose = args.flag("progress");
+  const auto start = std::chrono::steady_clock::now();
+  model::RepairOptions repairOptions;
+  repairOptions.maxHoleEdges = static_cast<int>(args.integer("max-hole", repairOptions.maxHoleEdges, 0, 1000000));
+  model::RepairReport repairs;
+  model::TriangleMesh mesh;
+  try {
+    mesh = model::repairMesh(model::readMesh(input), &repairs, repairOptions);
+  } catch (const Error& e) {
+    const std::string what = e.what();
+    throw Error(what.rfind(input, 0) == 0 ? what : input + ": " + what);
+  }
+  for (const auto& line : repairs.fixes) std::cerr << "repair: " << line << "\n";
+  model::RigReport report;
+  double shown = -1.0;
+  const model::Progress progress = [&](double fraction, const char* stage) {
+    if (verbose && fraction >= shown + 0.05) {
+      std::cerr << "progress: " << static_cast<int>(fraction * 100) << "% " << stage << "\n";
+      shown = fraction;
+    }
+    return true;
+  };
+  std::string name = args.value("name").value_or(std::filesystem::path(input).stem().string());
+  anim::Scene scene;
+  scene.creatures.push_back(model::rigMesh(mesh, name, {}, &report, progress));
+  for (const auto& line : report.notes) std::cerr << "rig: " << line << "\n";
+  model::saveProject(scene, out);
+  if (verbose) {
+    std::cerr << message("rigged ", mesh.triangles.size(), " faces in ",
+                         std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count(), " s\n");
+  }
+  return 0;
+}
+
+}  // namespace polyp::cli

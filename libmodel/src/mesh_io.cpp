@@ -1,0 +1,83 @@
+#include "polyp/model/mesh_io.h"
+
+#include <OpenMesh/Core/IO/MeshIO.hh>
+#include <OpenMesh/Core/Mesh/PolyMesh_ArrayKernelT.hh>
+#include <algorithm>
+#include <cctype>
+#include <system_error>
+
+#include "polyp/anim/message.h"
+
+namespace polyp::model {
+
+using anim::Error;
+using anim::message;
+
+namespace {
+using OmMesh = OpenMesh::PolyMesh_ArrayKernelT<>;
+
+std::string extension(const std::filesystem::path& path) {
+  std::string e = path.extension().string();
+  std::transform(e.begin(), e.end(), e.begin(), [](unsigned char c) { return static_cast<char>(std::tolower(c)); });
+  return e;
+}
+}  // namespace
+
+bool isMeshFile(const std::filesystem::path& path) {
+  const std::string e = extension(path);
+  return e == ".obj" || e == ".off" || e == ".ply" || e == ".stl";
+}
+
+PolygonSoup readMesh(const std::filesystem::path& path) {
+  if (!isMeshFile(path)) {
+    throw Error(message(path.string(), ": not a mesh file Polyp reads (OBJ, OFF, PLY or STL)"));
+  }
+  std::error_code ec;
+  if (!std::filesystem::is_regular_file(path, ec)) throw Error(message(path.string(), ": no such file"));
+  OmMesh mesh;
+  OpenMesh::IO::Options options;
+  if (!OpenMesh::IO::read_mesh(mesh, path.string(), options)) {
+    throw Error(message(path.string(), ": could not be read as ", extension(path).substr(1),
+                        " (broken or truncated file)"));
+  }
+  PolygonSoup soup;
+  soup.points.reserve(mesh.n_vertices());
+  for (const auto v : mesh.vertices()) {
+    const auto& p = mesh.point(v);
+    soup.points.emplace_back(p[0], p[1], p[2]);
+  }
+  for (const auto f : mesh.faces()) {
+    std::vector<std::size_t> polygon;
+    for (const auto v : mesh.fv_range(f)) polygon.push_back(static_cast<std::size_t>(v.idx()));
+    soup.polygons.push_back(std::move(polygon));
+  }
+  if (soup.polygons.empty()) throw Error(message(path.string(), ": the file has no faces"));
+  return soup;
+}
+
+void writeMesh(const TriangleMesh& mesh, const std::filesystem::path& path) {
+  if (!isMeshFile(path)) throw Error(message(path.string(), ": write OBJ, OFF, PLY or STL"));
+  OmMesh out;
+  std::vector<OmMesh::VertexHandle> handles;
+  handles.reserve(mesh.vertices.size());
+  for (const auto& p : mesh.vertices) handles.push_back(out.add_vertex(OmMesh::Point(p.x(), p.y(), p.z())));
+  for (const auto& t : mesh.triangles) {
+    out.add_face(handles[static_cast<std::size_t>(t[0])], handles[static_cast<std::size_t>(t[1])],
+                 handles[static_cast<std::size_t>(t[2])]);
+  }
+  // Atomic: OpenMesh picks the writer by extension, so the temporary keeps it.
+  const std::filesystem::path tmp = path.parent_path() / ("." + path.stem().string() + ".tmp" + path.extension().string());
+  if (!OpenMesh::IO::write_mesh(out, tmp.string())) {
+    std::error_code ec;
+    std::filesystem::remove(tmp, ec);
+    throw Error(message(path.string(), ": could not be written"));
+  }
+  std::error_code ec;
+  std::filesystem::rename(tmp, path, ec);
+  if (ec) {
+    std::filesystem::remove(tmp, ec);
+    throw Error(message(path.string(), ": could not be written (", ec.message(), ")"));
+  }
+}
+
+}  // namespace polyp::model

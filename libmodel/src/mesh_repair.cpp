@@ -1,0 +1,194 @@
+// CGAL translation unit: polygon-soup and mesh repair (its headers compile slowly: keep them here).
+#include "polyp/model/mesh_repair.h"
+
+#include <CGAL/Exact_predicates_inexact_constructions_kernel.h>
+#include <CGAL/Polygon_mesh_processing/border.h>
+#include <CGAL/Polygon_mesh_processing/connected_components.h>
+#include <CGAL/Polygon_mesh_processing/manifoldness.h>
+#include <CGAL/Polygon_mesh_processing/measure.h>
+#include <CGAL/Polygon_mesh_processing/orient_polygon_soup.h>
+#include <CGAL/Polygon_mesh_processing/orientation.h>
+#include <CGAL/Polygon_mesh_processing/polygon_soup_to_polygon_mesh.h>
+#include <CGAL/Polygon_mesh_processing/repair_polygon_soup.h>
+#include <CGAL/Polygon_mesh_processing/triangulate_hole.h>
+#include <CGAL/Surface_mesh.h>
+#include <map>
+
+#include "polyp/anim/message.h"
+
+namespace polyp::model {
+
+using anim::Error;
+using anim::message;
+using anim::Vec3;
+
+namespace {
+using Kernel = CGAL::Exact_predicates_inexact_constructions_kernel;
+using Point = Kernel::Point_3;
+using Mesh = CGAL::Surface_mesh<Point>;
+namespace PMP = CGAL::Polygon_mesh_processing;
+
+void note(RepairReport* report, std::string line) {
+  if (report) report->fixes.push_back(std::move(line));
+}
+
+/// Splits polygons into triangles (fans) and drops zero-area ones; throws when nothing is left.
+std::vector<std::vector<std::size_t>> triangles(const std::vector<Point>& points,
+                                                const std::vector<std::vector<std::size_t>>& polygons,
+                                                RepairReport* report) {
+  const auto box = CGAL::bbox_3(points.begin(), points.end());
+  const double diagonal = std::sqrt(CGAL::square(box.xmax() - box.xmin()) + CGAL::square(box.ymax() - box.ymin()) +
+                                    CGAL::square(box.zmax() - box.zmin()));
+  const double tiny = 1e-12 * diagonal * diagonal;
+  std::vector<std::vector<std::size_t>> out;
+  int split = 0, degenerate = 0;
+  for (const auto& polygon : polygons) {
+    if (polygon.size() > 3) ++split;
+    for (std::size_t k = 1; k + 1 < polygon.size(); ++k) {
+      const std::vector<std::size_t> t{polygon[0], polygon[k], polygon[k + 1]};
+      if (t[0] == t[1] || t[1] == t[2] || t[0] == t[2] ||
+          std::sqrt(CGAL::squared_area(points[t[0]], points[t[1]], points[t[2]])) <= tiny) {
+        ++degenerate;
+        continue;
+      }
+      out.push_back(t);
+    }
+  }
+  if (split > 0) note(report, message("split ", split, " polygons into triangles"));
+  if (degenerate > 0) note(report, message("removed ", degenerate, " degenerate (zero-area) triangles"));
+  if (out.empty()) throw Error("no surface: every face is degenerate (zero area)");
+  return out;
+}
+
+/// An edge used by three faces or more cannot be fixed by orientation: refuse, saying where.
+void refuseNonManifoldEdges(const std::vector<Point>& points, const std::vector<std::vector<std::size_t>>& tris) {
+  std::map<std::pair<std::size_t, std::size_t>, int> uses;
+  for (const auto& t : tris) {
+    for (int k = 0; k < 3; ++k) ++uses[{std::min(t[k], t[(k + 1) % 3]), std::max(t[k], t[(k + 1) % 3])}];
+  }
+  int bad = 0;
+  std::pair<std::size_t, std::size_t> first;
+  int firstUses = 0;
+  for (const auto& [edge, count] : uses) {
+    if (count <= 2) continue;
+    if (bad++ == 0) {
+      first = edge;
+      firstUses = count;
+    }
+  }
+  if (bad == 0) return;
+  const Point& a = points[first.first];
+  const Point& b = points[first.second];
+  throw Error(message("mesh is non-manifold at edge (", a.x(), ", ", a.y(), ", ", a.z(), ") – (", b.x(), ", ",
+                      b.y(), ", ", b.z(), "): it borders ", firstUses, " faces (", bad,
+                      " such edges); Polyp needs a surface where every edge borders two faces"));
+}
+
+}  // namespace
+
+TriangleMesh repairMesh(PolygonSoup soup, RepairReport* report, const RepairOptions& options) {
+  if (soup.polygons.empty()) throw Error("no surface: the mesh has no faces");
+  std::vector<Point> points;
+  points.reserve(soup.points.size());
+  for (std::size_t i = 0; i < soup.points.size(); ++i) {
+    const Vec3& p = soup.points[i];
+    if (!p.allFinite()) throw Error(message("vertex ", i, " has a NaN or infinite coordinate"));
+    points.emplace_back(p.x(), p.y(), p.z());
+  }
+  for (std::size_t f = 0; f < soup.polygons.size(); ++f) {
+    if (soup.polygons[f].size() < 3) throw Error(message("face ", f, " has fewer than 3 vertices"));
+    for (const auto v : soup.polygons[f]) {
+      if (v >= points.size()) throw Error(message("face ", f, " uses vertex ", v, ", which does not exist"));
+    }
+  }
+  // Weld vertices at the same position, drop repeated and duplicate faces.
+  const std::size_t pointsBefore = points.size();
+  auto polygons = triangles(points, soup.polygons, report);
+  const std::size_t trianglesBefore = polygons.size();
+  PMP::repair_polygon_soup(points, polygons);
+  if (points.size() < pointsBefore) {
+    note(report, message("merged ", pointsBefore - points.size(), " duplicate or unused vertices"));
+  }
+  if (polygons.size() < trianglesBefore) {
+    note(report, message("removed ", trianglesBefore - polygons.size(), " repeated or collapsed faces"));
+  }
+  if (polygons.empty()) throw Error("no surface: every face is degenerate (zero area)");
+  polygons = triangles(points, polygons, nullptr);  // welding may have collapsed more
+  refuseNonManifoldEdges(points, polygons);
+  const std::size_t beforeOrient = points.size();
+  if (!PMP::orient_polygon_soup(points, polygons)) {
+    note(report, message("split ", points.size() - beforeOrient, " pinched vertices (where two sheets touch)"));
+  }
+  Mesh mesh;
+  PMP::polygon_soup_to_polygon_mesh(points, polygons, mesh);
+  const std::size_t pinched = PMP::duplicate_non_manifold_vertices(mesh);
+  if (pinched > 0) note(report, message("split ", pinched, " non-manifold vertices"));
+
+  // One piece.
+  auto faceComponent = mesh.add_property_map<Mesh::Face_index, std::size_t>("f:component", 0).first;
+  const std::size_t pieces = PMP::connected_components(mesh, faceComponent);
+  if (pieces > 1) {
+    if (!options.keepLargestComponent) {
+      throw Error(message("the mesh has ", pieces, " separate pieces: keep the largest or split them first"));
+    }
+    const std::size_t faces = mesh.number_of_faces();
+    PMP::keep_largest_connected_components(mesh, 1);
+    mesh.collect_garbage();
+    note(report, message("kept the largest of ", pieces, " pieces (dropped ", faces - mesh.number_of_faces(),
+                         " faces)"));
+  }
+
+  // Close the holes, the small ones only.
+  std::vector<Mesh::Halfedge_index> holes;
+  PMP::extract_boundary_cycles(mesh, std::back_inserter(holes));
+  std::vector<int> sizes;
+  for (const auto h : holes) {
+    int edges = 0;
+    for (const auto e : CGAL::halfedges_around_face(h, mesh)) {
+      (void)e;
+      ++edges;
+    }
+    sizes.push_back(edges);
+    if (edges > options.maxHoleEdges) {
+      throw Error(message("a hole of ", edges, " edges is too large to close (the limit is ", options.maxHoleEdges,
+                          "): the surface is open, not a solid"));
+    }
+  }
+  for (const auto h : holes) {
+    std::vector<Mesh::Face_index> faces;
+    std::vector<Mesh::Vertex_index> vertices;
+    PMP::triangulate_refine_and_fair_hole(mesh, h, std::back_inserter(faces), std::back_inserter(vertices));
+  }
+  if (!holes.empty()) {
+    note(report, message("closed ", holes.size(), " holes (largest ", *std::max_element(sizes.begin(), sizes.end()),
+                         " edges)"));
+  }
+  if (!CGAL::is_closed(mesh)) throw Error("the surface could not be closed");
+  if (!PMP::is_outward_oriented(mesh)) {
+    PMP::reverse_face_orientations(mesh);
+    note(report, "turned the faces to face outward");
+  }
+  mesh.collect_garbage();
+  const auto box = CGAL::Polygon_mesh_processing::bbox(mesh);
+  const double boxVolume = (box.xmax() - box.xmin()) * (box.ymax() - box.ymin()) * (box.zmax() - box.zmin());
+  const double volume = PMP::volume(mesh);
+  if (!(volume > 1e-4 * boxVolume)) {
+    throw Error("the surface encloses almost no volume (a flat or folded sheet): not a solid shape");
+  }
+
+  TriangleMesh out;
+  out.vertices.reserve(mesh.number_of_vertices());
+  for (const auto v : mesh.vertices()) {
+    const Point& p = mesh.point(v);
+    out.vertices.emplace_back(p.x(), p.y(), p.z());
+  }
+  for (const auto f : mesh.faces()) {
+    std::array<int, 3> t{};
+    int k = 0;
+    for (const auto v : CGAL::vertices_around_face(mesh.halfedge(f), mesh)) t[static_cast<std::size_t>(k++)] = static_cast<int>(v.idx());
+    out.triangles.push_back(t);
+  }
+  return out;
+}
+
+}  // namespace polyp::model

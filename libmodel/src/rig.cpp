@@ -1,0 +1,467 @@
+#include "polyp/model/rig.h"
+
+#include <algorithm>
+#include <cmath>
+#include <deque>
+#include <map>
+#include <numeric>
+#include <set>
+
+#include "polyp/anim/message.h"
+#include "polyp/model/bone_heat.h"
+#include "polyp/model/skeleton.h"
+
+namespace polyp::model {
+
+using anim::Error;
+using anim::message;
+using anim::Vec3;
+
+namespace {
+
+void note(RigReport* report, std::string line) {
+  if (report) report->notes.push_back(std::move(line));
+}
+
+std::string point(const Vec3& p) {
+  return message("(", std::round(p.x() * 1000) / 1000, ", ", std::round(p.y() * 1000) / 1000, ", ",
+                 std::round(p.z() * 1000) / 1000, ")");
+}
+
+int findRoot(std::vector<int>& parent, int i) {
+  while (parent[static_cast<std::size_t>(i)] != i) i = parent[static_cast<std::size_t>(i)] = parent[static_cast<std::size_t>(parent[static_cast<std::size_t>(i)])];
+  return i;
+}
+
+/// The skeleton as a tree: adjacency lists, with loops cut where they are thinnest.
+struct Tree {
+  std::vector<std::set<int>> next;
+  std::vector<int> owner;  ///< node → the node it was merged into by pruning (itself when kept)
+  int degree(int n) const { return static_cast<int>(next[static_cast<std::size_t>(n)].size()); }
+  bool alive(int n) const { return owner[static_cast<std::size_t>(n)] == n; }
+};
+
+Tree spanningTree(const CurveSkeleton& s, RigReport* report) {
+  const int n = static_cast<int>(s.nodes.size());
+  std::vector<std::pair<int, int>> edges;
+  for (auto [a, b] : s.edges) {
+    if (a != b) edges.emplace_back(std::min(a, b), std::max(a, b));
+  }
+  std::sort(edges.begin(), edges.end());
+  edges.erase(std::unique(edges.begin(), edges.end()), edges.end());
+  // Kruskal, thickest first: the edge that would close a loop is the loop's thinnest.
+  auto thickness = [&s](const std::pair<int, int>& e) {
+    return std::min(s.radius[static_cast<std::size_t>(e.first)], s.radius[static_cast<std::size_t>(e.second)]);
+  };
+  std::stable_sort(edges.begin(), edges.end(), [&](const auto& x, const auto& y) { return thickness(x) > thickness(y); });
+  std::vector<int> parent(static_cast<std::size_t>(n));
+  std::iota(parent.begin(), parent.end(), 0);
+  Tree tree{std::vector<std::set<int>>(static_cast<std::size_t>(n)), std::vector<int>(static_cast<std::size_t>(n))};
+  std::iota(tree.owner.begin(), tree.owner.end(), 0);
+  for (const auto& e : edges) {
+    const int ra = findRoot(parent, e.first), rb = findRoot(parent, e.second);
+    if (ra == rb) {
+      const Vec3 at = 0.5 * (s.nodes[static_cast<std::size_t>(e.first)] + s.nodes[static_cast<std::size_t>(e.second)]);
+      note(report, message("cut a skeleton loop at ", point(at), ", where it is thinnest (radius ",
+                           std::round(thickness(e) * 1e4) / 1e4, ")"));
+      if (report) ++report->loopsCut;
+      continue;
+    }
+    parent[static_cast<std::size_t>(ra)] = rb;
+    tree.next[static_cast<std::size_t>(e.first)].insert(e.second);
+    tree.next[static_cast<std::size_t>(e.second)].insert(e.first);
+  }
+  // Keep the largest piece (the skeleton of one closed surface is connected; be safe).
+  std::map<int, int> size;
+  for (int i = 0; i < n; ++i) ++size[findRoot(parent, i)];
+  const int keep = std::max_element(size.begin(), size.end(), [](auto& x, auto& y) { return x.second < y.second; })->first;
+  for (int i = 0; i < n; ++i) {
+    if (findRoot(parent, i) != keep) {
+      tree.next[static_cast<std::size_t>(i)].clear();
+      tree.owner[static_cast<std::size_t>(i)] = -1;
+    }
+  }
+  return tree;
+}
+
+/// Linear chains between branch nodes (degree ≠ 2), as node lists.
+std::vector<std::vector<int>> chains(const Tree& tree) {
+  std::vector<std::vector<int>> out;
+  std::set<std::pair<int, int>> used;
+  const int n = static_cast<int>(tree.next.size());
+  auto walk = [&](int from, int to) {
+    std::vector<int> chain{from};
+    int previous = from, current = to;
+    used.insert({from, to});
+    while (true) {
+      chain.push_back(current);
+      if (tree.degree(current) != 2) break;
+      const int ahead = *tree.next[static_cast<std::size_t>(current)].begin() == previous
+                            ? *tree.next[static_cast<std::size_t>(current)].rbegin()
+                            : *tree.next[static_cast<std::size_t>(current)].begin();
+      used.insert({current, ahead});
+      previous = current;
+      current = ahead;
+    }
+    used.insert({current, previous});
+    out.push_back(std::move(chain));
+  };
+  for (int i = 0; i < n; ++i) {
+    if (!tree.alive(i) || tree.degree(i) == 2 || tree.degree(i) == 0) continue;
+    for (const int j : tree.next[static_cast<std::size_t>(i)]) {
+      if (!used.count({i, j})) walk(i, j);
+    }
+  }
+  return out;
+}
+
+double length(const CurveSkeleton& s, const std::vector<int>& chain) {
+  double l = 0.0;
+  for (std::size_t k = 1; k < chain.size(); ++k) {
+    l += (s.nodes[static_cast<std::size_t>(chain[k])] - s.nodes[static_cast<std::size_t>(chain[k - 1])]).norm();
+  }
+  return l;
+}
+
+double meanRadius(const CurveSkeleton& s, const std::vector<int>& chain) {
+  double r = 0.0;
+  for (const int n : chain) r += s.radius[static_cast<std::size_t>(n)];
+  return r / static_cast<double>(chain.size());
+}
+
+double volume(const CurveSkeleton& s, const std::vector<int>& chain) {
+  double v = 0.0;
+  for (std::size_t k = 1; k < chain.size(); ++k) {
+    const double r = 0.5 * (s.radius[static_cast<std::size_t>(chain[k])] + s.radius[static_cast<std::size_t>(chain[k - 1])]);
+    v += M_PI * r * r * (s.nodes[static_cast<std::size_t>(chain[k])] - s.nodes[static_cast<std::size_t>(chain[k - 1])]).norm();
+  }
+  return v;
+}
+
+/// Removes tip branches shorter than pruneRatio × their junction's radius, until none is left.
+void prune(const CurveSkeleton& s, Tree& tree, const RigOptions& options, RigReport* report) {
+  int pruned = 0;
+  for (bool changed = true; changed;) {
+    changed = false;
+    for (const auto& chain : chains(tree)) {
+      const int a = chain.front(), b = chain.back();
+      const bool tipA = tree.degree(a) == 1, tipB = tree.degree(b) == 1;
+      if (tipA == tipB) continue;  // an inner chain, or the whole tree
+      const int junction = tipA ? b : a;
+      if (length(s, chain) >= options.pruneRatio * s.radius[static_cast<std::size_t>(junction)]) continue;
+      for (const int node : chain) {
+        if (node == junction) continue;
+        for (const int m : tree.next[static_cast<std::size_t>(node)]) tree.next[static_cast<std::size_t>(m)].erase(node);
+        tree.next[static_cast<std::size_t>(node)].clear();
+        tree.owner[static_cast<std::size_t>(node)] = junction;
+      }
+      ++pruned;
+      changed = true;
+      break;  // the chains changed: list them again
+    }
+  }
+  if (pruned > 0) note(report, message("pruned ", pruned, " spurious skeleton branches"));
+  if (report) report->branchesPruned = pruned;
+}
+
+/// Contracts inner chains (junction to junction) shorter than `ratio` × their junctions' radius
+/// into one junction: the skeleton of a head with ears, tusks and a trunk has a cluster of close
+/// junctions that are one branching place.
+void contractShortInnerChains(const CurveSkeleton& s, Tree& tree, double ratio, RigReport* report) {
+  int contracted = 0;
+  for (bool changed = true; changed;) {
+    changed = false;
+    for (const auto& chain : chains(tree)) {
+      const int a = chain.front(), b = chain.back();
+      if (a == b || tree.degree(a) < 3 || tree.degree(b) < 3) continue;
+      const double r = std::max(s.radius[static_cast<std::size_t>(a)], s.radius[static_cast<std::size_t>(b)]);
+      if (length(s, chain) >= ratio * r) continue;
+      for (std::size_t k = 1; k < chain.size(); ++k) {
+        const int node = chain[k];
+        for (const int m : tree.next[static_cast<std::size_t>(node)]) {
+          tree.next[static_cast<std::size_t>(m)].erase(node);
+          if (m != a && std::find(chain.begin(), chain.end(), m) == chain.end()) {
+            tree.next[static_cast<std::size_t>(m)].insert(a);
+            tree.next[static_cast<std::size_t>(a)].insert(m);
+          }
+        }
+        tree.next[static_cast<std::size_t>(node)].clear();
+        tree.owner[static_cast<std::size_t>(node)] = a;
+      }
+      ++contracted;
+      changed = true;
+      break;
+    }
+  }
+  if (contracted > 0) note(report, message("merged ", contracted, " close junctions"));
+}
+
+/// Direction of a chain leaving its first node, toward its point `distance` along it (or its
+/// end): measured away from the junction, whose skeleton bends toward every branch.
+Vec3 leaving(const CurveSkeleton& s, const std::vector<int>& chain, double distance) {
+  const Vec3& start = s.nodes[static_cast<std::size_t>(chain.front())];
+  double walked = 0.0;
+  for (std::size_t k = 1; k < chain.size(); ++k) {
+    walked += (s.nodes[static_cast<std::size_t>(chain[k])] - s.nodes[static_cast<std::size_t>(chain[k - 1])]).norm();
+    if (walked >= distance) return (s.nodes[static_cast<std::size_t>(chain[k])] - start).normalized();
+  }
+  return (s.nodes[static_cast<std::size_t>(chain.back())] - start).normalized();
+}
+
+std::vector<int> reversed(std::vector<int> c) {
+  std::reverse(c.begin(), c.end());
+  return c;
+}
+
+/// Node positions smoothed along the polyline (ends kept), for even joints.
+std::vector<Vec3> smoothed(const CurveSkeleton& s, const std::vector<int>& nodes) {
+  std::vector<Vec3> p;
+  for (const int n : nodes) p.push_back(s.nodes[static_cast<std::size_t>(n)]);
+  for (int pass = 0; pass < 3; ++pass) {
+    std::vector<Vec3> q = p;
+    for (std::size_t k = 1; k + 1 < p.size(); ++k) q[k] = 0.25 * p[k - 1] + 0.5 * p[k] + 0.25 * p[k + 1];
+    p = std::move(q);
+  }
+  return p;
+}
+
+/// Points at equal arc length along a polyline, from arc length `from` to the end.
+std::vector<Vec3> resample(const std::vector<Vec3>& p, double from, int bones) {
+  std::vector<double> at{0.0};
+  for (std::size_t k = 1; k < p.size(); ++k) at.push_back(at.back() + (p[k] - p[k - 1]).norm());
+  std::vector<Vec3> out;
+  std::size_t seg = 1;
+  for (int j = 0; j <= bones; ++j) {
+    const double want = from + (at.back() - from) * j / bones;
+    while (seg + 1 < p.size() && at[seg] < want) ++seg;
+    const double span = at[seg] - at[seg - 1];
+    const double f = span > 0.0 ? std::clamp((want - at[seg - 1]) / span, 0.0, 1.0) : 0.0;
+    out.push_back(p[seg - 1] + f * (p[seg] - p[seg - 1]));
+  }
+  return out;
+}
+
+/// A frame with its origin at `root` and +y toward `tip`.
+anim::RigidTransform frameAlong(const Vec3& root, const Vec3& tip) {
+  const Vec3 y = (tip - root).normalized();
+  Vec3 helper = std::abs(y.x()) < 0.9 ? Vec3::UnitX() : Vec3::UnitZ();
+  const Vec3 z = helper.cross(y).normalized();
+  const Vec3 x = y.cross(z);
+  Eigen::Matrix3d m;
+  m.col(0) = x;
+  m.col(1) = y;
+  m.col(2) = z;
+  return {anim::Quat(m).normalized(), root};
+}
+
+}  // namespace
+
+std::vector<int> partDepths(const anim::Creature& creature) {
+  std::vector<int> depth(creature.parts.size(), 0);
+  for (std::size_t i = 1; i < creature.parts.size(); ++i) {
+    depth[i] = depth[static_cast<std::size_t>(creature.parts[i].parent)] + 1;
+  }
+  return depth;
+}
+
+anim::Creature rigMesh(const TriangleMesh& mesh, const std::string& name, const RigOptions& options, RigReport* report,
+                       const Progress& progress) {
+  const CurveSkeleton s = curveSkeleton(mesh, [&](double f, const char* stage) {
+    return !progress || progress(0.6 * f, stage);
+  }, options.maxSkeletonFaces);
+  Tree tree = spanningTree(s, report);
+  prune(s, tree, options, report);
+  contractShortInnerChains(s, tree, options.contractRatio, report);
+  std::vector<std::vector<int>> all = chains(tree);
+  if (all.empty()) throw Error("the skeleton has no branch to make a part of");
+
+  // Parts: chains joined through junctions where one continues another (thick enough, straight).
+  std::vector<bool> used(all.size(), false);
+  std::map<int, std::vector<int>> chainsAt;  // node → chains ending there
+  for (std::size_t c = 0; c < all.size(); ++c) {
+    chainsAt[all[c].front()].push_back(static_cast<int>(c));
+    chainsAt[all[c].back()].push_back(static_cast<int>(c));
+  }
+  const double cosLimit = std::cos(options.continuationDegrees * M_PI / 180.0);
+  // Extends `nodes` (which ends at a junction) forward through continuations.
+  // A chain shorter than `reach` that ends at a junction, followed on into the straightest chain
+  // there: a short piece between two close junctions is judged by where it leads.
+  auto reachingPath = [&](const std::vector<int>& chain, double reach) {
+    if (length(s, chain) >= 4.0 * s.radius[static_cast<std::size_t>(chain.front())] || tree.degree(chain.back()) < 3) {
+      return chain;
+    }
+    const Vec3 direction = leaving(s, chain, reach);
+    std::vector<int> best = chain;
+    double bestCos = -2.0;
+    for (const int c : chainsAt[chain.back()]) {
+      const auto& next = all[static_cast<std::size_t>(c)];
+      const auto ahead = next.front() == chain.back() ? next : reversed(next);
+      if (ahead.size() < 2 || ahead[1] == chain[chain.size() - 2]) continue;  // the chain itself
+      const double cos = leaving(s, ahead, reach).dot(direction);
+      if (cos > bestCos) {
+        bestCos = cos;
+        best = chain;
+        best.insert(best.end(), ahead.begin() + 1, ahead.end());
+      }
+    }
+    return best;
+  };
+  auto extend = [&](std::vector<int>& nodes) {
+    while (true) {
+      const int end = nodes.back();
+      if (tree.degree(end) < 3) return;
+      const std::vector<int> tail(nodes.end() - std::min<std::ptrdiff_t>(static_cast<std::ptrdiff_t>(nodes.size()), 8),
+                                  nodes.end());
+      const double radius = meanRadius(s, tail);
+      // Directions over whole parts (the part so far; the candidate followed through a close
+      // junction), not near the junction, where the skeleton bends toward every branch.
+      const double reach = INFINITY;
+      const Vec3 arriving = -leaving(s, reversed(nodes), reach);
+      // The straightest chain leaving the junction that is thick enough near it.
+      int best = -1;
+      double bestCos = cosLimit;
+      for (const int c : chainsAt[end]) {
+        if (used[static_cast<std::size_t>(c)]) continue;
+        const auto chain = all[static_cast<std::size_t>(c)].front() == end ? all[static_cast<std::size_t>(c)] : reversed(all[static_cast<std::size_t>(c)]);
+        const std::vector<int> head(chain.begin(), chain.begin() + std::min<std::ptrdiff_t>(static_cast<std::ptrdiff_t>(chain.size()), 8));
+        const double cos = leaving(s, reachingPath(chain, reach), reach).dot(arriving);
+        if (meanRadius(s, head) >= options.continuationRadius * radius && cos >= bestCos) {
+          best = c;
+          bestCos = cos;
+        }
+      }
+      if (best < 0) return;
+      used[static_cast<std::size_t>(best)] = true;
+      const auto& chain = all[static_cast<std::size_t>(best)];
+      const auto ahead = chain.front() == end ? chain : reversed(chain);
+      nodes.insert(nodes.end(), ahead.begin() + 1, ahead.end());
+    }
+  };
+
+  struct Draft {
+    std::vector<int> nodes;
+    int parent = -1;
+  };
+  std::vector<Draft> drafts;
+  {
+    std::size_t root = 0;
+    for (std::size_t c = 1; c < all.size(); ++c) root = volume(s, all[c]) > volume(s, all[root]) ? c : root;
+    used[root] = true;
+    std::vector<int> nodes = all[root];
+    extend(nodes);
+    nodes = reversed(nodes);
+    extend(nodes);
+    // The root joint at the free end (a tip rather than a junction), else the thicker, else the lower.
+    const int a = nodes.front(), b = nodes.back();
+    const auto score = [&](int n) {
+      return std::tuple(tree.degree(n) == 1 ? 1 : 0, s.radius[static_cast<std::size_t>(n)], -s.nodes[static_cast<std::size_t>(n)].y());
+    };
+    if (score(b) > score(a)) nodes = reversed(nodes);
+    drafts.push_back({nodes, -1});
+  }
+  for (std::size_t p = 0; p < drafts.size(); ++p) {  // breadth-first over junctions
+    const std::vector<int> nodes = drafts[p].nodes;
+    for (const int junction : nodes) {
+      if (tree.degree(junction) < 3) continue;
+      for (const int c : chainsAt[junction]) {
+        if (used[static_cast<std::size_t>(c)]) continue;
+        used[static_cast<std::size_t>(c)] = true;
+        auto child = all[static_cast<std::size_t>(c)].front() == junction ? all[static_cast<std::size_t>(c)] : reversed(all[static_cast<std::size_t>(c)]);
+        extend(child);
+        drafts.push_back({child, static_cast<int>(p)});
+      }
+    }
+  }
+  reportProgress(progress, 0.6, 0.65, 0.0, "parts");
+
+  // Parts with joints, frames and attachments.
+  anim::Creature creature;
+  creature.name = name;
+  std::vector<int> childCount(drafts.size(), 0);
+  std::vector<std::string> names(drafts.size());
+  std::vector<int> nodePart(s.nodes.size(), -1);
+  for (std::size_t p = 0; p < drafts.size(); ++p) {
+    const Draft& d = drafts[p];
+    if (d.parent < 0) {
+      names[p] = "body";
+    } else {
+      const int k = childCount[static_cast<std::size_t>(d.parent)]++;
+      names[p] = d.parent == 0 ? message("limb_", k) : message(names[static_cast<std::size_t>(d.parent)], "_", k);
+    }
+    for (const int n : d.nodes) {
+      if (nodePart[static_cast<std::size_t>(n)] < 0) nodePart[static_cast<std::size_t>(n)] = static_cast<int>(p);
+    }
+    const std::vector<Vec3> line = smoothed(s, d.nodes);
+    std::vector<double> at{0.0};
+    for (std::size_t k = 1; k < line.size(); ++k) at.push_back(at.back() + (line[k] - line[k - 1]).norm());
+    const double total = at.back();
+    // A detail starts where it leaves its parent's surface, not at the parent's axis.
+    double from = 0.0;
+    if (d.parent >= 0) from = std::min(s.radius[static_cast<std::size_t>(d.nodes.front())], 0.5 * total);
+    const double span = total - from;
+    const double radius = meanRadius(s, d.nodes);
+    const int bones = std::clamp(static_cast<int>(std::lround(span / std::max(options.jointSpacing * radius, 1e-12))),
+                                 options.minBones, options.maxBones);
+    const std::vector<Vec3> joints = resample(line, from, bones);
+    anim::Part part;
+    part.name = names[p];
+    part.parent = d.parent;
+    part.restFrame = frameAlong(joints.front(), joints.back());
+    for (const auto& j : joints) part.restJoints.push_back(part.restFrame.inverse() * j);
+    part.restJoints.front() = Vec3::Zero();
+    if (d.parent >= 0) {
+      const anim::Part& parent = creature.parts[static_cast<std::size_t>(d.parent)];
+      int nearest = 0;
+      double best = INFINITY;
+      for (int j = 0; j < parent.jointCount(); ++j) {
+        const double dist = (parent.restFrame * parent.restJoints[static_cast<std::size_t>(j)] - joints.front()).norm();
+        if (dist < best) {
+          best = dist;
+          nearest = j;
+        }
+      }
+      part.attachment.parentJoint = nearest;
+      part.attachment.offset = creature.restJointFrame(d.parent, nearest).inverse() * part.restFrame;
+    }
+    creature.parts.push_back(std::move(part));
+  }
+  const auto depths = partDepths(creature);
+  note(report, message(creature.parts.size(), " parts, ", *std::max_element(depths.begin(), depths.end()) + 1,
+                       " levels"));
+  reportProgress(progress, 0.6, 0.65, 1.0, "parts");
+
+  // The skin: every vertex labelled by its skeleton node's part, weights by bone heat.
+  anim::SkinBinding& skin = creature.skin;
+  for (const auto& v : mesh.vertices) skin.restVertices.push_back(v.cast<float>());
+  for (const auto& t : mesh.triangles) {
+    skin.triangles.push_back({static_cast<std::uint32_t>(t[0]), static_cast<std::uint32_t>(t[1]), static_cast<std::uint32_t>(t[2])});
+  }
+  std::vector<Bone> bones;
+  const auto offsets = creature.jointOffsets();
+  for (std::size_t p = 0; p < creature.parts.size(); ++p) {
+    const anim::Part& part = creature.parts[p];
+    for (int k = 0; k + 1 < part.jointCount(); ++k) {
+      bones.push_back({part.restFrame * part.restJoints[static_cast<std::size_t>(k)], part.restFrame * part.restJoints[static_cast<std::size_t>(k + 1)],
+                       static_cast<std::uint32_t>(offsets[p] + k)});
+    }
+  }
+  const SurfaceQueries surface(mesh);
+  boneHeatWeights(mesh, bones, &surface, skin, [&](double f, const char* stage) {
+    return !progress || progress(0.65 + 0.35 * f, stage);
+  });
+  // Part labels from the skeleton correspondence (pruned nodes count for what absorbed them);
+  // a vertex whose node belongs to no part takes the part of its heaviest joint.
+  std::vector<int> jointPart;
+  for (std::size_t p = 0; p < creature.parts.size(); ++p) jointPart.insert(jointPart.end(), creature.parts[p].jointCount(), static_cast<int>(p));
+  for (std::size_t v = 0; v < mesh.vertices.size(); ++v) {
+    int node = s.vertexNode[v];
+    for (int hops = 0; hops < 64 && node >= 0 && tree.owner[static_cast<std::size_t>(node)] != node; ++hops) node = tree.owner[static_cast<std::size_t>(node)];
+    const int part = node >= 0 ? nodePart[static_cast<std::size_t>(node)] : -1;
+    skin.vertexPart.push_back(part >= 0 ? part : jointPart[skin.joints[v][0]]);
+  }
+  creature.validate();
+  reportProgress(progress, 0.0, 1.0, 1.0, "done");
+  return creature;
+}
+
+}  // namespace polyp::model

@@ -1,0 +1,171 @@
+// CGAL translation unit: mean curvature flow skeleton, simplification, AABB queries.
+#include "polyp/model/skeleton.h"
+
+#include <CGAL/AABB_face_graph_triangle_primitive.h>
+#include <CGAL/AABB_traits.h>
+#include <CGAL/AABB_tree.h>
+#include <CGAL/Exact_predicates_inexact_constructions_kernel.h>
+#include <CGAL/Mean_curvature_flow_skeletonization.h>
+#include <CGAL/Polygon_mesh_processing/measure.h>
+#include <CGAL/Polygon_mesh_processing/polygon_soup_to_polygon_mesh.h>
+#include <CGAL/Search_traits_3.h>
+#include <CGAL/Side_of_triangle_mesh.h>
+#include <CGAL/Orthogonal_k_neighbor_search.h>
+#include <CGAL/Surface_mesh.h>
+#include <CGAL/Surface_mesh_simplification/Policies/Edge_collapse/Count_stop_predicate.h>
+#include <CGAL/Surface_mesh_simplification/edge_collapse.h>
+
+#include "polyp/anim/message.h"
+
+namespace polyp::model {
+
+using anim::Error;
+using anim::message;
+using anim::Vec3;
+
+namespace {
+using Kernel = CGAL::Exact_predicates_inexact_constructions_kernel;
+using Point = Kernel::Point_3;
+using Mesh = CGAL::Surface_mesh<Point>;
+using Skeletonization = CGAL::Mean_curvature_flow_skeletonization<Mesh>;
+namespace PMP = CGAL::Polygon_mesh_processing;
+constexpr double kMedialAttraction = 2.0;  // ω_P of the mean curvature flow
+constexpr double kQuality = 0.3;           // ω_H
+
+Mesh toCgal(const TriangleMesh& mesh) {
+  std::vector<Point> points;
+  for (const auto& p : mesh.vertices) points.emplace_back(p.x(), p.y(), p.z());
+  std::vector<std::vector<std::size_t>> polygons;
+  for (const auto& t : mesh.triangles) {
+    polygons.push_back({static_cast<std::size_t>(t[0]), static_cast<std::size_t>(t[1]), static_cast<std::size_t>(t[2])});
+  }
+  Mesh out;
+  PMP::polygon_soup_to_polygon_mesh(points, polygons, out);
+  return out;
+}
+
+Vec3 toVec(const Point& p) {
+  return {p.x(), p.y(), p.z()};
+}
+}  // namespace
+
+CurveSkeleton curveSkeleton(const TriangleMesh& input, const Progress& progress, int maxFaces) {
+  const MeshTopology t = topology(input);
+  if (!t.closedManifold() || t.components != 1 || !(signedVolume(input) > 0.0)) {
+    throw Error("the skeleton needs one closed, manifold, outward-oriented surface: repair the mesh first");
+  }
+  Mesh mesh = toCgal(input);
+  if (mesh.number_of_vertices() != input.vertices.size() || !CGAL::is_closed(mesh)) {
+    throw Error("the mesh is not a closed manifold surface: repair it first");
+  }
+  const bool simplified = static_cast<int>(mesh.number_of_faces()) > maxFaces;
+  if (simplified) {
+    reportProgress(progress, 0.0, 0.1, 0.0, "simplifying");
+    namespace SMS = CGAL::Surface_mesh_simplification;
+    SMS::Count_stop_predicate<Mesh> stop(static_cast<std::size_t>(maxFaces / 2 * 3));  // edges ≈ 1.5 faces
+    SMS::edge_collapse(mesh, stop);
+    mesh.collect_garbage();
+  }
+  reportProgress(progress, 0.1, 0.9, 0.0, "skeleton");
+  Skeletonization mcs(mesh);
+  // Stronger medial attraction and mesh quality than CGAL's defaults (0.2, 0.1): with those the
+  // skeleton cuts the corners of bent, flat limbs (the cactus arms) and leaves the surface.
+  mcs.set_medially_centered_speed_tradeoff(kMedialAttraction);
+  mcs.set_quality_speed_tradeoff(kQuality);
+  // contract_until_convergence, with progress and cancel between iterations.
+  const double originalArea = PMP::area(mesh);
+  double lastArea = 0.0;
+  const int maxIterations = 500;
+  for (int iteration = 0; iteration < maxIterations; ++iteration) {
+    mcs.contract_geometry();
+    mcs.collapse_edges();
+    mcs.split_faces();
+    mcs.detect_degeneracies();
+    const double area = PMP::area(mcs.meso_skeleton());
+    const double ratio = std::abs(lastArea - area) / originalArea;
+    // Area falls from the original toward 0: report the share of the way done.
+    reportProgress(progress, 0.1, 0.85, std::clamp(1.0 - area / originalArea, 0.0, 1.0), "skeleton");
+    if (ratio < 1e-4) break;
+    lastArea = area;
+  }
+  Skeletonization::Skeleton skeleton;
+  mcs.convert_to_skeleton(skeleton);
+  reportProgress(progress, 0.85, 0.9, 0.0, "skeleton");
+
+  CurveSkeleton out;
+  const auto n = boost::num_vertices(skeleton);
+  if (n < 2) throw Error("the skeleton collapsed to a point: the shape has no elongated part to rig");
+  std::vector<int> meshVertexNode(mesh.number_of_vertices(), -1);
+  for (std::size_t v = 0; v < n; ++v) {
+    out.nodes.push_back(toVec(skeleton[v].point));
+    double sum = 0.0;
+    for (const auto mv : skeleton[v].vertices) {
+      sum += (toVec(mesh.point(mv)) - out.nodes.back()).norm();
+      meshVertexNode[static_cast<std::size_t>(mv.idx())] = static_cast<int>(v);
+    }
+    out.radius.push_back(skeleton[v].vertices.empty() ? 0.0 : sum / static_cast<double>(skeleton[v].vertices.size()));
+  }
+  for (const auto e : CGAL::make_range(boost::edges(skeleton))) {
+    out.edges.emplace_back(static_cast<int>(boost::source(e, skeleton)), static_cast<int>(boost::target(e, skeleton)));
+  }
+  // Nodes without surface: the mean radius of their neighbours (repeated until all are set).
+  for (int pass = 0; pass < 8; ++pass) {
+    for (const auto& [a, b] : out.edges) {
+      auto& ra = out.radius[static_cast<std::size_t>(a)];
+      auto& rb = out.radius[static_cast<std::size_t>(b)];
+      if (ra == 0.0 && rb > 0.0) ra = rb;
+      if (rb == 0.0 && ra > 0.0) rb = ra;
+    }
+  }
+  // Every input vertex gets a node: directly, or through the nearest vertex of the simplified copy.
+  out.vertexNode.assign(input.vertices.size(), 0);
+  if (!simplified) {
+    for (std::size_t v = 0; v < input.vertices.size(); ++v) out.vertexNode[v] = std::max(0, meshVertexNode[v]);
+  } else {
+    using Traits = CGAL::Search_traits_3<Kernel>;
+    using Search = CGAL::Orthogonal_k_neighbor_search<Traits>;
+    std::vector<Point> kept;
+    std::map<Point, int> nodeOf;
+    for (const auto v : mesh.vertices()) {
+      kept.push_back(mesh.point(v));
+      nodeOf[mesh.point(v)] = std::max(0, meshVertexNode[static_cast<std::size_t>(v.idx())]);
+    }
+    Search::Tree tree(kept.begin(), kept.end());
+    for (std::size_t v = 0; v < input.vertices.size(); ++v) {
+      const Vec3& p = input.vertices[v];
+      Search search(tree, Point(p.x(), p.y(), p.z()), 1);
+      out.vertexNode[v] = nodeOf[search.begin()->first];
+    }
+  }
+  reportProgress(progress, 0.9, 1.0, 1.0, "skeleton");
+  return out;
+}
+
+struct SurfaceQueries::Impl {
+  using Primitive = CGAL::AABB_face_graph_triangle_primitive<Mesh>;
+  using Tree = CGAL::AABB_tree<CGAL::AABB_traits<Kernel, Primitive>>;
+  Mesh mesh;
+  Tree tree;
+  std::unique_ptr<CGAL::Side_of_triangle_mesh<Mesh, Kernel>> side;
+};
+
+SurfaceQueries::SurfaceQueries(const TriangleMesh& mesh) : d_(new Impl) {
+  d_->mesh = toCgal(mesh);
+  d_->tree.insert(faces(d_->mesh).first, faces(d_->mesh).second, d_->mesh);
+  d_->tree.accelerate_distance_queries();
+  d_->side = std::make_unique<CGAL::Side_of_triangle_mesh<Mesh, Kernel>>(d_->mesh);
+}
+
+SurfaceQueries::~SurfaceQueries() {
+  delete d_;
+}
+
+bool SurfaceQueries::crosses(const Vec3& a, const Vec3& b) const {
+  return d_->tree.do_intersect(Kernel::Segment_3(Point(a.x(), a.y(), a.z()), Point(b.x(), b.y(), b.z())));
+}
+
+bool SurfaceQueries::inside(const Vec3& p) const {
+  return (*d_->side)(Point(p.x(), p.y(), p.z())) == CGAL::ON_BOUNDED_SIDE;
+}
+
+}  // namespace polyp::model

@@ -1,0 +1,131 @@
+// Mesh import (OpenMesh) and repair (CGAL) on the CGAL sample meshes in data/meshes: the good
+// ones pass unchanged, the broken ones are repaired or refused with the documented message.
+
+#include "polyp/model/mesh_repair.h"
+
+#include <gtest/gtest.h>
+
+#include <filesystem>
+#include <fstream>
+
+#include "polyp/anim/types.h"
+#include "polyp/model/mesh_io.h"
+
+using namespace polyp;
+using model::TriangleMesh;
+
+namespace {
+std::string meshPath(const std::string& name) {
+  return std::string(POLYP_TEST_DATA) + "/meshes/" + name;
+}
+std::string refusal(const model::PolygonSoup& soup) {
+  try {
+    (void)model::repairMesh(soup);
+  } catch (const anim::Error& e) {
+    return e.what();
+  }
+  return "(accepted)";
+}
+bool mentions(const model::RepairReport& report, const std::string& what) {
+  for (const auto& line : report.fixes) {
+    if (line.find(what) != std::string::npos) return true;
+  }
+  return false;
+}
+}  // namespace
+
+TEST(MeshRepair, ClosedMeshesPassUnchanged) {
+  for (const char* name : {"elephant.off", "cactus.off"}) {
+    const model::PolygonSoup soup = model::readMesh(meshPath(name));
+    model::RepairReport report;
+    const TriangleMesh mesh = model::repairMesh(soup, &report);
+    EXPECT_EQ(mesh.triangles.size(), soup.polygons.size()) << name;
+    EXPECT_TRUE(report.fixes.empty()) << name << ": " << report.fixes.front();
+    const auto t = model::topology(mesh);
+    EXPECT_TRUE(t.closedManifold()) << name;
+    EXPECT_EQ(t.components, 1);
+    EXPECT_GT(model::signedVolume(mesh), 0.0) << name << " is outward oriented";
+  }
+  // The elephant keeps its genus 3; the cactus is a sphere.
+  EXPECT_EQ(model::topology(model::repairMesh(model::readMesh(meshPath("elephant.off")))).eulerCharacteristic, -4);
+  EXPECT_EQ(model::topology(model::repairMesh(model::readMesh(meshPath("cactus.off")))).eulerCharacteristic, 2);
+}
+
+TEST(MeshRepair, HolesAreClosed) {
+  model::RepairReport report;
+  const TriangleMesh mushroom = model::repairMesh(model::readMesh(meshPath("mushroom.off")), &report);
+  EXPECT_TRUE(model::topology(mushroom).closedManifold());
+  EXPECT_EQ(model::topology(mushroom).eulerCharacteristic, 2);
+  EXPECT_TRUE(mentions(report, "closed 1 holes (largest 64 edges)")) << report.fixes.size();
+
+  report = {};
+  const TriangleMesh elephant = model::repairMesh(model::readMesh(meshPath("elephant-with-holes.off")), &report);
+  const auto t = model::topology(elephant);
+  EXPECT_TRUE(t.closedManifold());
+  EXPECT_EQ(t.components, 1);
+  EXPECT_EQ(t.eulerCharacteristic, -4);  // genus 3, like the whole elephant
+  EXPECT_TRUE(mentions(report, "merged 65 duplicate")) << (report.fixes.empty() ? "" : report.fixes[0]);
+  EXPECT_TRUE(mentions(report, "closed 106 holes (largest 78 edges)"));
+  EXPECT_GT(model::signedVolume(elephant), 0.0);
+}
+
+TEST(MeshRepair, BrokenMeshesAreRefusedWithTheReason) {
+  EXPECT_NE(refusal(model::readMesh(meshPath("non_manifold_face_graph.off"))).find("mesh is non-manifold at edge"),
+            std::string::npos);
+  EXPECT_EQ(refusal(model::readMesh(meshPath("all_degen.off"))), "no surface: every face is degenerate (zero area)");
+  // A hole larger than the limit: the open mushroom with a strict limit.
+  model::RepairOptions strict;
+  strict.maxHoleEdges = 40;
+  try {
+    (void)model::repairMesh(model::readMesh(meshPath("mushroom.off")), nullptr, strict);
+    FAIL();
+  } catch (const anim::Error& e) {
+    EXPECT_STREQ(e.what(), "a hole of 64 edges is too large to close (the limit is 40): the surface is open, not a solid");
+  }
+  model::PolygonSoup nan = model::readMesh(meshPath("cactus.off"));
+  nan.points[7].y() = std::nan("");
+  EXPECT_EQ(refusal(nan), "vertex 7 has a NaN or infinite coordinate");
+  model::PolygonSoup bad = nan;
+  bad.points[7].y() = 0.0;
+  bad.polygons[3][1] = 99999;
+  EXPECT_EQ(refusal(bad), "face 3 uses vertex 99999, which does not exist");
+  EXPECT_EQ(refusal({}), "no surface: the mesh has no faces");
+}
+
+TEST(MeshRepair, TwoPiecesKeepTheLargestOrAsk) {
+  // The cactus and a small copy of it beside: two pieces.
+  model::PolygonSoup soup = model::readMesh(meshPath("cactus.off"));
+  const std::size_t n = soup.points.size(), faces = soup.polygons.size();
+  for (std::size_t i = 0; i < n; ++i) soup.points.push_back(0.3 * soup.points[i] + anim::Vec3(5, 0, 0));
+  for (std::size_t f = 0; f < faces; ++f) {
+    auto p = soup.polygons[f];
+    for (auto& v : p) v += n;
+    soup.polygons.push_back(p);
+  }
+  model::RepairReport report;
+  const TriangleMesh kept = model::repairMesh(soup, &report);
+  EXPECT_EQ(kept.triangles.size(), faces);
+  EXPECT_TRUE(mentions(report, "kept the largest of 2 pieces"));
+  model::RepairOptions ask;
+  ask.keepLargestComponent = false;
+  EXPECT_THROW((void)model::repairMesh(soup, nullptr, ask), anim::Error);
+}
+
+TEST(MeshIo, WritesAndReadsEveryFormat) {
+  const TriangleMesh cactus = model::repairMesh(model::readMesh(meshPath("cactus.off")));
+  const auto dir = std::filesystem::temp_directory_path() / "polyp_mesh_io";
+  std::filesystem::create_directories(dir);
+  for (const char* ext : {".obj", ".off", ".ply", ".stl"}) {
+    const auto path = dir / (std::string("cactus") + ext);
+    model::writeMesh(cactus, path);
+    const TriangleMesh back = model::repairMesh(model::readMesh(path));
+    EXPECT_EQ(back.triangles.size(), cactus.triangles.size()) << ext;
+    EXPECT_TRUE(model::topology(back).closedManifold()) << ext;
+    EXPECT_NEAR(model::signedVolume(back), model::signedVolume(cactus), 1e-4 * model::signedVolume(cactus)) << ext;
+  }
+  std::ofstream(dir / "broken.off") << "OFF\n3 1 0\n0 0 0\n1 0";
+  EXPECT_THROW((void)model::readMesh(dir / "broken.off"), anim::Error);
+  EXPECT_THROW((void)model::readMesh(dir / "missing.obj"), anim::Error);
+  EXPECT_THROW((void)model::readMesh(dir / "cactus.txt"), anim::Error);
+  std::filesystem::remove_all(dir);
+}

@@ -1,0 +1,105 @@
+// Automatic rigging (issue 6) on the CGAL sample meshes and on procedural shapes of known
+// structure: the parts, their hierarchy, their chains inside the mesh, the skin weights.
+
+#include "polyp/model/rig.h"
+
+#include <gtest/gtest.h>
+
+#include <chrono>
+#include <set>
+#include <iostream>
+
+#include "polyp/model/mesh_io.h"
+#include "polyp/model/mesh_repair.h"
+#include "polyp/model/skeleton.h"
+
+using namespace polyp;
+
+namespace {
+model::TriangleMesh sample(const std::string& name) {
+  return model::repairMesh(model::readMesh(std::string(POLYP_TEST_DATA) + "/meshes/" + name));
+}
+
+void expectValidRig(const anim::Creature& c, const model::TriangleMesh& mesh) {
+  ASSERT_NO_THROW(c.validate());
+  const model::SurfaceQueries surface(mesh);
+  for (const auto& part : c.parts) {
+    // A chain: every joint inside the mesh.
+    for (const auto& j : part.restJoints) EXPECT_TRUE(surface.inside(part.restFrame * j)) << part.name;
+  }
+  for (std::size_t v = 0; v < c.skin.vertexCount(); ++v) {
+    float sum = 0.0f;
+    for (const float w : c.skin.weights[v]) {
+      EXPECT_GE(w, 0.0f);
+      sum += w;
+    }
+    EXPECT_NEAR(sum, 1.0f, 1e-6f);
+  }
+}
+
+void print(const anim::Creature& c, const model::RigReport& report) {
+  for (const auto& line : report.notes) std::cout << "  " << line << "\n";
+  for (const auto& p : c.parts) {
+    std::cout << "  " << p.name << " parent=" << p.parent << " joints=" << p.jointCount()
+              << " length=" << p.chainLength() << " root=" << (p.restFrame * p.restJoints.front()).transpose()
+              << " tip=" << (p.restFrame * p.restJoints.back()).transpose() << "\n";
+  }
+}
+}  // namespace
+
+/// The part of the mesh vertex nearest to a point.
+int partAt(const anim::Creature& c, const anim::Vec3& p) {
+  std::size_t best = 0;
+  for (std::size_t v = 1; v < c.skin.vertexCount(); ++v) {
+    if ((c.skin.restVertices[v].cast<double>() - p).norm() < (c.skin.restVertices[best].cast<double>() - p).norm()) best = v;
+  }
+  return c.skin.vertexPart[best];
+}
+
+TEST(Rig, CactusIsATrunkWithTwoArms) {
+  const auto mesh = sample("cactus.off");
+  model::RigReport report;
+  const anim::Creature c = model::rigMesh(mesh, "cactus", {}, &report);
+  print(c, report);
+  expectValidRig(c, mesh);
+  // A trunk with two arms: the base (y −0.73) in the root; the two arm tips (x ≈ ±0.34,
+  // y 0.36) in limbs, one each. The skeleton (CGAL's mean curvature flow) varies slightly from
+  // run to run with memory layout, and may split the trunk at the arms' junctions: so 3 parts,
+  // or up to 5 when the trunk is cut, in at most 3 levels.
+  EXPECT_GE(c.parts.size(), 3u);
+  EXPECT_LE(c.parts.size(), 5u);
+  EXPECT_EQ(partAt(c, {0.0, -0.72, 0.0}), 0);
+  const int left = partAt(c, {-0.36, 0.36, 0.0}), right = partAt(c, {0.37, 0.36, 0.0});
+  EXPECT_NE(left, 0);
+  EXPECT_NE(right, 0);
+  EXPECT_NE(left, right);
+  const auto depths = model::partDepths(c);
+  EXPECT_LE(*std::max_element(depths.begin(), depths.end()), 2);
+}
+
+TEST(Rig, ElephantLoopsAreCutIntoATree) {
+  const auto mesh = sample("elephant.off");
+  model::RigReport report;
+  const anim::Creature c = model::rigMesh(mesh, "elephant", {}, &report);
+  print(c, report);
+  expectValidRig(c, mesh);
+  // Genus 3: three handles, so three loops cut, each reported with where it was cut.
+  EXPECT_EQ(report.loopsCut, 3);
+  int cuts = 0;
+  for (const auto& line : report.notes) cuts += line.rfind("cut a skeleton loop at (", 0) == 0;
+  EXPECT_EQ(cuts, 3);
+  // The torso is the root with the limbs on it: the raised trunk's tip (the highest point) is in
+  // a limb, and legs reach the ground: at least two limbs end in the lowest fifth of the
+  // elephant (y < −0.3).
+  const int trunk = partAt(c, {0.183, 0.4985, 0.089});
+  EXPECT_NE(trunk, 0);
+  int children = 0, grounded = 0;
+  for (const auto& p : c.parts) {
+    children += p.parent == 0;
+    grounded += p.parent >= 0 && (p.restFrame * p.restJoints.back()).y() < -0.3;
+  }
+  EXPECT_GE(children, 4);
+  EXPECT_GE(grounded, 2);
+  const auto depths = model::partDepths(c);
+  EXPECT_LE(*std::max_element(depths.begin(), depths.end()), 3);
+}
