@@ -51,7 +51,8 @@ int main(int argc, char** argv) {
     window.document()->setTime(parser.value(time).toDouble());
     if (parser.isSet(view)) {
       const QStringList xyz = parser.value(view).split(',');
-      if (xyz.size() == 3) window.viewport()->frameAll({xyz[0].toDouble(), xyz[1].toDouble(), xyz[2].toDouble()});
+      if (xyz.size() == 3)
+        window.viewport()->frameAll({xyz[0].toDouble(), xyz[1].toDouble(), xyz[2].toDouble()});
     }
     QTimer::singleShot(300, &window, [&] {
       const bool ok = window.viewport()->grabFramebuffer().save(parser.value(screenshot));

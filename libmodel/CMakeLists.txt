@@ -1,11 +1,16 @@
 # libmodel: procedural creatures, project and stroke files, mesh import and repair, rigging.
 # Never includes Qt (ARCHITECTURE.md).
+# VTK's non-rendering filters only (flying edges); its config needs MPI's C part first (build facts).
+find_package(MPI COMPONENTS C)
+find_package(VTK 9.1 REQUIRED COMPONENTS CommonCore CommonDataModel FiltersCore)
+
 add_library(polyp_model STATIC
   src/anemone.cpp
   src/atomic_file.cpp
   src/base64.cpp
   src/bone_heat.cpp
   src/coral.cpp
+  src/implicit.cpp
   src/mesh.cpp
   src/mesh_io.cpp
   src/mesh_repair.cpp
@@ -18,5 +23,6 @@ add_library(polyp_model STATIC
 add_library(polyp::model ALIAS polyp_model)
 target_include_directories(polyp_model PUBLIC include)
 target_link_libraries(polyp_model PUBLIC polyp::anim
-  PRIVATE nlohmann_json::nlohmann_json OpenMeshCore CGAL::CGAL OpenMP::OpenMP_CXX)
+  PRIVATE nlohmann_json::nlohmann_json OpenMeshCore CGAL::CGAL OpenMP::OpenMP_CXX
+  VTK::CommonCore VTK::CommonDataModel VTK::FiltersCore)
 polyp_target_warnings(polyp_model)

@@ -24,7 +24,8 @@ int rig(const Args& args) {
   const bool verbose = args.flag("progress");
   const auto start = std::chrono::steady_clock::now();
   model::RepairOptions repairOptions;
-  repairOptions.maxHoleEdges = static_cast<int>(args.integer("max-hole", repairOptions.maxHoleEdges, 0, 1000000));
+  repairOptions.maxHoleEdges =
+      static_cast<int>(args.integer("max-hole", repairOptions.maxHoleEdges, 0, 1000000));
   model::RepairReport repairs;
   model::TriangleMesh mesh;
   try {
@@ -50,7 +51,8 @@ int rig(const Args& args) {
   model::saveProject(scene, out);
   if (verbose) {
     std::cerr << message("rigged ", mesh.triangles.size(), " faces in ",
-                         std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count(), " s\n");
+                         std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count(),
+                         " s\n");
   }
   return 0;
 }

@@ -28,7 +28,8 @@ void cotangentLaplacian(const TriangleMesh& mesh, Eigen::SparseMatrix<double>& L
   std::vector<Eigen::Triplet<double>> entries;
   area = Eigen::VectorXd::Zero(n);
   for (const auto& t : mesh.triangles) {
-    const Vec3* p[3] = {&mesh.vertices[static_cast<std::size_t>(t[0])], &mesh.vertices[static_cast<std::size_t>(t[1])],
+    const Vec3* p[3] = {&mesh.vertices[static_cast<std::size_t>(t[0])],
+                        &mesh.vertices[static_cast<std::size_t>(t[1])],
                         &mesh.vertices[static_cast<std::size_t>(t[2])]};
     const double doubleArea = (*p[1] - *p[0]).cross(*p[2] - *p[0]).norm();
     for (int k = 0; k < 3; ++k) area[t[static_cast<std::size_t>(k)]] += doubleArea / 6.0;
@@ -90,7 +91,8 @@ void boneHeatWeights(const TriangleMesh& mesh, const std::vector<Bone>& bones, c
   Eigen::SparseMatrix<double> A = L;
   for (Eigen::Index i = 0; i < A.rows(); ++i) A.coeffRef(i, i) += diagonal[i];
   Eigen::SimplicialLDLT<Eigen::SparseMatrix<double>> solver(A);
-  if (solver.info() != Eigen::Success) throw Error("the skin weights could not be solved (degenerate surface)");
+  if (solver.info() != Eigen::Success)
+    throw Error("the skin weights could not be solved (degenerate surface)");
 
   // One solve per bone; keep each vertex's four largest weights.
   Eigen::MatrixXf all(static_cast<Eigen::Index>(n), static_cast<Eigen::Index>(B));
@@ -106,7 +108,8 @@ void boneHeatWeights(const TriangleMesh& mesh, const std::vector<Bone>& bones, c
 #pragma omp critical
     {
       ++done;
-      if (progress && !cancelled && !progress(0.1 + 0.9 * done / static_cast<double>(B), "weights")) cancelled = true;
+      if (progress && !cancelled && !progress(0.1 + 0.9 * done / static_cast<double>(B), "weights"))
+        cancelled = true;
     }
   }
   if (cancelled) throw Cancelled();
@@ -134,7 +137,8 @@ void boneHeatWeights(const TriangleMesh& mesh, const std::vector<Bone>& bones, c
       sum = 1.0f;
     }
     for (int k = 0; k < anim::SkinBinding::kMaxInfluences; ++k) {
-      skin.joints[v][static_cast<std::size_t>(k)] = bones[static_cast<std::size_t>(top[static_cast<std::size_t>(k)].second)].joint;
+      skin.joints[v][static_cast<std::size_t>(k)] =
+          bones[static_cast<std::size_t>(top[static_cast<std::size_t>(k)].second)].joint;
       skin.weights[v][static_cast<std::size_t>(k)] = top[static_cast<std::size_t>(k)].first / sum;
     }
   }

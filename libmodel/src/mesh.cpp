@@ -15,7 +15,8 @@ std::pair<int, int> edgeKey(int a, int b) {
 }
 int findRoot(std::vector<int>& parent, int i) {
   while (parent[static_cast<std::size_t>(i)] != i) {
-    parent[static_cast<std::size_t>(i)] = parent[static_cast<std::size_t>(parent[static_cast<std::size_t>(i)])];
+    parent[static_cast<std::size_t>(i)] =
+        parent[static_cast<std::size_t>(parent[static_cast<std::size_t>(i)])];
     i = parent[static_cast<std::size_t>(i)];
   }
   return i;
@@ -38,13 +39,15 @@ MeshTopology topology(const TriangleMesh& mesh) {
       parent[static_cast<std::size_t>(findRoot(parent, faces[k]))] = findRoot(parent, faces[0]);
     }
   }
-  for (std::size_t f = 0; f < parent.size(); ++f) out.components += findRoot(parent, static_cast<int>(f)) == static_cast<int>(f);
+  for (std::size_t f = 0; f < parent.size(); ++f)
+    out.components += findRoot(parent, static_cast<int>(f)) == static_cast<int>(f);
   std::vector<bool> used(mesh.vertices.size(), false);
   for (const auto& t : mesh.triangles) {
     for (const int v : t) used[static_cast<std::size_t>(v)] = true;
   }
   const int vertices = static_cast<int>(std::count(used.begin(), used.end(), true));
-  out.eulerCharacteristic = vertices - static_cast<int>(edges.size()) + static_cast<int>(mesh.triangles.size());
+  out.eulerCharacteristic =
+      vertices - static_cast<int>(edges.size()) + static_cast<int>(mesh.triangles.size());
   return out;
 }
 
@@ -82,7 +85,9 @@ double largestDihedralTurn(const TriangleMesh& mesh) {
   double largest = 0.0;
   for (const auto& [edge, faces] : edges) {
     if (faces.size() != 2) continue;
-    const double c = std::clamp(normals[static_cast<std::size_t>(faces[0])].dot(normals[static_cast<std::size_t>(faces[1])]), -1.0, 1.0);
+    const double c = std::clamp(
+        normals[static_cast<std::size_t>(faces[0])].dot(normals[static_cast<std::size_t>(faces[1])]), -1.0,
+        1.0);
     largest = std::max(largest, std::acos(c));
   }
   return largest;

@@ -18,7 +18,8 @@ using OmMesh = OpenMesh::PolyMesh_ArrayKernelT<>;
 
 std::string extension(const std::filesystem::path& path) {
   std::string e = path.extension().string();
-  std::transform(e.begin(), e.end(), e.begin(), [](unsigned char c) { return static_cast<char>(std::tolower(c)); });
+  std::transform(e.begin(), e.end(), e.begin(),
+                 [](unsigned char c) { return static_cast<char>(std::tolower(c)); });
   return e;
 }
 }  // namespace
@@ -66,7 +67,8 @@ void writeMesh(const TriangleMesh& mesh, const std::filesystem::path& path) {
                  handles[static_cast<std::size_t>(t[2])]);
   }
   // Atomic: OpenMesh picks the writer by extension, so the temporary keeps it.
-  const std::filesystem::path tmp = path.parent_path() / ("." + path.stem().string() + ".tmp" + path.extension().string());
+  const std::filesystem::path tmp =
+      path.parent_path() / ("." + path.stem().string() + ".tmp" + path.extension().string());
   if (!OpenMesh::IO::write_mesh(out, tmp.string())) {
     std::error_code ec;
     std::filesystem::remove(tmp, ec);

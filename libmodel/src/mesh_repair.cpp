@@ -37,8 +37,9 @@ std::vector<std::vector<std::size_t>> triangles(const std::vector<Point>& points
                                                 const std::vector<std::vector<std::size_t>>& polygons,
                                                 RepairReport* report) {
   const auto box = CGAL::bbox_3(points.begin(), points.end());
-  const double diagonal = std::sqrt(CGAL::square(box.xmax() - box.xmin()) + CGAL::square(box.ymax() - box.ymin()) +
-                                    CGAL::square(box.zmax() - box.zmin()));
+  const double diagonal =
+      std::sqrt(CGAL::square(box.xmax() - box.xmin()) + CGAL::square(box.ymax() - box.ymin()) +
+                CGAL::square(box.zmax() - box.zmin()));
   const double tiny = 1e-12 * diagonal * diagonal;
   std::vector<std::vector<std::size_t>> out;
   int split = 0, degenerate = 0;
@@ -61,7 +62,8 @@ std::vector<std::vector<std::size_t>> triangles(const std::vector<Point>& points
 }
 
 /// An edge used by three faces or more cannot be fixed by orientation: refuse, saying where.
-void refuseNonManifoldEdges(const std::vector<Point>& points, const std::vector<std::vector<std::size_t>>& tris) {
+void refuseNonManifoldEdges(const std::vector<Point>& points,
+                            const std::vector<std::vector<std::size_t>>& tris) {
   std::map<std::pair<std::size_t, std::size_t>, int> uses;
   for (const auto& t : tris) {
     for (int k = 0; k < 3; ++k) ++uses[{std::min(t[k], t[(k + 1) % 3]), std::max(t[k], t[(k + 1) % 3])}];
@@ -117,7 +119,8 @@ TriangleMesh repairMesh(PolygonSoup soup, RepairReport* report, const RepairOpti
   refuseNonManifoldEdges(points, polygons);
   const std::size_t beforeOrient = points.size();
   if (!PMP::orient_polygon_soup(points, polygons)) {
-    note(report, message("split ", points.size() - beforeOrient, " pinched vertices (where two sheets touch)"));
+    note(report,
+         message("split ", points.size() - beforeOrient, " pinched vertices (where two sheets touch)"));
   }
   Mesh mesh;
   PMP::polygon_soup_to_polygon_mesh(points, polygons, mesh);
@@ -150,8 +153,8 @@ TriangleMesh repairMesh(PolygonSoup soup, RepairReport* report, const RepairOpti
     }
     sizes.push_back(edges);
     if (edges > options.maxHoleEdges) {
-      throw Error(message("a hole of ", edges, " edges is too large to close (the limit is ", options.maxHoleEdges,
-                          "): the surface is open, not a solid"));
+      throw Error(message("a hole of ", edges, " edges is too large to close (the limit is ",
+                          options.maxHoleEdges, "): the surface is open, not a solid"));
     }
   }
   for (const auto h : holes) {
@@ -160,8 +163,8 @@ TriangleMesh repairMesh(PolygonSoup soup, RepairReport* report, const RepairOpti
     PMP::triangulate_refine_and_fair_hole(mesh, h, std::back_inserter(faces), std::back_inserter(vertices));
   }
   if (!holes.empty()) {
-    note(report, message("closed ", holes.size(), " holes (largest ", *std::max_element(sizes.begin(), sizes.end()),
-                         " edges)"));
+    note(report, message("closed ", holes.size(), " holes (largest ",
+                         *std::max_element(sizes.begin(), sizes.end()), " edges)"));
   }
   if (!CGAL::is_closed(mesh)) throw Error("the surface could not be closed");
   if (!PMP::is_outward_oriented(mesh)) {
@@ -185,7 +188,8 @@ TriangleMesh repairMesh(PolygonSoup soup, RepairReport* report, const RepairOpti
   for (const auto f : mesh.faces()) {
     std::array<int, 3> t{};
     int k = 0;
-    for (const auto v : CGAL::vertices_around_face(mesh.halfedge(f), mesh)) t[static_cast<std::size_t>(k++)] = static_cast<int>(v.idx());
+    for (const auto v : CGAL::vertices_around_face(mesh.halfedge(f), mesh))
+      t[static_cast<std::size_t>(k++)] = static_cast<int>(v.idx());
     out.triangles.push_back(t);
   }
   return out;

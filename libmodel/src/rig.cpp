@@ -29,7 +29,9 @@ std::string point(const Vec3& p) {
 }
 
 int findRoot(std::vector<int>& parent, int i) {
-  while (parent[static_cast<std::size_t>(i)] != i) i = parent[static_cast<std::size_t>(i)] = parent[static_cast<std::size_t>(parent[static_cast<std::size_t>(i)])];
+  while (parent[static_cast<std::size_t>(i)] != i)
+    i = parent[static_cast<std::size_t>(i)] =
+        parent[static_cast<std::size_t>(parent[static_cast<std::size_t>(i)])];
   return i;
 }
 
@@ -51,17 +53,21 @@ Tree spanningTree(const CurveSkeleton& s, RigReport* report) {
   edges.erase(std::unique(edges.begin(), edges.end()), edges.end());
   // Kruskal, thickest first: the edge that would close a loop is the loop's thinnest.
   auto thickness = [&s](const std::pair<int, int>& e) {
-    return std::min(s.radius[static_cast<std::size_t>(e.first)], s.radius[static_cast<std::size_t>(e.second)]);
+    return std::min(s.radius[static_cast<std::size_t>(e.first)],
+                    s.radius[static_cast<std::size_t>(e.second)]);
   };
-  std::stable_sort(edges.begin(), edges.end(), [&](const auto& x, const auto& y) { return thickness(x) > thickness(y); });
+  std::stable_sort(edges.begin(), edges.end(),
+                   [&](const auto& x, const auto& y) { return thickness(x) > thickness(y); });
   std::vector<int> parent(static_cast<std::size_t>(n));
   std::iota(parent.begin(), parent.end(), 0);
-  Tree tree{std::vector<std::set<int>>(static_cast<std::size_t>(n)), std::vector<int>(static_cast<std::size_t>(n))};
+  Tree tree{std::vector<std::set<int>>(static_cast<std::size_t>(n)),
+            std::vector<int>(static_cast<std::size_t>(n))};
   std::iota(tree.owner.begin(), tree.owner.end(), 0);
   for (const auto& e : edges) {
     const int ra = findRoot(parent, e.first), rb = findRoot(parent, e.second);
     if (ra == rb) {
-      const Vec3 at = 0.5 * (s.nodes[static_cast<std::size_t>(e.first)] + s.nodes[static_cast<std::size_t>(e.second)]);
+      const Vec3 at =
+          0.5 * (s.nodes[static_cast<std::size_t>(e.first)] + s.nodes[static_cast<std::size_t>(e.second)]);
       note(report, message("cut a skeleton loop at ", point(at), ", where it is thinnest (radius ",
                            std::round(thickness(e) * 1e4) / 1e4, ")"));
       if (report) ++report->loopsCut;
@@ -74,7 +80,8 @@ Tree spanningTree(const CurveSkeleton& s, RigReport* report) {
   // Keep the largest piece (the skeleton of one closed surface is connected; be safe).
   std::map<int, int> size;
   for (int i = 0; i < n; ++i) ++size[findRoot(parent, i)];
-  const int keep = std::max_element(size.begin(), size.end(), [](auto& x, auto& y) { return x.second < y.second; })->first;
+  const int keep =
+      std::max_element(size.begin(), size.end(), [](auto& x, auto& y) { return x.second < y.second; })->first;
   for (int i = 0; i < n; ++i) {
     if (findRoot(parent, i) != keep) {
       tree.next[static_cast<std::size_t>(i)].clear();
@@ -118,7 +125,8 @@ std::vector<std::vector<int>> chains(const Tree& tree) {
 double length(const CurveSkeleton& s, const std::vector<int>& chain) {
   double l = 0.0;
   for (std::size_t k = 1; k < chain.size(); ++k) {
-    l += (s.nodes[static_cast<std::size_t>(chain[k])] - s.nodes[static_cast<std::size_t>(chain[k - 1])]).norm();
+    l += (s.nodes[static_cast<std::size_t>(chain[k])] - s.nodes[static_cast<std::size_t>(chain[k - 1])])
+             .norm();
   }
   return l;
 }
@@ -132,8 +140,11 @@ double meanRadius(const CurveSkeleton& s, const std::vector<int>& chain) {
 double volume(const CurveSkeleton& s, const std::vector<int>& chain) {
   double v = 0.0;
   for (std::size_t k = 1; k < chain.size(); ++k) {
-    const double r = 0.5 * (s.radius[static_cast<std::size_t>(chain[k])] + s.radius[static_cast<std::size_t>(chain[k - 1])]);
-    v += M_PI * r * r * (s.nodes[static_cast<std::size_t>(chain[k])] - s.nodes[static_cast<std::size_t>(chain[k - 1])]).norm();
+    const double r = 0.5 * (s.radius[static_cast<std::size_t>(chain[k])] +
+                            s.radius[static_cast<std::size_t>(chain[k - 1])]);
+    v += M_PI * r * r *
+         (s.nodes[static_cast<std::size_t>(chain[k])] - s.nodes[static_cast<std::size_t>(chain[k - 1])])
+             .norm();
   }
   return v;
 }
@@ -151,7 +162,8 @@ void prune(const CurveSkeleton& s, Tree& tree, const RigOptions& options, RigRep
       if (length(s, chain) >= options.pruneRatio * s.radius[static_cast<std::size_t>(junction)]) continue;
       for (const int node : chain) {
         if (node == junction) continue;
-        for (const int m : tree.next[static_cast<std::size_t>(node)]) tree.next[static_cast<std::size_t>(m)].erase(node);
+        for (const int m : tree.next[static_cast<std::size_t>(node)])
+          tree.next[static_cast<std::size_t>(m)].erase(node);
         tree.next[static_cast<std::size_t>(node)].clear();
         tree.owner[static_cast<std::size_t>(node)] = junction;
       }
@@ -174,7 +186,8 @@ void contractShortInnerChains(const CurveSkeleton& s, Tree& tree, double ratio, 
     for (const auto& chain : chains(tree)) {
       const int a = chain.front(), b = chain.back();
       if (a == b || tree.degree(a) < 3 || tree.degree(b) < 3) continue;
-      const double r = std::max(s.radius[static_cast<std::size_t>(a)], s.radius[static_cast<std::size_t>(b)]);
+      double r = 0.0;  // the thickest point between them: junctions inside one thick place merge
+      for (const int n : chain) r = std::max(r, s.radius[static_cast<std::size_t>(n)]);
       if (length(s, chain) >= ratio * r) continue;
       for (std::size_t k = 1; k < chain.size(); ++k) {
         const int node = chain[k];
@@ -196,13 +209,51 @@ void contractShortInnerChains(const CurveSkeleton& s, Tree& tree, double ratio, 
   if (contracted > 0) note(report, message("merged ", contracted, " close junctions"));
 }
 
+/// Splits a skeleton that is one chain and whose thickness changes by `ratio` or more along it
+/// (a single thin tentacle straight out of a thick body) where its radius crosses the geometric mean of the
+/// thickest and thinnest (ends excluded: they shrink); the nodes where chains were cut go to `cuts`.
+std::vector<std::vector<int>> splitAtRadiusJumps(const CurveSkeleton& s,
+                                                 const std::vector<std::vector<int>>& chains, double ratio,
+                                                 std::set<int>& cuts, RigReport* report) {
+  std::vector<std::vector<int>> out;
+  auto r = [&s](int n) { return s.radius[static_cast<std::size_t>(n)]; };
+  for (const auto& chain : chains) {
+    // Only a skeleton without junctions: elsewhere junctions separate the parts, and tapering
+    // limbs must stay whole.
+    if (chain.size() < 8 || chains.size() > 1) {
+      out.push_back(chain);
+      continue;
+    }
+    double lo = INFINITY, hi = 0.0;
+    for (std::size_t k = 2; k + 2 < chain.size(); ++k) {
+      lo = std::min(lo, r(chain[k]));
+      hi = std::max(hi, r(chain[k]));
+    }
+    if (!(hi >= ratio * lo)) {
+      out.push_back(chain);
+      continue;
+    }
+    const double middle = std::log(std::sqrt(hi * lo));
+    std::size_t cut = 2;
+    for (std::size_t k = 2; k + 2 < chain.size(); ++k) {
+      if (std::abs(std::log(r(chain[k])) - middle) < std::abs(std::log(r(chain[cut])) - middle)) cut = k;
+    }
+    out.emplace_back(chain.begin(), chain.begin() + static_cast<std::ptrdiff_t>(cut) + 1);
+    out.emplace_back(chain.begin() + static_cast<std::ptrdiff_t>(cut), chain.end());
+    cuts.insert(chain[cut]);
+  }
+  if (!cuts.empty()) note(report, message("split ", cuts.size(), " chains where their thickness changes"));
+  return out;
+}
+
 /// Direction of a chain leaving its first node, toward its point `distance` along it (or its
 /// end): measured away from the junction, whose skeleton bends toward every branch.
 Vec3 leaving(const CurveSkeleton& s, const std::vector<int>& chain, double distance) {
   const Vec3& start = s.nodes[static_cast<std::size_t>(chain.front())];
   double walked = 0.0;
   for (std::size_t k = 1; k < chain.size(); ++k) {
-    walked += (s.nodes[static_cast<std::size_t>(chain[k])] - s.nodes[static_cast<std::size_t>(chain[k - 1])]).norm();
+    walked += (s.nodes[static_cast<std::size_t>(chain[k])] - s.nodes[static_cast<std::size_t>(chain[k - 1])])
+                  .norm();
     if (walked >= distance) return (s.nodes[static_cast<std::size_t>(chain[k])] - start).normalized();
   }
   return (s.nodes[static_cast<std::size_t>(chain.back())] - start).normalized();
@@ -264,16 +315,20 @@ std::vector<int> partDepths(const anim::Creature& creature) {
   return depth;
 }
 
-anim::Creature rigMesh(const TriangleMesh& mesh, const std::string& name, const RigOptions& options, RigReport* report,
-                       const Progress& progress) {
-  const CurveSkeleton s = curveSkeleton(mesh, [&](double f, const char* stage) {
-    return !progress || progress(0.6 * f, stage);
-  }, options.maxSkeletonFaces);
+anim::Creature rigMesh(const TriangleMesh& mesh, const std::string& name, const RigOptions& options,
+                       RigReport* report, const Progress& progress) {
+  const CurveSkeleton s = curveSkeleton(
+      mesh, [&](double f, const char* stage) { return !progress || progress(0.6 * f, stage); },
+      options.maxSkeletonFaces);
   Tree tree = spanningTree(s, report);
   prune(s, tree, options, report);
   contractShortInnerChains(s, tree, options.contractRatio, report);
   std::vector<std::vector<int>> all = chains(tree);
   if (all.empty()) throw Error("the skeleton has no branch to make a part of");
+  // A chain whose thickness jumps (a thin tentacle straight out of a thick body) is two parts.
+  std::set<int> jumps;
+  all = splitAtRadiusJumps(s, all, options.radiusJump, jumps, report);
+  auto branching = [&](int node) { return tree.degree(node) >= 3 || jumps.count(node) > 0; };
 
   // Parts: chains joined through junctions where one continues another (thick enough, straight).
   std::vector<bool> used(all.size(), false);
@@ -287,7 +342,8 @@ anim::Creature rigMesh(const TriangleMesh& mesh, const std::string& name, const 
   // A chain shorter than `reach` that ends at a junction, followed on into the straightest chain
   // there: a short piece between two close junctions is judged by where it leads.
   auto reachingPath = [&](const std::vector<int>& chain, double reach) {
-    if (length(s, chain) >= 4.0 * s.radius[static_cast<std::size_t>(chain.front())] || tree.degree(chain.back()) < 3) {
+    if (length(s, chain) >= 4.0 * s.radius[static_cast<std::size_t>(chain.front())] ||
+        tree.degree(chain.back()) < 3) {
       return chain;
     }
     const Vec3 direction = leaving(s, chain, reach);
@@ -309,9 +365,9 @@ anim::Creature rigMesh(const TriangleMesh& mesh, const std::string& name, const 
   auto extend = [&](std::vector<int>& nodes) {
     while (true) {
       const int end = nodes.back();
-      if (tree.degree(end) < 3) return;
-      const std::vector<int> tail(nodes.end() - std::min<std::ptrdiff_t>(static_cast<std::ptrdiff_t>(nodes.size()), 8),
-                                  nodes.end());
+      if (tree.degree(end) < 3) return;  // a tip, or a radius jump: no continuation
+      const std::vector<int> tail(
+          nodes.end() - std::min<std::ptrdiff_t>(static_cast<std::ptrdiff_t>(nodes.size()), 8), nodes.end());
       const double radius = meanRadius(s, tail);
       // Directions over whole parts (the part so far; the candidate followed through a close
       // junction), not near the junction, where the skeleton bends toward every branch.
@@ -322,8 +378,12 @@ anim::Creature rigMesh(const TriangleMesh& mesh, const std::string& name, const 
       double bestCos = cosLimit;
       for (const int c : chainsAt[end]) {
         if (used[static_cast<std::size_t>(c)]) continue;
-        const auto chain = all[static_cast<std::size_t>(c)].front() == end ? all[static_cast<std::size_t>(c)] : reversed(all[static_cast<std::size_t>(c)]);
-        const std::vector<int> head(chain.begin(), chain.begin() + std::min<std::ptrdiff_t>(static_cast<std::ptrdiff_t>(chain.size()), 8));
+        const auto chain = all[static_cast<std::size_t>(c)].front() == end
+                               ? all[static_cast<std::size_t>(c)]
+                               : reversed(all[static_cast<std::size_t>(c)]);
+        const std::vector<int> head(
+            chain.begin(),
+            chain.begin() + std::min<std::ptrdiff_t>(static_cast<std::ptrdiff_t>(chain.size()), 8));
         const double cos = leaving(s, reachingPath(chain, reach), reach).dot(arriving);
         if (meanRadius(s, head) >= options.continuationRadius * radius && cos >= bestCos) {
           best = c;
@@ -354,7 +414,8 @@ anim::Creature rigMesh(const TriangleMesh& mesh, const std::string& name, const 
     // The root joint at the free end (a tip rather than a junction), else the thicker, else the lower.
     const int a = nodes.front(), b = nodes.back();
     const auto score = [&](int n) {
-      return std::tuple(tree.degree(n) == 1 ? 1 : 0, s.radius[static_cast<std::size_t>(n)], -s.nodes[static_cast<std::size_t>(n)].y());
+      return std::tuple(tree.degree(n) == 1 ? 1 : 0, s.radius[static_cast<std::size_t>(n)],
+                        -s.nodes[static_cast<std::size_t>(n)].y());
     };
     if (score(b) > score(a)) nodes = reversed(nodes);
     drafts.push_back({nodes, -1});
@@ -362,11 +423,13 @@ anim::Creature rigMesh(const TriangleMesh& mesh, const std::string& name, const 
   for (std::size_t p = 0; p < drafts.size(); ++p) {  // breadth-first over junctions
     const std::vector<int> nodes = drafts[p].nodes;
     for (const int junction : nodes) {
-      if (tree.degree(junction) < 3) continue;
+      if (!branching(junction)) continue;
       for (const int c : chainsAt[junction]) {
         if (used[static_cast<std::size_t>(c)]) continue;
         used[static_cast<std::size_t>(c)] = true;
-        auto child = all[static_cast<std::size_t>(c)].front() == junction ? all[static_cast<std::size_t>(c)] : reversed(all[static_cast<std::size_t>(c)]);
+        auto child = all[static_cast<std::size_t>(c)].front() == junction
+                         ? all[static_cast<std::size_t>(c)]
+                         : reversed(all[static_cast<std::size_t>(c)]);
         extend(child);
         drafts.push_back({child, static_cast<int>(p)});
       }
@@ -386,10 +449,12 @@ anim::Creature rigMesh(const TriangleMesh& mesh, const std::string& name, const 
       names[p] = "body";
     } else {
       const int k = childCount[static_cast<std::size_t>(d.parent)]++;
-      names[p] = d.parent == 0 ? message("limb_", k) : message(names[static_cast<std::size_t>(d.parent)], "_", k);
+      names[p] =
+          d.parent == 0 ? message("limb_", k) : message(names[static_cast<std::size_t>(d.parent)], "_", k);
     }
     for (const int n : d.nodes) {
-      if (nodePart[static_cast<std::size_t>(n)] < 0) nodePart[static_cast<std::size_t>(n)] = static_cast<int>(p);
+      if (nodePart[static_cast<std::size_t>(n)] < 0)
+        nodePart[static_cast<std::size_t>(n)] = static_cast<int>(p);
     }
     const std::vector<Vec3> line = smoothed(s, d.nodes);
     std::vector<double> at{0.0};
@@ -400,8 +465,9 @@ anim::Creature rigMesh(const TriangleMesh& mesh, const std::string& name, const 
     if (d.parent >= 0) from = std::min(s.radius[static_cast<std::size_t>(d.nodes.front())], 0.5 * total);
     const double span = total - from;
     const double radius = meanRadius(s, d.nodes);
-    const int bones = std::clamp(static_cast<int>(std::lround(span / std::max(options.jointSpacing * radius, 1e-12))),
-                                 options.minBones, options.maxBones);
+    const int bones =
+        std::clamp(static_cast<int>(std::lround(span / std::max(options.jointSpacing * radius, 1e-12))),
+                   options.minBones, options.maxBones);
     const std::vector<Vec3> joints = resample(line, from, bones);
     anim::Part part;
     part.name = names[p];
@@ -414,7 +480,8 @@ anim::Creature rigMesh(const TriangleMesh& mesh, const std::string& name, const 
       int nearest = 0;
       double best = INFINITY;
       for (int j = 0; j < parent.jointCount(); ++j) {
-        const double dist = (parent.restFrame * parent.restJoints[static_cast<std::size_t>(j)] - joints.front()).norm();
+        const double dist =
+            (parent.restFrame * parent.restJoints[static_cast<std::size_t>(j)] - joints.front()).norm();
         if (dist < best) {
           best = dist;
           nearest = j;
@@ -434,28 +501,31 @@ anim::Creature rigMesh(const TriangleMesh& mesh, const std::string& name, const 
   anim::SkinBinding& skin = creature.skin;
   for (const auto& v : mesh.vertices) skin.restVertices.push_back(v.cast<float>());
   for (const auto& t : mesh.triangles) {
-    skin.triangles.push_back({static_cast<std::uint32_t>(t[0]), static_cast<std::uint32_t>(t[1]), static_cast<std::uint32_t>(t[2])});
+    skin.triangles.push_back({static_cast<std::uint32_t>(t[0]), static_cast<std::uint32_t>(t[1]),
+                              static_cast<std::uint32_t>(t[2])});
   }
   std::vector<Bone> bones;
   const auto offsets = creature.jointOffsets();
   for (std::size_t p = 0; p < creature.parts.size(); ++p) {
     const anim::Part& part = creature.parts[p];
     for (int k = 0; k + 1 < part.jointCount(); ++k) {
-      bones.push_back({part.restFrame * part.restJoints[static_cast<std::size_t>(k)], part.restFrame * part.restJoints[static_cast<std::size_t>(k + 1)],
+      bones.push_back({part.restFrame * part.restJoints[static_cast<std::size_t>(k)],
+                       part.restFrame * part.restJoints[static_cast<std::size_t>(k + 1)],
                        static_cast<std::uint32_t>(offsets[p] + k)});
     }
   }
   const SurfaceQueries surface(mesh);
-  boneHeatWeights(mesh, bones, &surface, skin, [&](double f, const char* stage) {
-    return !progress || progress(0.65 + 0.35 * f, stage);
-  });
+  boneHeatWeights(mesh, bones, &surface, skin,
+                  [&](double f, const char* stage) { return !progress || progress(0.65 + 0.35 * f, stage); });
   // Part labels from the skeleton correspondence (pruned nodes count for what absorbed them);
   // a vertex whose node belongs to no part takes the part of its heaviest joint.
   std::vector<int> jointPart;
-  for (std::size_t p = 0; p < creature.parts.size(); ++p) jointPart.insert(jointPart.end(), creature.parts[p].jointCount(), static_cast<int>(p));
+  for (std::size_t p = 0; p < creature.parts.size(); ++p)
+    jointPart.insert(jointPart.end(), creature.parts[p].jointCount(), static_cast<int>(p));
   for (std::size_t v = 0; v < mesh.vertices.size(); ++v) {
     int node = s.vertexNode[v];
-    for (int hops = 0; hops < 64 && node >= 0 && tree.owner[static_cast<std::size_t>(node)] != node; ++hops) node = tree.owner[static_cast<std::size_t>(node)];
+    for (int hops = 0; hops < 64 && node >= 0 && tree.owner[static_cast<std::size_t>(node)] != node; ++hops)
+      node = tree.owner[static_cast<std::size_t>(node)];
     const int part = node >= 0 ? nodePart[static_cast<std::size_t>(node)] : -1;
     skin.vertexPart.push_back(part >= 0 ? part : jointPart[skin.joints[v][0]]);
   }

@@ -6,11 +6,11 @@
 #include <CGAL/AABB_tree.h>
 #include <CGAL/Exact_predicates_inexact_constructions_kernel.h>
 #include <CGAL/Mean_curvature_flow_skeletonization.h>
+#include <CGAL/Orthogonal_k_neighbor_search.h>
 #include <CGAL/Polygon_mesh_processing/measure.h>
 #include <CGAL/Polygon_mesh_processing/polygon_soup_to_polygon_mesh.h>
 #include <CGAL/Search_traits_3.h>
 #include <CGAL/Side_of_triangle_mesh.h>
-#include <CGAL/Orthogonal_k_neighbor_search.h>
 #include <CGAL/Surface_mesh.h>
 #include <CGAL/Surface_mesh_simplification/Policies/Edge_collapse/Count_stop_predicate.h>
 #include <CGAL/Surface_mesh_simplification/edge_collapse.h>
@@ -37,7 +37,8 @@ Mesh toCgal(const TriangleMesh& mesh) {
   for (const auto& p : mesh.vertices) points.emplace_back(p.x(), p.y(), p.z());
   std::vector<std::vector<std::size_t>> polygons;
   for (const auto& t : mesh.triangles) {
-    polygons.push_back({static_cast<std::size_t>(t[0]), static_cast<std::size_t>(t[1]), static_cast<std::size_t>(t[2])});
+    polygons.push_back(
+        {static_cast<std::size_t>(t[0]), static_cast<std::size_t>(t[1]), static_cast<std::size_t>(t[2])});
   }
   Mesh out;
   PMP::polygon_soup_to_polygon_mesh(points, polygons, out);
@@ -103,10 +104,12 @@ CurveSkeleton curveSkeleton(const TriangleMesh& input, const Progress& progress,
       sum += (toVec(mesh.point(mv)) - out.nodes.back()).norm();
       meshVertexNode[static_cast<std::size_t>(mv.idx())] = static_cast<int>(v);
     }
-    out.radius.push_back(skeleton[v].vertices.empty() ? 0.0 : sum / static_cast<double>(skeleton[v].vertices.size()));
+    out.radius.push_back(
+        skeleton[v].vertices.empty() ? 0.0 : sum / static_cast<double>(skeleton[v].vertices.size()));
   }
   for (const auto e : CGAL::make_range(boost::edges(skeleton))) {
-    out.edges.emplace_back(static_cast<int>(boost::source(e, skeleton)), static_cast<int>(boost::target(e, skeleton)));
+    out.edges.emplace_back(static_cast<int>(boost::source(e, skeleton)),
+                           static_cast<int>(boost::target(e, skeleton)));
   }
   // Nodes without surface: the mean radius of their neighbours (repeated until all are set).
   for (int pass = 0; pass < 8; ++pass) {
@@ -120,7 +123,8 @@ CurveSkeleton curveSkeleton(const TriangleMesh& input, const Progress& progress,
   // Every input vertex gets a node: directly, or through the nearest vertex of the simplified copy.
   out.vertexNode.assign(input.vertices.size(), 0);
   if (!simplified) {
-    for (std::size_t v = 0; v < input.vertices.size(); ++v) out.vertexNode[v] = std::max(0, meshVertexNode[v]);
+    for (std::size_t v = 0; v < input.vertices.size(); ++v)
+      out.vertexNode[v] = std::max(0, meshVertexNode[v]);
   } else {
     using Traits = CGAL::Search_traits_3<Kernel>;
     using Search = CGAL::Orthogonal_k_neighbor_search<Traits>;

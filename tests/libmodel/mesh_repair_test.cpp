@@ -47,8 +47,10 @@ TEST(MeshRepair, ClosedMeshesPassUnchanged) {
     EXPECT_GT(model::signedVolume(mesh), 0.0) << name << " is outward oriented";
   }
   // The elephant keeps its genus 3; the cactus is a sphere.
-  EXPECT_EQ(model::topology(model::repairMesh(model::readMesh(meshPath("elephant.off")))).eulerCharacteristic, -4);
-  EXPECT_EQ(model::topology(model::repairMesh(model::readMesh(meshPath("cactus.off")))).eulerCharacteristic, 2);
+  EXPECT_EQ(model::topology(model::repairMesh(model::readMesh(meshPath("elephant.off")))).eulerCharacteristic,
+            -4);
+  EXPECT_EQ(model::topology(model::repairMesh(model::readMesh(meshPath("cactus.off")))).eulerCharacteristic,
+            2);
 }
 
 TEST(MeshRepair, HolesAreClosed) {
@@ -59,7 +61,8 @@ TEST(MeshRepair, HolesAreClosed) {
   EXPECT_TRUE(mentions(report, "closed 1 holes (largest 64 edges)")) << report.fixes.size();
 
   report = {};
-  const TriangleMesh elephant = model::repairMesh(model::readMesh(meshPath("elephant-with-holes.off")), &report);
+  const TriangleMesh elephant =
+      model::repairMesh(model::readMesh(meshPath("elephant-with-holes.off")), &report);
   const auto t = model::topology(elephant);
   EXPECT_TRUE(t.closedManifold());
   EXPECT_EQ(t.components, 1);
@@ -70,9 +73,11 @@ TEST(MeshRepair, HolesAreClosed) {
 }
 
 TEST(MeshRepair, BrokenMeshesAreRefusedWithTheReason) {
-  EXPECT_NE(refusal(model::readMesh(meshPath("non_manifold_face_graph.off"))).find("mesh is non-manifold at edge"),
-            std::string::npos);
-  EXPECT_EQ(refusal(model::readMesh(meshPath("all_degen.off"))), "no surface: every face is degenerate (zero area)");
+  EXPECT_NE(
+      refusal(model::readMesh(meshPath("non_manifold_face_graph.off"))).find("mesh is non-manifold at edge"),
+      std::string::npos);
+  EXPECT_EQ(refusal(model::readMesh(meshPath("all_degen.off"))),
+            "no surface: every face is degenerate (zero area)");
   // A hole larger than the limit: the open mushroom with a strict limit.
   model::RepairOptions strict;
   strict.maxHoleEdges = 40;
@@ -80,7 +85,9 @@ TEST(MeshRepair, BrokenMeshesAreRefusedWithTheReason) {
     (void)model::repairMesh(model::readMesh(meshPath("mushroom.off")), nullptr, strict);
     FAIL();
   } catch (const anim::Error& e) {
-    EXPECT_STREQ(e.what(), "a hole of 64 edges is too large to close (the limit is 40): the surface is open, not a solid");
+    EXPECT_STREQ(
+        e.what(),
+        "a hole of 64 edges is too large to close (the limit is 40): the surface is open, not a solid");
   }
   model::PolygonSoup nan = model::readMesh(meshPath("cactus.off"));
   nan.points[7].y() = std::nan("");
@@ -121,7 +128,8 @@ TEST(MeshIo, WritesAndReadsEveryFormat) {
     const TriangleMesh back = model::repairMesh(model::readMesh(path));
     EXPECT_EQ(back.triangles.size(), cactus.triangles.size()) << ext;
     EXPECT_TRUE(model::topology(back).closedManifold()) << ext;
-    EXPECT_NEAR(model::signedVolume(back), model::signedVolume(cactus), 1e-4 * model::signedVolume(cactus)) << ext;
+    EXPECT_NEAR(model::signedVolume(back), model::signedVolume(cactus), 1e-4 * model::signedVolume(cactus))
+        << ext;
   }
   std::ofstream(dir / "broken.off") << "OFF\n3 1 0\n0 0 0\n1 0";
   EXPECT_THROW((void)model::readMesh(dir / "broken.off"), anim::Error);

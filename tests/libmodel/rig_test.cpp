@@ -6,8 +6,8 @@
 #include <gtest/gtest.h>
 
 #include <chrono>
-#include <set>
 #include <iostream>
+#include <set>
 
 #include "polyp/model/mesh_io.h"
 #include "polyp/model/mesh_repair.h"
@@ -51,7 +51,9 @@ void print(const anim::Creature& c, const model::RigReport& report) {
 int partAt(const anim::Creature& c, const anim::Vec3& p) {
   std::size_t best = 0;
   for (std::size_t v = 1; v < c.skin.vertexCount(); ++v) {
-    if ((c.skin.restVertices[v].cast<double>() - p).norm() < (c.skin.restVertices[best].cast<double>() - p).norm()) best = v;
+    if ((c.skin.restVertices[v].cast<double>() - p).norm() <
+        (c.skin.restVertices[best].cast<double>() - p).norm())
+      best = v;
   }
   return c.skin.vertexPart[best];
 }

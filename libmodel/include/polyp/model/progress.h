@@ -18,7 +18,8 @@ class Cancelled : public anim::Error {
 };
 
 /// Reports progress in [from, to] of a sub-step to `progress` (which may be empty).
-inline void reportProgress(const Progress& progress, double from, double to, double fraction, const char* stage) {
+inline void reportProgress(const Progress& progress, double from, double to, double fraction,
+                           const char* stage) {
   if (progress && !progress(from + (to - from) * fraction, stage)) throw Cancelled();
 }
 

@@ -13,13 +13,15 @@
 namespace polyp::model {
 
 struct RigOptions {
-  int maxSkeletonFaces = 6000;     ///< larger meshes are skeletonized on a simplified copy
-  double pruneRatio = 1.5;         ///< a tip branch shorter than this × its junction's radius is noise
-  double contractRatio = 2.0;      ///< junctions closer than this × their radius are one junction
-  double continuationRadius = 0.7; ///< through a junction a part goes on into the straightest chain at least this thick (near the junction, × the part's mean radius)
-  double continuationDegrees = 35; ///< … and at most this far off its direction
-  double jointSpacing = 0.75;      ///< joints every this × the part's mean radius…
-  int minBones = 3, maxBones = 20; ///< … within these bounds per part
+  int maxSkeletonFaces = 20000;  ///< larger meshes are skeletonized on a simplified copy
+  double pruneRatio = 1.5;       ///< a tip branch shorter than this × its junction's radius is noise
+  double radiusJump = 3.0;     ///< a junction-free skeleton whose radius changes by this factor is two parts
+  double contractRatio = 2.0;  ///< junctions closer than this × their radius are one junction
+  double continuationRadius = 0.7;  ///< through a junction a part goes on into the straightest chain at least
+                                    ///< this thick (near the junction, × the part's mean radius)
+  double continuationDegrees = 35;  ///< … and at most this far off its direction
+  double jointSpacing = 0.75;       ///< joints every this × the part's mean radius…
+  int minBones = 3, maxBones = 20;  ///< … within these bounds per part
 };
 
 /// What the rig did, one line per decision ("cut a skeleton loop at …", "pruned 3 spurious
@@ -33,8 +35,9 @@ struct RigReport {
 /// `mesh` must be closed and manifold (repairMesh). Throws Error (nothing built) when no skeleton
 /// can be made, Cancelled when `progress` returns false. Parts are named "body", then
 /// "limb_<i>", "limb_<i>_<j>"… by depth.
-anim::Creature rigMesh(const TriangleMesh& mesh, const std::string& name = "creature", const RigOptions& options = {},
-                       RigReport* report = nullptr, const Progress& progress = {});
+anim::Creature rigMesh(const TriangleMesh& mesh, const std::string& name = "creature",
+                       const RigOptions& options = {}, RigReport* report = nullptr,
+                       const Progress& progress = {});
 
 /// Depth of each part in the hierarchy (root 0).
 std::vector<int> partDepths(const anim::Creature& creature);
