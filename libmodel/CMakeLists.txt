@@ -14,8 +14,11 @@ add_library(polyp_model STATIC
   src/mesh.cpp
   src/mesh_io.cpp
   src/mesh_repair.cpp
+  src/outline_skeleton.cpp
+  src/paint.cpp
   src/skeleton.cpp
   src/project_file.cpp
+  src/regions_file.cpp
   src/rig.cpp
   src/stroke_file.cpp
   src/tube.cpp

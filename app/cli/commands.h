@@ -19,5 +19,6 @@ int orient(const Args& args);
 int timing(const Args& args);
 int group(const Args& args);
 int rig(const Args& args);
+int model(const Args& args);
 
 }  // namespace polyp::cli

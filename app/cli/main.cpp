@@ -61,6 +61,12 @@ Commands:
   loop FILE.polyp --length SECONDS -o OUT.polyp
       Set the scene loop: every cycle is retimed by the least change that repeats it a whole
       number of times within it, so pose(0) = pose(loop) for the whole scene (0 turns it off).
+  model REGIONS.json -o MESH.obj|.off|.ply|.stl
+      Paint a shape from strokes (Matisse style): each brush stroke or closed outline, drawn in
+      its view plane, becomes a round 3D part around the region's skeleton, blending locally with
+      what it touches; one closed mesh out. REGIONS.json: {"polyp_regions": 1, "strokes": [{"points":
+      [[x, y], ...], "width": W, "outline": false, "view": {"origin": [x,y,z], "right": [x,y,z],
+      "up": [x,y,z]}, "on_surface": true}, ...]} (on_surface: start on the shape painted before).
   rig MESH.obj|.off|.ply|.stl [--progress] [--name NAME] [--max-hole EDGES] -o OUT.polyp
       Rig a mesh: repair it (weld, drop degenerate faces, orient, close holes of up to EDGES
       edges, default 200, keep the largest piece), take its curve skeleton (mean curvature flow),
@@ -99,6 +105,7 @@ int main(int argc, char** argv) {
     if (command == "timing") return timing(Args(argc, argv, 2, {}));
     if (command == "group") return group(Args(argc, argv, 2, {}));
     if (command == "rig") return rig(Args(argc, argv, 2, {"progress"}));
+    if (command == "model") return model(Args(argc, argv, 2, {}));
     if (command == "paste")
       return paste(Args(argc, argv, 2, {"to-siblings", "to-similar", "with-secondary"}));
     std::cerr << "polyp-cli: unknown command '" << command << "' (see polyp-cli --help)\n";

@@ -1,4 +1,4 @@
-// polyp-cli rig (and later model): meshes in, rigged creatures out.
+// polyp-cli model and rig: painted regions in, meshes out; meshes in, rigged creatures out.
 
 #include <chrono>
 #include <cstdio>
@@ -9,12 +9,27 @@
 #include "polyp/model/mesh_io.h"
 #include "polyp/model/mesh_repair.h"
 #include "polyp/model/project_file.h"
+#include "polyp/model/regions_file.h"
 #include "polyp/model/rig.h"
 
 namespace polyp::cli {
 
 using anim::Error;
 using anim::message;
+
+int model(const Args& args) {
+  args.allow({"o"});
+  if (args.positional().size() != 1) throw Error("expected one regions file (JSON)");
+  const std::string out = args.required("o");
+  const auto strokes = model::loadRegionsFile(args.positional()[0]);
+  const auto start = std::chrono::steady_clock::now();
+  const model::TriangleMesh mesh = model::paintedShape(strokes);
+  model::writeMesh(mesh, out);
+  std::cerr << message("modelled ", strokes.size(), " strokes: ", mesh.vertices.size(), " vertices, ",
+                       mesh.triangles.size(), " faces in ",
+                       std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count(), " s\n");
+  return 0;
+}
 
 int rig(const Args& args) {
   args.allow({"o", "progress", "name", "max-hole"});

@@ -7,6 +7,7 @@
 #include <vtkNew.h>
 #include <vtkPointData.h>
 #include <vtkPolyData.h>
+#include <vtkWindowedSincPolyDataFilter.h>
 
 #include <algorithm>
 #include <cmath>
@@ -146,7 +147,18 @@ TriangleMesh convolutionSurface(const std::vector<SkeletonCurve>& curves, const 
   contour->ComputeGradientsOff();
   contour->ComputeScalarsOff();
   contour->Update();
-  vtkPolyData* surface = contour->GetOutput();
+  // Marching cubes leaves slivers and stair steps: a windowed-sinc smoothing (no shrinking)
+  // evens the faces without moving the surface measurably.
+  vtkNew<vtkWindowedSincPolyDataFilter> smooth;
+  smooth->SetInputConnection(contour->GetOutputPort());
+  smooth->SetNumberOfIterations(15);
+  smooth->SetPassBand(0.1);
+  smooth->BoundarySmoothingOff();
+  smooth->FeatureEdgeSmoothingOff();
+  smooth->NonManifoldSmoothingOn();
+  smooth->NormalizeCoordinatesOn();
+  smooth->Update();
+  vtkPolyData* surface = smooth->GetOutput();
   PolygonSoup soup;
   for (vtkIdType i = 0; i < surface->GetNumberOfPoints(); ++i) {
     double p[3];

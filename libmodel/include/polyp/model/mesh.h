@@ -3,6 +3,7 @@
 /// between their steps (CGAL and OpenMesh stay inside their translation units).
 
 #include <array>
+#include <cmath>
 #include <string>
 #include <vector>
 
@@ -40,8 +41,9 @@ double signedVolume(const TriangleMesh& mesh);
 /// Axis-aligned bounds: {min, max}.
 std::array<anim::Vec3, 2> bounds(const std::vector<anim::Vec3>& points);
 
-/// The largest angle (radians) between the normals of two triangles sharing an edge: a crease
-/// detector (0 for a plane).
-double largestDihedralTurn(const TriangleMesh& mesh);
+/// The largest angle (radians) between the normals of two triangles sharing an edge, among
+/// edges within `within` of `near` (all edges by default): a crease detector (0 for a plane).
+double largestDihedralTurn(const TriangleMesh& mesh, const anim::Vec3& near = anim::Vec3::Zero(),
+                           double within = INFINITY);
 
 }  // namespace polyp::model

@@ -1,0 +1,37 @@
+#pragma once
+/// Painting shapes (issue 6, after Matisse, Bernhardt et al. 2008): a brush stroke or a closed
+/// outline drawn in a view plane → the region's 2D skeleton with its radius (distance to the
+/// outline) → lifted onto the plane → a convolution surface blending locally with what is there.
+
+#include <Eigen/Core>
+#include <vector>
+
+#include "polyp/model/implicit.h"
+
+namespace polyp::model {
+
+struct PaintStroke {
+  std::vector<Eigen::Vector2d> points;  ///< in the view plane: world = origin + x·right + y·up
+  double width = 10.0;                  ///< brush diameter (ignored for an outline)
+  bool outline = false;                 ///< a closed outline: the region inside it
+  anim::Vec3 origin = anim::Vec3::Zero();
+  anim::Vec3 right = anim::Vec3::UnitX();
+  anim::Vec3 up = anim::Vec3::UnitY();
+  bool operator==(const PaintStroke&) const = default;
+};
+
+/// The region's skeleton with radii, in world space. A brush stroke: its path (resampled every
+/// quarter width), radius half the width — the medial axis of the swept disc. An outline: the
+/// inner edges of its straight skeleton (CGAL; the branches to the outline's corners pruned),
+/// radius = distance to the outline. Throws Error for a stroke with no point, a non-positive or
+/// NaN width or coordinate, or an outline that crosses itself or has under 3 points.
+std::vector<SkeletonCurve> strokeSkeleton(const PaintStroke& stroke);
+
+/// The shape of all strokes so far: one closed, manifold mesh (empty when there is no stroke).
+TriangleMesh paintedShape(const std::vector<PaintStroke>& strokes, const ImplicitOptions& options = {});
+
+/// The stroke moved along its view direction onto the surface of what `existing` paints, under
+/// its first point (so a tentacle starts on the body); unchanged on empty space.
+PaintStroke placedOnSurface(const std::vector<PaintStroke>& existing, PaintStroke stroke);
+
+}  // namespace polyp::model

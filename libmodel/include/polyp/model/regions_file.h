@@ -1,0 +1,20 @@
+#pragma once
+/// Painted-region files, the input of `polyp-cli model`:
+/// {"polyp_regions": 1, "strokes": [{"points": [[x, y], …], "width": W, "outline": false,
+///   "view": {"origin": [x, y, z], "right": [x, y, z], "up": [x, y, z]}, "on_surface": true}, …]}
+/// Points are in the view plane (world = origin + x·right + y·up); "on_surface" moves the plane
+/// along the view direction onto the shape painted before, under the stroke's first point.
+
+#include <filesystem>
+#include <string_view>
+#include <vector>
+
+#include "polyp/model/paint.h"
+
+namespace polyp::model {
+
+/// Parses and places the strokes (on_surface resolved in order). Throws Error naming the place.
+std::vector<PaintStroke> parseRegionsFile(std::string_view bytes);
+std::vector<PaintStroke> loadRegionsFile(const std::filesystem::path& path);
+
+}  // namespace polyp::model

@@ -1,0 +1,98 @@
+#include "polyp/model/paint.h"
+
+#include <cmath>
+
+#include "polyp/anim/message.h"
+
+namespace polyp::model {
+
+using anim::Error;
+using anim::Vec3;
+
+// CGAL translation unit (outline_skeleton.cpp): the inner straight skeleton of a simple polygon as
+// segments (2D points, distances to the outline).
+struct OutlineEdge {
+  Eigen::Vector2d a, b;
+  double ra, rb;
+};
+std::vector<OutlineEdge> outlineSkeleton(const std::vector<Eigen::Vector2d>& polygon);
+
+namespace {
+void check(const PaintStroke& s) {
+  if (s.points.empty()) throw Error("a painted stroke needs at least one point");
+  for (const auto& p : s.points) {
+    if (!p.allFinite()) throw Error("a painted stroke has a NaN or infinite coordinate");
+  }
+  if (!s.outline && !(s.width > 0.0 && std::isfinite(s.width))) throw Error("the brush width must be positive");
+  if (!s.origin.allFinite() || !s.right.allFinite() || !s.up.allFinite() || s.right.norm() < 1e-12 ||
+      s.up.norm() < 1e-12 || std::abs(s.right.normalized().dot(s.up.normalized())) > 1e-6) {
+    throw Error("the view plane of a painted stroke is not valid (right and up must be perpendicular)");
+  }
+}
+
+Vec3 lift(const PaintStroke& s, const Eigen::Vector2d& p) {
+  return s.origin + p.x() * s.right.normalized() + p.y() * s.up.normalized();
+}
+}  // namespace
+
+std::vector<SkeletonCurve> strokeSkeleton(const PaintStroke& stroke) {
+  check(stroke);
+  std::vector<SkeletonCurve> out;
+  if (stroke.outline) {
+    if (stroke.points.size() < 3) throw Error("an outline needs at least 3 points");
+    for (const auto& e : outlineSkeleton(stroke.points)) {
+      out.push_back({{lift(stroke, e.a), e.ra}, {lift(stroke, e.b), e.rb}});
+    }
+    return out;
+  }
+  // The path, resampled every quarter width, lightly smoothed (the hand shakes).
+  const double r = 0.5 * stroke.width, step = 0.25 * stroke.width;
+  std::vector<Eigen::Vector2d> path{stroke.points.front()};
+  for (const auto& p : stroke.points) {
+    while ((p - path.back()).norm() >= step) path.push_back(path.back() + step * (p - path.back()).normalized());
+  }
+  for (int pass = 0; pass < 2; ++pass) {
+    std::vector<Eigen::Vector2d> q = path;
+    for (std::size_t k = 1; k + 1 < path.size(); ++k) q[k] = 0.25 * path[k - 1] + 0.5 * path[k] + 0.25 * path[k + 1];
+    path = std::move(q);
+  }
+  SkeletonCurve curve;
+  for (const auto& p : path) curve.push_back({lift(stroke, p), r});
+  out.push_back(std::move(curve));
+  return out;
+}
+
+TriangleMesh paintedShape(const std::vector<PaintStroke>& strokes, const ImplicitOptions& options) {
+  if (strokes.empty()) return {};
+  std::vector<SkeletonCurve> curves;
+  for (const auto& s : strokes) {
+    for (auto& c : strokeSkeleton(s)) curves.push_back(std::move(c));
+  }
+  return convolutionSurface(curves, options);
+}
+
+PaintStroke placedOnSurface(const std::vector<PaintStroke>& existing, PaintStroke stroke) {
+  check(stroke);
+  if (existing.empty()) return stroke;
+  std::vector<SkeletonCurve> curves;
+  for (const auto& s : existing) {
+    for (auto& c : strokeSkeleton(s)) curves.push_back(std::move(c));
+  }
+  const ConvolutionField field(curves);
+  const auto [lo, hi] = field.support();
+  const double reach = (hi - lo).norm();
+  const Vec3 start = lift(stroke, stroke.points.front());
+  const Vec3 toward = stroke.right.normalized().cross(stroke.up.normalized());  // toward the viewer
+  // March from the viewer's side through the shape: the first point inside is the surface.
+  const int steps = 2000;
+  for (int i = 0; i <= steps; ++i) {
+    const double t = reach - 2.0 * reach * i / steps;
+    if (field(start + t * toward) >= ConvolutionField::level()) {
+      stroke.origin += t * toward;
+      return stroke;
+    }
+  }
+  return stroke;
+}
+
+}  // namespace polyp::model

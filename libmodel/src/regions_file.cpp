@@ -1,0 +1,55 @@
+#include "polyp/model/regions_file.h"
+
+#include "json_read.h"
+#include "polyp/model/atomic_file.h"
+
+namespace polyp::model {
+
+using anim::Error;
+using json_read::Json;
+using json_read::Node;
+
+std::vector<PaintStroke> parseRegionsFile(std::string_view bytes) {
+  const Json doc = json_read::parseJson(bytes, "regions file");
+  if (!doc.is_object() || !doc.contains("polyp_regions")) {
+    throw Error("not a Polyp regions file (no \"polyp_regions\" key)");
+  }
+  const Node root{doc, ""};
+  const auto version = root["polyp_regions"].integer(1, 1 << 30);
+  if (version > 1) throw Error(anim::message("regions file version ", version, " is newer than this Polyp reads (1)"));
+  std::vector<PaintStroke> strokes;
+  const Node list = root["strokes"];
+  for (std::size_t i = 0; i < list.size(); ++i) {
+    const Node n = list.item(i);
+    PaintStroke s;
+    const Node points = n["points"];
+    for (std::size_t k = 0; k < points.size(); ++k) s.points.push_back(points.item(k).vector<2>());
+    s.outline = n.has("outline") && n["outline"].boolean();
+    if (!s.outline) s.width = n["width"].finite();
+    if (n.has("view")) {
+      s.origin = n["view"]["origin"].vector<3>();
+      s.right = n["view"]["right"].vector<3>();
+      s.up = n["view"]["up"].vector<3>();
+    }
+    try {
+      if (n.has("on_surface") && n["on_surface"].boolean()) s = placedOnSurface(strokes, std::move(s));
+      (void)strokeSkeleton(s);  // refuse a bad stroke here, with its place
+    } catch (const Error& e) {
+      n.fail(e.what());
+    }
+    strokes.push_back(std::move(s));
+  }
+  if (strokes.empty()) root["strokes"].fail("no stroke to model");
+  return strokes;
+}
+
+std::vector<PaintStroke> loadRegionsFile(const std::filesystem::path& path) {
+  const std::string bytes = readFile(path);
+  try {
+    return parseRegionsFile(bytes);
+  } catch (const Error& e) {
+    throw Error(path.string() + ": " + e.what());
+  }
+}
+
+}  // namespace polyp::model
