@@ -12,6 +12,7 @@ add_library(polyp_app_lib STATIC
   groups_panel.cpp
   main_window.cpp
   motion_panel.cpp
+  rig_job.cpp
   scene_actors.cpp
   secondary_panel.cpp
   selection.cpp

@@ -24,6 +24,7 @@
 #include "polyp/model/anemone.h"
 #include "polyp/model/coral.h"
 #include "polyp/model/project_file.h"
+#include "rig_job.h"
 #include "secondary_panel.h"
 #include "viewport.h"
 
@@ -41,6 +42,9 @@ MainWindow::MainWindow(QWidget* parent) : QMainWindow(parent) {
   viewport_ = new Viewport(&document_, this);
   setCentralWidget(viewport_);
   tools_ = new GroupTools(&document_, viewport_, this);
+  rigJob_ = new RigJob(this);
+  connect(rigJob_, &RigJob::succeeded, this, &MainWindow::rigFinished);
+  connect(rigJob_, &RigJob::failed, this, &MainWindow::rigFailed);
   groups_ = new GroupsPanel(&document_, this);
   buildActions();
   buildPlaybackBar();
@@ -122,6 +126,15 @@ void MainWindow::buildActions() {
         QFileDialog::getOpenFileName(this, tr("Open Project"), {}, tr("Polyp projects (*.polyp)"));
     if (!path.isEmpty()) openProject(path);
   });
+  QAction* import = file->addAction(tr("&Import Mesh and Rig…"), this, [this] {
+    if (!maybeSave()) return;
+    const QString path =
+        QFileDialog::getOpenFileName(this, tr("Import Mesh"), {}, tr("Meshes (*.obj *.off *.ply *.stl)"));
+    if (!path.isEmpty()) importMesh(path);
+  });
+  import->setObjectName("importMesh");
+  import->setShortcut(QKeySequence(Qt::CTRL | Qt::Key_I));
+  import->setToolTip(tr("Read a mesh, repair it, split it into parts with skeletons and skin it"));
   file->addAction(tr("&Save"), QKeySequence::Save, this, [this] {
     if (document_.path().isEmpty())
       saveAs();
@@ -278,6 +291,30 @@ void MainWindow::newDemo() {
   anim::Scene scene;
   scene.creatures.push_back(model::buildAnemone({}));
   document_.reset(std::move(scene), {});
+}
+
+bool MainWindow::importMesh(const QString& path, bool interactive) {
+  importInteractive_ = interactive;
+  if (!rigJob_->start(path)) {
+    statusBar()->showMessage(tr("A mesh is already being rigged"));
+    return false;
+  }
+  document_.setPlaying(false);
+  return true;
+}
+
+void MainWindow::rigFinished(const anim::Scene& scene, const QString& path, const QStringList& notes) {
+  document_.reset(scene, {});
+  const auto& c = document_.scene().creatures.front();
+  statusBar()->showMessage(tr("Rigged %1: %2 parts — %3")
+                               .arg(QFileInfo(path).fileName())
+                               .arg(c.parts.size())
+                               .arg(notes.isEmpty() ? tr("nothing to repair") : notes.join("; ")));
+}
+
+void MainWindow::rigFailed(const QString& reason, bool cancelled) {
+  if (!cancelled && importInteractive_) QMessageBox::warning(this, tr("Cannot rig the mesh"), reason);
+  statusBar()->showMessage(reason);
 }
 
 bool MainWindow::openProject(const QString& path, bool interactive) {

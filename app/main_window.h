@@ -17,6 +17,7 @@ namespace polyp::app {
 class Viewport;
 class GroupTools;
 class GroupsPanel;
+class RigJob;
 
 class MainWindow : public QMainWindow {
   Q_OBJECT
@@ -29,6 +30,10 @@ class MainWindow : public QMainWindow {
   GroupsPanel* groups() { return groups_; }
   /// Opens a project; on error shows a message and keeps the current scene. Returns success.
   bool openProject(const QString& path, bool interactive = true);
+  /// Imports and rigs a mesh off the GUI thread, with a progress dialog (Cancel keeps the scene);
+  /// on success the rigged creature replaces the scene. Returns false when a rig is running.
+  bool importMesh(const QString& path, bool interactive = true);
+  RigJob* rigJob() { return rigJob_; }
   /// Replaces the scene with the demo anemone.
   void newDemo();
 
@@ -37,6 +42,8 @@ class MainWindow : public QMainWindow {
 
  private:
   void buildActions();
+  void rigFinished(const anim::Scene& scene, const QString& path, const QStringList& notes);
+  void rigFailed(const QString& reason, bool cancelled);
   void buildPlaybackBar();
   void tick();
   void applyStroke(int creature, int part, int effector, const anim::Stroke& stroke, double startTime,
@@ -51,6 +58,8 @@ class MainWindow : public QMainWindow {
   Viewport* viewport_ = nullptr;
   GroupTools* tools_ = nullptr;
   GroupsPanel* groups_ = nullptr;
+  RigJob* rigJob_ = nullptr;
+  bool importInteractive_ = true;
   QSlider* slider_ = nullptr;
   QLabel* timeLabel_ = nullptr;
   QDoubleSpinBox* playbackSpeed_ = nullptr;

@@ -29,7 +29,7 @@ polyp_add_gtest(libmodel_tests LABEL io
     libmodel/paint_test.cpp
   LIBS polyp::model nlohmann_json::nlohmann_json)
 polyp_add_gtest(cli_tests LABEL io
-  SOURCES cli/cli_test.cpp cli/cli_group_test.cpp
+  SOURCES cli/cli_test.cpp cli/cli_group_test.cpp cli/cli_model_test.cpp
   LIBS polyp::model nlohmann_json::nlohmann_json)
 add_dependencies(cli_tests polyp-cli)
 

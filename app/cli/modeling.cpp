@@ -25,9 +25,9 @@ int model(const Args& args) {
   const auto start = std::chrono::steady_clock::now();
   const model::TriangleMesh mesh = model::paintedShape(strokes);
   model::writeMesh(mesh, out);
-  std::cerr << message("modelled ", strokes.size(), " strokes: ", mesh.vertices.size(), " vertices, ",
-                       mesh.triangles.size(), " faces in ",
-                       std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count(), " s\n");
+  std::cerr << message(
+      "modelled ", strokes.size(), " strokes: ", mesh.vertices.size(), " vertices, ", mesh.triangles.size(),
+      " faces in ", std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count(), " s\n");
   return 0;
 }
 

@@ -85,7 +85,8 @@ double largestDihedralTurn(const TriangleMesh& mesh, const Vec3& near, double wi
   double largest = 0.0;
   for (const auto& [edge, faces] : edges) {
     if (faces.size() != 2) continue;
-    const Vec3 middle = 0.5 * (mesh.vertices[static_cast<std::size_t>(edge.first)] + mesh.vertices[static_cast<std::size_t>(edge.second)]);
+    const Vec3 middle = 0.5 * (mesh.vertices[static_cast<std::size_t>(edge.first)] +
+                               mesh.vertices[static_cast<std::size_t>(edge.second)]);
     if ((middle - near).norm() > within) continue;
     const double c = std::clamp(
         normals[static_cast<std::size_t>(faces[0])].dot(normals[static_cast<std::size_t>(faces[1])]), -1.0,

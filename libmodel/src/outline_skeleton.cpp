@@ -30,7 +30,8 @@ std::vector<OutlineEdge> outlineSkeleton(const std::vector<Eigen::Vector2d>& poi
 #pragma GCC diagnostic pop
   if (!simple) throw anim::Error("the outline crosses itself: draw a loop that does not");
   if (polygon.is_clockwise_oriented()) polygon.reverse_orientation();
-  const auto skeleton = CGAL::create_interior_straight_skeleton_2(polygon.vertices_begin(), polygon.vertices_end());
+  const auto skeleton =
+      CGAL::create_interior_straight_skeleton_2(polygon.vertices_begin(), polygon.vertices_end());
   if (!skeleton) throw anim::Error("the outline has no skeleton (too thin or degenerate)");
   std::vector<OutlineEdge> out;
   for (auto h = skeleton->halfedges_begin(); h != skeleton->halfedges_end(); ++h) {

@@ -23,7 +23,8 @@ void check(const PaintStroke& s) {
   for (const auto& p : s.points) {
     if (!p.allFinite()) throw Error("a painted stroke has a NaN or infinite coordinate");
   }
-  if (!s.outline && !(s.width > 0.0 && std::isfinite(s.width))) throw Error("the brush width must be positive");
+  if (!s.outline && !(s.width > 0.0 && std::isfinite(s.width)))
+    throw Error("the brush width must be positive");
   if (!s.origin.allFinite() || !s.right.allFinite() || !s.up.allFinite() || s.right.norm() < 1e-12 ||
       s.up.norm() < 1e-12 || std::abs(s.right.normalized().dot(s.up.normalized())) > 1e-6) {
     throw Error("the view plane of a painted stroke is not valid (right and up must be perpendicular)");
@@ -49,11 +50,13 @@ std::vector<SkeletonCurve> strokeSkeleton(const PaintStroke& stroke) {
   const double r = 0.5 * stroke.width, step = 0.25 * stroke.width;
   std::vector<Eigen::Vector2d> path{stroke.points.front()};
   for (const auto& p : stroke.points) {
-    while ((p - path.back()).norm() >= step) path.push_back(path.back() + step * (p - path.back()).normalized());
+    while ((p - path.back()).norm() >= step)
+      path.push_back(path.back() + step * (p - path.back()).normalized());
   }
   for (int pass = 0; pass < 2; ++pass) {
     std::vector<Eigen::Vector2d> q = path;
-    for (std::size_t k = 1; k + 1 < path.size(); ++k) q[k] = 0.25 * path[k - 1] + 0.5 * path[k] + 0.25 * path[k + 1];
+    for (std::size_t k = 1; k + 1 < path.size(); ++k)
+      q[k] = 0.25 * path[k - 1] + 0.5 * path[k] + 0.25 * path[k + 1];
     path = std::move(q);
   }
   SkeletonCurve curve;

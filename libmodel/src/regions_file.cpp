@@ -16,7 +16,8 @@ std::vector<PaintStroke> parseRegionsFile(std::string_view bytes) {
   }
   const Node root{doc, ""};
   const auto version = root["polyp_regions"].integer(1, 1 << 30);
-  if (version > 1) throw Error(anim::message("regions file version ", version, " is newer than this Polyp reads (1)"));
+  if (version > 1)
+    throw Error(anim::message("regions file version ", version, " is newer than this Polyp reads (1)"));
   std::vector<PaintStroke> strokes;
   const Node list = root["strokes"];
   for (std::size_t i = 0; i < list.size(); ++i) {

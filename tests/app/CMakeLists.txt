@@ -1,8 +1,9 @@
 # GUI tests: the real widgets under Xvfb (`xvfb-run -a ctest -L gui`).
-foreach(name main_window group_tools)
+foreach(name main_window group_tools rig_job)
   add_executable(${name}_tests ${name}_test.cpp)
   target_link_libraries(${name}_tests PRIVATE polyp_app_lib Qt6::Test)
   set_target_properties(${name}_tests PROPERTIES AUTOMOC ON)
+  target_compile_definitions(${name}_tests PRIVATE POLYP_TEST_DATA="${POLYP_TEST_DATA}")
   polyp_target_warnings(${name}_tests)
   add_test(NAME ${name}_tests COMMAND ${name}_tests -o ${CMAKE_CURRENT_BINARY_DIR}/${name}_tests.txt,txt -o -,txt)
   set_tests_properties(${name}_tests PROPERTIES LABELS gui TIMEOUT 180

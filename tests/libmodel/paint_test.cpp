@@ -59,7 +59,8 @@ TEST(Paint, ASecondStrokeOnTheFirstBlendsAndUndoGivesTheMeshBack) {
   // (the grid's own facets), where two tubes simply overlapping would meet at an edge of ~90°.
   const double atJunction = model::largestDihedralTurn(both, tentacle.origin + Vec3(0, 15, 0), 8.0);
   const double alongTentacle = model::largestDihedralTurn(both, tentacle.origin + Vec3(15, 30, 0), 6.0);
-  EXPECT_LT(atJunction, 2.0 * alongTentacle) << atJunction * 180 / M_PI << "° vs " << alongTentacle * 180 / M_PI;
+  EXPECT_LT(atJunction, 2.0 * alongTentacle)
+      << atJunction * 180 / M_PI << "° vs " << alongTentacle * 180 / M_PI;
   EXPECT_LT(atJunction * 180.0 / M_PI, 60.0);
   EXPECT_GT(both.vertices.size(), first.vertices.size());
   strokes.pop_back();  // undo

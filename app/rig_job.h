@@ -1,0 +1,53 @@
+#pragma once
+// Import and rig a mesh off the GUI thread (issue 6): repair, skeleton, parts, weights, with a
+// progress dialog whose Cancel stops it between steps; the scene changes only when it succeeds.
+
+#include <QObject>
+#include <QString>
+#include <atomic>
+#include <memory>
+
+#include "polyp/anim/scene.h"
+
+class QProgressDialog;
+class QThread;
+class QTimer;
+
+namespace polyp::app {
+
+class RigJob : public QObject {
+  Q_OBJECT
+ public:
+  explicit RigJob(QWidget* window);
+  ~RigJob() override;
+  /// Starts importing `path` (OBJ, OFF, PLY, STL); false when a job is already running.
+  bool start(const QString& path);
+  bool running() const { return thread_ != nullptr; }
+  /// The progress dialog while running (for tests), else null.
+  QProgressDialog* dialog() const { return dialog_; }
+
+ signals:
+  /// The rigged scene, with what repair and rig did (one line each).
+  void succeeded(const anim::Scene& scene, const QString& path, const QStringList& notes);
+  /// Failed (the reason) or cancelled (cancelled = true); nothing changed.
+  void failed(const QString& reason, bool cancelled);
+
+ private:
+  void finish();
+
+  QWidget* window_;
+  QThread* thread_ = nullptr;
+  QProgressDialog* dialog_ = nullptr;
+  QTimer* poll_ = nullptr;
+  QString path_;
+  std::atomic<bool> cancel_{false};
+  std::atomic<int> permille_{0};
+  std::atomic<const char*> stage_{"reading"};
+  // Written by the worker, read after it finished.
+  std::unique_ptr<anim::Scene> result_;
+  QStringList notes_;
+  QString error_;
+  bool cancelled_ = false;
+};
+
+}  // namespace polyp::app
