@@ -67,8 +67,11 @@ void writeMesh(const TriangleMesh& mesh, const std::filesystem::path& path) {
                  handles[static_cast<std::size_t>(t[2])]);
   }
   // Atomic: OpenMesh picks the writer by extension, so the temporary keeps it.
-  const std::filesystem::path tmp =
-      path.parent_path() / ("." + path.stem().string() + ".tmp" + path.extension().string());
+  std::string name = path.stem().string();  // built in place: GCC 12 warns wrongly on "." + …
+  name.insert(name.begin(), '.');
+  name.append(".tmp");
+  name.append(path.extension().string());
+  const std::filesystem::path tmp = path.parent_path() / name;
   if (!OpenMesh::IO::write_mesh(out, tmp.string())) {
     std::error_code ec;
     std::filesystem::remove(tmp, ec);
