@@ -109,3 +109,22 @@ class SetGroupsCommand : public QUndoCommand {
 };
 
 }  // namespace polyp::app
+
+namespace polyp::app {
+
+/// Adds or removes painted strokes (Model mode): the painted shape is rebuilt from them.
+class SetPaintingCommand : public QUndoCommand {
+ public:
+  SetPaintingCommand(Document* document, std::vector<anim::PaintStroke> strokes, const QString& text)
+      : document_(document), before_(document->scene().painting), after_(std::move(strokes)) {
+    setText(text);
+  }
+  void redo() override { document_->setPainting(after_); }
+  void undo() override { document_->setPainting(before_); }
+
+ private:
+  Document* document_;
+  std::vector<anim::PaintStroke> before_, after_;
+};
+
+}  // namespace polyp::app

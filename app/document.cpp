@@ -3,6 +3,7 @@
 #include <algorithm>
 
 #include "polyp/anim/sync.h"
+#include "polyp/model/paint.h"
 
 namespace polyp::app {
 
@@ -19,9 +20,15 @@ void Document::reset(anim::Scene scene, const QString& path) {
   time_ = 0.0;
   selection_ = {};
   handle_.reset();
+  try {
+    paintedMesh_ = model::paintedShape(scene_.painting);
+  } catch (const anim::Error&) {
+    paintedMesh_ = {};  // validated on load: cannot happen for a file
+  }
   emit sceneReset();
   emit selectionChanged();
   emit handleChanged();
+  emit paintingChanged();
   emit timeChanged(time_);
 }
 
@@ -61,6 +68,13 @@ void Document::setGroups(int creature, std::vector<anim::Group> groups) {
   scene_.creatures.at(creature).groups = std::move(groups);
   if (selection_.group >= static_cast<int>(scene_.creatures[creature].groups.size())) selection_.group = -1;
   emit groupsChanged();
+}
+
+void Document::setPainting(std::vector<anim::PaintStroke> strokes) {
+  model::TriangleMesh mesh = model::paintedShape(strokes);  // throws before anything changes
+  scene_.painting = std::move(strokes);
+  paintedMesh_ = std::move(mesh);
+  emit paintingChanged();
 }
 
 void Document::setSelection(Selection selection) {

@@ -7,6 +7,7 @@
 #include <optional>
 
 #include "polyp/anim/scene.h"
+#include "polyp/model/mesh.h"
 
 namespace polyp::app {
 
@@ -56,6 +57,11 @@ class Document : public QObject {
   void setMotions(int creature, const std::vector<std::pair<int, std::optional<anim::Motion>>>& motions);
   /// Only for commands: a creature's groups.
   void setGroups(int creature, std::vector<anim::Group> groups);
+  /// Only for commands: the painted strokes; the painted shape is rebuilt from them. Throws
+  /// Error (nothing changed) when they do not make a shape.
+  void setPainting(std::vector<anim::PaintStroke> strokes);
+  /// The shape the painted strokes make (empty when there is none).
+  const model::TriangleMesh& paintedMesh() const { return paintedMesh_; }
 
   const Selection& selection() const { return selection_; }
   /// Selects parts (indices checked; sorted; the active part kept only when selected).
@@ -77,6 +83,7 @@ class Document : public QObject {
   void secondaryChanged();
   void loopChanged();
   void groupsChanged();
+  void paintingChanged();
   void selectionChanged();
   void handleChanged();
   void timeChanged(double t);
@@ -88,6 +95,7 @@ class Document : public QObject {
   QUndoStack undo_;
   Selection selection_;
   std::optional<TargetHandle> handle_;
+  model::TriangleMesh paintedMesh_;
   double time_ = 0.0;
   bool playing_ = false;
 };

@@ -23,6 +23,7 @@
 #include "motion_panel.h"
 #include "polyp/model/anemone.h"
 #include "polyp/model/coral.h"
+#include "polyp/model/paint.h"
 #include "polyp/model/project_file.h"
 #include "rig_job.h"
 #include "secondary_panel.h"
@@ -47,6 +48,7 @@ MainWindow::MainWindow(QWidget* parent) : QMainWindow(parent) {
   connect(rigJob_, &RigJob::failed, this, &MainWindow::rigFailed);
   groups_ = new GroupsPanel(&document_, this);
   buildActions();
+  buildModelBar();
   buildPlaybackBar();
   statusBar()->showMessage(tr(kHint));
 
@@ -126,6 +128,14 @@ void MainWindow::buildActions() {
         QFileDialog::getOpenFileName(this, tr("Open Project"), {}, tr("Polyp projects (*.polyp)"));
     if (!path.isEmpty()) openProject(path);
   });
+  QAction* empty = file->addAction(tr("New &Empty Scene (to paint)"), this, [this] {
+    if (!maybeSave()) return;
+    document_.reset({}, {});
+    viewport_->setTool(Viewport::Tool::Paint);
+    statusBar()->showMessage(
+        tr("Paint a body with a wide brush, then tentacles starting on it; then Rig (Ctrl+R)"));
+  });
+  empty->setObjectName("newEmptyScene");
   QAction* import = file->addAction(tr("&Import Mesh and Rig…"), this, [this] {
     if (!maybeSave()) return;
     const QString path =
@@ -176,6 +186,57 @@ void MainWindow::buildActions() {
         tr("<b>Polyp</b> %1<br>Paint an organic shape, sketch a few cyclic strokes, watch it move."
            "<br>GPL-3.0-or-later.")
             .arg(QApplication::applicationVersion()));
+  });
+}
+
+void MainWindow::buildModelBar() {
+  QToolBar* bar = new QToolBar(tr("Model"), this);
+  bar->setObjectName("modelToolBar");
+  addToolBar(Qt::TopToolBarArea, bar);
+  QAction* paint = bar->addAction(tr("Paint"));
+  paint->setObjectName("paintTool");
+  paint->setCheckable(true);
+  paint->setShortcut(Qt::Key_B);
+  paint->setToolTip(
+      tr("Paint a shape (B): drag to paint a round part in the view plane; start on the shape to "
+         "grow from it; turn the view and paint more"));
+  connect(paint, &QAction::toggled, this,
+          [this](bool on) { viewport_->setTool(on ? Viewport::Tool::Paint : Viewport::Tool::Draw); });
+  connect(viewport_, &Viewport::toolChanged, paint, [paint](Viewport::Tool tool) {
+    const QSignalBlocker block(paint);
+    paint->setChecked(tool == Viewport::Tool::Paint);
+  });
+  auto* width = new QDoubleSpinBox(bar);
+  width->setObjectName("brushWidth");
+  width->setRange(0.5, 500.0);
+  width->setValue(viewport_->brushWidth());
+  width->setPrefix(tr("brush "));
+  width->setToolTip(tr("Brush width: the diameter of the part a stroke paints"));
+  connect(width, &QDoubleSpinBox::valueChanged, this, [this](double w) { viewport_->setBrushWidth(w); });
+  bar->addWidget(width);
+  QAction* rig = bar->addAction(tr("Rig"), this, [this] {
+    if (document_.scene().painting.empty()) {
+      statusBar()->showMessage(tr("Paint a shape first (B), or import a mesh (Ctrl+I)"));
+      return;
+    }
+    viewport_->setTool(Viewport::Tool::Draw);
+    rigJob_->startPainted(document_.paintedMesh(), document_.scene().painting);
+  });
+  rig->setObjectName("rigPainted");
+  rig->setShortcut(QKeySequence(Qt::CTRL | Qt::Key_R));
+  rig->setToolTip(tr("Split the painted shape into parts with skeletons and skin it (Ctrl+R)"));
+  connect(viewport_, &Viewport::painted, this, [this](const anim::PaintStroke& stroke) {
+    std::vector<anim::PaintStroke> next = document_.scene().painting;
+    next.push_back(stroke);
+    try {
+      (void)model::paintedShape(next);  // a stroke that cannot make a shape changes nothing
+    } catch (const anim::Error& e) {
+      statusBar()->showMessage(tr("Stroke not used: %1").arg(QString::fromStdString(e.what())));
+      return;
+    }
+    document_.undoStack()->push(new SetPaintingCommand(&document_, std::move(next), tr("Paint stroke")));
+    statusBar()->showMessage(
+        tr("%1 strokes painted: paint more, or Rig (Ctrl+R)").arg(document_.scene().painting.size()));
   });
 }
 

@@ -44,6 +44,7 @@ class MainWindow : public QMainWindow {
   void buildActions();
   void rigFinished(const anim::Scene& scene, const QString& path, const QStringList& notes);
   void rigFailed(const QString& reason, bool cancelled);
+  void buildModelBar();
   void buildPlaybackBar();
   void tick();
   void applyStroke(int creature, int part, int effector, const anim::Stroke& stroke, double startTime,

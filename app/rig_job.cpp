@@ -21,8 +21,28 @@ RigJob::~RigJob() {
 }
 
 bool RigJob::start(const QString& path) {
-  if (thread_) return false;
+  const std::string file = path.toStdString();
   path_ = path;
+  return run(QFileInfo(path).fileName(),
+             [this, file] {
+               model::RepairReport repairs;
+               stage_ = "repairing";
+               model::TriangleMesh mesh = model::repairMesh(model::readMesh(file), &repairs);
+               for (const auto& line : repairs.fixes) notes_ << QString::fromStdString("repair: " + line);
+               return mesh;
+             },
+             QFileInfo(path).completeBaseName().toStdString(), {});
+}
+
+bool RigJob::startPainted(const model::TriangleMesh& mesh, const std::vector<anim::PaintStroke>& painting) {
+  path_ = tr("the painted shape");
+  return run(
+      path_, [mesh] { return mesh; }, "creature", painting);
+}
+
+bool RigJob::run(const QString& label, std::function<model::TriangleMesh()> makeMesh, std::string name,
+                 std::vector<anim::PaintStroke> painting) {
+  if (thread_) return false;
   cancel_ = false;
   permille_ = 0;
   stage_ = "reading";
@@ -30,16 +50,12 @@ bool RigJob::start(const QString& path) {
   notes_.clear();
   error_.clear();
   cancelled_ = false;
-  const std::string file = path.toStdString();
-  const std::string name = QFileInfo(path).completeBaseName().toStdString();
-  thread_ = QThread::create([this, file, name] {
+  thread_ = QThread::create([this, makeMesh, name, painting] {
     try {
-      model::RepairReport repairs;
-      stage_ = "repairing";
-      const model::TriangleMesh mesh = model::repairMesh(model::readMesh(file), &repairs);
-      for (const auto& line : repairs.fixes) notes_ << QString::fromStdString("repair: " + line);
+      const model::TriangleMesh mesh = makeMesh();
       model::RigReport report;
       auto scene = std::make_unique<anim::Scene>();
+      scene->painting = painting;
       scene->creatures.push_back(model::rigMesh(mesh, name, {}, &report, [this](double f, const char* stage) {
         permille_ = static_cast<int>(f * 1000);
         stage_ = stage;
@@ -54,8 +70,8 @@ bool RigJob::start(const QString& path) {
     }
   });
   thread_->setObjectName("rigWorker");
-  dialog_ =
-      new QProgressDialog(tr("Rigging %1…").arg(QFileInfo(path).fileName()), tr("Cancel"), 0, 1000, window_);
+  label_ = label;
+  dialog_ = new QProgressDialog(tr("Rigging %1…").arg(label), tr("Cancel"), 0, 1000, window_);
   dialog_->setObjectName("rigProgress");
   dialog_->setWindowTitle(tr("Import and Rig"));
   dialog_->setWindowModality(Qt::WindowModal);
@@ -74,7 +90,7 @@ bool RigJob::start(const QString& path) {
       dialog_->setLabelText(tr("Cancelling…"));
     }
     dialog_->setValue(permille_.load());
-    if (!cancel_) dialog_->setLabelText(tr("Rigging %1: %2").arg(QFileInfo(path_).fileName(), stage_.load()));
+    if (!cancel_) dialog_->setLabelText(tr("Rigging %1: %2").arg(label_, stage_.load()));
   });
   poll_->start(50);
   connect(thread_, &QThread::finished, this, &RigJob::finish);
@@ -94,9 +110,7 @@ void RigJob::finish() {
   if (result_) {
     emit succeeded(*result_, path_, notes_);
   } else {
-    emit failed(
-        cancelled_ ? tr("Rigging cancelled: nothing changed") : QFileInfo(path_).fileName() + ": " + error_,
-        cancelled_);
+    emit failed(cancelled_ ? tr("Rigging cancelled: nothing changed") : label_ + ": " + error_, cancelled_);
   }
 }
 

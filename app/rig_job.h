@@ -7,7 +7,10 @@
 #include <atomic>
 #include <memory>
 
+#include <functional>
+
 #include "polyp/anim/scene.h"
+#include "polyp/model/mesh.h"
 
 class QProgressDialog;
 class QThread;
@@ -22,6 +25,8 @@ class RigJob : public QObject {
   ~RigJob() override;
   /// Starts importing `path` (OBJ, OFF, PLY, STL); false when a job is already running.
   bool start(const QString& path);
+  /// Starts rigging a painted shape; the result keeps `painting` so the shape can be rebuilt.
+  bool startPainted(const model::TriangleMesh& mesh, const std::vector<anim::PaintStroke>& painting);
   bool running() const { return thread_ != nullptr; }
   /// The progress dialog while running (for tests), else null.
   QProgressDialog* dialog() const { return dialog_; }
@@ -34,12 +39,14 @@ class RigJob : public QObject {
 
  private:
   void finish();
+  bool run(const QString& label, std::function<model::TriangleMesh()> mesh, std::string name,
+           std::vector<anim::PaintStroke> painting);
 
   QWidget* window_;
   QThread* thread_ = nullptr;
   QProgressDialog* dialog_ = nullptr;
   QTimer* poll_ = nullptr;
-  QString path_;
+  QString path_, label_;
   std::atomic<bool> cancel_{false};
   std::atomic<int> permille_{0};
   std::atomic<const char*> stage_{"reading"};

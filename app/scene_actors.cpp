@@ -72,6 +72,11 @@ SceneActors::SceneActors(vtkRenderer* renderer) : renderer_(renderer) {
   strokeActor_->GetProperty()->SetColor(0.35, 0.95, 1.0);
   strokeActor_->GetProperty()->SetLineWidth(3.0f);
   strokeActor_->GetProperty()->LightingOff();
+  paintedActor_->SetMapper(mapperFor(painted_));
+  paintedActor_->GetProperty()->SetColor(0.86, 0.80, 0.74);  // clay
+  paintedActor_->GetProperty()->SetSpecular(0.15);
+  paintedActor_->SetVisibility(false);
+  renderer_->AddActor(paintedActor_);
   handleActor_->SetMapper(mapperFor(handle_));
   handleActor_->GetProperty()->SetColor(0.3, 1.0, 0.45);
   handleActor_->GetProperty()->SetPointSize(18.0f);
@@ -178,6 +183,35 @@ void SceneActors::setSelection(const anim::Scene& scene, int creature, const std
     }
     colours->Modified();
   }
+}
+
+void SceneActors::setPaintedMesh(const model::TriangleMesh& mesh) {
+  vtkNew<vtkPoints> points;
+  for (const auto& v : mesh.vertices) points->InsertNextPoint(v.data());
+  vtkNew<vtkCellArray> triangles;
+  for (const auto& t : mesh.triangles) {
+    const vtkIdType ids[3] = {t[0], t[1], t[2]};
+    triangles->InsertNextCell(3, ids);
+  }
+  // Smooth shading: area-weighted vertex normals.
+  std::vector<Eigen::Vector3f> vertices, normals(mesh.vertices.size());
+  std::vector<std::array<std::uint32_t, 3>> faces;
+  for (const auto& v : mesh.vertices) vertices.push_back(v.cast<float>());
+  for (const auto& t : mesh.triangles) {
+    faces.push_back({static_cast<std::uint32_t>(t[0]), static_cast<std::uint32_t>(t[1]),
+                     static_cast<std::uint32_t>(t[2])});
+  }
+  anim::vertexNormals(vertices, faces, normals);
+  vtkNew<vtkFloatArray> normalArray;
+  normalArray->SetNumberOfComponents(3);
+  normalArray->SetNumberOfTuples(static_cast<vtkIdType>(normals.size()));
+  for (std::size_t i = 0; i < normals.size(); ++i)
+    normalArray->SetTypedTuple(static_cast<vtkIdType>(i), normals[i].data());
+  painted_->SetPoints(points);
+  painted_->SetPolys(triangles);
+  painted_->GetPointData()->SetNormals(normalArray);
+  painted_->Modified();
+  paintedActor_->SetVisibility(!mesh.triangles.empty());
 }
 
 void SceneActors::setHandle(const anim::Vec3* position) {

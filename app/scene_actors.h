@@ -10,6 +10,7 @@
 #include <vector>
 
 #include "polyp/anim/evaluate.h"
+#include "polyp/model/mesh.h"
 
 namespace polyp::app {
 
@@ -28,6 +29,9 @@ class SceneActors {
   void setStroke(const std::vector<anim::Vec3>& points);
   /// Tints the selected parts of the creature (the others get their own colours back).
   void setSelection(const anim::Scene& scene, int creature, const std::vector<int>& parts);
+  /// The painted shape (Model mode), drawn as clay; empty hides it.
+  void setPaintedMesh(const model::TriangleMesh& mesh);
+  vtkActor* paintedActor() { return paintedActor_.Get(); }
   /// The target handle (world position), or none.
   void setHandle(const anim::Vec3* position);
   bool handleVisible() const { return handleActor_->GetVisibility(); }
@@ -49,6 +53,8 @@ class SceneActors {
   vtkNew<vtkActor> highlightActor_;
   vtkNew<vtkPolyData> stroke_;
   vtkNew<vtkActor> strokeActor_;
+  vtkNew<vtkPolyData> painted_;
+  vtkNew<vtkActor> paintedActor_;
   vtkNew<vtkPolyData> handle_;
   vtkNew<vtkActor> handleActor_;
   vtkNew<vtkPolyData> ghost_;

@@ -50,7 +50,7 @@ struct Viewport::Impl {
   };
   std::optional<Drawing> drawing;
 
-  enum class Drag { None, Orbit, Pan, Zoom, Lasso, Gradient, Handle };
+  enum class Drag { None, Orbit, Pan, Zoom, Lasso, Gradient, Handle, Paint };
   Drag drag = Drag::None;
   QPointF last, pressed;
   Tool tool = Tool::Draw;
@@ -61,7 +61,8 @@ struct Viewport::Impl {
   std::vector<Vec3> lassoWorld;  ///< the same on the focal plane, to show it
   Vec3 planePoint, planeNormal;  ///< the view plane a gradient stroke or handle moves in
   QElapsedTimer gradientClock;
-  anim::Stroke gradient;  ///< world
+  anim::PaintStroke paint;  ///< the brush stroke being painted
+  anim::Stroke gradient;    ///< world
   std::vector<Vec3> gradientWorld;
 
   bool moved(const QPointF& p) const { return std::hypot(p.x() - pressed.x(), p.y() - pressed.y()) > 4.0; }
@@ -153,6 +154,11 @@ Viewport::Viewport(Document* document, QWidget* parent)
     d_->actors->setSelection(document_->scene(), selection.creature, selection.parts);
     update();
   });
+  connect(document_, &Document::paintingChanged, this, [this] {
+    d_->actors->setPaintedMesh(document_->paintedMesh());
+    showPaintedShape();
+  });
+  connect(this, &Viewport::toolChanged, this, [this] { showPaintedShape(); });
   connect(document_, &Document::handleChanged, this, [this] {
     const auto& handle = document_->targetHandle();
     d_->actors->setHandle(handle ? &handle->position : nullptr);
@@ -253,6 +259,14 @@ QPointF Viewport::jointScreenPosition(int creature, int joint) const {
   return screenPosition(d_->pose.creatures.at(creature).positions.at(joint));
 }
 
+void Viewport::showPaintedShape() {
+  // The clay shape while painting, or when nothing is rigged yet; the rigged creature otherwise.
+  const bool visible = !document_->paintedMesh().triangles.empty() &&
+                       (d_->tool == Tool::Paint || document_->scene().creatures.empty());
+  d_->actors->paintedActor()->SetVisibility(visible);
+  update();
+}
+
 Viewport::Tool Viewport::tool() const {
   return d_->tool;
 }
@@ -285,7 +299,13 @@ void Viewport::frameAll(const Vec3& from) {
     camera->SetViewUp(0.0, 0.0, 1.0);
   else
     camera->SetViewUp(0.0, 1.0, 0.0);
-  d_->renderer->ResetCamera();
+  double bounds[6];
+  d_->renderer->ComputeVisiblePropBounds(bounds);
+  if (bounds[0] > bounds[1]) {
+    d_->renderer->ResetCamera(-50, 50, -50, 50, -50, 50);  // an empty scene: room to paint in
+  } else {
+    d_->renderer->ResetCamera();
+  }
   camera->Dolly(1.15);
   d_->renderer->ResetCameraClippingRange();
   update();
@@ -373,6 +393,31 @@ void Viewport::mousePressEvent(QMouseEvent* event) {
     d_->gradientWorld.clear();
     d_->gradientClock.start();
     d_->drag = Impl::Drag::Gradient;
+    return;
+  }
+  if (d_->tool == Tool::Paint) {
+    // The view plane through the surface under the press, else through the focal point.
+    const Eigen::Vector2d at = d_->toDisplay(event->position(), this);
+    Vec3 origin = d_->focalPoint();
+    if (d_->picker->Pick(at.x(), at.y(), 0.0, d_->renderer))
+      origin = Eigen::Map<const Vec3>(d_->picker->GetPickPosition());
+    double up[3];
+    d_->renderer->GetActiveCamera()->GetViewUp(up);
+    const Vec3 forward = d_->viewDirection();
+    const Vec3 right = forward.cross(Vec3(up[0], up[1], up[2])).normalized();
+    d_->paint = {};
+    d_->paint.width = brushWidth_;
+    d_->paint.origin = origin;
+    d_->paint.right = right;
+    d_->paint.up = right.cross(forward).normalized();
+    d_->planePoint = origin;
+    d_->planeNormal = forward;
+    d_->gradientWorld.clear();
+    d_->drag = Impl::Drag::Paint;
+    if (const auto w = d_->onViewPlane(event->position(), this, origin, forward)) {
+      d_->paint.points.emplace_back((*w - origin).dot(d_->paint.right), (*w - origin).dot(d_->paint.up));
+      d_->gradientWorld.push_back(*w);
+    }
     return;
   }
   if (d_->tool == Tool::Lasso) {
@@ -509,6 +554,16 @@ void Viewport::mouseMoveEvent(QMouseEvent* event) {
       update();
       return;
     }
+    case Impl::Drag::Paint: {
+      if (const auto w = d_->onViewPlane(event->position(), this, d_->planePoint, d_->planeNormal)) {
+        d_->paint.points.emplace_back((*w - d_->paint.origin).dot(d_->paint.right),
+                                      (*w - d_->paint.origin).dot(d_->paint.up));
+        d_->gradientWorld.push_back(*w);
+        d_->actors->setStroke(d_->gradientWorld);
+        update();
+      }
+      return;
+    }
     case Impl::Drag::Handle: {
       if (const auto w = d_->onViewPlane(event->position(), this, d_->planePoint, d_->planeNormal)) {
         emit handleDragged(*w);
@@ -539,6 +594,12 @@ void Viewport::mouseReleaseEvent(QMouseEvent* event) {
   }
   if (drag == Impl::Drag::Handle) {
     emit handleReleased();
+    return;
+  }
+  if (drag == Impl::Drag::Paint) {
+    d_->actors->setStroke({});
+    update();
+    if (!d_->paint.points.empty()) emit painted(d_->paint);
     return;
   }
   if (drag == Impl::Drag::Orbit && click && !(event->modifiers() & Qt::ShiftModifier)) {

@@ -37,9 +37,13 @@ class Viewport : public QOpenGLWidget {
   /// What a left drag does. Draw (the default): on a joint, draw a motion; a click selects (shift
   /// adds, ctrl toggles); Ctrl-drag on empty space lassoes. Lasso: every left drag lassoes.
   /// Gradient: the next drag draws a world-space stroke for the timing tool (then back to Draw).
-  enum class Tool { Draw, Lasso, Gradient };
+  /// Paint: every left drag paints a brush stroke (Model mode) in the view plane through the
+  /// surface under its start, or through the focal point on empty space.
+  enum class Tool { Draw, Lasso, Gradient, Paint };
   Tool tool() const;
   void setTool(Tool tool);
+  void setBrushWidth(double width) { brushWidth_ = width; }
+  double brushWidth() const { return brushWidth_; }
   /// Where a world point appears, in widget coordinates.
   QPointF screenPosition(const anim::Vec3& world) const;
   /// Lassoes with a closed loop of widget points (as a mouse lasso does); `add` keeps the selection.
@@ -55,6 +59,8 @@ class Viewport : public QOpenGLWidget {
   /// A joint was picked (a press on it or on its part).
   void pickChanged(const Viewport::Pick& pick);
   void toolChanged(Viewport::Tool tool);
+  /// A brush stroke was painted (Tool::Paint).
+  void painted(const anim::PaintStroke& stroke);
   /// The gradient stroke of the timing tool was drawn (world, seconds from the press).
   void gradientDrawn(const anim::Stroke& worldStroke);
   /// The target handle is being dragged to a new world position (many per drag), then released.
@@ -73,6 +79,7 @@ class Viewport : public QOpenGLWidget {
 
  private:
   void rebuildScene();
+  void showPaintedShape();
   Pick pickAt(const QPointF& position);
   void finishLasso(bool add);
   void clickPart(const Pick& pick, Qt::KeyboardModifiers modifiers);
@@ -80,6 +87,7 @@ class Viewport : public QOpenGLWidget {
   struct Impl;
   std::unique_ptr<Impl> d_;
   Document* document_;
+  double brushWidth_ = 12.0;
 };
 
 }  // namespace polyp::app

@@ -7,6 +7,7 @@
 #include "json_read.h"
 #include "polyp/anim/sync.h"
 #include "polyp/model/atomic_file.h"
+#include "polyp/model/paint.h"
 
 namespace polyp::model {
 
@@ -308,6 +309,42 @@ anim::Creature readCreature(const Node& n, long long version) {
   return c;
 }
 
+Json paintingJson(const std::vector<anim::PaintStroke>& strokes) {
+  Json out = Json::array();
+  for (const auto& s : strokes) {
+    Json points = Json::array();
+    for (const auto& p : s.points) points.push_back({p.x(), p.y()});
+    out.push_back({{"points_xy", points},
+                   {"width", s.width},
+                   {"outline", s.outline},
+                   {"view", {{"origin", vec(s.origin)}, {"right", vec(s.right)}, {"up", vec(s.up)}}}});
+  }
+  return out;
+}
+
+/// Version 5 on: the painted strokes, each checked as the painter would (a bad one is refused).
+std::vector<anim::PaintStroke> readPainting(const Node& n) {
+  std::vector<anim::PaintStroke> strokes;
+  for (std::size_t i = 0; i < n.size(); ++i) {
+    const Node item = n.item(i);
+    anim::PaintStroke s;
+    const Node points = item["points_xy"];
+    for (std::size_t k = 0; k < points.size(); ++k) s.points.push_back(points.item(k).vector<2>());
+    s.width = item["width"].finite();
+    s.outline = item["outline"].boolean();
+    s.origin = item["view"]["origin"].vector<3>();
+    s.right = item["view"]["right"].vector<3>();
+    s.up = item["view"]["up"].vector<3>();
+    try {
+      (void)strokeSkeleton(s);
+    } catch (const Error& e) {
+      item.fail(e.what());
+    }
+    strokes.push_back(std::move(s));
+  }
+  return strokes;
+}
+
 }  // namespace
 
 std::string serializeProject(const anim::Scene& scene) {
@@ -322,10 +359,13 @@ std::string serializeProject(const anim::Scene& scene) {
                          {"groups", groupsJson(c)}});
   }
   const Json secondary = {{"enabled", scene.secondary.enabled}, {"magnitude", scene.secondary.magnitude}};
-  const Json doc = {
-      {"format", "polyp"},
-      {"version", kProjectVersion},
-      {"scene", {{"loop_length", scene.loopLength}, {"secondary", secondary}, {"creatures", creatures}}}};
+  const Json doc = {{"format", "polyp"},
+                    {"version", kProjectVersion},
+                    {"scene",
+                     {{"loop_length", scene.loopLength},
+                      {"secondary", secondary},
+                      {"creatures", creatures},
+                      {"painting", paintingJson(scene.painting)}}}};
   return doc.dump(1) + "\n";
 }
 
@@ -349,6 +389,7 @@ anim::Scene parseProject(std::string_view bytes) {
     scene.secondary.magnitude = s["secondary"]["magnitude"].finite();
     if (scene.secondary.magnitude < 0) s["secondary"]["magnitude"].fail("must not be negative");
   }
+  if (version >= 5) scene.painting = readPainting(s["painting"]);
   const Node creatures = s["creatures"];
   for (std::size_t i = 0; i < creatures.size(); ++i)
     scene.creatures.push_back(readCreature(creatures.item(i), version));

@@ -1,6 +1,8 @@
 // Import and rig in the app (issue 6): off the GUI thread with a progress dialog; Cancel or a
 // broken mesh leaves the scene exactly as it was.
 
+#include <QAction>
+#include <QDoubleSpinBox>
 #include <QProgressDialog>
 #include <QSignalSpy>
 #include <QStatusBar>
@@ -72,6 +74,52 @@ class RigJobTest : public QObject {
     QVERIFY2(failed.first().at(0).toString().contains("every face is degenerate"),
              qPrintable(failed.first().at(0).toString()));
     QCOMPARE(model::serializeProject(window.document()->scene()), before);
+  }
+
+  // Model mode: paint a body and a tentacle starting on it, undo and redo the tentacle, rig.
+  void paintTwoStrokesUndoAndRig() {
+    app::MainWindow window;
+    QVERIFY(shown(window));
+    app::Document* document = window.document();
+    app::Viewport* viewport = window.viewport();
+    window.findChild<QAction*>("newEmptyScene")->trigger();
+    QCOMPARE(viewport->tool(), app::Viewport::Tool::Paint);
+    auto* width = window.findChild<QDoubleSpinBox*>("brushWidth");
+    QVERIFY(width);
+    width->setValue(24.0);
+    QTest::qWait(50);
+    const QSize size = viewport->size();
+    const QPointF bottom(size.width() * 0.5, size.height() * 0.75);
+    drag(viewport, bottom, QPointF(0.0, -size.height() * 0.35 / 12), 12);
+    QCOMPARE(document->scene().painting.size(), std::size_t(1));
+    const model::TriangleMesh body = document->paintedMesh();
+    QVERIFY(model::topology(body).closedManifold());
+    // The second stroke starts on the body's top: one piece.
+    width->setValue(8.0);
+    const QPointF top(size.width() * 0.5, size.height() * 0.42);
+    drag(viewport, top, QPointF(size.width() * 0.2 / 10, -size.height() * 0.25 / 10), 10);
+    QCOMPARE(document->scene().painting.size(), std::size_t(2));
+    const auto t = model::topology(document->paintedMesh());
+    QVERIFY(t.closedManifold());
+    QCOMPARE(t.components, 1);
+    QVERIFY(document->paintedMesh().triangles.size() > body.triangles.size());
+    QTest::qWait(50);
+    saveArtifact(viewport->grabFramebuffer(), "painted.png");
+    document->undoStack()->undo();
+    QVERIFY(document->paintedMesh() == body);
+    document->undoStack()->redo();
+    QCOMPARE(document->scene().painting.size(), std::size_t(2));
+    // Rig it: the body and the tentacle become parts; the strokes stay with the scene.
+    QSignalSpy done(window.rigJob(), &app::RigJob::succeeded);
+    window.findChild<QAction*>("rigPainted")->trigger();
+    QVERIFY(done.wait(60000));
+    const auto& c = document->scene().creatures.at(0);
+    QCOMPARE(c.parts.size(), std::size_t(2));
+    QCOMPARE(c.parts[1].parent, 0);
+    QCOMPARE(document->scene().painting.size(), std::size_t(2));
+    QCOMPARE(viewport->tool(), app::Viewport::Tool::Draw);
+    QTest::qWait(50);
+    saveArtifact(viewport->grabFramebuffer(), "painted_rigged.png");
   }
 };
 

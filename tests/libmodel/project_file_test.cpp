@@ -65,8 +65,8 @@ TEST(ProjectFile, RefusesForeignTruncatedAndCorruptFiles) {
   EXPECT_NE(parseError("").find("not valid JSON"), std::string::npos);
 
   std::string newer = good;
-  newer.replace(newer.find("\"version\": 4"), 12, "\"version\": 9");
-  EXPECT_EQ(parseError(newer), "version 9 was written by a newer Polyp; this one reads up to 4");
+  newer.replace(newer.find("\"version\": 5"), 12, "\"version\": 9");
+  EXPECT_EQ(parseError(newer), "version 9 was written by a newer Polyp; this one reads up to 5");
 
   std::string badEffector = good;
   badEffector.replace(badEffector.find("\"effector\": 14"), 14, "\"effector\": 99");
@@ -197,6 +197,52 @@ TEST(ProjectFile, Version3FixtureLoadsWithoutGroupsAndPosesAsItDid) {
     }
   }
   EXPECT_EQ(j, pose.creatures[0].positions.size());
+}
+
+TEST(ProjectFile, Version4FixtureKeepsItsGroupsAndPoses) {
+  const anim::Scene scene =
+      model::loadProject(std::string(POLYP_TEST_DATA) + "/../tests/fixtures/v4_coral.polyp");
+  const auto& c = scene.creatures.at(0);
+  ASSERT_EQ(c.groups.size(), 3u);
+  EXPECT_EQ(c.groups[2].name, "flowers");
+  EXPECT_EQ(c.groups[2].groups, (std::vector<int>{0, 1}));
+  EXPECT_TRUE(scene.painting.empty());  // version 4 predates painting
+  const auto expected = nlohmann::json::parse(
+      model::readFile(std::string(POLYP_TEST_DATA) + "/../tests/fixtures/v4_coral.pose_t0.5.json"));
+  const anim::ScenePose pose = anim::evaluate(scene, 0.5);
+  std::size_t j = 0;
+  for (const auto& part : expected["parts"]) {
+    for (const auto& p : part["joints"]) {
+      EXPECT_LT((pose.creatures[0].positions[j] - anim::Vec3(p[0], p[1], p[2])).norm(), 1e-9) << j;
+      ++j;
+    }
+  }
+  EXPECT_EQ(j, pose.creatures[0].positions.size());
+}
+
+TEST(ProjectFile, PaintedStrokesRoundTripAndBadOnesAreRefused) {
+  anim::Scene scene = animatedScene();
+  anim::PaintStroke body;
+  body.points = {{0, 0}, {0, 40}};
+  body.width = 20;
+  anim::PaintStroke outline;
+  outline.outline = true;
+  outline.points = {{-5, 0}, {5, 0}, {5, 3}, {-5, 3}};
+  outline.origin = anim::Vec3(1, 2, 3);
+  outline.right = anim::Vec3(0, 0, 1);
+  scene.painting = {body, outline};
+  const std::string bytes = model::serializeProject(scene);
+  const anim::Scene loaded = model::parseProject(bytes);
+  EXPECT_EQ(loaded.painting, scene.painting);
+  EXPECT_EQ(model::serializeProject(loaded), bytes);
+  auto doc = nlohmann::json::parse(bytes);
+  doc["scene"]["painting"][0]["width"] = -3;
+  try {
+    (void)model::parseProject(doc.dump());
+    FAIL();
+  } catch (const anim::Error& e) {
+    EXPECT_STREQ(e.what(), "scene.painting[0]: the brush width must be positive");
+  }
 }
 
 TEST(ProjectFile, GroupsOfGroupsRoundTrip) {

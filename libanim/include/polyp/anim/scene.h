@@ -4,6 +4,7 @@
 #include <vector>
 
 #include "polyp/anim/creature.h"
+#include "polyp/anim/painting.h"
 
 namespace polyp::anim {
 
@@ -11,6 +12,8 @@ struct Scene {
   std::vector<Creature> creatures;
   double loopLength = 0.0;  ///< seconds; 0 = no scene-wide loop yet
   SceneSecondary secondary;
+  /// The strokes painted in Model mode, in order (the shape is derived from them).
+  std::vector<PaintStroke> painting;
 
   int partCount() const;
   int jointCount() const;

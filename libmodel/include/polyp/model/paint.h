@@ -6,19 +6,13 @@
 #include <Eigen/Core>
 #include <vector>
 
+#include "polyp/anim/painting.h"
 #include "polyp/model/implicit.h"
 
 namespace polyp::model {
 
-struct PaintStroke {
-  std::vector<Eigen::Vector2d> points;  ///< in the view plane: world = origin + x·right + y·up
-  double width = 10.0;                  ///< brush diameter (ignored for an outline)
-  bool outline = false;                 ///< a closed outline: the region inside it
-  anim::Vec3 origin = anim::Vec3::Zero();
-  anim::Vec3 right = anim::Vec3::UnitX();
-  anim::Vec3 up = anim::Vec3::UnitY();
-  bool operator==(const PaintStroke&) const = default;
-};
+/// A painted stroke (libanim data, stored in the scene).
+using PaintStroke = anim::PaintStroke;
 
 /// The region's skeleton with radii, in world space. A brush stroke: its path (resampled every
 /// quarter width), radius half the width — the medial axis of the swept disc. An outline: the
