@@ -128,3 +128,26 @@ class SetPaintingCommand : public QUndoCommand {
 };
 
 }  // namespace polyp::app
+
+namespace polyp::app {
+
+/// Replaces a creature by a corrected one (split, merge): undo puts the old one back.
+class SetCreatureCommand : public QUndoCommand {
+ public:
+  SetCreatureCommand(Document* document, int creature, anim::Creature after, const QString& text)
+      : document_(document),
+        creature_(creature),
+        before_(document->scene().creatures.at(creature)),
+        after_(std::move(after)) {
+    setText(text);
+  }
+  void redo() override { document_->setCreature(creature_, after_); }
+  void undo() override { document_->setCreature(creature_, before_); }
+
+ private:
+  Document* document_;
+  int creature_;
+  anim::Creature before_, after_;
+};
+
+}  // namespace polyp::app

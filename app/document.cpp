@@ -70,6 +70,16 @@ void Document::setGroups(int creature, std::vector<anim::Group> groups) {
   emit groupsChanged();
 }
 
+void Document::setCreature(int creature, anim::Creature value) {
+  scene_.creatures.at(creature) = std::move(value);
+  selection_ = {};
+  handle_.reset();
+  refreshBakes();
+  emit creatureChanged();
+  emit selectionChanged();
+  emit handleChanged();
+}
+
 void Document::setPainting(std::vector<anim::PaintStroke> strokes) {
   model::TriangleMesh mesh = model::paintedShape(strokes);  // throws before anything changes
   scene_.painting = std::move(strokes);

@@ -57,6 +57,8 @@ class Document : public QObject {
   void setMotions(int creature, const std::vector<std::pair<int, std::optional<anim::Motion>>>& motions);
   /// Only for commands: a creature's groups.
   void setGroups(int creature, std::vector<anim::Group> groups);
+  /// Only for commands: replaces a creature (a rig correction); the selection is cleared.
+  void setCreature(int creature, anim::Creature value);
   /// Only for commands: the painted strokes; the painted shape is rebuilt from them. Throws
   /// Error (nothing changed) when they do not make a shape.
   void setPainting(std::vector<anim::PaintStroke> strokes);
@@ -83,6 +85,8 @@ class Document : public QObject {
   void secondaryChanged();
   void loopChanged();
   void groupsChanged();
+  /// A creature's structure changed (parts, joints, skin): views rebuild, the camera stays.
+  void creatureChanged();
   void paintingChanged();
   void selectionChanged();
   void handleChanged();

@@ -25,6 +25,7 @@
 #include "polyp/model/coral.h"
 #include "polyp/model/paint.h"
 #include "polyp/model/project_file.h"
+#include "polyp/model/rig_edit.h"
 #include "rig_job.h"
 #include "secondary_panel.h"
 #include "viewport.h"
@@ -173,6 +174,40 @@ void MainWindow::buildActions() {
   QAction* group = edit->addAction(tr("&Group Selected Parts"), this, [this] { groups_->groupSelection(); });
   group->setObjectName("groupSelection");
   group->setShortcut(QKeySequence(Qt::CTRL | Qt::Key_G));
+
+  QMenu* rigMenu = menuBar()->addMenu(tr("&Rig"));
+  QAction* split = rigMenu->addAction(tr("&Split Part at Picked Joint"), this, [this] {
+    const Viewport::Pick pick = viewport_->picked();
+    if (pick.part < 0) {
+      statusBar()->showMessage(tr("Click a joint of the part to split there"));
+      return;
+    }
+    try {
+      const auto& c = document_.scene().creatures[pick.creature];
+      document_.undoStack()->push(new SetCreatureCommand(
+          &document_, pick.creature, model::splitPart(c, pick.part, pick.joint),
+          tr("Split %1 at joint %2").arg(QString::fromStdString(c.parts[pick.part].name)).arg(pick.joint)));
+    } catch (const anim::Error& e) {
+      statusBar()->showMessage(tr("Not split: %1").arg(QString::fromStdString(e.what())));
+    }
+  });
+  split->setObjectName("splitPart");
+  QAction* merge = rigMenu->addAction(tr("&Merge Active Part into Its Parent"), this, [this] {
+    const Selection& s = document_.selection();
+    if (s.active < 0) {
+      statusBar()->showMessage(tr("Select the part to merge into its parent"));
+      return;
+    }
+    try {
+      const auto& c = document_.scene().creatures[s.creature];
+      document_.undoStack()->push(new SetCreatureCommand(
+          &document_, s.creature, model::mergeIntoParent(c, s.active),
+          tr("Merge %1 into its parent").arg(QString::fromStdString(c.parts[s.active].name))));
+    } catch (const anim::Error& e) {
+      statusBar()->showMessage(tr("Not merged: %1").arg(QString::fromStdString(e.what())));
+    }
+  });
+  merge->setObjectName("mergePart");
 
   QMenu* view = menuBar()->addMenu(tr("&View"));
   QAction* frame = view->addAction(tr("&Frame All"), this, [this] { viewport_->frameAll(); });

@@ -148,6 +148,7 @@ Viewport::Viewport(Document* document, QWidget* parent)
     frameAll();
   });
   connect(document_, &Document::timeChanged, this, [this] { updatePose(); });
+  connect(document_, &Document::creatureChanged, this, [this] { rebuildScene(); });
   connect(document_, &Document::motionChanged, this, [this] { updatePose(); });
   connect(document_, &Document::selectionChanged, this, [this] {
     const Selection& selection = document_->selection();

@@ -121,6 +121,39 @@ class RigJobTest : public QObject {
     QTest::qWait(50);
     saveArtifact(viewport->grabFramebuffer(), "painted_rigged.png");
   }
+
+  // Corrections: split a tentacle at a clicked joint, merge it back; each one undo step that
+  // restores the exact scene.
+  void splitAndMergeAreUndoable() {
+    app::MainWindow window;
+    QVERIFY(shown(window));
+    app::Document* document = window.document();
+    app::Viewport* viewport = window.viewport();
+    const auto& c = [&]() -> const anim::Creature& { return document->scene().creatures.at(0); };
+    const int part = c().findPart("tentacle_2");
+    const std::string before = model::serializeProject(document->scene());
+    QTest::mouseClick(viewport, Qt::LeftButton, {},
+                      viewport->jointScreenPosition(0, c().jointOffsets()[part] + 12).toPoint());
+    QCOMPARE(viewport->picked().part, part);
+    const int joint = viewport->picked().joint;
+    window.findChild<QAction*>("splitPart")->trigger();
+    QCOMPARE(c().parts.size(), std::size_t(10));
+    QCOMPARE(c().parts[part].jointCount(), joint + 1);
+    QCOMPARE(c().parts[part + 1].parent, part);
+    const std::string split = model::serializeProject(document->scene());
+    document->setSelection({0, {part + 1}, part + 1, -1});
+    window.findChild<QAction*>("mergePart")->trigger();
+    QCOMPARE(c().parts.size(), std::size_t(9));
+    document->undoStack()->undo();
+    QCOMPARE(model::serializeProject(document->scene()), split);
+    document->undoStack()->undo();
+    QCOMPARE(model::serializeProject(document->scene()), before);
+    // The root cannot merge: a message, nothing changed.
+    document->setSelection({0, {0}, 0, -1});
+    window.findChild<QAction*>("mergePart")->trigger();
+    QVERIFY(window.statusBar()->currentMessage().startsWith("Not merged"));
+    QCOMPARE(model::serializeProject(document->scene()), before);
+  }
 };
 
 QTEST_MAIN(RigJobTest)
