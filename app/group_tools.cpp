@@ -6,6 +6,7 @@
 #include <QMenuBar>
 
 #include "commands.h"
+#include "document.h"
 #include "polyp/anim/group.h"
 #include "polyp/anim/groups.h"
 #include "viewport.h"
@@ -40,6 +41,9 @@ void GroupTools::buildMenus(QMenuBar* bar, QMenu* edit) {
       QKeySequence(Qt::CTRL | Qt::SHIFT | Qt::Key_V))
       ->setToolTip(tr("Copy the active part's motion to every part sharing its parent, scaled to each"));
   add(edit, tr("Paste Motion to Si&milar Parts"), "pasteToSimilar", [this] { pasteTo(false); });
+  QAction* secondary = add(edit, tr("Paste Secondary-Motion Settings Too"), "pasteWithSecondary", [] {});
+  secondary->setCheckable(true);
+  connect(secondary, &QAction::toggled, this, [this](bool on) { withSecondary_ = on; });
 
   QMenu* select = bar->addMenu(tr("&Select"));
   add(
@@ -76,6 +80,8 @@ void GroupTools::buildMenus(QMenuBar* bar, QMenu* edit) {
   orientation->addSeparator();
   add(orientation, tr("Mirror &Sagittal (left ↔ right)"), "mirrorSagittal",
       [this] { orient(anim::OrientationMode::Mirror, anim::Vec3::UnitX()); });
+  add(orientation, tr("Mirror Across the &View (left ↔ right as seen)"), "mirrorView",
+      [this] { orient(anim::OrientationMode::Mirror, viewport_->viewRight(), viewport_->focalPoint()); });
   add(orientation, tr("Mirror &Front (front ↔ back)"), "mirrorFront",
       [this] { orient(anim::OrientationMode::Mirror, anim::Vec3::UnitZ()); });
   QMenu* timing = animate->addMenu(tr("&Timing"));
@@ -131,10 +137,24 @@ void GroupTools::pasteMotion() {
   for (const int i : s.parts) {
     if (parts[i].name != copied_->name) changes.emplace_back(i, anim::pasteMotion(*copied_, parts[i]));
   }
-  push(changes,
-       tr("Paste motion of %1 to %2 parts").arg(QString::fromStdString(copied_->name)).arg(changes.size()));
-  emit statusMessage(
-      tr("Motion of %1 pasted to %2 parts").arg(QString::fromStdString(copied_->name)).arg(changes.size()));
+  pasteAll(*copied_, changes);
+}
+
+void GroupTools::pasteAll(const anim::Part& reference, const anim::MotionChanges& changes) {
+  const QString text =
+      tr("Paste motion of %1 to %2 parts").arg(QString::fromStdString(reference.name)).arg(changes.size());
+  if (changes.empty()) return;
+  const int creature = document_->selection().creature;
+  document_->undoStack()->beginMacro(text);
+  push(changes, text);
+  if (withSecondary_) {  // report §3.4.1: optionally the secondary-motion settings too
+    for (const auto& change : changes) {
+      document_->undoStack()->push(
+          new SetSecondaryCommand(document_, creature, change.first, reference.secondary));
+    }
+  }
+  document_->undoStack()->endMacro();
+  emit statusMessage(text + (withSecondary_ ? tr(", with its secondary-motion settings") : QString()));
 }
 
 void GroupTools::pasteTo(bool siblings) {
@@ -153,10 +173,7 @@ void GroupTools::pasteTo(bool siblings) {
   for (const int i : siblings ? anim::siblingsOf(c, s.active) : anim::similarTo(c, s.active)) {
     changes.emplace_back(i, anim::pasteMotion(reference, c.parts[i]));
   }
-  const QString text =
-      tr("Paste motion of %1 to %2 parts").arg(QString::fromStdString(reference.name)).arg(changes.size());
-  push(changes, text);
-  emit statusMessage(text);
+  pasteAll(reference, changes);
 }
 
 void GroupTools::selectSiblings() {
@@ -187,7 +204,8 @@ void GroupTools::selectAll() {
   document_->setSelection(std::move(s));
 }
 
-void GroupTools::orient(anim::OrientationMode mode, const anim::Vec3& mirrorNormal) {
+void GroupTools::orient(anim::OrientationMode mode, const anim::Vec3& mirrorNormal,
+                        const std::optional<anim::Vec3>& mirrorPoint) {
   const auto units = animatedUnits();
   if (units.empty()) return;
   const Selection& s = document_->selection();
@@ -197,7 +215,7 @@ void GroupTools::orient(anim::OrientationMode mode, const anim::Vec3& mirrorNorm
   tool.reference = s.active;
   tool.seed = ++seed_;
   tool.normal = mirrorNormal;
-  tool.point = c.placement.translation;
+  tool.point = mirrorPoint.value_or(c.placement.translation);
   try {
     if (mode == anim::OrientationMode::Global && (s.active < 0 || !c.parts[s.active].motion))
       throw anim::Error("global orientation aligns to the active part: make an animated part active");

@@ -35,7 +35,9 @@ class GroupTools : public QObject {
   void selectSimilar();
   void selectAll();
   /// Orientation tools but Target; `mirrorNormal` (world) for Mirror.
-  void orient(anim::OrientationMode mode, const anim::Vec3& mirrorNormal = anim::Vec3::UnitX());
+  /// Mirror planes pass through the creature's origin unless `mirrorPoint` is given.
+  void orient(anim::OrientationMode mode, const anim::Vec3& mirrorNormal = anim::Vec3::UnitX(),
+              const std::optional<anim::Vec3>& mirrorPoint = std::nullopt);
   /// Shows the target handle near the selection and turns the selected motions toward it; drag
   /// the handle (green) to update them live.
   void orientTowardTarget();
@@ -50,6 +52,7 @@ class GroupTools : public QObject {
   std::vector<std::vector<int>> animatedUnits();
   void push(const anim::MotionChanges& changes, const QString& text, int dragSession = -1);
   void moveHandle(const anim::Vec3& position);
+  void pasteAll(const anim::Part& reference, const anim::MotionChanges& changes);
   void applyGradient(const anim::Stroke& worldStroke);
 
   Document* document_;
@@ -57,6 +60,7 @@ class GroupTools : public QObject {
   std::optional<anim::Part> copied_;  ///< the part whose motion was copied, as it was
   std::uint64_t seed_ = 0;            ///< random tools: a new seed each time (shown in the status bar)
   int dragSession_ = 0;
+  bool withSecondary_ = false;  ///< paste copies the secondary-motion settings too
 };
 
 }  // namespace polyp::app

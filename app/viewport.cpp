@@ -268,6 +268,16 @@ void Viewport::showPaintedShape() {
   update();
 }
 
+Vec3 Viewport::viewRight() const {
+  double up[3];
+  d_->renderer->GetActiveCamera()->GetViewUp(up);
+  return d_->viewDirection().cross(Vec3(up[0], up[1], up[2])).normalized();
+}
+
+Vec3 Viewport::focalPoint() const {
+  return d_->focalPoint();
+}
+
 Viewport::Tool Viewport::tool() const {
   return d_->tool;
 }

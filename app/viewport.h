@@ -46,6 +46,9 @@ class Viewport : public QOpenGLWidget {
   double brushWidth() const { return brushWidth_; }
   /// Where a world point appears, in widget coordinates.
   QPointF screenPosition(const anim::Vec3& world) const;
+  /// The camera's right direction and focal point (world).
+  anim::Vec3 viewRight() const;
+  anim::Vec3 focalPoint() const;
   /// Lassoes with a closed loop of widget points (as a mouse lasso does); `add` keeps the selection.
   void lasso(const std::vector<QPointF>& loop, bool add);
 

@@ -287,8 +287,8 @@ class GroupToolsTest : public QObject {
     app::Document* document = window.document();
     animateTentacles(window);
     action(window, "selectSiblings")->trigger();
-    for (const char* name : {"orientRandom", "orientGlobal", "mirrorSagittal", "mirrorFront", "orientLocal",
-                             "timingRandom", "timingSame", "timingAnchor"}) {
+    for (const char* name : {"orientRandom", "orientGlobal", "mirrorSagittal", "mirrorFront", "mirrorView",
+                             "orientLocal", "timingRandom", "timingSame", "timingAnchor"}) {
       document->setTime(0.37);
       const std::string before = saved(document);
       const int index = document->undoStack()->index();
@@ -310,6 +310,17 @@ class GroupToolsTest : public QObject {
     QVERIFY(saved(document) != before);
     document->undoStack()->undo();
     QCOMPARE(saved(document), before);
+    // Optionally with the secondary-motion settings, still one step.
+    document->undoStack()->push(new app::SetSecondaryCommand(
+        document, 0, c.findPart("tentacle_0"), {true, anim::SecondaryModel::MassSpring, 0.5, 2.0, 0.4, 1.6}));
+    action(window, "copyMotion")->trigger();
+    const std::string withOwn = saved(document);
+    action(window, "pasteWithSecondary")->setChecked(true);
+    document->setSelection({0, {1, 2}, 2, -1});
+    action(window, "pasteMotion")->trigger();
+    QCOMPARE(c.parts[2].secondary, c.parts[static_cast<std::size_t>(c.findPart("tentacle_0"))].secondary);
+    document->undoStack()->undo();
+    QCOMPARE(saved(document), withOwn);
   }
 };
 
