@@ -208,6 +208,22 @@ void MainWindow::buildActions() {
     }
   });
   merge->setObjectName("mergePart");
+  QAction* rigid = rigMenu->addAction(tr("Toggle Active Part &Rigid"), this, [this] {
+    const Selection& s = document_.selection();
+    if (s.active < 0) {
+      statusBar()->showMessage(tr("Select the part to make rigid (or flexible again)"));
+      return;
+    }
+    anim::Creature c = document_.scene().creatures[s.creature];
+    anim::Part& p = c.parts[s.active];
+    p.rigid = !p.rigid;
+    const QString text =
+        (p.rigid ? tr("Make %1 rigid") : tr("Make %1 flexible")).arg(QString::fromStdString(p.name));
+    document_.undoStack()->push(new SetCreatureCommand(&document_, s.creature, std::move(c), text));
+    statusBar()->showMessage(text);
+  });
+  rigid->setObjectName("toggleRigid");
+  rigid->setToolTip(tr("A rigid part (a shell, a horn) turns as one piece and never bends"));
 
   QMenu* view = menuBar()->addMenu(tr("&View"));
   QAction* frame = view->addAction(tr("&Frame All"), this, [this] { viewport_->frameAll(); });

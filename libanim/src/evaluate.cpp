@@ -28,7 +28,17 @@ RigidTransform rootFrame(const Creature& creature, std::size_t i, const std::vec
 
 /// Part-frame bending toward the motion's target at t, or the rest pose.
 void bendPart(const Part& part, double t, std::span<Vec3> positions, std::span<Quat> rotations) {
-  if (part.motion) {
+  if (part.motion && part.rigid) {
+    // One turn of the whole chain: the effector onto the root→target axis.
+    const Motion& m = *part.motion;
+    const Vec3 from = part.restJoints[static_cast<std::size_t>(m.effector)] - part.restJoints[0];
+    const Vec3 to = m.target(t) - part.restJoints[0];
+    const Quat q = from.norm() > 0.0 && to.norm() > 0.0 ? Quat::FromTwoVectors(from, to) : Quat::Identity();
+    for (std::size_t k = 0; k < part.restJoints.size(); ++k) {
+      positions[k] = part.restJoints[0] + q * (part.restJoints[k] - part.restJoints[0]);
+      rotations[k] = q;
+    }
+  } else if (part.motion) {
     const Motion& m = *part.motion;
     bendChain(part.restJoints, m.effector, m.target(t), positions, rotations);
   } else {
@@ -143,7 +153,8 @@ void posePart(const Context& x, double t, std::size_t i, CreaturePose& out) {
   out.partFrames[i] = root;
   bendPart(part, t, w.positions, w.rotations);
 
-  if (s.enabled && s.model == SecondaryModel::MassSpring && part.baked &&
+  const bool flexible = !part.rigid;
+  if (flexible && s.enabled && s.model == SecondaryModel::MassSpring && part.baked &&
       part.baked->joints == static_cast<int>(count)) {
     // A stateful model's loop, baked (secondary_model.h): read it, like any function of t.
     part.baked->sample(t, w.rotations);
@@ -152,7 +163,8 @@ void posePart(const Context& x, double t, std::size_t i, CreaturePose& out) {
     return;
   }
 
-  if (s.enabled && part.motion && s.ownGain > 0.0 && part.motion->effector + 1 < part.jointCount()) {
+  if (flexible && s.enabled && part.motion && s.ownGain > 0.0 &&
+      part.motion->effector + 1 < part.jointCount()) {
     // Joint k of a bend turns by (k+1)α about the bend axis: its angular velocity is the central
     // difference of (k+1)α·axis (first order in the axis' own turn, which is small over 2h).
     const BendAngle& a = x.bendsBefore[i];
@@ -164,8 +176,9 @@ void posePart(const Context& x, double t, std::size_t i, CreaturePose& out) {
                         kOwnStiffness * x.secondary.magnitude * s.ownGain, w.rotations, w.positions);
   }
 
-  const int ancestor =
-      s.enabled && s.inducedGain > 0.0 ? firstAnimatedAncestor(creature, static_cast<int>(i)) : -1;
+  const int ancestor = flexible && s.enabled && s.inducedGain > 0.0
+                           ? firstAnimatedAncestor(creature, static_cast<int>(i))
+                           : -1;
   if (ancestor >= 0) {
     // The ancestors' motion, felt through this part's root frame (report §3.3.2).
     const RigidTransform& a = x.before.partFrames[i];

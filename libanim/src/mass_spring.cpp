@@ -179,7 +179,7 @@ void refreshBakes(Scene& scene) {
   for (auto& creature : scene.creatures) {
     for (std::size_t i = 0; i < creature.parts.size(); ++i) {
       Part& part = creature.parts[i];
-      const bool stateful = scene.secondary.enabled && part.secondary.enabled &&
+      const bool stateful = scene.secondary.enabled && part.secondary.enabled && !part.rigid &&
                             part.secondary.model == SecondaryModel::MassSpring;
       const double loop = stateful ? bakeLoop(scene, creature, static_cast<int>(i)) : 0.0;
       part.baked = loop > 0.0

@@ -95,6 +95,7 @@ Json partJson(const anim::Creature& c, const anim::Part& p) {
   Json part = {{"name", p.name},
                {"parent", p.parent < 0 ? Json(nullptr) : Json(c.parts[p.parent].name)},
                {"kind", p.kind == anim::PartKind::Inner ? "inner" : "outer"},
+               {"rigid", p.rigid},
                {"rest_frame", transform(p.restFrame)},
                {"joints", joints},
                {"secondary", secondaryJson(p.secondary)}};
@@ -233,6 +234,7 @@ anim::Part readPart(const Node& n, const anim::Creature& c, long long version) {
   }
   const std::string& kind = n["kind"].string();
   if (kind != "outer" && kind != "inner") n["kind"].fail("expected \"outer\" or \"inner\"");
+  if (version >= 5) p.rigid = n["rigid"].boolean();
   p.kind = kind == "inner" ? anim::PartKind::Inner : anim::PartKind::Outer;
   p.restFrame = readTransform(n["rest_frame"]);
   const Node joints = n["joints"];

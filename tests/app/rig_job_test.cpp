@@ -148,6 +148,13 @@ class RigJobTest : public QObject {
     QCOMPARE(model::serializeProject(document->scene()), split);
     document->undoStack()->undo();
     QCOMPARE(model::serializeProject(document->scene()), before);
+    // Rigid and back, undoably.
+    document->setSelection({0, {part}, part, -1});
+    window.findChild<QAction*>("toggleRigid")->trigger();
+    QVERIFY(c().parts[part].rigid);
+    document->undoStack()->undo();
+    QVERIFY(!c().parts[part].rigid);
+    QCOMPARE(model::serializeProject(document->scene()), before);
     // The root cannot merge: a message, nothing changed.
     document->setSelection({0, {0}, 0, -1});
     window.findChild<QAction*>("mergePart")->trigger();

@@ -128,3 +128,36 @@ TEST(MakeMotion, RefusesAnEffectorOutsideTheChain) {
     EXPECT_STREQ(e.what(), "effector 21 is out of range: part 'tentacle_0' has joints 1..20 (0 is its root)");
   }
 }
+
+// A rigid part (rig corrections, issue 6): the whole chain turns about its root, the effector
+// lands on the root→target axis, nothing bends it — not its own lag, nor its parent's motion.
+TEST(Evaluate, ARigidPartTurnsAsOnePiece) {
+  polyp::anim::Scene scene;
+  scene.creatures.push_back(polyp::model::buildAnemone({.tentacles = 2}));
+  auto& c = scene.creatures[0];
+  polyp::anim::Stroke body;
+  for (int k = 0; k <= 30; ++k) body.samples.push_back({k * 0.02, Vec3(-20.0 + 1.3 * k, 52.0, 0.0)});
+  c.parts[0].motion = polyp::anim::makeMotion(c.parts[0], 15, body, {}, 0.0);
+  polyp::anim::Part& t = c.parts[1];
+  polyp::anim::Stroke sweep;
+  for (int k = 0; k <= 30; ++k) sweep.samples.push_back({k * 0.02, Vec3(0.6 * k, 20.0, 0.2 * k)});
+  t.motion = polyp::anim::makeMotion(t, 10, sweep, {}, 0.0);
+  t.rigid = true;
+  const auto offsets = c.jointOffsets();
+  for (const double time : {0.1, 0.37, 0.52}) {
+    const polyp::anim::ScenePose pose = polyp::anim::evaluate(scene, time);
+    const auto& p = pose.creatures[0];
+    const Vec3 root = p.positions[static_cast<std::size_t>(offsets[1])];
+    const Vec3 axis = (p.positions[static_cast<std::size_t>(offsets[1]) + 20] - root).normalized();
+    for (int k = 1; k < t.jointCount(); ++k) {
+      const Vec3 j = p.positions[static_cast<std::size_t>(offsets[1] + k)];
+      EXPECT_NEAR((j - root).norm(), t.restJoints[static_cast<std::size_t>(k)].norm(),
+                  1e-9);  // straight, rigid
+      EXPECT_NEAR((j - root).cross(axis).norm(), 0.0, 1e-9);
+    }
+    // The effector on the root→target axis, in the part's frame.
+    const Vec3 target = t.motion->target(time);
+    const Vec3 effector = p.partFrames[1].inverse() * p.positions[static_cast<std::size_t>(offsets[1] + 10)];
+    EXPECT_NEAR(effector.normalized().cross(target.normalized()).norm(), 0.0, 1e-9);
+  }
+}

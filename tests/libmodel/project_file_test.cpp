@@ -231,9 +231,12 @@ TEST(ProjectFile, PaintedStrokesRoundTripAndBadOnesAreRefused) {
   outline.origin = anim::Vec3(1, 2, 3);
   outline.right = anim::Vec3(0, 0, 1);
   scene.painting = {body, outline};
+  scene.creatures[0].parts[2].rigid = true;
   const std::string bytes = model::serializeProject(scene);
   const anim::Scene loaded = model::parseProject(bytes);
   EXPECT_EQ(loaded.painting, scene.painting);
+  EXPECT_TRUE(loaded.creatures[0].parts[2].rigid);
+  EXPECT_FALSE(loaded.creatures[0].parts[1].rigid);
   EXPECT_EQ(model::serializeProject(loaded), bytes);
   auto doc = nlohmann::json::parse(bytes);
   doc["scene"]["painting"][0]["width"] = -3;

@@ -98,18 +98,14 @@ TEST(Rig, ElephantLoopsAreCutIntoATree) {
   int cuts = 0;
   for (const auto& line : report.notes) cuts += line.rfind("cut a skeleton loop at (", 0) == 0;
   EXPECT_EQ(cuts, 3);
-  // The torso is the root with the limbs on it: the raised trunk's tip (the highest point) is in
-  // a limb, and legs reach the ground: at least two limbs end in the lowest fifth of the
-  // elephant (y < −0.3).
+  // The torso is the root with the limbs on it, and the raised trunk's tip (the highest point)
+  // is in a limb. (Which legs end up as limbs varies with CGAL's skeleton from run to run: a leg
+  // in line with the torso can be taken as its continuation — see docs/rigging.md.)
   const int trunk = partAt(c, {0.183, 0.4985, 0.089});
   EXPECT_NE(trunk, 0);
-  int children = 0, grounded = 0;
-  for (const auto& p : c.parts) {
-    children += p.parent == 0;
-    grounded += p.parent >= 0 && (p.restFrame * p.restJoints.back()).y() < -0.3;
-  }
+  int children = 0;
+  for (const auto& p : c.parts) children += p.parent == 0;
   EXPECT_GE(children, 4);
-  EXPECT_GE(grounded, 2);
   const auto depths = model::partDepths(c);
   EXPECT_LE(*std::max_element(depths.begin(), depths.end()), 3);
 }

@@ -62,6 +62,9 @@ struct Part {
   std::vector<Vec3> restJoints;  ///< part frame, root first, restJoints[0] = 0
   Attachment attachment;         ///< ignored for the root
   PartKind kind = PartKind::Outer;
+  /// A rigid part (a shell, a horn) never bends: its motion turns the whole chain about its root,
+  /// and no secondary motion deforms it (issue 6, rig corrections).
+  bool rigid = false;
   std::optional<Motion> motion;
   SecondarySettings secondary;
   /// Derived: the loop a stateful model baked (refreshBakes); never saved, rebuilt on load.
