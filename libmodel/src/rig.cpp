@@ -292,7 +292,8 @@ std::vector<Vec3> resample(const std::vector<Vec3>& p, double from, int bones) {
   return out;
 }
 
-/// A frame with its origin at `root` and +y toward `tip`.
+}  // namespace
+
 anim::RigidTransform frameAlong(const Vec3& root, const Vec3& tip) {
   const Vec3 y = (tip - root).normalized();
   Vec3 helper = std::abs(y.x()) < 0.9 ? Vec3::UnitX() : Vec3::UnitZ();
@@ -304,8 +305,6 @@ anim::RigidTransform frameAlong(const Vec3& root, const Vec3& tip) {
   m.col(2) = z;
   return {anim::Quat(m).normalized(), root};
 }
-
-}  // namespace
 
 std::vector<int> partDepths(const anim::Creature& creature) {
   std::vector<int> depth(creature.parts.size(), 0);

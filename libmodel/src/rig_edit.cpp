@@ -3,6 +3,7 @@
 #include <algorithm>
 
 #include "polyp/anim/message.h"
+#include "polyp/model/rig.h"
 
 namespace polyp::model {
 
@@ -11,18 +12,6 @@ using anim::message;
 using anim::Vec3;
 
 namespace {
-
-/// A frame with its origin at `root` and +y toward `tip` (as the rig makes them).
-anim::RigidTransform frameAlong(const Vec3& root, const Vec3& tip) {
-  const Vec3 y = (tip - root).normalized();
-  const Vec3 helper = std::abs(y.x()) < 0.9 ? Vec3::UnitX() : Vec3::UnitZ();
-  const Vec3 z = helper.cross(y).normalized();
-  Eigen::Matrix3d m;
-  m.col(0) = y.cross(z);
-  m.col(1) = y;
-  m.col(2) = z;
-  return {anim::Quat(m).normalized(), root};
-}
 
 std::vector<Vec3> worldJoints(const anim::Part& p) {
   std::vector<Vec3> out;

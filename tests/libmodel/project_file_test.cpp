@@ -15,6 +15,23 @@ using namespace polyp;
 
 namespace {
 
+/// The scene poses at t = 0.5 s, secondary motion included, as it did when its fixture was saved
+/// (tests/fixtures/<name>.pose_t0.5.json), every joint within 1e-9.
+void expectPoseAsSaved(const anim::Scene& scene, const std::string& name) {
+  const auto expected = nlohmann::json::parse(
+      model::readFile(std::string(POLYP_TEST_DATA) + "/../tests/fixtures/" + name + ".pose_t0.5.json"));
+  const anim::ScenePose pose = anim::evaluate(scene, 0.5);
+  std::size_t j = 0;
+  for (const auto& part : expected["parts"]) {
+    for (const auto& p : part["joints"]) {
+      EXPECT_LT((pose.creatures[0].positions[j] - anim::Vec3(p[0], p[1], p[2])).norm(), 1e-9)
+          << name << " " << j;
+      ++j;
+    }
+  }
+  EXPECT_EQ(j, pose.creatures[0].positions.size()) << name;
+}
+
 anim::Scene animatedScene() {
   anim::Scene scene;
   scene.creatures.push_back(model::buildAnemone({.tentacles = 4}));
@@ -162,18 +179,8 @@ TEST(ProjectFile, Version2FixtureKeepsItsSecondarySettings) {
   ASSERT_TRUE(parts[2].motion.has_value());
   EXPECT_EQ(parts[2].motion->processing,
             anim::StrokeProcessing{});  // version 2 predates clean path, cycles, speed
-  const auto expected = nlohmann::json::parse(
-      model::readFile(std::string(POLYP_TEST_DATA) + "/../tests/fixtures/v2_anemone.pose_t0.5.json"));
   // The motion it played when it was saved, secondary motion included.
-  const anim::ScenePose pose = anim::evaluate(scene, 0.5);
-  std::size_t j = 0;
-  for (const auto& part : expected["parts"]) {
-    for (const auto& p : part["joints"]) {
-      EXPECT_LT((pose.creatures[0].positions[j] - anim::Vec3(p[0], p[1], p[2])).norm(), 1e-9) << j;
-      ++j;
-    }
-  }
-  EXPECT_EQ(j, pose.creatures[0].positions.size());
+  expectPoseAsSaved(scene, "v2_anemone");
 }
 
 // Version 3 (stroke processing, edits, sync, orientation, mirror, scene loop; no groups).
@@ -186,17 +193,7 @@ TEST(ProjectFile, Version3FixtureLoadsWithoutGroupsAndPosesAsItDid) {
   ASSERT_TRUE(c.parts.at(2).motion.has_value());
   EXPECT_TRUE(c.parts[2].motion->mirror.has_value());
   EXPECT_TRUE(c.parts[0].motion->processing.cleanPath);
-  const auto expected = nlohmann::json::parse(
-      model::readFile(std::string(POLYP_TEST_DATA) + "/../tests/fixtures/v3_anemone.pose_t0.5.json"));
-  const anim::ScenePose pose = anim::evaluate(scene, 0.5);
-  std::size_t j = 0;
-  for (const auto& part : expected["parts"]) {
-    for (const auto& p : part["joints"]) {
-      EXPECT_LT((pose.creatures[0].positions[j] - anim::Vec3(p[0], p[1], p[2])).norm(), 1e-9) << j;
-      ++j;
-    }
-  }
-  EXPECT_EQ(j, pose.creatures[0].positions.size());
+  expectPoseAsSaved(scene, "v3_anemone");
 }
 
 TEST(ProjectFile, Version4FixtureKeepsItsGroupsAndPoses) {
@@ -207,17 +204,7 @@ TEST(ProjectFile, Version4FixtureKeepsItsGroupsAndPoses) {
   EXPECT_EQ(c.groups[2].name, "flowers");
   EXPECT_EQ(c.groups[2].groups, (std::vector<int>{0, 1}));
   EXPECT_TRUE(scene.painting.empty());  // version 4 predates painting
-  const auto expected = nlohmann::json::parse(
-      model::readFile(std::string(POLYP_TEST_DATA) + "/../tests/fixtures/v4_coral.pose_t0.5.json"));
-  const anim::ScenePose pose = anim::evaluate(scene, 0.5);
-  std::size_t j = 0;
-  for (const auto& part : expected["parts"]) {
-    for (const auto& p : part["joints"]) {
-      EXPECT_LT((pose.creatures[0].positions[j] - anim::Vec3(p[0], p[1], p[2])).norm(), 1e-9) << j;
-      ++j;
-    }
-  }
-  EXPECT_EQ(j, pose.creatures[0].positions.size());
+  expectPoseAsSaved(scene, "v4_coral");
 }
 
 TEST(ProjectFile, PaintedStrokesRoundTripAndBadOnesAreRefused) {

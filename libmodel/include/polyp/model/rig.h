@@ -39,6 +39,9 @@ anim::Creature rigMesh(const TriangleMesh& mesh, const std::string& name = "crea
                        const RigOptions& options = {}, RigReport* report = nullptr,
                        const Progress& progress = {});
 
+/// A part frame with its origin at `root` and +y toward `tip` (x, z: any right-handed pair).
+anim::RigidTransform frameAlong(const anim::Vec3& root, const anim::Vec3& tip);
+
 /// Depth of each part in the hierarchy (root 0).
 std::vector<int> partDepths(const anim::Creature& creature);
 
