@@ -17,6 +17,7 @@ add_library(polyp_app_lib STATIC
   secondary_panel.cpp
   selection.cpp
   viewport.cpp
+  viewport_input.cpp
 )
 target_include_directories(polyp_app_lib PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(polyp_app_lib PUBLIC polyp::model Qt6::Widgets Qt6::OpenGLWidgets ${VTK_LIBRARIES})

@@ -86,6 +86,11 @@ class Viewport : public QOpenGLWidget {
   Pick pickAt(const QPointF& position);
   void finishLasso(bool add);
   void clickPart(const Pick& pick, Qt::KeyboardModifiers modifiers);
+  // A left press starts one of these drags (viewport_input.cpp).
+  void beginGradient();
+  void beginPaint(const QPointF& position);
+  void beginLasso(const QPointF& position);
+  void beginDrawing(const Pick& on, bool shift, bool ctrl);
   void updatePose();
   struct Impl;
   std::unique_ptr<Impl> d_;
