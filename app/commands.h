@@ -112,19 +112,26 @@ class SetGroupsCommand : public QUndoCommand {
 
 namespace polyp::app {
 
-/// Adds or removes painted strokes (Model mode): the painted shape is rebuilt from them.
+/// Adds or removes painted strokes (Model mode), with the shape they make, built once by the
+/// caller (so a stroke that cannot make a shape is refused before any command exists).
 class SetPaintingCommand : public QUndoCommand {
  public:
-  SetPaintingCommand(Document* document, std::vector<anim::PaintStroke> strokes, const QString& text)
-      : document_(document), before_(document->scene().painting), after_(std::move(strokes)) {
+  SetPaintingCommand(Document* document, std::vector<anim::PaintStroke> strokes, model::TriangleMesh shape,
+                     const QString& text)
+      : document_(document),
+        before_(document->scene().painting),
+        after_(std::move(strokes)),
+        beforeShape_(document->paintedMesh()),
+        afterShape_(std::move(shape)) {
     setText(text);
   }
-  void redo() override { document_->setPainting(after_); }
-  void undo() override { document_->setPainting(before_); }
+  void redo() override { document_->setPainting(after_, afterShape_); }
+  void undo() override { document_->setPainting(before_, beforeShape_); }
 
  private:
   Document* document_;
   std::vector<anim::PaintStroke> before_, after_;
+  model::TriangleMesh beforeShape_, afterShape_;
 };
 
 }  // namespace polyp::app

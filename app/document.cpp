@@ -80,10 +80,9 @@ void Document::setCreature(int creature, anim::Creature value) {
   emit handleChanged();
 }
 
-void Document::setPainting(std::vector<anim::PaintStroke> strokes) {
-  model::TriangleMesh mesh = model::paintedShape(strokes);  // throws before anything changes
+void Document::setPainting(std::vector<anim::PaintStroke> strokes, model::TriangleMesh shape) {
   scene_.painting = std::move(strokes);
-  paintedMesh_ = std::move(mesh);
+  paintedMesh_ = std::move(shape);
   emit paintingChanged();
 }
 

@@ -59,9 +59,8 @@ class Document : public QObject {
   void setGroups(int creature, std::vector<anim::Group> groups);
   /// Only for commands: replaces a creature (a rig correction); the selection is cleared.
   void setCreature(int creature, anim::Creature value);
-  /// Only for commands: the painted strokes; the painted shape is rebuilt from them. Throws
-  /// Error (nothing changed) when they do not make a shape.
-  void setPainting(std::vector<anim::PaintStroke> strokes);
+  /// Only for commands: the painted strokes and the shape they make (model::paintedShape).
+  void setPainting(std::vector<anim::PaintStroke> strokes, model::TriangleMesh shape);
   /// The shape the painted strokes make (empty when there is none).
   const model::TriangleMesh& paintedMesh() const { return paintedMesh_; }
 

@@ -279,13 +279,15 @@ void MainWindow::buildModelBar() {
   connect(viewport_, &Viewport::painted, this, [this](const anim::PaintStroke& stroke) {
     std::vector<anim::PaintStroke> next = document_.scene().painting;
     next.push_back(stroke);
+    model::TriangleMesh shape;
     try {
-      (void)model::paintedShape(next);  // a stroke that cannot make a shape changes nothing
+      shape = model::paintedShape(next);  // a stroke that cannot make a shape changes nothing
     } catch (const anim::Error& e) {
       statusBar()->showMessage(tr("Stroke not used: %1").arg(QString::fromStdString(e.what())));
       return;
     }
-    document_.undoStack()->push(new SetPaintingCommand(&document_, std::move(next), tr("Paint stroke")));
+    document_.undoStack()->push(
+        new SetPaintingCommand(&document_, std::move(next), std::move(shape), tr("Paint stroke")));
     statusBar()->showMessage(
         tr("%1 strokes painted: paint more, or Rig (Ctrl+R)").arg(document_.scene().painting.size()));
   });
