@@ -1,19 +1,17 @@
 // CGAL translation unit: polygon-soup and mesh repair (its headers compile slowly: keep them here).
 #include "polyp/model/mesh_repair.h"
 
-#include <CGAL/Exact_predicates_inexact_constructions_kernel.h>
 #include <CGAL/Polygon_mesh_processing/border.h>
 #include <CGAL/Polygon_mesh_processing/connected_components.h>
 #include <CGAL/Polygon_mesh_processing/manifoldness.h>
 #include <CGAL/Polygon_mesh_processing/measure.h>
 #include <CGAL/Polygon_mesh_processing/orient_polygon_soup.h>
 #include <CGAL/Polygon_mesh_processing/orientation.h>
-#include <CGAL/Polygon_mesh_processing/polygon_soup_to_polygon_mesh.h>
 #include <CGAL/Polygon_mesh_processing/repair_polygon_soup.h>
 #include <CGAL/Polygon_mesh_processing/triangulate_hole.h>
-#include <CGAL/Surface_mesh.h>
 #include <map>
 
+#include "cgal_mesh.h"
 #include "polyp/anim/message.h"
 
 namespace polyp::model {
@@ -23,9 +21,8 @@ using anim::message;
 using anim::Vec3;
 
 namespace {
-using Kernel = CGAL::Exact_predicates_inexact_constructions_kernel;
-using Point = Kernel::Point_3;
-using Mesh = CGAL::Surface_mesh<Point>;
+using cgal::Mesh;
+using cgal::Point;
 namespace PMP = CGAL::Polygon_mesh_processing;
 
 void note(RepairReport* report, std::string line) {
@@ -179,20 +176,7 @@ TriangleMesh repairMesh(PolygonSoup soup, RepairReport* report, const RepairOpti
     throw Error("the surface encloses almost no volume (a flat or folded sheet): not a solid shape");
   }
 
-  TriangleMesh out;
-  out.vertices.reserve(mesh.number_of_vertices());
-  for (const auto v : mesh.vertices()) {
-    const Point& p = mesh.point(v);
-    out.vertices.emplace_back(p.x(), p.y(), p.z());
-  }
-  for (const auto f : mesh.faces()) {
-    std::array<int, 3> t{};
-    int k = 0;
-    for (const auto v : CGAL::vertices_around_face(mesh.halfedge(f), mesh))
-      t[static_cast<std::size_t>(k++)] = static_cast<int>(v.idx());
-    out.triangles.push_back(t);
-  }
-  return out;
+  return cgal::fromCgal(mesh);
 }
 
 }  // namespace polyp::model

@@ -4,17 +4,15 @@
 #include <CGAL/AABB_face_graph_triangle_primitive.h>
 #include <CGAL/AABB_traits.h>
 #include <CGAL/AABB_tree.h>
-#include <CGAL/Exact_predicates_inexact_constructions_kernel.h>
 #include <CGAL/Mean_curvature_flow_skeletonization.h>
 #include <CGAL/Orthogonal_k_neighbor_search.h>
 #include <CGAL/Polygon_mesh_processing/measure.h>
-#include <CGAL/Polygon_mesh_processing/polygon_soup_to_polygon_mesh.h>
 #include <CGAL/Search_traits_3.h>
 #include <CGAL/Side_of_triangle_mesh.h>
-#include <CGAL/Surface_mesh.h>
 #include <CGAL/Surface_mesh_simplification/Policies/Edge_collapse/Count_stop_predicate.h>
 #include <CGAL/Surface_mesh_simplification/edge_collapse.h>
 
+#include "cgal_mesh.h"
 #include "polyp/anim/message.h"
 
 namespace polyp::model {
@@ -24,26 +22,14 @@ using anim::message;
 using anim::Vec3;
 
 namespace {
-using Kernel = CGAL::Exact_predicates_inexact_constructions_kernel;
-using Point = Kernel::Point_3;
-using Mesh = CGAL::Surface_mesh<Point>;
+using cgal::Kernel;
+using cgal::Mesh;
+using cgal::Point;
+using cgal::toCgal;
 using Skeletonization = CGAL::Mean_curvature_flow_skeletonization<Mesh>;
 namespace PMP = CGAL::Polygon_mesh_processing;
 constexpr double kMedialAttraction = 2.0;  // ω_P of the mean curvature flow
 constexpr double kQuality = 0.3;           // ω_H
-
-Mesh toCgal(const TriangleMesh& mesh) {
-  std::vector<Point> points;
-  for (const auto& p : mesh.vertices) points.emplace_back(p.x(), p.y(), p.z());
-  std::vector<std::vector<std::size_t>> polygons;
-  for (const auto& t : mesh.triangles) {
-    polygons.push_back(
-        {static_cast<std::size_t>(t[0]), static_cast<std::size_t>(t[1]), static_cast<std::size_t>(t[2])});
-  }
-  Mesh out;
-  PMP::polygon_soup_to_polygon_mesh(points, polygons, out);
-  return out;
-}
 
 Vec3 toVec(const Point& p) {
   return {p.x(), p.y(), p.z()};
