@@ -228,15 +228,25 @@ void applyChanges(anim::Scene& scene, const anim::MotionChanges& changes, const 
   model::saveProject(scene, out);
 }
 
+/// What orient and timing start from: the project (with a creature), the mode, the output.
+struct ToolRun {
+  anim::Scene scene;
+  std::string mode, out;
+};
+
+ToolRun startTool(const Args& args) {
+  if (args.positional().size() != 1) throw Error("expected one project file");
+  ToolRun run{{}, args.required("mode"), args.required("o")};
+  run.scene = model::loadProject(args.positional()[0]);
+  if (run.scene.creatures.empty()) throw Error("the project has no creature");
+  return run;
+}
+
 }  // namespace
 
 int orient(const Args& args) {
   args.allow({"parts", "group", "mode", "seed", "target", "reference", "normal", "point", "o"});
-  if (args.positional().size() != 1) throw Error("expected one project file");
-  const std::string mode = args.required("mode");
-  const std::string out = args.required("o");
-  anim::Scene scene = model::loadProject(args.positional()[0]);
-  if (scene.creatures.empty()) throw Error("the project has no creature");
+  auto [scene, mode, out] = startTool(args);
   const anim::Creature& creature = scene.creatures[0];
   anim::OrientationTool tool;
   tool.reference = referencePart(args, creature);
@@ -265,11 +275,7 @@ int orient(const Args& args) {
 
 int timing(const Args& args) {
   args.allow({"parts", "group", "mode", "seed", "stroke", "reference", "at", "o"});
-  if (args.positional().size() != 1) throw Error("expected one project file");
-  const std::string mode = args.required("mode");
-  const std::string out = args.required("o");
-  anim::Scene scene = model::loadProject(args.positional()[0]);
-  if (scene.creatures.empty()) throw Error("the project has no creature");
+  auto [scene, mode, out] = startTool(args);
   const anim::Creature& creature = scene.creatures[0];
   anim::TimingTool tool;
   tool.reference = referencePart(args, creature);
