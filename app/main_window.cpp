@@ -208,6 +208,23 @@ void MainWindow::buildActions() {
     }
   });
   merge->setObjectName("mergePart");
+  QAction* reroot = rigMenu->addAction(tr("Make Active Part the R&oot"), this, [this] {
+    const Selection& s = document_.selection();
+    if (s.active < 0) {
+      statusBar()->showMessage(tr("Select the part to make the root"));
+      return;
+    }
+    try {
+      const auto& c = document_.scene().creatures[s.creature];
+      document_.undoStack()->push(
+          new SetCreatureCommand(&document_, s.creature, model::rerootAt(c, s.active),
+                                 tr("Make %1 the root").arg(QString::fromStdString(c.parts[s.active].name))));
+    } catch (const anim::Error& e) {
+      statusBar()->showMessage(tr("Root unchanged: %1").arg(QString::fromStdString(e.what())));
+    }
+  });
+  reroot->setObjectName("rerootPart");
+  reroot->setToolTip(tr("The hierarchy hangs from this part; parts on the way to the old root turn around"));
   QAction* rigid = rigMenu->addAction(tr("Toggle Active Part &Rigid"), this, [this] {
     const Selection& s = document_.selection();
     if (s.active < 0) {
@@ -265,6 +282,17 @@ void MainWindow::buildModelBar() {
   width->setToolTip(tr("Brush width: the diameter of the part a stroke paints"));
   connect(width, &QDoubleSpinBox::valueChanged, this, [this](double w) { viewport_->setBrushWidth(w); });
   bar->addWidget(width);
+  QAction* outline = bar->addAction(tr("Outline"));
+  outline->setObjectName("paintOutline");
+  outline->setCheckable(true);
+  outline->setShortcut(Qt::Key_O);
+  outline->setToolTip(
+      tr("Paint outlines (O): each drag draws a closed loop and the region inside it becomes a round "
+         "part, thickest where the region is widest"));
+  connect(outline, &QAction::toggled, this, [this](bool on) {
+    viewport_->setPaintOutline(on);
+    viewport_->setTool(Viewport::Tool::Paint);
+  });
   QAction* rig = bar->addAction(tr("Rig"), this, [this] {
     if (document_.scene().painting.empty()) {
       statusBar()->showMessage(tr("Paint a shape first (B), or import a mesh (Ctrl+I)"));
@@ -287,7 +315,8 @@ void MainWindow::buildModelBar() {
       return;
     }
     document_.undoStack()->push(
-        new SetPaintingCommand(&document_, std::move(next), std::move(shape), tr("Paint stroke")));
+        new SetPaintingCommand(&document_, std::move(next), std::move(shape),
+                               stroke.outline ? tr("Paint outline") : tr("Paint stroke")));
     statusBar()->showMessage(
         tr("%1 strokes painted: paint more, or Rig (Ctrl+R)").arg(document_.scene().painting.size()));
   });

@@ -44,6 +44,9 @@ class Viewport : public QOpenGLWidget {
   void setTool(Tool tool);
   void setBrushWidth(double width) { brushWidth_ = width; }
   double brushWidth() const { return brushWidth_; }
+  /// Paint closed outlines (the region inside each loop) instead of brush strokes.
+  void setPaintOutline(bool outline) { paintOutline_ = outline; }
+  bool paintOutline() const { return paintOutline_; }
   /// Where a world point appears, in widget coordinates.
   QPointF screenPosition(const anim::Vec3& world) const;
   /// The camera's right direction and focal point (world).
@@ -96,6 +99,7 @@ class Viewport : public QOpenGLWidget {
   std::unique_ptr<Impl> d_;
   Document* document_;
   double brushWidth_ = 12.0;
+  bool paintOutline_ = false;
 };
 
 }  // namespace polyp::app

@@ -91,6 +91,7 @@ void Viewport::beginPaint(const QPointF& position) {
   const Vec3 right = forward.cross(Vec3(up[0], up[1], up[2])).normalized();
   d_->paint = {};
   d_->paint.width = brushWidth_;
+  d_->paint.outline = paintOutline_;
   d_->paint.origin = origin;
   d_->paint.right = right;
   d_->paint.up = right.cross(forward).normalized();

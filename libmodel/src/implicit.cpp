@@ -103,7 +103,8 @@ TriangleMesh convolutionSurface(const std::vector<SkeletonCurve>& curves, const 
   const ConvolutionField field(curves);
   auto [lo, hi] = field.support();
   const Vec3 extent = hi - lo;
-  double step = field.smallestRadius() / options.voxelsPerRadius;
+  double step =
+      std::min(field.smallestRadius() / options.voxelsPerRadius, extent.maxCoeff() / options.minVoxelsAcross);
   const double volume = extent.prod();
   step = std::max(step, std::cbrt(volume / options.maxVoxels));
   lo -= Vec3::Constant(2.0 * step);

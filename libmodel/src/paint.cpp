@@ -1,6 +1,8 @@
 #include "polyp/model/paint.h"
 
 #include <cmath>
+#include <tuple>
+#include <utility>
 
 #include "polyp/anim/message.h"
 
@@ -41,9 +43,19 @@ std::vector<SkeletonCurve> strokeSkeleton(const PaintStroke& stroke) {
   std::vector<SkeletonCurve> out;
   if (stroke.outline) {
     if (stroke.points.size() < 3) throw Error("an outline needs at least 3 points");
-    for (const auto& e : outlineSkeleton(stroke.points)) {
-      out.push_back({{lift(stroke, e.a), e.ra}, {lift(stroke, e.b), e.rb}});
+    const auto edges = outlineSkeleton(stroke.points);
+    double length = 0.0, deepest = 0.0;
+    Eigen::Vector2d centre = Eigen::Vector2d::Zero();
+    for (const auto& e : edges) {
+      length += (e.b - e.a).norm();
+      for (const auto& [p, r] : {std::pair{e.a, e.ra}, std::pair{e.b, e.rb}}) {
+        if (r > deepest) std::tie(deepest, centre) = std::pair{r, p};
+      }
     }
+    // A round blob (a drawn circle: its bisectors meet in a knot of tiny edges) is a ball at its
+    // deepest point; a longer region, a tube along its skeleton.
+    if (length < deepest) return {{{lift(stroke, centre), deepest}}};
+    for (const auto& e : edges) out.push_back({{lift(stroke, e.a), e.ra}, {lift(stroke, e.b), e.rb}});
     return out;
   }
   // The path, resampled every quarter width, lightly smoothed (the hand shakes).

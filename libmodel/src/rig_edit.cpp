@@ -155,3 +155,149 @@ anim::Creature mergeIntoParent(const anim::Creature& creature, int child) {
 }
 
 }  // namespace polyp::model
+
+namespace polyp::model {
+
+namespace {
+
+/// One part of the re-rooted creature: a run of an old part's joints (in either direction).
+struct Segment {
+  int from = 0;             ///< old part index
+  std::vector<int> joints;  ///< old joint numbers, in the new chain's order
+  int parent = -1;          ///< segment index, -1 for the root
+  int parentJoint = 0;      ///< joint number in the parent segment
+  bool whole = false;       ///< the old part unchanged (frame and joints kept)
+  std::string name;
+};
+
+/// A name not used by any part of `c` nor in `taken`.
+std::string freshName(const anim::Creature& c, const std::vector<Segment>& taken, std::string name) {
+  const auto used = [&](const std::string& n) {
+    return c.findPart(n) >= 0 ||
+           std::any_of(taken.begin(), taken.end(), [&](const Segment& s) { return s.name == n; });
+  };
+  if (!used(name)) return name;
+  for (int i = 2;; ++i) {
+    std::string candidate = name;
+    candidate.append("_").append(std::to_string(i));
+    if (!used(candidate)) return candidate;
+  }
+}
+
+}  // namespace
+
+anim::Creature rerootAt(const anim::Creature& creature, int part) {
+  const int P = static_cast<int>(creature.parts.size());
+  if (part < 0 || part >= P) throw Error(message("no part ", part, " to make the root"));
+  if (part == 0) throw Error(message(creature.parts[0].name, " is already the root"));
+  const auto at = [](auto& v, int i) -> auto& {
+    return v[static_cast<std::size_t>(i)];
+  };
+  // The way up from the new root: enter[i] = the joint of part i where the way comes in, and
+  // next[i] = the part it comes from; -1 off the way.
+  std::vector<int> enter(static_cast<std::size_t>(P), -1), from(static_cast<std::size_t>(P), -1);
+  for (int i = part; at(creature.parts, i).parent >= 0; i = at(creature.parts, i).parent) {
+    const anim::Part& p = at(creature.parts, i);
+    at(enter, p.parent) = p.attachment.parentJoint;
+    at(from, p.parent) = i;
+  }
+  // Segments: a part off the way (and the new root) stays whole; one on the way entered at joint
+  // a becomes a..last (forward, the name kept) and a..0 (backward).
+  std::vector<Segment> segments;
+  std::vector<int> forward(static_cast<std::size_t>(P), -1), backward(static_cast<std::size_t>(P), -1);
+  for (int i = 0; i < P; ++i) {
+    const anim::Part& p = at(creature.parts, i);
+    const int last = p.jointCount() - 1, a = std::max(at(enter, i), 0);
+    if (a < last) {
+      at(forward, i) = static_cast<int>(segments.size());
+      Segment s{.from = i, .joints = {}, .whole = a == 0, .name = p.name};
+      for (int k = a; k <= last; ++k) s.joints.push_back(k);
+      segments.push_back(std::move(s));
+    }
+    if (a > 0) {
+      at(backward, i) = static_cast<int>(segments.size());
+      Segment s{.from = i, .joints = {}, .name = {}};
+      for (int k = a; k >= 0; --k) s.joints.push_back(k);
+      s.name = a < last ? freshName(creature, segments, p.name + "_base") : p.name;
+      segments.push_back(std::move(s));
+    }
+  }
+  // Where an old joint's position went, and where its bone (k → k+1, or the tip) went: run
+  // backward, the bone starts at the joint that was k + 1.
+  const auto position = [&](int i, int k) {
+    const int a = std::max(at(enter, i), 0);
+    if (k >= a && at(forward, i) >= 0) return std::pair{at(forward, i), k - a};
+    return std::pair{at(backward, i), a - k};
+  };
+  const auto bone = [&](int i, int k) {
+    const int a = std::max(at(enter, i), 0);
+    if (k < a) return std::pair{at(backward, i), a - k - 1};
+    return position(i, k);
+  };
+  for (auto& s : segments) {
+    const anim::Part& p = at(creature.parts, s.from);
+    if (s.from == part) continue;
+    // On the way: hang where the old child's root joint went; off it: stay on the same joint.
+    std::tie(s.parent, s.parentJoint) =
+        at(enter, s.from) >= 0 ? position(at(from, s.from), 0) : position(p.parent, p.attachment.parentJoint);
+  }
+  // Parents first: breadth-first from the new root.
+  std::vector<int> order{at(forward, part)}, index(segments.size(), -1);
+  at(index, order[0]) = 0;
+  for (std::size_t head = 0; head < order.size(); ++head) {
+    for (std::size_t s = 0; s < segments.size(); ++s) {
+      if (segments[s].parent == order[head]) {
+        index[s] = static_cast<int>(order.size());
+        order.push_back(static_cast<int>(s));
+      }
+    }
+  }
+  anim::Creature c = creature;
+  c.parts.clear();
+  for (const int si : order) {
+    const Segment& s = at(segments, si);
+    const anim::Part& old = at(creature.parts, s.from);
+    anim::Part p = old;
+    p.name = s.name;
+    p.parent = s.parent < 0 ? -1 : at(index, s.parent);
+    if (!s.whole) {
+      const std::vector<Vec3> world = worldJoints(old);
+      p.restFrame = frameAlong(at(world, s.joints.front()), at(world, s.joints.back()));
+      p.restJoints.clear();
+      for (const int k : s.joints) p.restJoints.push_back(p.restFrame.inverse() * at(world, k));
+      p.restJoints.front() = Vec3::Zero();
+      p.motion.reset();
+    }
+    c.parts.push_back(std::move(p));
+  }
+  // Attachments, in the new parents' rest joint frames.
+  for (std::size_t n = 1; n < c.parts.size(); ++n) {
+    const Segment& s = at(segments, order[n]);
+    anim::Part& p = c.parts[n];
+    p.attachment.parentJoint = s.parentJoint;
+    p.attachment.offset = offsetOf(c, p.parent, s.parentJoint, p.restFrame);
+  }
+  c.parts[0].attachment = {};
+  const std::vector<int> oldOffsets = creature.jointOffsets(), newOffsets = c.jointOffsets();
+  std::vector<int> map(static_cast<std::size_t>(creature.jointCount()));
+  for (int i = 0; i < P; ++i) {
+    for (int k = 0; k < at(creature.parts, i).jointCount(); ++k) {
+      const auto [seg, joint] = bone(i, k);
+      at(map, at(oldOffsets, i) + k) = at(newOffsets, at(index, seg)) + joint;
+    }
+  }
+  remapSkin(c, map);
+  for (auto& g : c.groups) {  // a group holds every piece of its parts
+    std::vector<int> members;
+    for (const int m : g.parts) {
+      for (const int seg : {at(forward, m), at(backward, m)})
+        if (seg >= 0) members.push_back(at(index, seg));
+    }
+    std::sort(members.begin(), members.end());
+    g.parts = std::move(members);
+  }
+  c.validate();
+  return c;
+}
+
+}  // namespace polyp::model

@@ -122,6 +122,62 @@ class RigJobTest : public QObject {
     saveArtifact(viewport->grabFramebuffer(), "painted_rigged.png");
   }
 
+  // An outline painted with the mouse: the disc inside the loop becomes one round closed part,
+  // as wide as the loop; a loop that crosses itself is refused with the reason, nothing changed.
+  void paintAnOutline() {
+    app::MainWindow window;
+    QVERIFY(shown(window));
+    app::Document* document = window.document();
+    app::Viewport* viewport = window.viewport();
+    window.findChild<QAction*>("newEmptyScene")->trigger();
+    window.findChild<QAction*>("paintOutline")->trigger();
+    QVERIFY(viewport->paintOutline());
+    QCOMPARE(viewport->tool(), app::Viewport::Tool::Paint);
+    const QPointF centre(viewport->width() * 0.5, viewport->height() * 0.5);
+    const double radius = viewport->height() * 0.2;
+    const auto at = [&](double a) { return centre + radius * QPointF(std::cos(a), std::sin(a)); };
+    QTest::mousePress(viewport, Qt::LeftButton, {}, at(0.0).toPoint());
+    for (int k = 1; k < 36; ++k) {
+      QTest::qWait(10);
+      QTest::mouseMove(viewport, at(k * 2.0 * M_PI / 36).toPoint());
+    }
+    QTest::mouseRelease(viewport, Qt::LeftButton, {}, at(35 * 2.0 * M_PI / 36).toPoint());
+    QCOMPARE(document->scene().painting.size(), std::size_t(1));
+    const anim::PaintStroke& loop = document->scene().painting[0];
+    QVERIFY(loop.outline);
+    const model::TriangleMesh& mesh = document->paintedMesh();
+    QVERIFY(model::topology(mesh).closedManifold());
+    // The disc's width in the view plane matches the loop's (within 10%).
+    double lo = 1e300, hi = -1e300, loopLo = 1e300, loopHi = -1e300;
+    for (const auto& v : mesh.vertices) {
+      const double x = (v.cast<double>() - loop.origin).dot(loop.right);
+      lo = std::min(lo, x);
+      hi = std::max(hi, x);
+    }
+    for (const auto& p : loop.points) {
+      loopLo = std::min(loopLo, p.x());
+      loopHi = std::max(loopHi, p.x());
+    }
+    QVERIFY2(std::abs((hi - lo) / (loopHi - loopLo) - 1.0) < 0.1,
+             qPrintable(QString("%1 vs %2").arg(hi - lo).arg(loopHi - loopLo)));
+    QTest::qWait(50);
+    saveArtifact(viewport->grabFramebuffer(), "painted_outline.png");
+    // A figure-eight crosses itself.
+    const std::string before = model::serializeProject(document->scene());
+    const auto eight = [&](double a) {
+      return centre + radius * QPointF(std::sin(a), std::sin(a) * std::cos(a));
+    };
+    QTest::mousePress(viewport, Qt::LeftButton, {}, eight(0.1).toPoint());
+    for (int k = 1; k < 36; ++k) {
+      QTest::qWait(10);
+      QTest::mouseMove(viewport, eight(0.1 + k * 2.0 * M_PI / 36).toPoint());
+    }
+    QTest::mouseRelease(viewport, Qt::LeftButton, {}, eight(0.1 + 35 * 2.0 * M_PI / 36).toPoint());
+    QCOMPARE(model::serializeProject(document->scene()), before);
+    QVERIFY2(window.statusBar()->currentMessage().contains("crosses itself"),
+             qPrintable(window.statusBar()->currentMessage()));
+  }
+
   // Corrections: split a tentacle at a clicked joint, merge it back; each one undo step that
   // restores the exact scene.
   void splitAndMergeAreUndoable() {
@@ -155,6 +211,16 @@ class RigJobTest : public QObject {
     document->undoStack()->undo();
     QVERIFY(!c().parts[part].rigid);
     QCOMPARE(model::serializeProject(document->scene()), before);
+    // Re-root at the tentacle, undoably; the root itself is refused with a message.
+    document->setSelection({0, {part}, part, -1});
+    window.findChild<QAction*>("rerootPart")->trigger();
+    QCOMPARE(c().parts[0].name, std::string("tentacle_2"));
+    QCOMPARE(c().parts[c().findPart("body")].parent, 0);
+    document->undoStack()->undo();
+    QCOMPARE(model::serializeProject(document->scene()), before);
+    document->setSelection({0, {0}, 0, -1});
+    window.findChild<QAction*>("rerootPart")->trigger();
+    QVERIFY(window.statusBar()->currentMessage().startsWith("Root unchanged"));
     // The root cannot merge: a message, nothing changed.
     document->setSelection({0, {0}, 0, -1});
     window.findChild<QAction*>("mergePart")->trigger();

@@ -83,6 +83,19 @@ TEST(Paint, AClosedOutlineIsInflatedAroundItsSkeleton) {
   EXPECT_NEAR(extentAt(mesh, 0.0, Vec3::UnitY()), 16.0, 1.6);
 }
 
+// A drawn circle: its corner bisectors meet in a knot of tiny edges near the centre, which alone
+// would make almost no field; it becomes a ball as wide as the circle.
+TEST(Paint, ARoundOutlineIsABall) {
+  PaintStroke circle;
+  circle.outline = true;
+  for (int k = 0; k < 36; ++k)
+    circle.points.emplace_back(30.0 * std::cos(k * M_PI / 18), 30.0 * std::sin(k * M_PI / 18));
+  const auto mesh = model::paintedShape({circle});
+  EXPECT_TRUE(model::topology(mesh).closedManifold());
+  EXPECT_NEAR(extentAt(mesh, 0.0, Vec3::UnitY()), 60.0, 6.0);
+  EXPECT_NEAR(extentAt(mesh, 0.0, Vec3::UnitZ()), 60.0, 6.0);  // round in depth too
+}
+
 TEST(Paint, BadStrokesAreRefused) {
   EXPECT_THROW((void)model::strokeSkeleton(brush({}, 5.0)), anim::Error);
   EXPECT_THROW((void)model::strokeSkeleton(brush({{0, 0}}, 0.0)), anim::Error);

@@ -85,3 +85,98 @@ TEST(RigEdit, RefusesWhatCannotBeDone) {
     EXPECT_NE(std::string(e.what()).find("attaches in the middle of body"), std::string::npos) << e.what();
   }
 }
+
+namespace {
+/// Each influence's bone as an unordered pair of rest positions (a chain's tip: the tip twice).
+std::vector<std::pair<Vec3, Vec3>> bones(const anim::Creature& c) {
+  std::vector<std::pair<Vec3, Vec3>> out;
+  for (const auto& p : c.parts) {
+    for (int k = 0; k < p.jointCount(); ++k) {
+      const Vec3 a = p.restFrame * p.restJoints[static_cast<std::size_t>(k)];
+      const Vec3 b =
+          p.restFrame * p.restJoints[static_cast<std::size_t>(std::min(k + 1, p.jointCount() - 1))];
+      out.emplace_back(a, b);
+    }
+  }
+  return out;
+}
+bool sameBone(const std::pair<Vec3, Vec3>& x, const std::pair<Vec3, Vec3>& y) {
+  const auto near = [](const Vec3& a, const Vec3& b) { return (a - b).norm() < 1e-9; };
+  return (near(x.first, y.first) && near(x.second, y.second)) ||
+         (near(x.first, y.second) && near(x.second, y.first));
+}
+/// Every weighted influence of every vertex sits on the same bone before and after.
+void expectSameBones(const anim::Creature& before, const anim::Creature& after) {
+  const auto a = bones(before), b = bones(after);
+  for (std::size_t v = 0; v < before.skin.vertexCount(); ++v) {
+    for (std::size_t k = 0; k < 4; ++k) {
+      if (before.skin.weights[v][k] == 0.0f) continue;
+      const bool tip = a[before.skin.joints[v][k]].first == a[before.skin.joints[v][k]].second;
+      if (!tip) {
+        ASSERT_TRUE(sameBone(a[before.skin.joints[v][k]], b[after.skin.joints[v][k]])) << v;
+      }
+    }
+  }
+}
+}  // namespace
+
+// Re-root at a tentacle: it becomes the root, the body hangs from its base running the other way
+// (its top, where the tentacles were, now its first joint), the other tentacles stay on that top.
+TEST(RigEdit, RerootTurnsTheWayAround) {
+  const anim::Creature original = model::buildAnemone({.tentacles = 3});
+  const int t1 = original.findPart("tentacle_1");
+  const anim::Creature r = model::rerootAt(original, t1);
+  ASSERT_EQ(r.parts.size(), original.parts.size());
+  EXPECT_EQ(r.parts[0].name, "tentacle_1");
+  EXPECT_EQ(r.parts[0].parent, -1);
+  const int body = r.findPart("body");
+  ASSERT_GE(body, 0);
+  EXPECT_EQ(r.parts[body].parent, 0);
+  EXPECT_EQ(r.parts[body].attachment.parentJoint, 0);
+  const auto& ob = original.parts[0];
+  const auto& nb = r.parts[body];
+  EXPECT_EQ(nb.jointCount(), ob.jointCount());
+  EXPECT_LT((nb.restFrame * nb.restJoints.back() - ob.restFrame * ob.restJoints.front()).norm(), 1e-9);
+  for (const char* name : {"tentacle_0", "tentacle_2"}) {
+    const auto& t = r.parts[r.findPart(name)];
+    EXPECT_EQ(t.parent, body) << name;
+    EXPECT_EQ(t.attachment.parentJoint, 0) << name;
+  }
+  expectSameBones(original, r);
+  // At rest the creature poses where it was: the same set of joint positions.
+  anim::CreaturePose a, b;
+  anim::evaluateCreature(original, 0.0, a);
+  anim::evaluateCreature(r, 0.0, b);
+  for (const Vec3& p : a.positions) {
+    double nearest = 1e9;
+    for (const Vec3& q : b.positions) nearest = std::min(nearest, (p - q).norm());
+    ASSERT_LT(nearest, 1e-6);
+  }
+  EXPECT_THROW((void)model::rerootAt(r, 0), anim::Error);
+}
+
+// A detail attached in the middle of its parent: the parent is cut there into the part that goes
+// on (its name and details past the junction) and the part that runs back to its old root.
+TEST(RigEdit, RerootAtAMidChainDetailCutsTheParent) {
+  anim::Creature c = model::buildAnemone({.tentacles = 2});
+  c.groups.push_back({.name = "all", .parts = {0, 1, 2}, .groups = {}});
+  anim::Part& t1 = c.parts[1];
+  t1.attachment.parentJoint = 10;  // move tentacle_0 to the body's middle
+  t1.restFrame = c.restJointFrame(0, 10) * t1.attachment.offset;
+  const anim::Creature r = model::rerootAt(c, 1);
+  ASSERT_EQ(r.parts.size(), 4u);
+  EXPECT_EQ(r.parts[0].name, "tentacle_0");
+  const int top = r.findPart("body"), base = r.findPart("body_base");
+  ASSERT_GE(top, 0);
+  ASSERT_GE(base, 0);
+  EXPECT_EQ(r.parts[top].parent, 0);
+  EXPECT_EQ(r.parts[base].parent, 0);
+  EXPECT_EQ(r.parts[top].jointCount() + r.parts[base].jointCount(), c.parts[0].jointCount() + 1);
+  EXPECT_EQ(r.parts[r.findPart("tentacle_1")].parent, top);
+  EXPECT_EQ(r.groups[0].parts.size(), 4u);  // the body's pieces both stay in its group
+  expectSameBones(c, r);
+  // Re-rooting back at the body's top half gives a creature whose root is that half.
+  const anim::Creature back = model::rerootAt(r, top);
+  EXPECT_EQ(back.parts[0].name, "body");
+  EXPECT_NO_THROW(back.validate());
+}

@@ -16,8 +16,9 @@ struct SkeletonPoint {
 using SkeletonCurve = std::vector<SkeletonPoint>;
 
 struct ImplicitOptions {
-  int maxVoxels = 1'500'000;     ///< the grid is coarsened to stay under this
-  double voxelsPerRadius = 3.0;  ///< grid step = the smallest radius / this (before coarsening)
+  int maxVoxels = 1'500'000;      ///< the grid is coarsened to stay under this
+  double voxelsPerRadius = 3.0;   ///< grid step = the smallest radius / this (before coarsening)…
+  double minVoxelsAcross = 40.0;  ///< … or finer, so a lone ball still gets this many voxels across
 };
 
 /// F(p) = Σ k(|p − s| / 2r) · h / r over samples s of the curves (step h, radius r there), with

@@ -16,4 +16,11 @@ anim::Creature splitPart(const anim::Creature& creature, int part, int joint);
 /// parent. Throws Error unless `child` attaches at its parent's last joint (it continues it).
 anim::Creature mergeIntoParent(const anim::Creature& creature, int child);
 
+/// Makes `part` the root. Each part on the way from it up to the old root is turned around at the
+/// joint its child on that way attaches to: the joints past it stay one part (the name kept), the
+/// joints back to its old root become a part running the other way ("<name>_base"), both details
+/// of the junction. Every bone keeps its vertices; details elsewhere keep their motions. Throws
+/// Error when `part` is already the root.
+anim::Creature rerootAt(const anim::Creature& creature, int part);
+
 }  // namespace polyp::model
