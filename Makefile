@@ -11,6 +11,7 @@ XRUN := $(if $(DISPLAY),,xvfb-run -a -s "-screen 0 1600x1000x24")
 
 deps:
 	@bash cmake/install-deps.sh
+	@bash cmake/install-validator.sh
 
 build: deps
 	cmake --preset $(PRESET)

@@ -11,6 +11,8 @@ packages=(
   libgtest-dev libgmock-dev libbenchmark-dev libtinygltf-dev nlohmann-json3-dev
   # headless GUI tests: X server and Mesa's software OpenGL
   xvfb xauth libgl1-mesa-dri
+  # Node.js runs the Khronos glTF validator in the export tests (npm below)
+  nodejs
 )
 
 missing=()
@@ -19,6 +21,9 @@ for p in "${packages[@]}"; do
     missing+=("$p")
   fi
 done
+
+# Debian's npm is a package of its own; other Node.js builds bring the command with them.
+command -v npm >/dev/null || missing+=(npm)
 
 if [ ${#missing[@]} -eq 0 ]; then
   echo "deps: all ${#packages[@]} packages present"

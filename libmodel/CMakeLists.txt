@@ -10,6 +10,8 @@ add_library(polyp_model STATIC
   src/base64.cpp
   src/bone_heat.cpp
   src/coral.cpp
+  src/demo_motion.cpp
+  src/gltf_export.cpp
   src/implicit.cpp
   src/mesh.cpp
   src/mesh_io.cpp
@@ -22,6 +24,7 @@ add_library(polyp_model STATIC
   src/rig.cpp
   src/rig_edit.cpp
   src/stroke_file.cpp
+  src/tinygltf_impl.cpp
   src/tube.cpp
 )
 add_library(polyp::model ALIAS polyp_model)
@@ -30,3 +33,5 @@ target_link_libraries(polyp_model PUBLIC polyp::anim
   PRIVATE nlohmann_json::nlohmann_json OpenMeshCore CGAL::CGAL OpenMP::OpenMP_CXX
   VTK::CommonCore VTK::CommonDataModel VTK::FiltersCore)
 polyp_target_warnings(polyp_model)
+# tinygltf's implementation is third-party code: compiled once, without the project's warnings.
+set_source_files_properties(src/tinygltf_impl.cpp PROPERTIES COMPILE_OPTIONS "-w")

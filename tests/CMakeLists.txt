@@ -12,7 +12,9 @@ function(polyp_add_gtest name)
   target_link_libraries(${name} PRIVATE ${T_LIBS} GTest::gtest GTest::gtest_main)
   target_compile_definitions(${name} PRIVATE
     POLYP_TEST_DATA="${POLYP_TEST_DATA}" POLYP_SHARED_DATA="${POLYP_SHARED_DATA}"
-    POLYP_CLI="$<TARGET_FILE:polyp-cli>")
+    POLYP_CLI="$<TARGET_FILE:polyp-cli>"
+    POLYP_NODE_MODULES="${CMAKE_SOURCE_DIR}/build/npm/node_modules"
+    POLYP_VALIDATE_GLTF="${CMAKE_SOURCE_DIR}/tests/tools/validate_gltf.js")
   polyp_target_warnings(${name})
   gtest_discover_tests(${name} PROPERTIES LABELS ${T_LABEL} DISCOVERY_TIMEOUT 60)
 endfunction()
@@ -29,7 +31,7 @@ polyp_add_gtest(libmodel_tests LABEL io
     libmodel/paint_test.cpp libmodel/rig_edit_test.cpp
   LIBS polyp::model nlohmann_json::nlohmann_json)
 polyp_add_gtest(cli_tests LABEL io
-  SOURCES cli/cli_test.cpp cli/cli_group_test.cpp cli/cli_model_test.cpp
+  SOURCES cli/cli_test.cpp cli/cli_group_test.cpp cli/cli_model_test.cpp cli/cli_export_test.cpp
   LIBS polyp::model nlohmann_json::nlohmann_json)
 add_dependencies(cli_tests polyp-cli)
 

@@ -9,6 +9,7 @@
 #include "polyp/anim/message.h"
 #include "polyp/model/anemone.h"
 #include "polyp/model/coral.h"
+#include "polyp/model/demo_motion.h"
 #include "polyp/model/project_file.h"
 #include "polyp/model/rig.h"
 #include "polyp/model/stroke_file.h"
@@ -29,18 +30,18 @@ std::string onlyInput(const Args& args, const char* what) {
 }  // namespace
 
 int demo(const Args& args) {
-  args.allow({"tentacles", "joints", "seed", "branches", "polyps", "o"});
+  args.allow({"tentacles", "joints", "seed", "branches", "polyps", "animated", "o"});
   const std::string kind = args.positional().size() == 1 ? args.positional()[0] : "";
   anim::Scene scene;
   if (kind == "anemone") {
-    args.allow({"tentacles", "joints", "seed", "o"});
+    args.allow({"tentacles", "joints", "seed", "animated", "o"});
     model::AnemoneOptions options;
     options.tentacles = static_cast<int>(args.integer("tentacles", options.tentacles, 0, 100000));
     options.joints = static_cast<int>(args.integer("joints", options.joints, 2, 1000));
     options.seed = static_cast<unsigned>(args.integer("seed", options.seed, 0, 4294967295LL));
     scene.creatures.push_back(model::buildAnemone(options));
   } else if (kind == "coral") {
-    args.allow({"branches", "polyps", "seed", "o"});
+    args.allow({"branches", "polyps", "seed", "animated", "o"});
     model::CoralOptions options;
     options.branches = static_cast<int>(args.integer("branches", options.branches, 0, 10000));
     options.polyps = static_cast<int>(args.integer("polyps", options.polyps, 0, 1000));
@@ -49,6 +50,7 @@ int demo(const Args& args) {
   } else {
     throw Error("unknown demo; available: anemone, coral");
   }
+  if (args.flag("animated")) model::addDemoMotions(scene);
   model::saveProject(scene, args.required("o"));
   return 0;
 }

@@ -2,6 +2,8 @@
 // polyp-cli commands: each reads its arguments, does the work through the libraries, and
 // returns the exit code. Errors are thrown as anim::Error and reported by main.
 
+#include <filesystem>
+
 #include "args.h"
 
 namespace polyp::cli {
@@ -20,5 +22,16 @@ int timing(const Args& args);
 int group(const Args& args);
 int rig(const Args& args);
 int model(const Args& args);
+int exportScene(const Args& args);
+
+/// Frames for mesh and image output: --frames A:B at --fps (default 30); none: frame 0 alone.
+struct FrameRange {
+  int first = 0, last = 0;
+  bool range = false;
+  double fps = 30.0;
+};
+FrameRange frameRange(const Args& args);
+/// OUT with the frame number before the extension: shape.obj → shape_0012.obj.
+std::filesystem::path framePath(const std::filesystem::path& out, int frame);
 
 }  // namespace polyp::cli

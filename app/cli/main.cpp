@@ -11,10 +11,12 @@ namespace {
 constexpr const char* kHelp = R"(usage: polyp-cli COMMAND [ARGS]
 
 Commands:
-  demo anemone [--tentacles N] [--joints J] [--seed S] -o FILE.polyp
+  demo anemone [--tentacles N] [--joints J] [--seed S] [--animated] -o FILE.polyp
       Build the demo anemone (default 8 tentacles of 21 joints) and save it.
   demo coral [--branches N] [--polyps M] [--seed S] -o FILE.polyp
       Build the three-level demo coral: body, N branches (default 6), M polyps per branch (4).
+      --animated (either demo): the body swings side to side, its first detail circles, in a
+      6 s scene loop.
   info FILE.polyp [--json]
       The part hierarchy (indented by depth), the parent of each, joint and vertex counts, which
       parts have motion, and the groups.
@@ -74,6 +76,11 @@ Commands:
       details breadth-first over junctions, joints along each part, bone-heat skin weights.
       What was repaired and decided is printed on stderr; a mesh that cannot be repaired is
       refused with the reason (non-manifold edge, hole too large, no volume, …).
+  export FILE.polyp -o OUT.glb|.gltf|.obj|.ply|.stl [--frames A:B] [--fps F]
+      glTF 2.0 (binary .glb, or .gltf with the buffer embedded): the mesh, one skin whose joint
+      tree mirrors the part hierarchy (joints named <part>_j<joint>), and the scene loop as one
+      clip sampled at F frames per second (default 30). Mesh formats: the skinned shape at frame
+      0, or every frame A…B as OUT_0012.obj and so on (frame f at time f / F).
   bench FILE.polyp [--frames N]
       Median milliseconds per frame of evaluate + skin over N frames (default 200).
 
@@ -93,7 +100,7 @@ int main(int argc, char** argv) {
   const std::string command = argv[1];
   try {
     using namespace polyp::cli;
-    if (command == "demo") return demo(Args(argc, argv, 2, {}));
+    if (command == "demo") return demo(Args(argc, argv, 2, {"animated"}));
     if (command == "info") return info(Args(argc, argv, 2, {"json"}));
     if (command == "stroke") return stroke(Args(argc, argv, 2, {"clean-path"}));
     if (command == "pose") return pose(Args(argc, argv, 2, {"json"}));
@@ -104,6 +111,7 @@ int main(int argc, char** argv) {
     if (command == "orient") return orient(Args(argc, argv, 2, {}));
     if (command == "timing") return timing(Args(argc, argv, 2, {}));
     if (command == "group") return group(Args(argc, argv, 2, {}));
+    if (command == "export") return exportScene(Args(argc, argv, 2, {}));
     if (command == "rig") return rig(Args(argc, argv, 2, {"progress"}));
     if (command == "model") return model(Args(argc, argv, 2, {}));
     if (command == "paste")

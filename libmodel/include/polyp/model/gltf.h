@@ -1,0 +1,38 @@
+#pragma once
+/// glTF 2.0 export and import (issue 7), through tinygltf.
+///
+/// Export: each creature's rest mesh (creature frame, the mesh node untransformed at the root),
+/// one skin whose joint tree mirrors the part hierarchy (a detail's root joint is a child of its
+/// attachment joint; a chain's joint k + 1 a child of joint k), inverse bind matrices = the rest
+/// joint frames inverted, JOINTS_0/WEIGHTS_0 (top 4, renormalized), and one clip sampled over the
+/// scene loop: a rotation channel per joint that turns, a translation channel per joint that moves
+/// in its parent's frame. Joint nodes are named `<part>_j<joint>` (`<creature>/` in front when the
+/// scene holds several creatures). Bending and velocity skinning act on joints, so the export
+/// reproduces the evaluated poses at the samples (to float precision).
+#include <filesystem>
+#include <string>
+
+#include "polyp/anim/scene.h"
+
+namespace polyp::model {
+
+struct GltfOptions {
+  double fps = 30.0;        ///< clip samples per second
+  double clipLength = 0.0;  ///< seconds; 0: the scene loop, else the longest playing cycle
+};
+
+/// The clip length the export samples: options.clipLength, else the scene loop, else the longest
+/// cycle as it plays (0 when nothing moves).
+double clipLength(const anim::Scene& scene, const GltfOptions& options = {});
+
+/// Name of a joint node: `<part>_j<joint>`, prefixed by `<creature>/` when `prefix`.
+std::string gltfJointName(const anim::Creature& creature, int part, int joint, bool prefix = false);
+
+/// The document's bytes: binary glTF (.glb) or JSON with the buffer embedded (.gltf). Throws
+/// Error when the scene cannot be exported (no creature, more than 65,535 joints in one skin).
+std::string gltfBytes(const anim::Scene& scene, bool binary, const GltfOptions& options = {});
+
+/// Writes `path` (.glb binary, .gltf JSON) atomically; throws Error naming the cause.
+void exportGltf(const anim::Scene& scene, const std::filesystem::path& path, const GltfOptions& options = {});
+
+}  // namespace polyp::model
