@@ -61,6 +61,15 @@ void Creature::validate() const {
         (p.attachment.parentJoint < 0 || p.attachment.parentJoint >= parts[p.parent].jointCount())) {
       throw Error(where + message(": attachment joint ", p.attachment.parentJoint, " does not exist"));
     }
+    if (p.keyframes) {
+      try {
+        p.keyframes->validate();
+      } catch (const Error& e) {
+        throw Error(where + ": " + e.what());
+      }
+      if (p.keyframes->joints != p.jointCount())
+        throw Error(where + message(": keyframes for ", p.keyframes->joints, " joints on a chain of ", p.jointCount()));
+    }
     if (p.motion && (p.motion->effector < 1 || p.motion->effector >= p.jointCount())) {
       throw Error(where + message(": effector ", p.motion->effector, " does not exist"));
     }

@@ -41,6 +41,8 @@ void bendPart(const Part& part, double t, std::span<Vec3> positions, std::span<Q
   } else if (part.motion) {
     const Motion& m = *part.motion;
     bendChain(part.restJoints, m.effector, m.target(t), positions, rotations);
+  } else if (part.keyframes) {
+    part.keyframes->sample(t, part.restJoints, positions, rotations);
   } else {
     std::copy(part.restJoints.begin(), part.restJoints.end(), positions.begin());
     std::fill(rotations.begin(), rotations.end(), Quat::Identity());
@@ -73,7 +75,7 @@ Quat blendRotations(const Quat& a, const Quat& b, double alpha) {
 /// Index of the first ancestor of part i with a drawn motion (report Figure 38's fix), or -1.
 int firstAnimatedAncestor(const Creature& creature, int i) {
   for (int a = creature.parts[i].parent; a >= 0; a = creature.parts[a].parent) {
-    if (creature.parts[a].motion) return a;
+    if (creature.parts[a].motion || creature.parts[a].keyframes) return a;
   }
   return -1;
 }
@@ -153,6 +155,10 @@ void posePart(const Context& x, double t, std::size_t i, CreaturePose& out) {
   out.partFrames[i] = root;
   bendPart(part, t, w.positions, w.rotations);
 
+  if (part.keyframes && !part.motion) {  // an imported clip plays as it was made
+    toWorld(root, w.positions, w.rotations, &out.positions[first], &out.rotations[first]);
+    return;
+  }
   const bool flexible = !part.rigid;
   if (flexible && s.enabled && s.model == SecondaryModel::MassSpring && part.baked &&
       part.baked->joints == static_cast<int>(count)) {
@@ -220,7 +226,7 @@ void posePart(const Context& x, double t, std::size_t i, CreaturePose& out) {
 void evaluateCreature(const Creature& creature, double t, CreaturePose& out,
                       const SceneSecondary& secondary) {
   bool anyMotion = false;
-  for (const auto& p : creature.parts) anyMotion = anyMotion || p.motion.has_value();
+  for (const auto& p : creature.parts) anyMotion = anyMotion || p.motion.has_value() || p.keyframes;
   if (!secondary.enabled || secondary.magnitude <= 0.0 || !anyMotion) {
     evaluateBending(creature, t, out);
     return;

@@ -281,6 +281,7 @@ double clipLength(const anim::Scene& scene, const GltfOptions& options) {
   for (const auto& c : scene.creatures) {
     for (const auto& p : c.parts) {
       if (p.motion) longest = std::max(longest, p.motion->played().period() / p.motion->loopRate);
+      else if (p.keyframes) longest = std::max(longest, p.keyframes->duration());
     }
   }
   return longest;

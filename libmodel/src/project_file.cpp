@@ -89,6 +89,24 @@ Json secondaryJson(const anim::SecondarySettings& s) {
           {"induced_gain", s.inducedGain}, {"blend_low", s.blendLow},     {"blend_high", s.blendHigh}};
 }
 
+Json cameraJson(const anim::ViewCamera& c) {
+  return {{"position", vec(c.position)},
+          {"focal_point", vec(c.focalPoint)},
+          {"view_up", vec(c.viewUp)},
+          {"view_angle_degrees", c.viewAngle}};
+}
+
+Json keyframesJson(const anim::Keyframes& k) {
+  std::vector<Eigen::Vector4d> rotations;
+  for (const auto& q : k.rotations) rotations.push_back(q.coeffs());
+  return {{"joints", k.joints},
+          {"sample_count", k.times.size()},
+          {"encoding", "base64 little-endian"},
+          {"times_f64", blob(k.times)},
+          {"rotations_f64x4_xyzw", blob(rotations)},
+          {"shifts_f64x3", blob(k.shifts)}};
+}
+
 Json partJson(const anim::Creature& c, const anim::Part& p) {
   Json joints = Json::array();
   for (const auto& j : p.restJoints) joints.push_back(vec(j));
@@ -104,6 +122,7 @@ Json partJson(const anim::Creature& c, const anim::Part& p) {
                           {"offset", transform(p.attachment.offset)}};
   }
   if (p.motion) part["motion"] = motionJson(*p.motion);
+  if (p.keyframes) part["keyframes"] = keyframesJson(*p.keyframes);
   return part;
 }
 
@@ -222,6 +241,34 @@ anim::SecondarySettings readSecondary(const Node& n) {
   return s;
 }
 
+anim::ViewCamera readCamera(const Node& n) {
+  anim::ViewCamera c;
+  c.position = n["position"].vector<3>();
+  c.focalPoint = n["focal_point"].vector<3>();
+  c.viewUp = n["view_up"].vector<3>();
+  c.viewAngle = n["view_angle_degrees"].finite();
+  if (!(c.viewAngle > 0.0 && c.viewAngle < 180.0)) n["view_angle_degrees"].fail("must be between 0 and 180");
+  if ((c.position - c.focalPoint).norm() < 1e-12) n["position"].fail("is the focal point: no view direction");
+  if (c.viewUp.norm() < 1e-12) n["view_up"].fail("must not be zero");
+  return c;
+}
+
+std::shared_ptr<const anim::Keyframes> readKeyframes(const Node& n) {
+  auto k = std::make_shared<anim::Keyframes>();
+  k->joints = static_cast<int>(n["joints"].integer(2, 1 << 20));
+  const auto count = static_cast<std::size_t>(n["sample_count"].integer(1, 1 << 24));
+  k->times = readBlob<double>(n["times_f64"], count);
+  for (const auto& q : readBlob<Eigen::Vector4d>(n["rotations_f64x4_xyzw"], count * static_cast<std::size_t>(k->joints)))
+    k->rotations.emplace_back(q[3], q[0], q[1], q[2]);
+  k->shifts = readBlob<anim::Vec3>(n["shifts_f64x3"], count);
+  try {
+    k->validate();
+  } catch (const Error& e) {
+    n.fail(e.what());
+  }
+  return k;
+}
+
 anim::Part readPart(const Node& n, const anim::Creature& c, long long version) {
   anim::Part p;
   p.name = n["name"].string();
@@ -241,6 +288,7 @@ anim::Part readPart(const Node& n, const anim::Creature& c, long long version) {
   for (std::size_t i = 0; i < joints.size(); ++i) p.restJoints.push_back(joints.item(i).vector<3>());
   if (p.restJoints.size() < 2) joints.fail("a chain needs at least 2 joints");
   if (n.has("motion")) p.motion = readMotion(n["motion"], p, version);
+  if (version >= 6 && n.has("keyframes")) p.keyframes = readKeyframes(n["keyframes"]);
   if (version >= 2) p.secondary = readSecondary(n["secondary"]);
   return p;
 }
@@ -367,6 +415,7 @@ std::string serializeProject(const anim::Scene& scene) {
                      {{"loop_length", scene.loopLength},
                       {"secondary", secondary},
                       {"creatures", creatures},
+                      {"camera", scene.camera ? cameraJson(*scene.camera) : Json(nullptr)},
                       {"painting", paintingJson(scene.painting)}}}};
   return doc.dump(1) + "\n";
 }
@@ -392,6 +441,7 @@ anim::Scene parseProject(std::string_view bytes) {
     if (scene.secondary.magnitude < 0) s["secondary"]["magnitude"].fail("must not be negative");
   }
   if (version >= 5) scene.painting = readPainting(s["painting"]);
+  if (version >= 6 && !s["camera"].value.is_null()) scene.camera = readCamera(s["camera"]);
   const Node creatures = s["creatures"];
   for (std::size_t i = 0; i < creatures.size(); ++i)
     scene.creatures.push_back(readCreature(creatures.item(i), version));

@@ -82,8 +82,9 @@ TEST(ProjectFile, RefusesForeignTruncatedAndCorruptFiles) {
   EXPECT_NE(parseError("").find("not valid JSON"), std::string::npos);
 
   std::string newer = good;
-  newer.replace(newer.find("\"version\": 5"), 12, "\"version\": 9");
-  EXPECT_EQ(parseError(newer), "version 9 was written by a newer Polyp; this one reads up to 5");
+  newer.replace(newer.find("\"version\": " + std::to_string(model::kProjectVersion)), 12, "\"version\": 9");
+  EXPECT_EQ(parseError(newer),
+            "version 9 was written by a newer Polyp; this one reads up to " + std::to_string(model::kProjectVersion));
 
   std::string badEffector = good;
   badEffector.replace(badEffector.find("\"effector\": 14"), 14, "\"effector\": 99");
@@ -205,6 +206,64 @@ TEST(ProjectFile, Version4FixtureKeepsItsGroupsAndPoses) {
   EXPECT_EQ(c.groups[2].groups, (std::vector<int>{0, 1}));
   EXPECT_TRUE(scene.painting.empty());  // version 4 predates painting
   expectPoseAsSaved(scene, "v4_coral");
+}
+
+TEST(ProjectFile, Version5FixtureLoadsWithoutCameraOrKeyframesAndPoses) {
+  const anim::Scene scene =
+      model::loadProject(std::string(POLYP_TEST_DATA) + "/../tests/fixtures/v5_anemone.polyp");
+  EXPECT_FALSE(scene.camera.has_value());
+  EXPECT_EQ(scene.loopLength, 6.0);
+  const auto& c = scene.creatures.at(0);
+  EXPECT_FALSE(c.parts.at(3).secondary.enabled);
+  for (const auto& p : c.parts) EXPECT_FALSE(p.keyframes) << p.name;
+  expectPoseAsSaved(scene, "v5_anemone");
+}
+
+// Version 6: the saved view and imported keyframes come back exactly (same bytes on a second
+// save); keyframes that do not fit their chain are refused, naming the part.
+TEST(ProjectFile, CameraAndKeyframesRoundTrip) {
+  anim::Scene scene = animatedScene();
+  scene.camera = anim::ViewCamera{{10, 20, 300}, {0, 30, 0}, {0, 1, 0}, 35.0};
+  anim::Part& t = scene.creatures[0].parts[1];
+  auto k = std::make_shared<anim::Keyframes>();
+  k->joints = t.jointCount();
+  k->times = {0.0, 0.5, 1.0};
+  for (int s = 0; s < 3; ++s) {
+    for (int j = 0; j < k->joints; ++j)
+      k->rotations.push_back(anim::Quat(Eigen::AngleAxisd(0.1 * s * j / k->joints, anim::Vec3::UnitZ())));
+    k->shifts.push_back(anim::Vec3::Zero());
+  }
+  t.keyframes = k;
+  t.motion.reset();
+  const std::string bytes = model::serializeProject(scene);
+  const anim::Scene back = model::parseProject(bytes);
+  EXPECT_EQ(model::serializeProject(back), bytes);
+  ASSERT_TRUE(back.camera.has_value());
+  EXPECT_EQ(*back.camera, *scene.camera);
+  ASSERT_TRUE(back.creatures[0].parts[1].keyframes);
+  EXPECT_EQ(*back.creatures[0].parts[1].keyframes, *k);
+  // The keyframes play: the tip is where the last sample puts it.
+  anim::CreaturePose a, b;
+  anim::evaluateCreature(scene.creatures[0], 0.5, a);
+  anim::evaluateCreature(back.creatures[0], 0.5, b);
+  EXPECT_EQ(a.positions, b.positions);
+  anim::Creature still = scene.creatures[0];
+  still.parts[1].keyframes.reset();
+  anim::CreaturePose rest;
+  anim::evaluateCreature(still, 0.5, rest);
+  const int tip = scene.creatures[0].jointOffsets()[1] + t.jointCount() - 1;
+  EXPECT_GT((a.positions[tip] - rest.positions[tip]).norm(), 1.0);  // the clip bends tentacle_0
+  auto wrong = std::make_shared<anim::Keyframes>(*k);
+  wrong->joints = 3;
+  wrong->rotations.resize(9);
+  scene.creatures[0].parts[1].keyframes = wrong;
+  const std::string bad = model::serializeProject(scene);
+  try {
+    (void)model::parseProject(bad);
+    FAIL();
+  } catch (const anim::Error& e) {
+    EXPECT_NE(std::string(e.what()).find("keyframes for 3 joints on a chain of"), std::string::npos) << e.what();
+  }
 }
 
 TEST(ProjectFile, PaintedStrokesRoundTripAndBadOnesAreRefused) {

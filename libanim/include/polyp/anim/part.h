@@ -7,6 +7,7 @@
 #include <string>
 #include <vector>
 
+#include "polyp/anim/keyframes.h"
 #include "polyp/anim/secondary.h"
 #include "polyp/anim/trajectory.h"
 
@@ -66,6 +67,8 @@ struct Part {
   /// and no secondary motion deforms it (issue 6, rig corrections).
   bool rigid = false;
   std::optional<Motion> motion;
+  /// An imported clip (keyframes.h): plays, as made, when there is no drawn motion.
+  std::shared_ptr<const Keyframes> keyframes;
   SecondarySettings secondary;
   /// Derived: the loop a stateful model baked (refreshBakes); never saved, rebuilt on load.
   std::shared_ptr<const BakedMotion> baked;

@@ -1,6 +1,7 @@
 #pragma once
 /// The scene: creatures and the scene clock.
 
+#include <optional>
 #include <vector>
 
 #include "polyp/anim/creature.h"
@@ -8,12 +9,23 @@
 
 namespace polyp::anim {
 
+/// Where the view looked from when the project was saved (the app restores it on open).
+struct ViewCamera {
+  Vec3 position = Vec3(0, 0, 1);
+  Vec3 focalPoint = Vec3::Zero();
+  Vec3 viewUp = Vec3::UnitY();
+  double viewAngle = 30.0;  ///< degrees, vertical
+  bool operator==(const ViewCamera&) const = default;
+};
+
 struct Scene {
   std::vector<Creature> creatures;
   double loopLength = 0.0;  ///< seconds; 0 = no scene-wide loop yet
   SceneSecondary secondary;
   /// The strokes painted in Model mode, in order (the shape is derived from them).
   std::vector<PaintStroke> painting;
+  /// The saved view, when there is one (version 6 files).
+  std::optional<ViewCamera> camera;
 
   int partCount() const;
   int jointCount() const;
