@@ -12,6 +12,7 @@ add_library(polyp_model STATIC
   src/coral.cpp
   src/demo_motion.cpp
   src/gltf_export.cpp
+  src/gltf_import.cpp
   src/implicit.cpp
   src/mesh.cpp
   src/mesh_io.cpp

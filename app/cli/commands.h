@@ -23,6 +23,7 @@ int group(const Args& args);
 int rig(const Args& args);
 int model(const Args& args);
 int exportScene(const Args& args);
+int importScene(const Args& args);
 
 /// Frames for mesh and image output: --frames A:B at --fps (default 30); none: frame 0 alone.
 struct FrameRange {

@@ -1,4 +1,5 @@
-// polyp-cli export: glTF (skeleton, weights and the loop) or the skinned mesh of frames.
+// polyp-cli export and import: glTF (skeleton, weights and the loop) or the skinned mesh of
+// frames out; a skinned glTF in.
 
 #include <cstdio>
 #include <iostream>
@@ -85,6 +86,16 @@ int exportScene(const Args& args) {
     model::writeMesh(skinnedFrame(scene, f / frames.fps), framePath(out, f));
   std::cerr << message("exported frames ", frames.first, " to ", frames.last, " as ",
                        framePath(out, frames.first).string(), "…\n");
+  return 0;
+}
+
+int importScene(const Args& args) {
+  args.allow({"o"});
+  if (args.positional().size() != 1) throw Error("expected one glTF file (.glb or .gltf)");
+  std::vector<std::string> notes;
+  const anim::Scene scene = model::importGltf(args.positional()[0], &notes);
+  model::saveProject(scene, args.required("o"));
+  for (const auto& n : notes) std::cerr << n << "\n";
   return 0;
 }
 

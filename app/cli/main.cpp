@@ -81,6 +81,10 @@ Commands:
       tree mirrors the part hierarchy (joints named <part>_j<joint>), and the scene loop as one
       clip sampled at F frames per second (default 30). Mesh formats: the skinned shape at frame
       0, or every frame A…B as OUT_0012.obj and so on (frame f at time f / F).
+  import SKINNED.glb|.gltf -o OUT.polyp
+      A skinned glTF (from Blender, or Polyp's own export) becomes a creature: the skeleton is
+      split at its branch joints into linear parts (Polyp's <part>_j<joint> names are followed),
+      the weights kept, and its first clip plays as keyframes on the parts.
   bench FILE.polyp [--frames N]
       Median milliseconds per frame of evaluate + skin over N frames (default 200).
 
@@ -112,6 +116,7 @@ int main(int argc, char** argv) {
     if (command == "timing") return timing(Args(argc, argv, 2, {}));
     if (command == "group") return group(Args(argc, argv, 2, {}));
     if (command == "export") return exportScene(Args(argc, argv, 2, {}));
+    if (command == "import") return importScene(Args(argc, argv, 2, {}));
     if (command == "rig") return rig(Args(argc, argv, 2, {"progress"}));
     if (command == "model") return model(Args(argc, argv, 2, {}));
     if (command == "paste")

@@ -68,7 +68,8 @@ void Creature::validate() const {
         throw Error(where + ": " + e.what());
       }
       if (p.keyframes->joints != p.jointCount())
-        throw Error(where + message(": keyframes for ", p.keyframes->joints, " joints on a chain of ", p.jointCount()));
+        throw Error(where + message(": keyframes for ", p.keyframes->joints, " joints on a chain of ",
+                                    p.jointCount()));
     }
     if (p.motion && (p.motion->effector < 1 || p.motion->effector >= p.jointCount())) {
       throw Error(where + message(": effector ", p.motion->effector, " does not exist"));

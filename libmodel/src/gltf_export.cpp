@@ -280,8 +280,10 @@ double clipLength(const anim::Scene& scene, const GltfOptions& options) {
   double longest = 0.0;
   for (const auto& c : scene.creatures) {
     for (const auto& p : c.parts) {
-      if (p.motion) longest = std::max(longest, p.motion->played().period() / p.motion->loopRate);
-      else if (p.keyframes) longest = std::max(longest, p.keyframes->duration());
+      if (p.motion)
+        longest = std::max(longest, p.motion->played().period() / p.motion->loopRate);
+      else if (p.keyframes)
+        longest = std::max(longest, p.keyframes->duration());
     }
   }
   return longest;

@@ -258,7 +258,8 @@ std::shared_ptr<const anim::Keyframes> readKeyframes(const Node& n) {
   k->joints = static_cast<int>(n["joints"].integer(2, 1 << 20));
   const auto count = static_cast<std::size_t>(n["sample_count"].integer(1, 1 << 24));
   k->times = readBlob<double>(n["times_f64"], count);
-  for (const auto& q : readBlob<Eigen::Vector4d>(n["rotations_f64x4_xyzw"], count * static_cast<std::size_t>(k->joints)))
+  for (const auto& q :
+       readBlob<Eigen::Vector4d>(n["rotations_f64x4_xyzw"], count * static_cast<std::size_t>(k->joints)))
     k->rotations.emplace_back(q[3], q[0], q[1], q[2]);
   k->shifts = readBlob<anim::Vec3>(n["shifts_f64x3"], count);
   try {

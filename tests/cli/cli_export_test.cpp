@@ -188,6 +188,30 @@ TEST_F(Cli, AReReadExportPosesLikePolypCliPose) {
             0.1 * size);
 }
 
+// glTF in: the export comes back as a project with the same parts, posing as polyp-cli pose said.
+TEST_F(Cli, ImportBringsAnExportBack) {
+  ASSERT_EQ(run("demo anemone --animated --tentacles 3 -o " + path("a.polyp").string()).code, 0);
+  ASSERT_EQ(run("export " + path("a.polyp").string() + " -o " + path("a.glb").string()).code, 0);
+  const Result r = run("import " + path("a.glb").string() + " -o " + path("b.polyp").string());
+  ASSERT_EQ(r.code, 0) << r.err;
+  EXPECT_NE(r.err.find("4 linear parts"), std::string::npos) << r.err;
+  const Json a = Json::parse(run("pose " + path("a.polyp").string() + " --json --time 1.5").out);
+  const Json b = Json::parse(run("pose " + path("b.polyp").string() + " --json --time 1.5").out);
+  ASSERT_EQ(a["parts"].size(), b["parts"].size());
+  for (std::size_t p = 0; p < a["parts"].size(); ++p) {
+    EXPECT_EQ(a["parts"][p]["name"], b["parts"][p]["name"]);
+    for (std::size_t j = 0; j < a["parts"][p]["joints"].size(); ++j) {
+      const auto d = sub(a["parts"][p]["joints"][j], b["parts"][p]["joints"][j]);
+      EXPECT_LT(std::sqrt(d[0] * d[0] + d[1] * d[1] + d[2] * d[2]), 1e-3) << p << " " << j;
+    }
+  }
+  write("junk.glb", "glTF but not really");
+  const Result junk = run("import " + path("junk.glb").string() + " -o " + path("c.polyp").string());
+  EXPECT_NE(junk.code, 0);
+  EXPECT_NE(junk.err.find("not a readable glTF file"), std::string::npos) << junk.err;
+  EXPECT_FALSE(fs::exists(path("c.polyp")));
+}
+
 // Mesh output: the skinned shape of one frame, or one file per frame of a range; glTF refuses a
 // frame range; an unknown extension is refused with the list of formats.
 TEST_F(Cli, MeshFramesAreWrittenOnePerFrame) {

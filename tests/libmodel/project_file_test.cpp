@@ -83,8 +83,8 @@ TEST(ProjectFile, RefusesForeignTruncatedAndCorruptFiles) {
 
   std::string newer = good;
   newer.replace(newer.find("\"version\": " + std::to_string(model::kProjectVersion)), 12, "\"version\": 9");
-  EXPECT_EQ(parseError(newer),
-            "version 9 was written by a newer Polyp; this one reads up to " + std::to_string(model::kProjectVersion));
+  EXPECT_EQ(parseError(newer), "version 9 was written by a newer Polyp; this one reads up to " +
+                                   std::to_string(model::kProjectVersion));
 
   std::string badEffector = good;
   badEffector.replace(badEffector.find("\"effector\": 14"), 14, "\"effector\": 99");
@@ -262,7 +262,8 @@ TEST(ProjectFile, CameraAndKeyframesRoundTrip) {
     (void)model::parseProject(bad);
     FAIL();
   } catch (const anim::Error& e) {
-    EXPECT_NE(std::string(e.what()).find("keyframes for 3 joints on a chain of"), std::string::npos) << e.what();
+    EXPECT_NE(std::string(e.what()).find("keyframes for 3 joints on a chain of"), std::string::npos)
+        << e.what();
   }
 }
 

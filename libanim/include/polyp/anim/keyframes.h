@@ -11,10 +11,10 @@
 namespace polyp::anim {
 
 struct Keyframes {
-  int joints = 0;              ///< joints per sample (the part's)
-  std::vector<double> times;   ///< seconds, increasing, times[0] = 0; the clip loops over times.back()
-  std::vector<Quat> rotations; ///< #times × joints: each joint's frame in the part frame (as bending gives)
-  std::vector<Vec3> shifts;    ///< #times: the root joint's displacement in the part frame
+  int joints = 0;               ///< joints per sample (the part's)
+  std::vector<double> times;    ///< seconds, increasing, times[0] = 0; the clip loops over times.back()
+  std::vector<Quat> rotations;  ///< #times × joints: each joint's frame in the part frame (as bending gives)
+  std::vector<Vec3> shifts;     ///< #times: the root joint's displacement in the part frame
   double duration() const { return times.empty() ? 0.0 : times.back(); }
   /// Throws Error unless the sizes agree, the times increase from 0 and every value is finite.
   void validate() const;

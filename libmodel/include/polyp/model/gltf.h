@@ -11,6 +11,8 @@
 /// reproduces the evaluated poses at the samples (to float precision).
 #include <filesystem>
 #include <string>
+#include <string_view>
+#include <vector>
 
 #include "polyp/anim/scene.h"
 
@@ -34,5 +36,19 @@ std::string gltfBytes(const anim::Scene& scene, bool binary, const GltfOptions& 
 
 /// Writes `path` (.glb binary, .gltf JSON) atomically; throws Error naming the cause.
 void exportGltf(const anim::Scene& scene, const std::filesystem::path& path, const GltfOptions& options = {});
+
+/// glTF import: the first skinned mesh and its skin become one creature. The joint tree is split
+/// into linear parts: a part runs on through joints with one child and ends at a branch, where
+/// each child starts a detail attached there (a lone leaf joint becomes a part from its parent
+/// joint to it); Polyp's own `<part>_j<joint>` names are followed instead, so its exports come
+/// back with their parts. Rest joints sit at the bind pose (the inverse bind matrices), the mesh
+/// keeps its weights (top 4, renormalized), and the first clip that moves the joints becomes
+/// keyframes on every part, which reproduce its joint poses at the keys. Throws Error naming what
+/// is wrong (not glTF, no skin, an accessor past its buffer, a bad index…); `notes` gets what was
+/// done.
+anim::Scene importGltf(const std::filesystem::path& path, std::vector<std::string>* notes = nullptr);
+/// Same, from the file's bytes (binary when they start with "glTF", else JSON).
+anim::Scene importGltfBytes(std::string_view bytes, const std::string& name = "imported",
+                            std::vector<std::string>* notes = nullptr);
 
 }  // namespace polyp::model

@@ -1,0 +1,173 @@
+// glTF round trips (issue 7): Polyp's export re-imports to the same parts and the same poses; a
+// skeleton without Polyp's names is split at its branch joints; bad files are refused, never a
+// crash.
+
+#include "polyp/model/gltf.h"
+
+#include <gtest/gtest.h>
+
+#include <nlohmann/json.hpp>
+#include <random>
+
+#include "polyp/anim/evaluate.h"
+#include "polyp/model/coral.h"
+#include "polyp/model/demo_motion.h"
+
+using namespace polyp;
+using Json = nlohmann::json;
+
+namespace {
+
+anim::Scene animatedCoral() {
+  anim::Scene scene;
+  scene.creatures.push_back(model::buildCoral({.branches = 3, .polyps = 2}));
+  model::addDemoMotions(scene);
+  return scene;
+}
+
+std::vector<Eigen::Vector3f> skinned(const anim::Scene& scene, double t) {
+  const anim::Creature& c = scene.creatures[0];
+  anim::CreaturePose pose;
+  anim::evaluateCreature(c, t, pose, scene.secondary);
+  std::vector<Eigen::Vector3f> v(c.skin.vertexCount());
+  anim::skin(c, pose, v);
+  return v;
+}
+
+double size(const anim::Creature& c) {
+  Eigen::Vector3f lo = c.skin.restVertices[0], hi = lo;
+  for (const auto& v : c.skin.restVertices) {
+    lo = lo.cwiseMin(v);
+    hi = hi.cwiseMax(v);
+  }
+  return (hi - lo).norm();
+}
+
+/// The mesh deforms the same: every vertex within 1e-4 of the creature's size, at clip samples.
+void expectSamePoses(const anim::Scene& a, const anim::Scene& b) {
+  ASSERT_EQ(a.creatures[0].skin.vertexCount(), b.creatures[0].skin.vertexCount());
+  const double tolerance = 1e-4 * size(a.creatures[0]);
+  for (const double t : {0.0, 0.5, 1.0 + 1.0 / 3.0, 3.0, 5.9}) {
+    const auto va = skinned(a, t), vb = skinned(b, t);
+    double worst = 0.0;
+    for (std::size_t v = 0; v < va.size(); ++v)
+      worst = std::max(worst, static_cast<double>((va[v] - vb[v]).norm()));
+    EXPECT_LT(worst, tolerance) << "t = " << t;
+  }
+}
+
+}  // namespace
+
+TEST(Gltf, PolypsExportReimportsToTheSamePartsAndPoses) {
+  const anim::Scene original = animatedCoral();
+  std::vector<std::string> notes;
+  const anim::Scene back = model::importGltfBytes(model::gltfBytes(original, true), "coral", &notes);
+  const anim::Creature& a = original.creatures[0];
+  const anim::Creature& b = back.creatures[0];
+  ASSERT_EQ(b.parts.size(), a.parts.size());
+  for (std::size_t i = 0; i < a.parts.size(); ++i) {
+    EXPECT_EQ(b.parts[i].name, a.parts[i].name);
+    EXPECT_EQ(b.parts[i].parent, a.parts[i].parent);
+    EXPECT_EQ(b.parts[i].jointCount(), a.parts[i].jointCount());
+    EXPECT_EQ(b.parts[i].attachment.parentJoint, a.parts[i].attachment.parentJoint);
+    ASSERT_TRUE(b.parts[i].keyframes);
+  }
+  // Weights kept (renormalized in float).
+  for (std::size_t v = 0; v < a.skin.vertexCount(); ++v) {
+    for (std::size_t k = 0; k < 4; ++k) {
+      if (a.skin.weights[v][k] == 0.0f) continue;
+      EXPECT_EQ(b.skin.joints[v][k], a.skin.joints[v][k]);
+      ASSERT_NEAR(b.skin.weights[v][k], a.skin.weights[v][k], 1e-6);
+    }
+  }
+  EXPECT_FALSE(notes.empty());
+  expectSamePoses(original, back);
+  // Exported again, the imported creature gives the same clip (a second round trip).
+  const anim::Scene again = model::importGltfBytes(model::gltfBytes(back, false));
+  expectSamePoses(original, again);
+}
+
+// A rig from another tool: no Polyp names (here: every joint renamed "Bone.NNN"). The tree is cut
+// into linear parts at each branch joint, each child starting a detail there.
+TEST(Gltf, AForeignSkeletonIsSplitAtItsBranches) {
+  const anim::Scene original = animatedCoral();
+  Json doc = Json::parse(model::gltfBytes(original, false));
+  const auto& skinJoints = doc["skins"][0]["joints"];
+  std::size_t renamed = 0;
+  for (const auto& j : skinJoints) {
+    doc["nodes"][j.get<std::size_t>()]["name"] = "Bone." + std::to_string(renamed++);
+  }
+  // Expected parts: the root chain, and one per child of every branch joint.
+  std::size_t expected = 1;
+  for (const auto& j : skinJoints) {
+    const auto& node = doc["nodes"][j.get<std::size_t>()];
+    if (node.contains("children") && node["children"].size() >= 2) expected += node["children"].size();
+  }
+  const anim::Scene back = model::importGltfBytes(doc.dump());
+  const anim::Creature& b = back.creatures[0];
+  EXPECT_EQ(b.parts.size(), expected);
+  EXPECT_GT(b.parts.size(), original.creatures[0].parts.size());  // the body is cut where branches sit
+  EXPECT_EQ(b.jointCount(), original.creatures[0].jointCount());  // no joint lost, none made up
+  EXPECT_EQ(b.parts[0].name, "Bone.0");
+  expectSamePoses(original, back);
+}
+
+TEST(Gltf, BadFilesAreRefusedWithTheReason) {
+  const anim::Scene original = animatedCoral();
+  const std::string text = model::gltfBytes(original, false);
+  const auto refused = [](const std::string& bytes) -> std::string {
+    try {
+      (void)model::importGltfBytes(bytes);
+    } catch (const anim::Error& e) {
+      return e.what();
+    }
+    return "";
+  };
+  EXPECT_NE(refused("hello").find("not a readable glTF file"), std::string::npos);
+  EXPECT_NE(refused(model::gltfBytes(original, true).substr(0, 5000)).find("not a readable glTF file"),
+            std::string::npos);
+  Json noSkin = Json::parse(text);
+  for (auto& n : noSkin["nodes"]) n.erase("skin");
+  EXPECT_NE(refused(noSkin.dump()).find("has no skin"), std::string::npos) << refused(noSkin.dump());
+  Json overrun = Json::parse(text);
+  overrun["accessors"][0]["count"] = 100000000;
+  EXPECT_NE(refused(overrun.dump()), "");
+  Json badIndex = Json::parse(text);
+  badIndex["skins"][0]["joints"][1] = 999999;
+  EXPECT_NE(refused(badIndex.dump()).find("skin joint 1 is not a node"), std::string::npos)
+      << refused(badIndex.dump());
+}
+
+// Random damage to the JSON and to the binary: refused or read, never a crash (also under ASan).
+TEST(Gltf, FuzzedFilesNeverCrash) {
+  const anim::Scene original = [] {
+    anim::Scene s;
+    s.creatures.push_back(model::buildCoral({.branches = 1, .polyps = 1}));
+    model::addDemoMotions(s);
+    return s;
+  }();
+  const std::string text = model::gltfBytes(original, false, {.fps = 4.0, .clipLength = 0.0});
+  const std::string binary = model::gltfBytes(original, true, {.fps = 4.0, .clipLength = 0.0});
+  std::mt19937 random(7);
+  int refused = 0, read = 0;
+  for (int trial = 0; trial < 300; ++trial) {
+    std::string bytes = trial % 2 ? text : binary;
+    if (trial % 3 == 0) {
+      bytes.resize(std::uniform_int_distribution<std::size_t>(0, bytes.size() - 1)(random));
+    } else {
+      for (int k = 0; k < 4; ++k) {
+        const std::size_t at = std::uniform_int_distribution<std::size_t>(0, bytes.size() - 1)(random);
+        bytes[at] = static_cast<char>(std::uniform_int_distribution<int>(32, 126)(random));
+      }
+    }
+    try {
+      const anim::Scene s = model::importGltfBytes(bytes);
+      for (const auto& c : s.creatures) c.validate();
+      ++read;
+    } catch (const anim::Error&) {
+      ++refused;
+    }
+  }
+  EXPECT_EQ(read + refused, 300);
+  EXPECT_GT(refused, 50);
+}
