@@ -38,6 +38,9 @@ if(POLYP_SANITIZE)
   add_link_options(-fsanitize=address,undefined)
 endif()
 
+# QtCore for the plugin loader (polyp-cli links QtCore only); the app needs the rest.
+find_package(Qt6 6.2 REQUIRED COMPONENTS Core)
+
 add_subdirectory(libanim)
 add_subdirectory(libmodel)
 add_subdirectory(plugins)

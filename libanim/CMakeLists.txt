@@ -22,3 +22,4 @@ target_link_libraries(polyp_anim PUBLIC Eigen3::Eigen)
 target_link_libraries(polyp_anim PRIVATE OpenMP::OpenMP_CXX)
 set_target_properties(polyp_anim PROPERTIES POSITION_INDEPENDENT_CODE ON)
 polyp_target_warnings(polyp_anim)
+set_target_properties(polyp_anim PROPERTIES POSITION_INDEPENDENT_CODE ON)  # plugins (shared modules) link it too

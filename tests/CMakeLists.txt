@@ -14,7 +14,9 @@ function(polyp_add_gtest name)
     POLYP_TEST_DATA="${POLYP_TEST_DATA}" POLYP_SHARED_DATA="${POLYP_SHARED_DATA}"
     POLYP_CLI="$<TARGET_FILE:polyp-cli>"
     POLYP_NODE_MODULES="${CMAKE_SOURCE_DIR}/build/npm/node_modules"
-    POLYP_VALIDATE_GLTF="${CMAKE_SOURCE_DIR}/tests/tools/validate_gltf.js")
+    POLYP_VALIDATE_GLTF="${CMAKE_SOURCE_DIR}/tests/tools/validate_gltf.js"
+    POLYP_EXAMPLE_PLUGINS="${POLYP_EXAMPLE_PLUGIN_DIR}"
+    POLYP_WRONG_API_PLUGINS="${CMAKE_BINARY_DIR}/tests/plugins/wrong_api")
   polyp_target_warnings(${name})
   gtest_discover_tests(${name} PROPERTIES LABELS ${T_LABEL} DISCOVERY_TIMEOUT 60)
 endfunction()
@@ -31,9 +33,16 @@ polyp_add_gtest(libmodel_tests LABEL io
     libmodel/paint_test.cpp libmodel/rig_edit_test.cpp libmodel/gltf_test.cpp
   LIBS polyp::model nlohmann_json::nlohmann_json)
 polyp_add_gtest(cli_tests LABEL io
-  SOURCES cli/cli_test.cpp cli/cli_group_test.cpp cli/cli_model_test.cpp cli/cli_export_test.cpp
+  SOURCES cli/cli_test.cpp cli/cli_group_test.cpp cli/cli_model_test.cpp cli/cli_export_test.cpp cli/cli_plugin_test.cpp
   LIBS polyp::model nlohmann_json::nlohmann_json)
-add_dependencies(cli_tests polyp-cli)
+add_dependencies(cli_tests polyp-cli polyp_csv_tracks polyp_wrong_api)
+
+# A plugin built for another plugin API version, which the loader must refuse.
+set(CMAKE_AUTOMOC ON)
+add_library(polyp_wrong_api MODULE plugins/wrong_api/wrong_api.cpp)
+target_link_libraries(polyp_wrong_api PRIVATE Qt6::Core)
+set_target_properties(polyp_wrong_api PROPERTIES PREFIX ""
+  LIBRARY_OUTPUT_DIRECTORY "${CMAKE_BINARY_DIR}/tests/plugins/wrong_api")
 
 if(POLYP_BUILD_APP)
   add_subdirectory(app)

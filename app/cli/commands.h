@@ -32,7 +32,6 @@ struct FrameRange {
   double fps = 30.0;
 };
 FrameRange frameRange(const Args& args);
-/// OUT with the frame number before the extension: shape.obj → shape_0012.obj.
-std::filesystem::path framePath(const std::filesystem::path& out, int frame);
+int plugins(const Args& args);
 
 }  // namespace polyp::cli

@@ -1,15 +1,14 @@
-// polyp-cli export and import: glTF (skeleton, weights and the loop) or the skinned mesh of
-// frames out; a skinned glTF in.
+// polyp-cli export, import and plugins: files go in and out through the plugins (the built-in
+// glTF and mesh-file ones, or any found in a plugin folder), chosen by the file's extension.
 
 #include <cstdio>
 #include <iostream>
 
 #include "commands.h"
-#include "polyp/anim/evaluate.h"
 #include "polyp/anim/message.h"
 #include "polyp/model/gltf.h"
-#include "polyp/model/mesh_io.h"
 #include "polyp/model/project_file.h"
+#include "polyp/plugin/registry.h"
 
 namespace polyp::cli {
 
@@ -33,69 +32,51 @@ FrameRange frameRange(const Args& args) {
   return r;
 }
 
-std::filesystem::path framePath(const std::filesystem::path& out, int frame) {
-  char number[16];
-  std::snprintf(number, sizeof number, "_%04d", frame);
-  std::filesystem::path p = out;
-  p.replace_filename(out.stem().string() + number + out.extension().string());
-  return p;
-}
-
-model::TriangleMesh skinnedFrame(const anim::Scene& scene, double t) {
-  model::TriangleMesh mesh;
-  anim::CreaturePose pose;
-  for (const auto& c : scene.creatures) {
-    anim::evaluateCreature(c, t, pose, scene.secondary);
-    std::vector<Eigen::Vector3f> v(c.skin.vertexCount());
-    anim::skin(c, pose, v);
-    const int base = static_cast<int>(mesh.vertices.size());
-    for (const auto& p : v) mesh.vertices.push_back(p.cast<double>());
-    for (const auto& t3 : c.skin.triangles) {
-      mesh.triangles.push_back(
-          {base + static_cast<int>(t3[0]), base + static_cast<int>(t3[1]), base + static_cast<int>(t3[2])});
-    }
-  }
-  return mesh;
-}
-
 int exportScene(const Args& args) {
   args.allow({"o", "frames", "fps"});
   if (args.positional().size() != 1) throw Error("expected one project file");
   const std::filesystem::path out = args.required("o");
+  const plugin::Exporter& exporter = plugin::exporterFor(out);
   const anim::Scene scene = model::loadProject(args.positional()[0]);
   const FrameRange frames = frameRange(args);
-  const std::string ext = out.extension().string();
-  if (ext == ".glb" || ext == ".gltf") {
-    if (frames.range) throw Error("--frames is for mesh output; a glTF holds the whole loop");
-    model::exportGltf(scene, out, {.fps = frames.fps, .clipLength = 0.0});
-    const double length = model::clipLength(scene);
-    std::cerr << message("exported ", out.string(), ": ", scene.jointCount(), " joints, ",
-                         length > 0.0 ? message("a ", length, " s clip at ", frames.fps, " fps")
-                                      : std::string("no clip (nothing moves)"),
-                         "\n");
-    return 0;
-  }
-  if (!model::isMeshFile(out)) {
-    throw Error(message("cannot export '", out.string(), "': use .glb, .gltf, .obj, .ply or .stl"));
-  }
-  if (!frames.range) {
-    model::writeMesh(skinnedFrame(scene, 0.0), out);
-    return 0;
-  }
-  for (int f = frames.first; f <= frames.last; ++f)
-    model::writeMesh(skinnedFrame(scene, f / frames.fps), framePath(out, f));
-  std::cerr << message("exported frames ", frames.first, " to ", frames.last, " as ",
-                       framePath(out, frames.first).string(), "…\n");
+  exporter.write(scene, out,
+                 {.fps = frames.fps, .frameRange = frames.range, .first = frames.first, .last = frames.last});
+  const double length = model::clipLength(scene);
+  std::cerr << message(
+      "exported ", out.string(), " (", exporter.description(), "): ", scene.jointCount(), " joints; ",
+      frames.range   ? message("frames ", frames.first, " to ", frames.last, " at ", frames.fps, " fps")
+      : length > 0.0 ? message("the ", length, " s loop at ", frames.fps, " fps")
+                     : std::string("nothing moves"),
+      "\n");
   return 0;
 }
 
 int importScene(const Args& args) {
   args.allow({"o"});
-  if (args.positional().size() != 1) throw Error("expected one glTF file (.glb or .gltf)");
+  if (args.positional().size() != 1) throw Error("expected one file to import");
+  const std::filesystem::path in = args.positional()[0];
+  const plugin::Importer& importer = plugin::importerFor(in);
   std::vector<std::string> notes;
-  const anim::Scene scene = model::importGltf(args.positional()[0], &notes);
+  const anim::Scene scene = importer.read(in, notes, {});
   model::saveProject(scene, args.required("o"));
   for (const auto& n : notes) std::cerr << n << "\n";
+  return 0;
+}
+
+int plugins(const Args& args) {
+  args.allow({"load"});
+  plugin::Registry& registry = plugin::Registry::instance();
+  if (const auto extra = args.value("load")) registry.loadFolder(*extra);
+  for (const auto& p : registry.plugins()) {
+    std::string capabilities;
+    for (const auto& c : p.capabilities) capabilities.append(capabilities.empty() ? "" : ", ").append(c);
+    std::cout << (p.loaded ? "loaded   " : "REFUSED  ") << p.name << " [" << capabilities << "] " << p.file;
+    if (!p.loaded) std::cout << ": " << p.error;
+    std::cout << "\n";
+  }
+  std::cout << "plugin folders:";
+  for (const auto& f : plugin::Registry::defaultFolders()) std::cout << " " << f.string();
+  std::cout << "\n";
   return 0;
 }
 

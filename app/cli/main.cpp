@@ -81,10 +81,15 @@ Commands:
       tree mirrors the part hierarchy (joints named <part>_j<joint>), and the scene loop as one
       clip sampled at F frames per second (default 30). Mesh formats: the skinned shape at frame
       0, or every frame A…B as OUT_0012.obj and so on (frame f at time f / F).
-  import SKINNED.glb|.gltf -o OUT.polyp
+  import SKINNED.glb|.gltf|MESH.obj|.ply|.stl|.off -o OUT.polyp
       A skinned glTF (from Blender, or Polyp's own export) becomes a creature: the skeleton is
       split at its branch joints into linear parts (Polyp's <part>_j<joint> names are followed),
-      the weights kept, and its first clip plays as keyframes on the parts.
+      the weights kept, and its first clip plays as keyframes on the parts. A mesh file is
+      repaired and rigged as by the rig command (default options).
+  plugins [--load FOLDER]
+      The plugins found (built-in, $POLYP_PLUGIN_PATH, <polyp-cli folder>/plugins, and FOLDER),
+      each loaded or refused with the reason (e.g. built for another plugin API version).
+      Exporters and importers are chosen by file extension in export and import.
   bench FILE.polyp [--frames N]
       Median milliseconds per frame of evaluate + skin over N frames (default 200).
 
@@ -117,6 +122,7 @@ int main(int argc, char** argv) {
     if (command == "group") return group(Args(argc, argv, 2, {}));
     if (command == "export") return exportScene(Args(argc, argv, 2, {}));
     if (command == "import") return importScene(Args(argc, argv, 2, {}));
+    if (command == "plugins") return plugins(Args(argc, argv, 2, {}));
     if (command == "rig") return rig(Args(argc, argv, 2, {"progress"}));
     if (command == "model") return model(Args(argc, argv, 2, {}));
     if (command == "paste")

@@ -230,10 +230,12 @@ TEST_F(Cli, MeshFramesAreWrittenOnePerFrame) {
   const Result glbRange =
       run("export " + path("a.polyp").string() + " -o " + path("x.glb").string() + " --frames 1:2");
   EXPECT_NE(glbRange.code, 0);
-  EXPECT_NE(glbRange.err.find("a glTF holds the whole loop"), std::string::npos) << glbRange.err;
+  EXPECT_NE(glbRange.err.find("a glTF file holds the whole loop"), std::string::npos) << glbRange.err;
   const Result bad = run("export " + path("a.polyp").string() + " -o " + path("x.fbx").string());
   EXPECT_NE(bad.code, 0);
-  EXPECT_NE(bad.err.find("use .glb, .gltf, .obj, .ply or .stl"), std::string::npos) << bad.err;
+  EXPECT_NE(bad.err.find("no exporter for '.fbx' (there are: .glb, .gltf, .obj, .ply, .stl, .off"),
+            std::string::npos)
+      << bad.err;
   const Result backwards =
       run("export " + path("a.polyp").string() + " -o " + path("f.obj").string() + " --frames 5:3");
   EXPECT_NE(backwards.code, 0);

@@ -1,0 +1,45 @@
+// The built-in mesh-file plugin (OpenMesh formats): the posed shape out, a mesh in (repaired and
+// rigged). A Qt static plugin, loaded like any other.
+
+#include <QObject>
+
+#include "polyp/model/frames.h"
+#include "polyp/model/mesh_io.h"
+#include "polyp/model/mesh_repair.h"
+#include "polyp/model/rig.h"
+#include "polyp/plugin/api.h"
+
+using namespace polyp;
+using namespace polyp::plugin;
+
+class MeshFilesPlugin : public QObject, public Exporter, public Importer {
+  Q_OBJECT
+  Q_PLUGIN_METADATA(IID POLYP_EXPORTER_IID FILE "mesh_files.json")
+  Q_INTERFACES(polyp::plugin::Exporter polyp::plugin::Importer)
+
+ public:
+  std::vector<std::string> extensions() const override { return {".obj", ".ply", ".stl", ".off"}; }
+  std::string description() const override { return "the posed shape (OBJ, PLY, STL, OFF)"; }
+  void write(const anim::Scene& scene, const std::filesystem::path& path,
+             const ExportOptions& options) const override {
+    if (!options.frameRange) {
+      model::writeMesh(model::posedMesh(scene, 0.0), path);
+      return;
+    }
+    for (int f = options.first; f <= options.last; ++f)
+      model::writeMesh(model::posedMesh(scene, f / options.fps), model::framePath(path, f));
+  }
+  anim::Scene read(const std::filesystem::path& path, std::vector<std::string>& notes,
+                   const model::Progress& progress) const override {
+    model::RepairReport repairs;
+    const model::TriangleMesh mesh = model::repairMesh(model::readMesh(path), &repairs);
+    for (const auto& line : repairs.fixes) notes.push_back("repair: " + line);
+    model::RigReport report;
+    anim::Scene scene;
+    scene.creatures.push_back(model::rigMesh(mesh, path.stem().string(), {}, &report, progress));
+    for (const auto& line : report.notes) notes.push_back("rig: " + line);
+    return scene;
+  }
+};
+
+#include "mesh_files_plugin.moc"
