@@ -44,6 +44,7 @@ find_package(Qt6 6.2 REQUIRED COMPONENTS Core)
 add_subdirectory(libanim)
 add_subdirectory(libmodel)
 add_subdirectory(plugins)
+add_subdirectory(app/render)
 
 if(POLYP_BUILD_APP)
   find_package(Qt6 6.2 REQUIRED COMPONENTS Core Gui Widgets OpenGLWidgets Test)

@@ -13,14 +13,13 @@ add_library(polyp_app_lib STATIC
   main_window.cpp
   motion_panel.cpp
   rig_job.cpp
-  scene_actors.cpp
   secondary_panel.cpp
   selection.cpp
   viewport.cpp
   viewport_input.cpp
 )
 target_include_directories(polyp_app_lib PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
-target_link_libraries(polyp_app_lib PUBLIC polyp::model Qt6::Widgets Qt6::OpenGLWidgets ${VTK_LIBRARIES})
+target_link_libraries(polyp_app_lib PUBLIC polyp::model polyp::plugin polyp_render Qt6::Widgets Qt6::OpenGLWidgets ${VTK_LIBRARIES})
 target_compile_definitions(polyp_app_lib PUBLIC POLYP_VERSION="${PROJECT_VERSION}")
 polyp_target_warnings(polyp_app_lib)
 vtk_module_autoinit(TARGETS polyp_app_lib MODULES ${VTK_LIBRARIES})

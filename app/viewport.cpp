@@ -3,7 +3,6 @@
 #include <vtkCallbackCommand.h>
 #include <vtkCamera.h>
 #include <vtkGenericOpenGLRenderWindow.h>
-#include <vtkLightKit.h>
 #include <vtkOpenGLFramebufferObject.h>
 #include <vtkOpenGLState.h>
 #include <vtkRenderer.h>
@@ -14,6 +13,7 @@
 #include <optional>
 
 #include "scene_actors.h"
+#include "scene_style.h"
 #include "viewport_impl.h"
 
 namespace polyp::app {
@@ -32,12 +32,8 @@ Viewport::Viewport(Document* document, QWidget* parent)
   d_->window->SetFrameBlitModeToNoBlit();  // paintGL blits into Qt's framebuffer itself
   d_->window->SetReadyForRendering(false);
   d_->window->AddRenderer(d_->renderer);
-  d_->renderer->GradientBackgroundOn();
-  d_->renderer->SetBackground(0.02, 0.10, 0.20);
-  d_->renderer->SetBackground2(0.10, 0.32, 0.45);
+  styleRenderer(d_->renderer);
   d_->picker->SetTolerance(0.0005);
-  vtkNew<vtkLightKit> lights;  // key, fill and back lights: tentacles facing the camera stay readable
-  lights->AddLightsToRenderer(d_->renderer);
   d_->actors = std::make_unique<SceneActors>(d_->renderer);
 
   // VTK asks to make the context current or whether it is; Qt owns the context.
@@ -219,22 +215,7 @@ void Viewport::frameAll() {
 }
 
 void Viewport::frameAll(const Vec3& from) {
-  vtkCamera* camera = d_->renderer->GetActiveCamera();
-  camera->SetFocalPoint(0.0, 0.0, 0.0);
-  camera->SetPosition(from.x(), from.y(), from.z());
-  if (std::abs(from.normalized().y()) > 0.99)
-    camera->SetViewUp(0.0, 0.0, 1.0);
-  else
-    camera->SetViewUp(0.0, 1.0, 0.0);
-  double bounds[6];
-  d_->renderer->ComputeVisiblePropBounds(bounds);
-  if (bounds[0] > bounds[1]) {
-    d_->renderer->ResetCamera(-50, 50, -50, 50, -50, 50);  // an empty scene: room to paint in
-  } else {
-    d_->renderer->ResetCamera();
-  }
-  camera->Dolly(1.15);
-  d_->renderer->ResetCameraClippingRange();
+  frameCamera(d_->renderer, from);
   update();
 }
 

@@ -33,5 +33,6 @@ struct FrameRange {
 };
 FrameRange frameRange(const Args& args);
 int plugins(const Args& args);
+int render(const Args& args);
 
 }  // namespace polyp::cli

@@ -86,6 +86,12 @@ Commands:
       split at its branch joints into linear parts (Polyp's <part>_j<joint> names are followed),
       the weights kept, and its first clip plays as keyframes on the parts. A mesh file is
       repaired and rigged as by the rig command (default options).
+  render FILE.polyp -o FOLDER/|VIDEO.mp4|VIDEO.gif [--frames A:B] [--fps F] [--size WxH]
+         [--view x,y,z]
+      Render frames offscreen through VTK (an X display is needed: use xvfb-run without one):
+      PNG files FOLDER/frame_0000.png… of the whole loop (or frames A…B) at F frames per second
+      (default 30), 640×480 by default, seen from the saved camera (or from direction x,y,z).
+      A .mp4 or .gif name encodes them with ffmpeg, when it is installed.
   plugins [--load FOLDER]
       The plugins found (built-in, $POLYP_PLUGIN_PATH, <polyp-cli folder>/plugins, and FOLDER),
       each loaded or refused with the reason (e.g. built for another plugin API version).
@@ -123,6 +129,7 @@ int main(int argc, char** argv) {
     if (command == "export") return exportScene(Args(argc, argv, 2, {}));
     if (command == "import") return importScene(Args(argc, argv, 2, {}));
     if (command == "plugins") return plugins(Args(argc, argv, 2, {}));
+    if (command == "render") return render(Args(argc, argv, 2, {}));
     if (command == "rig") return rig(Args(argc, argv, 2, {"progress"}));
     if (command == "model") return model(Args(argc, argv, 2, {}));
     if (command == "paste")

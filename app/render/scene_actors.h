@@ -23,6 +23,8 @@ class SceneActors {
   void rebuild(const anim::Scene& scene);
   /// Moves every vertex and joint to `pose` (same scene as the last rebuild).
   void update(const anim::Scene& scene, const anim::ScenePose& pose);
+  /// Shows or hides the joint dots (hidden in rendered frames).
+  void setJointsVisible(bool visible) { jointsActor_->SetVisibility(visible); }
   /// The highlighted joint (world position), or none.
   void setHighlight(const anim::Vec3* position);
   /// The polyline of the stroke being drawn, in world coordinates (empty: hidden).

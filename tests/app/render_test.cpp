@@ -1,0 +1,102 @@
+// Offscreen rendering (issue 7): a frame of the animated demo matches its baseline image within a
+// tolerance; a video without ffmpeg is refused with a message saying so.
+
+#include <QImage>
+#include <QProcess>
+#include <QStandardPaths>
+#include <QTemporaryDir>
+#include <QtTest>
+
+class RenderTest : public QObject {
+  Q_OBJECT
+
+  QTemporaryDir dir_;
+
+  int cli(const QStringList& args, QString* err = nullptr, const QProcessEnvironment& env = {}) {
+    QProcess p;
+    if (!env.isEmpty()) p.setProcessEnvironment(env);
+    p.start(POLYP_CLI, args);
+    p.waitForFinished(120000);
+    if (err) *err = QString::fromUtf8(p.readAllStandardError());
+    return p.exitStatus() == QProcess::NormalExit ? p.exitCode() : -1;
+  }
+
+ private slots:
+  void initTestCase() {
+    QVERIFY(dir_.isValid());
+    QCOMPARE(cli({"demo", "anemone", "--animated", "-o", dir_.filePath("a.polyp")}), 0);
+  }
+
+  // Frame 30 (t = 1 s) of the animated demo, 320×240, against tests/baselines/. Software GL
+  // (Mesa) renders the same pixels run after run; the tolerance absorbs driver-level noise: a mean
+  // difference under 2 of 255 per channel, under 1% of pixels off by more than 24.
+  void aDemoFrameMatchesItsBaseline() {
+    QString err;
+    QCOMPARE(cli({"render", dir_.filePath("a.polyp"), "-o", dir_.filePath("frames"), "--frames", "30:30",
+                  "--size", "320x240"},
+                 &err),
+             0);
+    const QImage frame(dir_.filePath("frames/frame_0030.png"));
+    QVERIFY2(!frame.isNull(), qPrintable(err));
+    QCOMPARE(frame.size(), QSize(320, 240));
+    const QString baselinePath = QString(POLYP_SOURCE_DIR) + "/tests/baselines/render_demo_f30.png";
+    if (qEnvironmentVariableIsSet("POLYP_UPDATE_BASELINES")) frame.save(baselinePath);
+    const QImage baseline(baselinePath);
+    QVERIFY2(!baseline.isNull(), qPrintable("no baseline at " + baselinePath));
+    const QImage a = frame.convertToFormat(QImage::Format_RGB32),
+                 b = baseline.convertToFormat(QImage::Format_RGB32);
+    double sum = 0.0;
+    int off = 0, creature = 0;
+    for (int y = 0; y < a.height(); ++y) {
+      for (int x = 0; x < a.width(); ++x) {
+        const QColor p = a.pixelColor(x, y), q = b.pixelColor(x, y);
+        const int d = std::max(
+            {std::abs(p.red() - q.red()), std::abs(p.green() - q.green()), std::abs(p.blue() - q.blue())});
+        sum +=
+            (std::abs(p.red() - q.red()) + std::abs(p.green() - q.green()) + std::abs(p.blue() - q.blue())) /
+            3.0;
+        off += d > 24 ? 1 : 0;
+        creature += p.red() > p.blue() ? 1 : 0;  // the warm body against the blue water
+      }
+    }
+    const double pixels = a.width() * a.height();
+    QVERIFY2(sum / pixels < 2.0, qPrintable(QString("mean difference %1").arg(sum / pixels)));
+    QVERIFY2(off / pixels < 0.01, qPrintable(QString("%1 pixels differ").arg(off)));
+    QVERIFY2(creature > pixels * 0.05, "the creature is missing from the frame");
+    // A frame later in the loop shows a different pose.
+    QCOMPARE(cli({"render", dir_.filePath("a.polyp"), "-o", dir_.filePath("later"), "--frames", "75:75",
+                  "--size", "320x240"}),
+             0);
+    QVERIFY(QImage(dir_.filePath("later/frame_0075.png")).convertToFormat(QImage::Format_RGB32) != a);
+  }
+
+  // With ffmpeg installed, the loop becomes an MP4 and a GIF (skipped on a machine without it:
+  // ffmpeg is optional).
+  void aVideoIsEncodedWhenFfmpegIsThere() {
+    if (QStandardPaths::findExecutable("ffmpeg").isEmpty()) QSKIP("ffmpeg is not installed");
+    QString err;
+    QCOMPARE(cli({"render", dir_.filePath("a.polyp"), "-o", dir_.filePath("loop.mp4"), "--frames", "0:9",
+                  "--size", "160x120"},
+                 &err),
+             0);
+    QVERIFY2(QFileInfo(dir_.filePath("loop.mp4")).size() > 1000, qPrintable(err));
+    QCOMPARE(cli({"render", dir_.filePath("a.polyp"), "-o", dir_.filePath("loop.gif"), "--frames", "0:4",
+                  "--size", "160x120"}),
+             0);
+    QVERIFY(QFileInfo(dir_.filePath("loop.gif")).size() > 1000);
+    QVERIFY(!QDir(dir_.filePath(".loop.frames")).exists());  // the frames were cleaned up
+  }
+
+  void aVideoNeedsFfmpeg() {
+    QProcessEnvironment env = QProcessEnvironment::systemEnvironment();
+    env.insert("PATH", dir_.path());  // nothing on it: ffmpeg cannot be found
+    QString err;
+    QVERIFY(cli({"render", dir_.filePath("a.polyp"), "-o", dir_.filePath("nope.mp4"), "--frames", "0:1"},
+                &err, env) != 0);
+    QVERIFY2(err.contains("ffmpeg is not installed"), qPrintable(err));
+    QVERIFY(!QFile::exists(dir_.filePath("nope.mp4")));
+  }
+};
+
+QTEST_GUILESS_MAIN(RenderTest)
+#include "render_test.moc"
