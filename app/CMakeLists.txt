@@ -6,8 +6,10 @@ find_package(VTK 9.1 REQUIRED COMPONENTS
 
 set(CMAKE_AUTOMOC ON)
 add_library(polyp_app_lib STATIC
+  autosave.cpp
   commands.cpp
   document.cpp
+  file_actions.cpp
   group_tools.cpp
   groups_panel.cpp
   main_window.cpp

@@ -6,6 +6,12 @@
 #include <QTimer>
 #include <iostream>
 
+#include <QDateTime>
+#include <QFile>
+#include <QFileInfo>
+#include <QMessageBox>
+
+#include "autosave.h"
 #include "main_window.h"
 #include "viewport.h"
 
@@ -38,6 +44,9 @@ int main(int argc, char** argv) {
   parser.addOption(time);
   parser.process(app);
 
+  // Before the window takes the session lock: did the last session end without closing?
+  const auto recovery =
+      parser.isSet(screenshot) ? polyp::app::Autosave::Recovery{} : polyp::app::Autosave::recoverable();
   polyp::app::MainWindow window;
   if (!parser.positionalArguments().isEmpty() &&
       !window.openProject(parser.positionalArguments().first(), !parser.isSet(screenshot))) {
@@ -47,6 +56,18 @@ int main(int argc, char** argv) {
     }
   }
   window.show();
+  if (!recovery.autosave.isEmpty()) {
+    const QString when = QFileInfo(recovery.autosave).lastModified().toString(Qt::TextDate);
+    const auto answer = QMessageBox::question(
+        &window, QObject::tr("Recover unsaved work?"),
+        QObject::tr("Polyp did not close properly last time. Recover the work autosaved %1%2?")
+            .arg(when, recovery.file.isEmpty() ? QString() : QObject::tr(" for %1").arg(recovery.file)),
+        QMessageBox::Yes | QMessageBox::No, QMessageBox::Yes);
+    if (answer == QMessageBox::Yes)
+      window.recover(recovery.autosave, recovery.file);
+    else
+      QFile::remove(recovery.autosave);
+  }
   if (parser.isSet(screenshot)) {
     window.document()->setTime(parser.value(time).toDouble());
     if (parser.isSet(view)) {

@@ -17,7 +17,9 @@
 #include <QStyle>
 #include <QToolBar>
 
+#include "autosave.h"
 #include "commands.h"
+#include "file_actions.h"
 #include "group_tools.h"
 #include "groups_panel.h"
 #include "motion_panel.h"
@@ -26,6 +28,7 @@
 #include "polyp/model/paint.h"
 #include "polyp/model/project_file.h"
 #include "polyp/model/rig_edit.h"
+#include "polyp/plugin/registry.h"
 #include "rig_job.h"
 #include "secondary_panel.h"
 #include "viewport.h"
@@ -45,6 +48,12 @@ MainWindow::MainWindow(QWidget* parent) : QMainWindow(parent) {
   setCentralWidget(viewport_);
   tools_ = new GroupTools(&document_, viewport_, this);
   rigJob_ = new RigJob(this);
+  fileActions_ = new FileActions(&document_, viewport_, this);
+  connect(fileActions_, &FileActions::message, this,
+          [this](const QString& text) { statusBar()->showMessage(text); });
+  autosave_ = new Autosave(
+      &document_, [this] { return projectBytes(); }, this);
+  connect(&document_, &Document::sceneReset, autosave_, [this] { autosave_->discard(); });
   connect(rigJob_, &RigJob::succeeded, this, &MainWindow::rigFinished);
   connect(rigJob_, &RigJob::failed, this, &MainWindow::rigFailed);
   groups_ = new GroupsPanel(&document_, this);
@@ -137,15 +146,21 @@ void MainWindow::buildActions() {
         tr("Paint a body with a wide brush, then tentacles starting on it; then Rig (Ctrl+R)"));
   });
   empty->setObjectName("newEmptyScene");
-  QAction* import = file->addAction(tr("&Import Mesh and Rig…"), this, [this] {
+  QAction* import = file->addAction(tr("&Import…"), this, [this] {
     if (!maybeSave()) return;
-    const QString path =
-        QFileDialog::getOpenFileName(this, tr("Import Mesh"), {}, tr("Meshes (*.obj *.off *.ply *.stl)"));
+    QStringList patterns;
+    for (const auto* i : plugin::Registry::instance().importers()) {
+      for (const auto& x : i->extensions()) patterns << "*" + QString::fromStdString(x);
+    }
+    const QString path = QFileDialog::getOpenFileName(
+        this, tr("Import"), {}, tr("Meshes and rigged glTF (%1)").arg(patterns.join(' ')));
     if (!path.isEmpty()) importMesh(path);
   });
   import->setObjectName("importMesh");
   import->setShortcut(QKeySequence(Qt::CTRL | Qt::Key_I));
-  import->setToolTip(tr("Read a mesh, repair it, split it into parts with skeletons and skin it"));
+  import->setToolTip(
+      tr("A mesh (OBJ, OFF, PLY, STL) is repaired, split into parts with skeletons and skinned; "
+         "a skinned glTF (from Blender…) comes in with its skeleton and clip"));
   file->addAction(tr("&Save"), QKeySequence::Save, this, [this] {
     if (document_.path().isEmpty())
       saveAs();
@@ -153,6 +168,8 @@ void MainWindow::buildActions() {
       save(document_.path());
   });
   file->addAction(tr("Save &As…"), QKeySequence::SaveAs, this, [this] { saveAs(); });
+  file->addSeparator();
+  fileActions_->buildMenu(file);
   file->addSeparator();
   file->addAction(tr("&Quit"), QKeySequence::Quit, this, &QWidget::close);
 
@@ -474,9 +491,31 @@ bool MainWindow::openProject(const QString& path, bool interactive) {
   }
 }
 
+std::string MainWindow::projectBytes() const {
+  anim::Scene scene = document_.scene();
+  scene.camera = viewport_->camera();  // the view is saved with the project
+  return model::serializeProject(scene);
+}
+
+bool MainWindow::recover(const QString& autosave, const QString& original) {
+  try {
+    anim::Scene scene = model::loadProject(autosave.toStdString());
+    document_.reset(std::move(scene), original);
+    document_.undoStack()->resetClean();  // recovered work is not saved yet
+    QFile::remove(autosave);
+    updateTitle();
+    statusBar()->showMessage(tr("Recovered the autosaved work: save it to keep it"));
+    return true;
+  } catch (const anim::Error& e) {
+    statusBar()->showMessage(
+        tr("The autosave could not be recovered: %1").arg(QString::fromStdString(e.what())));
+    return false;
+  }
+}
+
 bool MainWindow::save(const QString& path) {
   QSaveFile file(path);
-  const std::string bytes = model::serializeProject(document_.scene());
+  const std::string bytes = projectBytes();
   if (!file.open(QIODevice::WriteOnly) || file.write(bytes.data(), static_cast<qint64>(bytes.size())) < 0 ||
       !file.commit()) {
     QMessageBox::warning(this, tr("Cannot save project"), tr("%1: %2").arg(path, file.errorString()));
@@ -484,6 +523,7 @@ bool MainWindow::save(const QString& path) {
   }
   document_.setPath(path);
   document_.undoStack()->setClean();
+  autosave_->discard();
   updateTitle();
   statusBar()->showMessage(tr("Saved %1").arg(path), 4000);
   return true;
@@ -508,10 +548,12 @@ bool MainWindow::maybeSave() {
 }
 
 void MainWindow::closeEvent(QCloseEvent* event) {
-  if (maybeSave())
+  if (maybeSave()) {
+    autosave_->finish();  // a clean exit: nothing to recover next time
     event->accept();
-  else
+  } else {
     event->ignore();
+  }
 }
 
 void MainWindow::updateTitle() {

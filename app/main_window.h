@@ -18,6 +18,8 @@ class Viewport;
 class GroupTools;
 class GroupsPanel;
 class RigJob;
+class FileActions;
+class Autosave;
 
 class MainWindow : public QMainWindow {
   Q_OBJECT
@@ -34,6 +36,12 @@ class MainWindow : public QMainWindow {
   /// on success the rigged creature replaces the scene. Returns false when a rig is running.
   bool importMesh(const QString& path, bool interactive = true);
   RigJob* rigJob() { return rigJob_; }
+  FileActions* fileActions() { return fileActions_; }
+  Autosave* autosave() { return autosave_; }
+  /// Opens the autosave a crashed session left, as unsaved work on `original` (may be empty).
+  bool recover(const QString& autosave, const QString& original);
+  /// The project as it would be saved now (the scene and the current view).
+  std::string projectBytes() const;
   /// Replaces the scene with the demo anemone.
   void newDemo();
 
@@ -60,6 +68,8 @@ class MainWindow : public QMainWindow {
   GroupTools* tools_ = nullptr;
   GroupsPanel* groups_ = nullptr;
   RigJob* rigJob_ = nullptr;
+  FileActions* fileActions_ = nullptr;
+  Autosave* autosave_ = nullptr;
   bool importInteractive_ = true;
   QSlider* slider_ = nullptr;
   QLabel* timeLabel_ = nullptr;

@@ -5,9 +5,10 @@
 #include <QThread>
 #include <QTimer>
 
-#include "polyp/model/mesh_io.h"
-#include "polyp/model/mesh_repair.h"
+#include <filesystem>
+
 #include "polyp/model/rig.h"
+#include "polyp/plugin/registry.h"
 
 namespace polyp::app {
 
@@ -21,27 +22,39 @@ RigJob::~RigJob() {
 }
 
 bool RigJob::start(const QString& path) {
-  const std::string file = path.toStdString();
+  const std::filesystem::path file = path.toStdString();
   path_ = path;
-  return run(QFileInfo(path).fileName(),
-             [this, file] {
-               model::RepairReport repairs;
-               stage_ = "repairing";
-               model::TriangleMesh mesh = model::repairMesh(model::readMesh(file), &repairs);
-               for (const auto& line : repairs.fixes) notes_ << QString::fromStdString("repair: " + line);
-               return mesh;
-             },
-             QFileInfo(path).completeBaseName().toStdString(), {});
+  const plugin::Importer* importer = plugin::Registry::instance().importerFor(file);
+  if (!importer) {
+    if (thread_) return false;
+    error_ = tr("no importer reads %1 files").arg(QFileInfo(path).suffix());
+    label_ = QFileInfo(path).fileName();
+    cancelled_ = false;
+    QMetaObject::invokeMethod(
+        this, [this] { emit failed(label_ + ": " + error_, false); }, Qt::QueuedConnection);
+    return true;
+  }
+  return run(QFileInfo(path).fileName(), [this, file, importer](const model::Progress& progress) {
+    std::vector<std::string> notes;
+    anim::Scene scene = importer->read(file, notes, progress);
+    for (const auto& line : notes) notes_ << QString::fromStdString(line);
+    return scene;
+  });
 }
 
 bool RigJob::startPainted(const model::TriangleMesh& mesh, const std::vector<anim::PaintStroke>& painting) {
   path_ = tr("the painted shape");
-  return run(
-      path_, [mesh] { return mesh; }, "creature", painting);
+  return run(path_, [this, mesh, painting](const model::Progress& progress) {
+    model::RigReport report;
+    anim::Scene scene;
+    scene.painting = painting;
+    scene.creatures.push_back(model::rigMesh(mesh, "creature", {}, &report, progress));
+    for (const auto& line : report.notes) notes_ << QString::fromStdString("rig: " + line);
+    return scene;
+  });
 }
 
-bool RigJob::run(const QString& label, std::function<model::TriangleMesh()> makeMesh, std::string name,
-                 std::vector<anim::PaintStroke> painting) {
+bool RigJob::run(const QString& label, std::function<anim::Scene(const model::Progress&)> work) {
   if (thread_) return false;
   cancel_ = false;
   permille_ = 0;
@@ -50,19 +63,13 @@ bool RigJob::run(const QString& label, std::function<model::TriangleMesh()> make
   notes_.clear();
   error_.clear();
   cancelled_ = false;
-  thread_ = QThread::create([this, makeMesh, name, painting] {
+  thread_ = QThread::create([this, work] {
     try {
-      const model::TriangleMesh mesh = makeMesh();
-      model::RigReport report;
-      auto scene = std::make_unique<anim::Scene>();
-      scene->painting = painting;
-      scene->creatures.push_back(model::rigMesh(mesh, name, {}, &report, [this](double f, const char* stage) {
+      result_ = std::make_unique<anim::Scene>(work([this](double f, const char* stage) {
         permille_ = static_cast<int>(f * 1000);
         stage_ = stage;
         return !cancel_.load();
       }));
-      for (const auto& line : report.notes) notes_ << QString::fromStdString("rig: " + line);
-      result_ = std::move(scene);
     } catch (const model::Cancelled&) {
       cancelled_ = true;
     } catch (const std::exception& e) {

@@ -1,5 +1,5 @@
 #pragma once
-// Import and rig a mesh off the GUI thread (issue 6): repair, skeleton, parts, weights, with a
+// Import (and rig) a file off the GUI thread (issues 6, 7): repair, skeleton, parts, weights, with a
 // progress dialog whose Cancel stops it between steps; the scene changes only when it succeeds.
 
 #include <QObject>
@@ -11,6 +11,7 @@
 
 #include "polyp/anim/scene.h"
 #include "polyp/model/mesh.h"
+#include "polyp/model/progress.h"
 
 class QProgressDialog;
 class QThread;
@@ -23,7 +24,8 @@ class RigJob : public QObject {
  public:
   explicit RigJob(QWidget* window);
   ~RigJob() override;
-  /// Starts importing `path` (OBJ, OFF, PLY, STL); false when a job is already running.
+  /// Starts importing `path` through the importer plugin for its extension (OBJ, OFF, PLY, STL:
+  /// repaired and rigged; glTF: its skin and clip); false when a job is already running.
   bool start(const QString& path);
   /// Starts rigging a painted shape; the result keeps `painting` so the shape can be rebuilt.
   bool startPainted(const model::TriangleMesh& mesh, const std::vector<anim::PaintStroke>& painting);
@@ -39,8 +41,7 @@ class RigJob : public QObject {
 
  private:
   void finish();
-  bool run(const QString& label, std::function<model::TriangleMesh()> mesh, std::string name,
-           std::vector<anim::PaintStroke> painting);
+  bool run(const QString& label, std::function<anim::Scene(const model::Progress&)> work);
 
   QWidget* window_;
   QThread* thread_ = nullptr;

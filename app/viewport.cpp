@@ -57,7 +57,10 @@ Viewport::Viewport(Document* document, QWidget* parent)
 
   connect(document_, &Document::sceneReset, this, [this] {
     rebuildScene();
-    frameAll();
+    if (document_->scene().camera)
+      setCamera(*document_->scene().camera);  // the view it was saved with
+    else
+      frameAll();
   });
   connect(document_, &Document::timeChanged, this, [this] { updatePose(); });
   connect(document_, &Document::creatureChanged, this, [this] { rebuildScene(); });
@@ -212,6 +215,15 @@ QPointF Viewport::screenPosition(const Vec3& p) const {
 
 void Viewport::frameAll() {
   frameAll(Vec3(0.0, 0.6, 1.0));
+}
+
+anim::ViewCamera Viewport::camera() const {
+  return cameraOf(d_->renderer);
+}
+
+void Viewport::setCamera(const anim::ViewCamera& camera) {
+  applyCamera(d_->renderer, camera);
+  update();
 }
 
 void Viewport::frameAll(const Vec3& from) {

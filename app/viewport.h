@@ -24,6 +24,9 @@ class Viewport : public QOpenGLWidget {
   /// a little above).
   void frameAll();
   void frameAll(const anim::Vec3& from);
+  /// The view's camera (saved with a project), and setting it back.
+  anim::ViewCamera camera() const;
+  void setCamera(const anim::ViewCamera& camera);
   /// Re-evaluates and redraws the pose at the document's time (after an edit).
   void refresh() { updatePose(); }
   /// The joint picked for drawing, as (creature, part, joint), or part = -1.

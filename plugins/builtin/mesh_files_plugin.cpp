@@ -23,7 +23,7 @@ class MeshFilesPlugin : public QObject, public Exporter, public Importer {
   void write(const anim::Scene& scene, const std::filesystem::path& path,
              const ExportOptions& options) const override {
     if (!options.frameRange) {
-      model::writeMesh(model::posedMesh(scene, 0.0), path);
+      model::writeMesh(model::posedMesh(scene, options.time), path);
       return;
     }
     for (int f = options.first; f <= options.last; ++f)

@@ -30,6 +30,7 @@ struct ExportOptions {
   double fps = 30.0;
   bool frameRange = false;  ///< a range was asked for: frames first…last
   int first = 0, last = 0;
+  double time = 0.0;  ///< without a range, formats of one frame show the scene at this time
 };
 
 /// Writes a scene to a file format. Throws anim::Error with a message a user can act on.
