@@ -1,5 +1,7 @@
 #include "group_tools.h"
 
+#include "polyp/plugin/registry.h"
+
 #include <QAction>
 #include <QActionGroup>
 #include <QMenu>
@@ -93,6 +95,30 @@ void GroupTools::buildMenus(QMenuBar* bar, QMenu* edit) {
   add(timing, tr("&Anchor to Current Time"), "timingAnchor", [this] {
     this->timing(anim::TimingMode::Anchor);
   })->setToolTip(tr("The selected parts start their cycles now (e.g. when the body is fully bent)"));
+  // Group tools from plugins (plugins/api): each acts on the selected parts that have a motion.
+  const auto pluginTools = plugin::Registry::instance().groupTools();
+  if (!pluginTools.empty()) {
+    QMenu* more = animate->addMenu(tr("&Plugin Tools"));
+    for (const plugin::GroupTool* tool : pluginTools) {
+      QAction* a =
+          more->addAction(QString::fromStdString(tool->name()), this, [this, tool] { applyPlugin(*tool); });
+      a->setObjectName(QString::fromStdString("plugin:" + tool->name()));
+      a->setToolTip(QString::fromStdString(tool->description()));
+    }
+  }
+}
+
+void GroupTools::applyPlugin(const plugin::GroupTool& tool) {
+  std::vector<int> parts;
+  for (const auto& unit : animatedUnits()) parts.insert(parts.end(), unit.begin(), unit.end());
+  if (parts.empty()) return;
+  const anim::Creature& c = document_->scene().creatures.at(document_->selection().creature);
+  try {
+    push(tool.apply(c, parts, static_cast<unsigned>(seed_++)), QString::fromStdString(tool.name()));
+  } catch (const anim::Error& e) {
+    emit statusMessage(
+        tr("%1: %2").arg(QString::fromStdString(tool.name()), QString::fromStdString(e.what())));
+  }
 }
 
 std::vector<std::vector<int>> GroupTools::animatedUnits() {

@@ -14,6 +14,10 @@
 class QMenu;
 class QMenuBar;
 
+namespace polyp::plugin {
+class GroupTool;
+}
+
 namespace polyp::app {
 
 class Viewport;
@@ -51,6 +55,7 @@ class GroupTools : public QObject {
   /// The selection's units, keeping only parts with a motion; empty with a message when none.
   std::vector<std::vector<int>> animatedUnits();
   void push(const anim::MotionChanges& changes, const QString& text, int dragSession = -1);
+  void applyPlugin(const plugin::GroupTool& tool);
   void moveHandle(const anim::Vec3& position);
   void pasteAll(const anim::Part& reference, const anim::MotionChanges& changes);
   void applyGradient(const anim::Stroke& worldStroke);

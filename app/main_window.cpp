@@ -44,6 +44,7 @@ const char* kHint =
 
 MainWindow::MainWindow(QWidget* parent) : QMainWindow(parent) {
   setObjectName("mainWindow");
+  (void)plugin::Registry::instance();  // built-in and folder plugins, models registered
   viewport_ = new Viewport(&document_, this);
   setCentralWidget(viewport_);
   tools_ = new GroupTools(&document_, viewport_, this);

@@ -1,5 +1,7 @@
 #include "secondary_panel.h"
 
+#include "polyp/anim/secondary_model.h"
+
 #include <QCheckBox>
 #include <QComboBox>
 #include <QDoubleSpinBox>
@@ -44,8 +46,12 @@ SecondaryPanel::SecondaryPanel(Document* document, QWidget* parent) : QWidget(pa
   partEnabled_ = new QCheckBox(tr("Secondary motion"), partBox_);
   model_ = new QComboBox(partBox_);
   model_->setObjectName("secondaryModel");
-  model_->addItem(tr("Velocity skinning"), static_cast<int>(anim::SecondaryModel::VelocitySkinning));
-  model_->addItem(tr("Mass-spring (baked)"), static_cast<int>(anim::SecondaryModel::MassSpring));
+  // Items carry the model's file name: velocity_skinning, mass_spring, or a plugin model's name.
+  model_->addItem(tr("Velocity skinning"), QString("velocity_skinning"));
+  model_->addItem(tr("Mass-spring (baked)"), QString("mass_spring"));
+  for (const auto& name : anim::secondaryModelNames()) {
+    model_->addItem(tr("%1 (plugin, baked)").arg(QString::fromStdString(name)), QString::fromStdString(name));
+  }
   model_->setToolTip(tr("Velocity skinning is analytic; mass-spring simulates the loop and bakes it"));
   inducedGain_ = gainSlider(partBox_, tr("How floppy: how strongly the part sways with its ancestors"));
   inducedGain_->setObjectName("inducedGain");
@@ -99,7 +105,12 @@ void SecondaryPanel::refresh() {
     const anim::Part& p = scene.creatures[creature_].parts[part_];
     partBox_->setTitle(tr("Part: %1").arg(QString::fromStdString(p.name)));
     partEnabled_->setChecked(p.secondary.enabled);
-    model_->setCurrentIndex(model_->findData(static_cast<int>(p.secondary.model)));
+    const QString name = p.secondary.model == anim::SecondaryModel::VelocitySkinning ? "velocity_skinning"
+                         : p.secondary.model == anim::SecondaryModel::MassSpring
+                             ? "mass_spring"
+                             : QString::fromStdString(p.secondary.pluginModel);
+    if (model_->findData(name) < 0) model_->addItem(tr("%1 (plugin not installed)").arg(name), name);
+    model_->setCurrentIndex(model_->findData(name));
     inducedGain_->setValue(static_cast<int>(std::lround(p.secondary.inducedGain * kPercent)));
     ownGain_->setValue(static_cast<int>(std::lround(p.secondary.ownGain * kPercent)));
     blendLow_->setValue(p.secondary.blendLow);
@@ -121,7 +132,11 @@ void SecondaryPanel::commitPart() {
   if (refreshing_ || part_ < 0) return;
   anim::SecondarySettings s = document_->scene().creatures.at(creature_).parts.at(part_).secondary;
   s.enabled = partEnabled_->isChecked();
-  s.model = static_cast<anim::SecondaryModel>(model_->currentData().toInt());
+  const QString name = model_->currentData().toString();
+  s.model = name == "velocity_skinning" ? anim::SecondaryModel::VelocitySkinning
+            : name == "mass_spring"     ? anim::SecondaryModel::MassSpring
+                                        : anim::SecondaryModel::Plugin;
+  s.pluginModel = s.model == anim::SecondaryModel::Plugin ? name.toStdString() : std::string();
   s.inducedGain = inducedGain_->value() / kPercent;
   s.ownGain = ownGain_->value() / kPercent;
   s.blendLow = blendLow_->value();

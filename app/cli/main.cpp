@@ -5,6 +5,7 @@
 
 #include "commands.h"
 #include "polyp/anim/types.h"
+#include "polyp/plugin/registry.h"
 
 namespace {
 
@@ -115,6 +116,8 @@ int main(int argc, char** argv) {
   const std::string command = argv[1];
   try {
     using namespace polyp::cli;
+    // Plugins first: a project may name a plugin's secondary-motion model.
+    (void)polyp::plugin::Registry::instance();
     if (command == "demo") return demo(Args(argc, argv, 2, {"animated"}));
     if (command == "info") return info(Args(argc, argv, 2, {"json"}));
     if (command == "stroke") return stroke(Args(argc, argv, 2, {"clean-path"}));

@@ -9,6 +9,7 @@
 #include "polyp/anim/group.h"
 #include "polyp/anim/groups.h"
 #include "polyp/anim/message.h"
+#include "polyp/anim/secondary_model.h"
 #include "polyp/anim/sync.h"
 #include "polyp/anim/tools.h"
 #include "polyp/model/project_file.h"
@@ -52,8 +53,14 @@ void setPart(anim::SecondarySettings& s, const std::string& key, const std::stri
       s.model = anim::SecondaryModel::VelocitySkinning;
     else if (value == "mass_spring")
       s.model = anim::SecondaryModel::MassSpring;
-    else
-      throw Error(message("model expects velocity_skinning or mass_spring, got \"", value, "\""));
+    else if (anim::findSecondaryModel(value)) {
+      s.model = anim::SecondaryModel::Plugin;
+      s.pluginModel = value;
+    } else {
+      std::string known = "velocity_skinning, mass_spring";
+      for (const auto& name : anim::secondaryModelNames()) known.append(", ").append(name);
+      throw Error(message("model expects one of ", known, "; got \"", value, "\""));
+    }
   } else {
     throw Error(message("unknown part setting '", key,
                         "' (secondary, model, own_gain, induced_gain, blend_low, blend_high)"));

@@ -160,7 +160,7 @@ void posePart(const Context& x, double t, std::size_t i, CreaturePose& out) {
     return;
   }
   const bool flexible = !part.rigid;
-  if (flexible && s.enabled && s.model == SecondaryModel::MassSpring && part.baked &&
+  if (flexible && s.enabled && s.model != SecondaryModel::VelocitySkinning && part.baked &&
       part.baked->joints == static_cast<int>(count)) {
     // A stateful model's loop, baked (secondary_model.h): read it, like any function of t.
     part.baked->sample(t, w.rotations);

@@ -1,5 +1,7 @@
 #include <algorithm>
 #include <cmath>
+#include <map>
+#include <mutex>
 
 #include "polyp/anim/bend.h"
 #include "polyp/anim/message.h"
@@ -174,16 +176,48 @@ double bakeLoop(const Scene& scene, const Creature& creature, int part) {
   return loop;
 }
 
+namespace {
+std::mutex registryMutex;
+std::map<std::string, std::shared_ptr<const SecondaryMotionModel>>& registry() {
+  static std::map<std::string, std::shared_ptr<const SecondaryMotionModel>> models;
+  return models;
+}
+}  // namespace
+
+void registerSecondaryModel(std::shared_ptr<const SecondaryMotionModel> model) {
+  if (!model) return;
+  const std::lock_guard lock(registryMutex);
+  registry()[model->name()] = std::move(model);
+}
+
+std::shared_ptr<const SecondaryMotionModel> findSecondaryModel(const std::string& name) {
+  const std::lock_guard lock(registryMutex);
+  const auto it = registry().find(name);
+  return it == registry().end() ? nullptr : it->second;
+}
+
+std::vector<std::string> secondaryModelNames() {
+  const std::lock_guard lock(registryMutex);
+  std::vector<std::string> names;
+  for (const auto& [name, model] : registry()) names.push_back(name);
+  return names;
+}
+
 void refreshBakes(Scene& scene) {
-  const MassSpringModel model;
+  const MassSpringModel massSpring;
   for (auto& creature : scene.creatures) {
     for (std::size_t i = 0; i < creature.parts.size(); ++i) {
       Part& part = creature.parts[i];
-      const bool stateful = scene.secondary.enabled && part.secondary.enabled && !part.rigid &&
-                            part.secondary.model == SecondaryModel::MassSpring;
+      std::shared_ptr<const SecondaryMotionModel> plugin;
+      const SecondaryMotionModel* model = nullptr;
+      if (part.secondary.model == SecondaryModel::MassSpring) model = &massSpring;
+      if (part.secondary.model == SecondaryModel::Plugin &&
+          (plugin = findSecondaryModel(part.secondary.pluginModel)))
+        model = plugin.get();
+      const bool stateful = scene.secondary.enabled && part.secondary.enabled && !part.rigid && model;
       const double loop = stateful ? bakeLoop(scene, creature, static_cast<int>(i)) : 0.0;
       part.baked = loop > 0.0
-                       ? std::make_shared<const BakedMotion>(model.bake(creature, static_cast<int>(i), loop))
+                       ? std::make_shared<const BakedMotion>(model->bake(creature, static_cast<int>(i), loop))
                        : nullptr;
     }
   }

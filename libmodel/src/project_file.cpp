@@ -1,4 +1,6 @@
 #include "polyp/model/project_file.h"
+#include <algorithm>
+#include <cctype>
 
 #include <bit>
 #include <cstring>
@@ -80,13 +82,14 @@ Json motionJson(const anim::Motion& m) {
           {"stroke", {{"samples", samples}}}};
 }
 
-const char* modelName(anim::SecondaryModel model) {
-  return model == anim::SecondaryModel::MassSpring ? "mass_spring" : "velocity_skinning";
+std::string modelName(const anim::SecondarySettings& s) {
+  if (s.model == anim::SecondaryModel::Plugin) return s.pluginModel;
+  return s.model == anim::SecondaryModel::MassSpring ? "mass_spring" : "velocity_skinning";
 }
 
 Json secondaryJson(const anim::SecondarySettings& s) {
-  return {{"enabled", s.enabled},          {"model", modelName(s.model)}, {"own_gain", s.ownGain},
-          {"induced_gain", s.inducedGain}, {"blend_low", s.blendLow},     {"blend_high", s.blendHigh}};
+  return {{"enabled", s.enabled},          {"model", modelName(s)},   {"own_gain", s.ownGain},
+          {"induced_gain", s.inducedGain}, {"blend_low", s.blendLow}, {"blend_high", s.blendHigh}};
 }
 
 Json cameraJson(const anim::ViewCamera& c) {
@@ -219,18 +222,33 @@ anim::Motion readMotion(const Node& n, const anim::Part& part, long long version
   }
 }
 
-anim::SecondaryModel readModel(const Node& n) {
+/// velocity_skinning, mass_spring, or the name of a plugin's model (kept when no plugin has it).
+void readModel(const Node& n, anim::SecondarySettings& settings) {
   const std::string& s = n.string();
-  if (s == "velocity_skinning") return anim::SecondaryModel::VelocitySkinning;
-  if (s == "mass_spring") return anim::SecondaryModel::MassSpring;
-  n.fail(message("unknown secondary-motion model \"", s, "\" (velocity_skinning or mass_spring)"));
+  if (s == "velocity_skinning") {
+    settings.model = anim::SecondaryModel::VelocitySkinning;
+    return;
+  }
+  if (s == "mass_spring") {
+    settings.model = anim::SecondaryModel::MassSpring;
+    return;
+  }
+  const bool name = !s.empty() && s.size() <= 64 && std::all_of(s.begin(), s.end(), [](unsigned char c) {
+    return std::isalnum(c) || c == '_' || c == '-' || c == '.';
+  });
+  if (!name) {
+    n.fail(message("unknown secondary-motion model \"", s,
+                   "\" (velocity_skinning, mass_spring, or a plugin model's name)"));
+  }
+  settings.model = anim::SecondaryModel::Plugin;
+  settings.pluginModel = s;
 }
 
 /// Version 2 on; version 1 files get the defaults.
 anim::SecondarySettings readSecondary(const Node& n) {
   anim::SecondarySettings s;
   s.enabled = n["enabled"].boolean();
-  s.model = readModel(n["model"]);
+  readModel(n["model"], s);
   s.ownGain = n["own_gain"].finite();
   s.inducedGain = n["induced_gain"].finite();
   s.blendLow = n["blend_low"].finite();

@@ -4,10 +4,12 @@ foreach(name main_window group_tools rig_job render file_actions)
   target_link_libraries(${name}_tests PRIVATE polyp_app_lib Qt6::Test)
   set_target_properties(${name}_tests PROPERTIES AUTOMOC ON)
   target_compile_definitions(${name}_tests PRIVATE POLYP_TEST_DATA="${POLYP_TEST_DATA}"
-    POLYP_SOURCE_DIR="${CMAKE_SOURCE_DIR}" POLYP_CLI="$<TARGET_FILE:polyp-cli>")
+    POLYP_SOURCE_DIR="${CMAKE_SOURCE_DIR}" POLYP_CLI="$<TARGET_FILE:polyp-cli>"
+    POLYP_EXAMPLE_PLUGINS="${POLYP_EXAMPLE_PLUGIN_DIR}")
   polyp_target_warnings(${name}_tests)
   add_test(NAME ${name}_tests COMMAND ${name}_tests -o ${CMAKE_CURRENT_BINARY_DIR}/${name}_tests.txt,txt -o -,txt)
   set_tests_properties(${name}_tests PROPERTIES LABELS gui TIMEOUT 180
     ENVIRONMENT "POLYP_ARTIFACTS=${CMAKE_BINARY_DIR}/artifacts")
 endforeach()
 add_dependencies(render_tests polyp-cli)
+add_dependencies(group_tools_tests polyp_csv_tracks polyp_delayed_model polyp_stagger_tool)

@@ -52,7 +52,31 @@ QAction* action(app::MainWindow& window, const char* name) {
 class GroupToolsTest : public QObject {
   Q_OBJECT
  private slots:
-  void initTestCase() { useVtkSurfaceFormat(); }
+  void initTestCase() {
+    useVtkSurfaceFormat();
+    // Before the first window loads the plugins: the example plugins' folder.
+    qputenv("POLYP_PLUGIN_PATH", POLYP_EXAMPLE_PLUGINS);
+  }
+
+  // A group tool from a plugin (plugins/examples/stagger_tool) appears in Animate → Plugin Tools
+  // and acts on the selection as one undo step.
+  void aPluginGroupToolActsOnTheSelection() {
+    app::MainWindow window;
+    QVERIFY(shown(window));
+    animateTentacles(window);
+    app::Document* document = window.document();
+    const anim::Creature& c = document->scene().creatures[0];
+    const std::vector<int> parts{c.findPart("tentacle_0"), c.findPart("tentacle_1"),
+                                 c.findPart("tentacle_2")};
+    document->setSelection({0, parts, parts[0], -1});
+    const std::string before = saved(document);
+    action(window, "plugin:Stagger")->trigger();
+    for (std::size_t i = 0; i < parts.size(); ++i) {
+      QVERIFY(std::abs(document->scene().creatures[0].parts[parts[i]].motion->startTime - 0.1 * i) < 1e-12);
+    }
+    document->undoStack()->undo();
+    QCOMPARE(saved(document), before);
+  }
 
   // The lasso rule, against closed forms: a segment half inside a square counts half.
   void lassoFractionIsTheLengthInside() {
@@ -311,8 +335,9 @@ class GroupToolsTest : public QObject {
     document->undoStack()->undo();
     QCOMPARE(saved(document), before);
     // Optionally with the secondary-motion settings, still one step.
-    document->undoStack()->push(new app::SetSecondaryCommand(
-        document, 0, c.findPart("tentacle_0"), {true, anim::SecondaryModel::MassSpring, 0.5, 2.0, 0.4, 1.6}));
+    document->undoStack()->push(
+        new app::SetSecondaryCommand(document, 0, c.findPart("tentacle_0"),
+                                     {true, anim::SecondaryModel::MassSpring, 0.5, 2.0, 0.4, 1.6, {}}));
     action(window, "copyMotion")->trigger();
     const std::string withOwn = saved(document);
     action(window, "pasteWithSecondary")->setChecked(true);

@@ -61,3 +61,38 @@ TEST_F(Cli, APluginForAnotherApiVersionIsRefusedWithTheReason) {
   EXPECT_NE(r.out.find("REFUSED  Old exporter [exporter]"), std::string::npos) << r.out;
   EXPECT_NE(r.out.find("built for Polyp plugin API 0; this Polyp speaks API 1"), std::string::npos) << r.out;
 }
+
+// A secondary-motion model from a plugin: with its folder on POLYP_PLUGIN_PATH, a part can use it
+// (`set … model=delayed`) and it bakes (the pose changes); without the plugin the project still
+// loads, plays with velocity skinning, and saving keeps the model's name.
+TEST_F(Cli, APluginSecondaryModelIsUsedAndKeptWhenMissing) {
+  ASSERT_EQ(run("demo anemone --animated --tentacles 2 -o " + path("a.polyp").string()).code, 0);
+  const std::string plugged = with(POLYP_EXAMPLE_PLUGINS) + POLYP_CLI;
+  const std::string set = plugged + " set " + path("a.polyp").string() +
+                          " --part tentacle_0 model=delayed -o " + path("d.polyp").string() + " 2>" +
+                          path("err.txt").string();
+  ASSERT_EQ(std::system(set.c_str()), 0) << slurp(path("err.txt"));
+  EXPECT_NE(slurp(path("d.polyp")).find("\"model\": \"delayed\""), std::string::npos);
+  const auto tipAt = [&](const std::string& prefix, const std::string& file, double t) {
+    const std::string cmd = prefix + " pose " + path(file).string() + " --json --time " + std::to_string(t) +
+                            " >" + path("pose.json").string();
+    EXPECT_EQ(std::system(cmd.c_str()), 0);
+    return part(Json::parse(slurp(path("pose.json"))), "tentacle_0")["joints"][20];
+  };
+  const std::string plain = POLYP_CLI;
+  const Json original = tipAt(plain, "a.polyp", 1.0), delayed = tipAt(plugged, "d.polyp", 1.0);
+  const auto d = sub(original, delayed);
+  EXPECT_GT(std::sqrt(d[0] * d[0] + d[1] * d[1] + d[2] * d[2]), 1.0);  // the bake moved the tip
+  // Without the plugin: loads, plays as velocity skinning (the tip where the original's is), keeps the name.
+  const Json fallback = tipAt(plain, "d.polyp", 1.0);
+  const auto f = sub(original, fallback);
+  EXPECT_LT(std::sqrt(f[0] * f[0] + f[1] * f[1] + f[2] * f[2]), 1e-9);
+  ASSERT_EQ(run("loop " + path("d.polyp").string() + " --length 6 -o " + path("e.polyp").string()).code, 0);
+  EXPECT_NE(slurp(path("e.polyp")).find("\"model\": \"delayed\""), std::string::npos);
+  // An unknown model name is refused with the list of models there are.
+  const Result bad = run("set " + path("a.polyp").string() + " --part tentacle_0 model=jelly -o " +
+                         path("x.polyp").string());
+  EXPECT_NE(bad.code, 0);
+  EXPECT_NE(bad.err.find("model expects one of velocity_skinning, mass_spring"), std::string::npos)
+      << bad.err;
+}

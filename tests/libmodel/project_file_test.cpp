@@ -141,7 +141,7 @@ TEST(ProjectFile, SaveIsAtomicAndAFailedSaveLeavesTheOldFile) {
 TEST(ProjectFile, SecondarySettingsRoundTrip) {
   anim::Scene scene = animatedScene();
   scene.secondary = {false, 0.5};
-  scene.creatures[0].parts[1].secondary = {false, anim::SecondaryModel::MassSpring, 0.25, 2.5, 0.1, 0.9};
+  scene.creatures[0].parts[1].secondary = {false, anim::SecondaryModel::MassSpring, 0.25, 2.5, 0.1, 0.9, {}};
   const anim::Scene loaded = model::parseProject(model::serializeProject(scene));
   EXPECT_EQ(loaded.secondary, scene.secondary);
   EXPECT_EQ(loaded.creatures[0].parts[1].secondary, scene.creatures[0].parts[1].secondary);

@@ -149,7 +149,11 @@ void Registry::add(QObject* instance, PluginInfo info) {
   if (auto* e = qobject_cast<Exporter*>(instance)) exporters_.push_back(e), any = true;
   if (auto* i = qobject_cast<Importer*>(instance)) importers_.push_back(i), any = true;
   if (auto* g = qobject_cast<GroupTool*>(instance)) groupTools_.push_back(g), any = true;
-  if (auto* s = qobject_cast<SecondaryModelProvider*>(instance)) secondary_.push_back(s), any = true;
+  if (auto* s = qobject_cast<SecondaryModelProvider*>(instance)) {
+    secondary_.push_back(s);
+    anim::registerSecondaryModel(s->model());  // projects can name it from now on
+    any = true;
+  }
   info.loaded = any;
   if (!any) info.error = "it implements none of the interfaces its IID names";
   infos_.push_back(std::move(info));

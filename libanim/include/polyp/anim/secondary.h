@@ -3,6 +3,7 @@
 /// ancestors induce (hierarchical velocity skinning), and the blend between own and induced motion.
 
 #include <span>
+#include <string>
 
 #include "polyp/anim/types.h"
 
@@ -12,6 +13,7 @@ namespace polyp::anim {
 enum class SecondaryModel {
   VelocitySkinning,  ///< analytic, a pure function of time (the default)
   MassSpring,        ///< simulated over the loop and baked (report §3.3.1; see secondary_model.h)
+  Plugin,            ///< a stateful model registered by a plugin, by name (pluginModel), baked too
 };
 
 /// Per-part settings ("how floppy it is").
@@ -24,6 +26,9 @@ struct SecondarySettings {
   /// blendLow to blendHigh, in part lengths per second (smoothstep in between).
   double blendLow = 0.4;
   double blendHigh = 1.6;
+  /// The registered model's name when model is Plugin (kept even while no plugin provides it: the
+  /// part then plays with velocity skinning, and saving keeps the choice).
+  std::string pluginModel;
   bool operator==(const SecondarySettings&) const = default;
 };
 

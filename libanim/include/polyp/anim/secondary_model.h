@@ -60,6 +60,14 @@ class MassSpringModel : public SecondaryMotionModel {
 /// and its ancestors (0 when none of them moves).
 double bakeLoop(const Scene& scene, const Creature& creature, int part);
 
+/// Stateful models from plugins, by name (SecondaryModel::Plugin): registered once at start (a
+/// later registration of the same name replaces it). Thread-safe.
+void registerSecondaryModel(std::shared_ptr<const SecondaryMotionModel> model);
+/// The registered model of that name, or null.
+std::shared_ptr<const SecondaryMotionModel> findSecondaryModel(const std::string& name);
+/// The names registered, sorted.
+std::vector<std::string> secondaryModelNames();
+
 /// Re-bakes every part whose model is stateful (and drops stale bakes). Call after any edit.
 void refreshBakes(Scene& scene);
 

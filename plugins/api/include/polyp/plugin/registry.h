@@ -2,7 +2,8 @@
 /// Finds, checks and loads plugins: the built-in ones (linked in, Qt static plugins) and those in
 /// plugin folders, through the same path. A plugin is checked from its metadata before any of its
 /// code runs: a known capability IID of this API version, and a manifest with a name and
-/// "api": kApiVersion. A refused plugin stays listed with the reason.
+/// "api": kApiVersion. A refused plugin stays listed with the reason. Secondary-motion models a
+/// plugin provides are registered with libanim (anim::registerSecondaryModel) as it loads.
 
 #include <filesystem>
 #include <string>
