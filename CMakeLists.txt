@@ -15,6 +15,7 @@ option(POLYP_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitize
 option(POLYP_BUILD_APP "Build the Qt6 + VTK desktop app" ON)
 option(POLYP_BUILD_TESTS "Build the tests" ON)
 option(POLYP_BUILD_BENCH "Build the benchmarks" ON)
+option(POLYP_FUZZ "Build only the libraries and the libFuzzer targets (clang; the fuzz preset)" OFF)
 
 find_program(CCACHE_PROGRAM ccache)
 if(CCACHE_PROGRAM)
@@ -36,6 +37,13 @@ find_package(CGAL CONFIG REQUIRED)
 if(POLYP_SANITIZE)
   add_compile_options(-fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=undefined)
   add_link_options(-fsanitize=address,undefined)
+endif()
+
+if(POLYP_FUZZ)
+  add_subdirectory(libanim)
+  add_subdirectory(libmodel)
+  add_subdirectory(tests/fuzz)
+  return()
 endif()
 
 # QtCore for the plugin loader (polyp-cli links QtCore only); the app needs the rest.

@@ -14,6 +14,7 @@ add_library(polyp_app_lib STATIC
   groups_panel.cpp
   main_window.cpp
   motion_panel.cpp
+  outliner.cpp
   rig_job.cpp
   secondary_panel.cpp
   selection.cpp

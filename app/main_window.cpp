@@ -5,11 +5,14 @@
 #include <QCloseEvent>
 #include <QDockWidget>
 #include <QDoubleSpinBox>
+#include <QDragEnterEvent>
+#include <QDropEvent>
 #include <QFileDialog>
 #include <QFileInfo>
 #include <QLabel>
 #include <QMenuBar>
 #include <QMessageBox>
+#include <QMimeData>
 #include <QSaveFile>
 #include <QSettings>
 #include <QSlider>
@@ -23,6 +26,7 @@
 #include "group_tools.h"
 #include "groups_panel.h"
 #include "motion_panel.h"
+#include "outliner.h"
 #include "polyp/model/anemone.h"
 #include "polyp/model/coral.h"
 #include "polyp/model/paint.h"
@@ -76,12 +80,18 @@ MainWindow::MainWindow(QWidget* parent) : QMainWindow(parent) {
   addDockWidget(Qt::RightDockWidgetArea, motionDock);
   connect(motion, &MotionPanel::statusMessage, this,
           [this](const QString& text) { statusBar()->showMessage(text); });
+  outliner_ = new Outliner(&document_, viewport_, this);
+  auto* outlinerDock = new QDockWidget(tr("Outliner"), this);
+  outlinerDock->setObjectName("outlinerDock");
+  outlinerDock->setWidget(outliner_);
+  addDockWidget(Qt::LeftDockWidgetArea, outlinerDock);
   auto* groupsDock = new QDockWidget(tr("Groups"), this);
   groupsDock->setObjectName("groupsDock");
   groupsDock->setWidget(groups_);
   addDockWidget(Qt::LeftDockWidgetArea, groupsDock);
-  resizeDocks({groupsDock}, {190}, Qt::Horizontal);
+  resizeDocks({outlinerDock, groupsDock}, {190, 190}, Qt::Horizontal);
   const auto showStatus = [this](const QString& text) { statusBar()->showMessage(text); };
+  connect(outliner_, &Outliner::statusMessage, this, showStatus);
   connect(tools_, &GroupTools::statusMessage, this, showStatus);
   connect(groups_, &GroupsPanel::statusMessage, this, showStatus);
   // The panels show the active part of the selection.
@@ -115,6 +125,7 @@ MainWindow::MainWindow(QWidget* parent) : QMainWindow(parent) {
   connect(&timer_, &QTimer::timeout, this, &MainWindow::tick);
   timer_.start(16);
   resize(1280, 800);
+  setAcceptDrops(true);  // drop a project, a mesh or a glTF onto the window to open it
   QSettings settings;
   restoreGeometry(settings.value("window/geometry").toByteArray());
   restoreState(settings.value("window/state").toByteArray());
@@ -139,6 +150,9 @@ void MainWindow::buildActions() {
         QFileDialog::getOpenFileName(this, tr("Open Project"), {}, tr("Polyp projects (*.polyp)"));
     if (!path.isEmpty()) openProject(path);
   });
+  recentMenu_ = file->addMenu(tr("Open &Recent"));
+  recentMenu_->setObjectName("recentMenu");
+  connect(recentMenu_, &QMenu::aboutToShow, this, &MainWindow::fillRecentMenu);
   QAction* empty = file->addAction(tr("New &Empty Scene (to paint)"), this, [this] {
     if (!maybeSave()) return;
     document_.reset({}, {});
@@ -478,10 +492,61 @@ void MainWindow::rigFailed(const QString& reason, bool cancelled) {
   statusBar()->showMessage(reason);
 }
 
+QStringList MainWindow::recentFiles() const {
+  return QSettings().value("files/recent").toStringList();
+}
+
+void MainWindow::rememberRecent(const QString& path) {
+  QStringList recent = recentFiles();
+  const QString absolute = QFileInfo(path).absoluteFilePath();
+  recent.removeAll(absolute);
+  recent.prepend(absolute);
+  while (recent.size() > 10) recent.removeLast();
+  QSettings().setValue("files/recent", recent);
+}
+
+void MainWindow::fillRecentMenu() {
+  recentMenu_->clear();
+  const QStringList recent = recentFiles();
+  for (const QString& path : recent) {
+    QAction* a = recentMenu_->addAction(QFileInfo(path).fileName(), this, [this, path] {
+      if (maybeSave()) openProject(path);
+    });
+    a->setToolTip(path);
+    a->setEnabled(QFileInfo::exists(path));
+  }
+  if (recent.isEmpty()) recentMenu_->addAction(tr("(none yet)"))->setEnabled(false);
+  recentMenu_->addSeparator();
+  recentMenu_->addAction(tr("&Clear the List"), this, [] { QSettings().remove("files/recent"); });
+}
+
+void MainWindow::dragEnterEvent(QDragEnterEvent* event) {
+  if (event->mimeData()->hasUrls() && event->mimeData()->urls().size() == 1 &&
+      event->mimeData()->urls().first().isLocalFile())
+    event->acceptProposedAction();
+}
+
+void MainWindow::dropEvent(QDropEvent* event) {
+  const QString path = event->mimeData()->urls().first().toLocalFile();
+  event->acceptProposedAction();
+  openDropped(path);
+}
+
+bool MainWindow::openDropped(const QString& path) {
+  if (!maybeSave()) return false;
+  if (path.endsWith(".polyp", Qt::CaseInsensitive)) return openProject(path);
+  if (!plugin::Registry::instance().importerFor(path.toStdString())) {
+    statusBar()->showMessage(tr("Cannot open %1: drop a .polyp project, a mesh or a skinned glTF").arg(path));
+    return false;
+  }
+  return importMesh(path);
+}
+
 bool MainWindow::openProject(const QString& path, bool interactive) {
   try {
     anim::Scene scene = model::loadProject(path.toStdString());
     document_.reset(std::move(scene), path);
+    rememberRecent(path);
     return true;
   } catch (const anim::Error& e) {
     if (interactive)
@@ -525,6 +590,7 @@ bool MainWindow::save(const QString& path) {
   document_.setPath(path);
   document_.undoStack()->setClean();
   autosave_->discard();
+  rememberRecent(path);
   updateTitle();
   statusBar()->showMessage(tr("Saved %1").arg(path), 4000);
   return true;

@@ -11,6 +11,7 @@ class QLabel;
 class QSlider;
 class QDoubleSpinBox;
 class QAction;
+class QMenu;
 
 namespace polyp::app {
 
@@ -19,6 +20,7 @@ class GroupTools;
 class GroupsPanel;
 class RigJob;
 class FileActions;
+class Outliner;
 class Autosave;
 
 class MainWindow : public QMainWindow {
@@ -30,6 +32,7 @@ class MainWindow : public QMainWindow {
   Viewport* viewport() { return viewport_; }
   GroupTools* tools() { return tools_; }
   GroupsPanel* groups() { return groups_; }
+  Outliner* outliner() { return outliner_; }
   /// Opens a project; on error shows a message and keeps the current scene. Returns success.
   bool openProject(const QString& path, bool interactive = true);
   /// Imports and rigs a mesh off the GUI thread, with a progress dialog (Cancel keeps the scene);
@@ -42,11 +45,19 @@ class MainWindow : public QMainWindow {
   bool recover(const QString& autosave, const QString& original);
   /// The project as it would be saved now (the scene and the current view).
   std::string projectBytes() const;
+  /// Saves the project (the scene and the view) to `path` atomically; on error a message box.
+  bool save(const QString& path);
+  /// Opens a dropped file: a project, or a mesh / glTF to import. Returns success (or started).
+  bool openDropped(const QString& path);
+  /// The most recent projects, newest first (kept in QSettings).
+  QStringList recentFiles() const;
   /// Replaces the scene with the demo anemone.
   void newDemo();
 
  protected:
   void closeEvent(QCloseEvent* event) override;
+  void dragEnterEvent(QDragEnterEvent* event) override;
+  void dropEvent(QDropEvent* event) override;
 
  private:
   void buildActions();
@@ -57,10 +68,11 @@ class MainWindow : public QMainWindow {
   void tick();
   void applyStroke(int creature, int part, int effector, const anim::Stroke& stroke, double startTime,
                    int edit);
-  bool save(const QString& path);
   bool saveAs();
   bool maybeSave();
   void updateTitle();
+  void rememberRecent(const QString& path);
+  void fillRecentMenu();
   void syncSlider();
 
   Document document_;
@@ -69,6 +81,8 @@ class MainWindow : public QMainWindow {
   GroupsPanel* groups_ = nullptr;
   RigJob* rigJob_ = nullptr;
   FileActions* fileActions_ = nullptr;
+  QMenu* recentMenu_ = nullptr;
+  Outliner* outliner_ = nullptr;
   Autosave* autosave_ = nullptr;
   bool importInteractive_ = true;
   QSlider* slider_ = nullptr;

@@ -127,9 +127,27 @@ void Viewport::paintGL() {
   f->glColorMask(GL_TRUE, GL_TRUE, GL_TRUE, GL_TRUE);
 }
 
+void Viewport::setPartHidden(int creature, int part, bool hidden) {
+  if (creature < 0 || part < 0) return;
+  if (hidden_.size() <= static_cast<std::size_t>(creature))
+    hidden_.resize(static_cast<std::size_t>(creature) + 1);
+  auto& h = hidden_[static_cast<std::size_t>(creature)];
+  if (h.size() <= static_cast<std::size_t>(part)) h.resize(static_cast<std::size_t>(part) + 1, false);
+  h[static_cast<std::size_t>(part)] = hidden;
+  d_->actors->setHiddenParts(creature, h);
+  update();
+}
+
+bool Viewport::partHidden(int creature, int part) const {
+  return creature >= 0 && part >= 0 && static_cast<std::size_t>(creature) < hidden_.size() &&
+         static_cast<std::size_t>(part) < hidden_[static_cast<std::size_t>(creature)].size() &&
+         hidden_[static_cast<std::size_t>(creature)][static_cast<std::size_t>(part)];
+}
+
 void Viewport::rebuildScene() {
   d_->drawing.reset();
   d_->pick = {};
+  hidden_.clear();  // a new scene or new parts: everything shown
   d_->actors->rebuild(document_->scene());
   d_->actors->setHighlight(nullptr);
   d_->actors->setStroke({});

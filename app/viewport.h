@@ -27,6 +27,9 @@ class Viewport : public QOpenGLWidget {
   /// The view's camera (saved with a project), and setting it back.
   anim::ViewCamera camera() const;
   void setCamera(const anim::ViewCamera& camera);
+  /// Shows or hides a part's surface (the outliner's eye; a view setting, not an edit).
+  void setPartHidden(int creature, int part, bool hidden);
+  bool partHidden(int creature, int part) const;
   /// Re-evaluates and redraws the pose at the document's time (after an edit).
   void refresh() { updatePose(); }
   /// The joint picked for drawing, as (creature, part, joint), or part = -1.
@@ -103,6 +106,7 @@ class Viewport : public QOpenGLWidget {
   Document* document_;
   double brushWidth_ = 12.0;
   bool paintOutline_ = false;
+  std::vector<std::vector<bool>> hidden_;  ///< per creature, per part
 };
 
 }  // namespace polyp::app

@@ -18,7 +18,9 @@ struct SceneActors::Creature {
   vtkNew<vtkActor> actor;
   std::vector<Eigen::Vector3f> vertices;
   std::vector<Eigen::Vector3f> normals;
-  std::vector<int> cellPart;
+  std::vector<int> cellPart;                            ///< part of each drawn triangle
+  std::vector<std::array<std::uint32_t, 3>> triangles;  ///< every triangle of the skin
+  std::vector<int> trianglePart;
   anim::SkinMatrices matrices;
 };
 
@@ -112,10 +114,13 @@ void SceneActors::rebuild(const anim::Scene& scene) {
     points->SetNumberOfPoints(static_cast<vtkIdType>(skin.vertexCount()));
     vtkNew<vtkCellArray> triangles;
     c.cellPart.clear();
+    c.triangles = skin.triangles;
+    c.trianglePart.clear();
     for (const auto& t : skin.triangles) {
       const vtkIdType ids[3] = {t[0], t[1], t[2]};
       triangles->InsertNextCell(3, ids);
       c.cellPart.push_back(skin.vertexPart[t[0]]);
+      c.trianglePart.push_back(skin.vertexPart[t[0]]);
     }
     vtkNew<vtkFloatArray> normals;
     normals->SetNumberOfComponents(3);
@@ -157,6 +162,23 @@ void SceneActors::update(const anim::Scene& scene, const anim::ScenePose& pose) 
     joints.insert(joints.end(), pose.creatures[i].positions.begin(), pose.creatures[i].positions.end());
   }
   setPoints(joints_, joints, true);
+}
+
+void SceneActors::setHiddenParts(int creature, const std::vector<bool>& hidden) {
+  if (creature < 0 || static_cast<std::size_t>(creature) >= creatures_.size()) return;
+  Creature& c = creatures_[static_cast<std::size_t>(creature)];
+  // Only the triangles of shown parts are drawn (and so can be picked).
+  vtkNew<vtkCellArray> triangles;
+  c.cellPart.clear();
+  for (std::size_t f = 0; f < c.triangles.size(); ++f) {
+    const auto p = static_cast<std::size_t>(c.trianglePart[f]);
+    if (p < hidden.size() && hidden[p]) continue;
+    const vtkIdType ids[3] = {c.triangles[f][0], c.triangles[f][1], c.triangles[f][2]};
+    triangles->InsertNextCell(3, ids);
+    c.cellPart.push_back(c.trianglePart[f]);
+  }
+  c.mesh->SetPolys(triangles);
+  c.mesh->Modified();
 }
 
 void SceneActors::setHighlight(const anim::Vec3* position) {

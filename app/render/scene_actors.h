@@ -31,6 +31,8 @@ class SceneActors {
   void setStroke(const std::vector<anim::Vec3>& points);
   /// Tints the selected parts of the creature (the others get their own colours back).
   void setSelection(const anim::Scene& scene, int creature, const std::vector<int>& parts);
+  /// Hides the surface of the parts marked true (the outliner's eye), of one creature.
+  void setHiddenParts(int creature, const std::vector<bool>& hidden);
   /// The painted shape (Model mode), drawn as clay; empty hides it.
   void setPaintedMesh(const model::TriangleMesh& mesh);
   vtkActor* paintedActor() { return paintedActor_.Get(); }

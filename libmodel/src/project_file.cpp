@@ -141,7 +141,10 @@ Json meshJson(const anim::SkinBinding& s) {
 anim::RigidTransform readTransform(const Node& n) {
   const Eigen::Vector4d q = n["rotation_wxyz"].vector<4>();
   if (q.norm() < 1e-9) n["rotation_wxyz"].fail("rotation is not a unit quaternion");
-  return {anim::Quat(q[0], q[1], q[2], q[3]).normalized(), n["translation"].vector<3>()};
+  // Unit to rounding as written: kept exactly (so a load gives back the scene that was saved).
+  anim::Quat r(q[0], q[1], q[2], q[3]);
+  if (std::abs(q.norm() - 1.0) > 1e-9) r.normalize();
+  return {r, n["translation"].vector<3>()};
 }
 
 template <class T>

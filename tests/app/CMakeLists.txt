@@ -1,11 +1,13 @@
 # GUI tests: the real widgets under Xvfb (`xvfb-run -a ctest -L gui`).
-foreach(name main_window group_tools rig_job render file_actions)
+foreach(name main_window group_tools rig_job render file_actions workflow)
   add_executable(${name}_tests ${name}_test.cpp)
-  target_link_libraries(${name}_tests PRIVATE polyp_app_lib Qt6::Test)
+  target_link_libraries(${name}_tests PRIVATE polyp_app_lib Qt6::Test nlohmann_json::nlohmann_json)
   set_target_properties(${name}_tests PROPERTIES AUTOMOC ON)
   target_compile_definitions(${name}_tests PRIVATE POLYP_TEST_DATA="${POLYP_TEST_DATA}"
     POLYP_SOURCE_DIR="${CMAKE_SOURCE_DIR}" POLYP_CLI="$<TARGET_FILE:polyp-cli>"
-    POLYP_EXAMPLE_PLUGINS="${POLYP_EXAMPLE_PLUGIN_DIR}")
+    POLYP_EXAMPLE_PLUGINS="${POLYP_EXAMPLE_PLUGIN_DIR}"
+    POLYP_NODE_MODULES="${CMAKE_SOURCE_DIR}/build/npm/node_modules"
+    POLYP_VALIDATE_GLTF="${CMAKE_SOURCE_DIR}/tests/tools/validate_gltf.js")
   polyp_target_warnings(${name}_tests)
   add_test(NAME ${name}_tests COMMAND ${name}_tests -o ${CMAKE_CURRENT_BINARY_DIR}/${name}_tests.txt,txt -o -,txt)
   set_tests_properties(${name}_tests PROPERTIES LABELS gui TIMEOUT 180

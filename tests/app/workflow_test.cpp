@@ -1,0 +1,176 @@
+// The desktop workflow through the real widgets (issue 8): paint, rig, animate, paste, loop,
+// export, save, reopen — end to end; the outliner; recent files and drag-and-drop.
+
+#include <QAction>
+#include <QDoubleSpinBox>
+#include <QMimeData>
+#include <QSignalSpy>
+#include <QStatusBar>
+#include <QTemporaryDir>
+#include <QTreeWidget>
+#include <QUndoStack>
+#include <QtTest>
+#include <nlohmann/json.hpp>
+
+#include "file_actions.h"
+#include "gui_helpers.h"
+#include "main_window.h"
+#include "outliner.h"
+#include "polyp/model/project_file.h"
+#include "rig_job.h"
+#include "viewport.h"
+
+using namespace polyp;
+using namespace gui_test;
+
+class WorkflowTest : public QObject {
+  Q_OBJECT
+  QTemporaryDir dir_;
+
+  /// The Khronos validator's report on a file (numErrors, numWarnings, messages).
+  static nlohmann::json validate(const QString& file) {
+    QProcess node;
+    QProcessEnvironment env = QProcessEnvironment::systemEnvironment();
+    env.insert("NODE_PATH", POLYP_NODE_MODULES);
+    node.setProcessEnvironment(env);
+    node.start("node", {POLYP_VALIDATE_GLTF, file});
+    node.waitForFinished(60000);
+    const QByteArray out = node.readAllStandardOutput();
+    if (node.exitCode() != 0) return {{"failed", node.readAllStandardError().toStdString()}};
+    return nlohmann::json::parse(out.toStdString());
+  }
+
+ private slots:
+  void initTestCase() {
+    useVtkSurfaceFormat();
+    QVERIFY(dir_.isValid());
+  }
+
+  // A first-time user's whole path: paint a body and two tentacles, rig, draw a motion on one
+  // tentacle, paste it to its sibling, set a loop, export a .glb (validated), save, reopen: the
+  // same scene.
+  void paintRigAnimatePasteLoopExportSaveReopen() {
+    app::MainWindow window;
+    QVERIFY(shown(window));
+    app::Document* document = window.document();
+    app::Viewport* viewport = window.viewport();
+    window.findChild<QAction*>("newEmptyScene")->trigger();
+    auto* width = window.findChild<QDoubleSpinBox*>("brushWidth");
+    const QSize size = viewport->size();
+    width->setValue(24.0);
+    drag(viewport, QPointF(size.width() * 0.5, size.height() * 0.78),
+         QPointF(0.0, -size.height() * 0.35 / 12), 12);
+    width->setValue(7.0);
+    const QPointF top(size.width() * 0.5, size.height() * 0.45);
+    drag(viewport, top, QPointF(size.width() * 0.22 / 10, -size.height() * 0.22 / 10), 10);
+    drag(viewport, top, QPointF(-size.width() * 0.22 / 10, -size.height() * 0.22 / 10), 10);
+    QCOMPARE(document->scene().painting.size(), std::size_t(3));
+    QSignalSpy rigged(window.rigJob(), &app::RigJob::succeeded);
+    window.findChild<QAction*>("rigPainted")->trigger();
+    QVERIFY(rigged.wait(60000));
+    const auto c = [&]() -> const anim::Creature& { return document->scene().creatures.at(0); };
+    QVERIFY2(c().parts.size() >= 3, qPrintable(QString::number(c().parts.size())));
+    QTest::qWait(100);
+    saveArtifact(viewport->grabFramebuffer(), "workflow_rigged.png");
+    // Draw on the first detail of the body, from its tip joint.
+    int detail = -1;
+    for (std::size_t i = 1; i < c().parts.size(); ++i) {
+      if (c().parts[i].parent == 0) {
+        detail = static_cast<int>(i);
+        break;
+      }
+    }
+    QVERIFY(detail > 0);
+    const int tip = c().parts[detail].jointCount() - 1;
+    const QPointF grab = viewport->jointScreenPosition(0, c().jointOffsets()[detail] + tip);
+    drag(viewport, grab, QPointF(6.0, 3.0), 12);
+    QVERIFY2(c().parts[detail].motion.has_value(), "the drag drew no motion");
+    document->setPlaying(false);
+    document->setSelection({0, {detail}, detail, -1});
+    window.findChild<QAction*>("pasteToSiblings")->trigger();
+    int animated = 0;
+    for (const auto& p : c().parts) animated += p.motion ? 1 : 0;
+    QVERIFY2(animated >= 2, "the motion was not pasted to a sibling");
+    auto* loop = window.findChild<QDoubleSpinBox*>("loopLength");
+    loop->setValue(4.0);
+    emit loop->editingFinished();
+    QCOMPARE(document->scene().loopLength, 4.0);
+    // Export, validated by the Khronos validator.
+    const QString glb = dir_.filePath("creature.glb");
+    QVERIFY(window.fileActions()->exportTo(glb, false));
+    const auto report = validate(glb);
+    QVERIFY2(!report.contains("failed"), report.dump().c_str());
+    QCOMPARE(report["numErrors"].get<int>(), 0);
+    QCOMPARE(report["numWarnings"].get<int>(), 0);
+    // Save, reopen in a new window: the same scene (and view).
+    const QString path = dir_.filePath("creature.polyp");
+    QVERIFY(window.save(path));
+    QVERIFY(document->undoStack()->isClean());
+    const std::string saved = window.projectBytes();
+    app::MainWindow again;
+    QVERIFY(shown(again));
+    QVERIFY(again.openProject(path, false));
+    QCOMPARE(model::serializeProject(again.document()->scene()), saved);
+    QVERIFY(again.recentFiles().contains(QFileInfo(path).absoluteFilePath()));
+  }
+
+  // The outliner mirrors the hierarchy; picking selects, double-click renames (undoable, unique
+  // names), unticking hides the part's surface.
+  void outlinerSelectsRenamesAndHides() {
+    app::MainWindow window;
+    QVERIFY(shown(window));
+    app::Document* document = window.document();
+    app::Outliner* outliner = window.outliner();
+    const anim::Creature& c = document->scene().creatures.at(0);
+    const int t3 = c.findPart("tentacle_3");
+    QTreeWidgetItem* item = outliner->itemOf(0, t3);
+    QVERIFY(item);
+    QCOMPARE(item->parent(), outliner->itemOf(0, 0));  // a child of the body
+    outliner->tree()->setCurrentItem(item);
+    QCOMPARE(document->selection().parts, std::vector<int>{t3});
+    QCOMPARE(document->selection().active, t3);
+    // Selecting in the view shows in the tree.
+    document->setSelection({0, {1, 2}, 1, -1});
+    QVERIFY(outliner->itemOf(0, 1)->isSelected() && outliner->itemOf(0, 2)->isSelected() &&
+            !outliner->itemOf(0, t3)->isSelected());
+    // Rename, undo.
+    const std::string before = model::serializeProject(document->scene());
+    outliner->itemOf(0, t3)->setText(0, "left_arm");
+    QCOMPARE(document->scene().creatures[0].parts[t3].name, std::string("left_arm"));
+    document->undoStack()->undo();
+    QCOMPARE(model::serializeProject(document->scene()), before);
+    // A name in use is refused, nothing changes.
+    outliner->itemOf(0, t3)->setText(0, "body");
+    QCOMPARE(document->scene().creatures[0].parts[t3].name, std::string("tentacle_3"));
+    QVERIFY(window.statusBar()->currentMessage().contains("already called body"));
+    // Hide the body: fewer pixels of the warm body on screen.
+    QTest::qWait(50);
+    const QImage shown = window.viewport()->grabFramebuffer();
+    outliner->itemOf(0, 0)->setCheckState(1, Qt::Unchecked);
+    QVERIFY(window.viewport()->partHidden(0, 0));
+    QTest::qWait(50);
+    const QImage hidden = window.viewport()->grabFramebuffer();
+    saveArtifact(hidden, "outliner_body_hidden.png");
+    QVERIFY(differingFraction(shown, hidden) > 0.02);
+    QCOMPARE(model::serializeProject(document->scene()), before);  // a view setting, not an edit
+  }
+
+  void recentFilesAndDroppedFilesOpen() {
+    const QString path = dir_.filePath("dropped.polyp");
+    {
+      app::MainWindow window;
+      QVERIFY(shown(window));
+      QVERIFY(window.save(path));
+    }
+    app::MainWindow window;
+    QVERIFY(shown(window));
+    QCOMPARE(window.recentFiles().first(), QFileInfo(path).absoluteFilePath());
+    QVERIFY(window.openDropped(path));
+    QCOMPARE(window.document()->path(), path);
+    QVERIFY(!window.openDropped(dir_.filePath("notes.txt")));
+    QVERIFY(window.statusBar()->currentMessage().contains("drop a .polyp project"));
+  }
+};
+
+QTEST_MAIN(WorkflowTest)
+#include "workflow_test.moc"
