@@ -59,6 +59,7 @@ bool FileActions::exportTo(const QString& path, bool interactive) {
     QApplication::setOverrideCursor(Qt::WaitCursor);
     plugin::ExportOptions options;
     options.time = document_->time();
+    options.fps = document_->scene().tools.exportFps;
     try {
       exporter.write(document_->scene(), file, options);
     } catch (...) {
@@ -80,6 +81,7 @@ bool FileActions::renderTo(const QString& target, int width, int height, bool in
   const std::string ext = out.extension().string();
   const bool video = ext == ".mp4" || ext == ".gif";
   RenderOptions options;
+  options.fps = document_->scene().tools.exportFps;
   options.width = width;
   options.height = height;
   anim::Scene scene = document_->scene();

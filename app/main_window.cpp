@@ -59,6 +59,16 @@ MainWindow::MainWindow(QWidget* parent) : QMainWindow(parent) {
   autosave_ = new Autosave(
       &document_, [this] { return projectBytes(); }, this);
   connect(&document_, &Document::sceneReset, autosave_, [this] { autosave_->discard(); });
+  connect(&document_, &Document::sceneReset, this, [this] {  // the project's tool settings
+    const anim::ToolSettings& tools = document_.scene().tools;
+    if (auto* width = findChild<QDoubleSpinBox*>("brushWidth")) width->setValue(tools.brushWidth);
+    if (auto* outline = findChild<QAction*>("paintOutline")) {
+      const QSignalBlocker block(outline);
+      outline->setChecked(tools.paintOutline);
+    }
+    viewport_->setBrushWidth(tools.brushWidth);
+    viewport_->setPaintOutline(tools.paintOutline);
+  });
   connect(rigJob_, &RigJob::succeeded, this, &MainWindow::rigFinished);
   connect(rigJob_, &RigJob::failed, this, &MainWindow::rigFailed);
   groups_ = new GroupsPanel(&document_, this);
@@ -559,7 +569,9 @@ bool MainWindow::openProject(const QString& path, bool interactive) {
 
 std::string MainWindow::projectBytes() const {
   anim::Scene scene = document_.scene();
-  scene.camera = viewport_->camera();  // the view is saved with the project
+  scene.camera = viewport_->camera();  // the view and the tools are saved with the project
+  scene.tools.brushWidth = viewport_->brushWidth();
+  scene.tools.paintOutline = viewport_->paintOutline();
   return model::serializeProject(scene);
 }
 

@@ -101,7 +101,8 @@ double ConvolutionField::smallestRadius() const {
 
 TriangleMesh convolutionSurface(const std::vector<SkeletonCurve>& curves, const ImplicitOptions& options) {
   const ConvolutionField field(curves);
-  auto [lo, hi] = field.support();
+  const auto support = field.support();  // (no structured binding: OpenMP regions capture lo)
+  Vec3 lo = support[0], hi = support[1];
   const Vec3 extent = hi - lo;
   double step =
       std::min(field.smallestRadius() / options.voxelsPerRadius, extent.maxCoeff() / options.minVoxelsAcross);

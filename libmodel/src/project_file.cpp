@@ -438,6 +438,10 @@ std::string serializeProject(const anim::Scene& scene) {
                       {"secondary", secondary},
                       {"creatures", creatures},
                       {"camera", scene.camera ? cameraJson(*scene.camera) : Json(nullptr)},
+                      {"tools",
+                       {{"brush_width", scene.tools.brushWidth},
+                        {"paint_outline", scene.tools.paintOutline},
+                        {"export_fps", scene.tools.exportFps}}},
                       {"painting", paintingJson(scene.painting)}}}};
   return doc.dump(1) + "\n";
 }
@@ -464,6 +468,15 @@ anim::Scene parseProject(std::string_view bytes) {
   }
   if (version >= 5) scene.painting = readPainting(s["painting"]);
   if (version >= 6 && !s["camera"].value.is_null()) scene.camera = readCamera(s["camera"]);
+  if (version >= 6) {
+    const Node tools = s["tools"];
+    scene.tools.brushWidth = tools["brush_width"].finite();
+    if (!(scene.tools.brushWidth > 0.0)) tools["brush_width"].fail("must be positive");
+    scene.tools.paintOutline = tools["paint_outline"].boolean();
+    scene.tools.exportFps = tools["export_fps"].finite();
+    if (!(scene.tools.exportFps > 0.0 && scene.tools.exportFps <= 1000.0))
+      tools["export_fps"].fail("must be between 0 and 1000");
+  }
   const Node creatures = s["creatures"];
   for (std::size_t i = 0; i < creatures.size(); ++i)
     scene.creatures.push_back(readCreature(creatures.item(i), version));

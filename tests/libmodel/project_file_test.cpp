@@ -219,11 +219,25 @@ TEST(ProjectFile, Version5FixtureLoadsWithoutCameraOrKeyframesAndPoses) {
   expectPoseAsSaved(scene, "v5_anemone");
 }
 
+TEST(ProjectFile, Version6FixtureKeepsItsImportedClip) {
+  const anim::Scene scene =
+      model::loadProject(std::string(POLYP_TEST_DATA) + "/../tests/fixtures/v6_imported.polyp");
+  const auto& c = scene.creatures.at(0);
+  ASSERT_EQ(c.parts.size(), 5u);
+  for (const auto& p : c.parts) {
+    ASSERT_TRUE(p.keyframes) << p.name;
+    EXPECT_EQ(p.keyframes->times.size(), 61u);  // 6 s at 10 fps, both ends
+  }
+  EXPECT_EQ(scene.tools, anim::ToolSettings{});
+  expectPoseAsSaved(scene, "v6_imported");
+}
+
 // Version 6: the saved view and imported keyframes come back exactly (same bytes on a second
 // save); keyframes that do not fit their chain are refused, naming the part.
 TEST(ProjectFile, CameraAndKeyframesRoundTrip) {
   anim::Scene scene = animatedScene();
   scene.camera = anim::ViewCamera{{10, 20, 300}, {0, 30, 0}, {0, 1, 0}, 35.0};
+  scene.tools = {.brushWidth = 7.5, .paintOutline = true, .exportFps = 24.0};
   anim::Part& t = scene.creatures[0].parts[1];
   auto k = std::make_shared<anim::Keyframes>();
   k->joints = t.jointCount();
@@ -240,6 +254,7 @@ TEST(ProjectFile, CameraAndKeyframesRoundTrip) {
   EXPECT_EQ(model::serializeProject(back), bytes);
   ASSERT_TRUE(back.camera.has_value());
   EXPECT_EQ(*back.camera, *scene.camera);
+  EXPECT_EQ(back.tools, scene.tools);
   ASSERT_TRUE(back.creatures[0].parts[1].keyframes);
   EXPECT_EQ(*back.creatures[0].parts[1].keyframes, *k);
   // The keyframes play: the tip is where the last sample puts it.

@@ -18,6 +18,14 @@ struct ViewCamera {
   bool operator==(const ViewCamera&) const = default;
 };
 
+/// The app's tool settings saved with a project (version 6): the brush, the export frame rate.
+struct ToolSettings {
+  double brushWidth = 12.0;   ///< Model mode brush diameter
+  bool paintOutline = false;  ///< paint closed outlines instead of brush strokes
+  double exportFps = 30.0;    ///< clip and frame rate of exports and renders
+  bool operator==(const ToolSettings&) const = default;
+};
+
 struct Scene {
   std::vector<Creature> creatures;
   double loopLength = 0.0;  ///< seconds; 0 = no scene-wide loop yet
@@ -26,6 +34,7 @@ struct Scene {
   std::vector<PaintStroke> painting;
   /// The saved view, when there is one (version 6 files).
   std::optional<ViewCamera> camera;
+  ToolSettings tools;
 
   int partCount() const;
   int jointCount() const;
