@@ -83,9 +83,23 @@ void refuseNonManifoldEdges(const std::vector<Point>& points,
                       " such edges); Polyp needs a surface where every edge borders two faces"));
 }
 
+TriangleMesh repairUnchecked(PolygonSoup soup, RepairReport* report, const RepairOptions& options);
+
 }  // namespace
 
 TriangleMesh repairMesh(PolygonSoup soup, RepairReport* report, const RepairOptions& options) {
+  // CGAL checks its own preconditions with exceptions (e.g. an orientation test on four coplanar
+  // points of a degenerate piece): a message, never a crash (found by the fuzz_mesh target).
+  try {
+    return repairUnchecked(std::move(soup), report, options);
+  } catch (const CGAL::Failure_exception& e) {
+    throw Error(message("the mesh is too degenerate to repair (CGAL: ", e.expression(), ")"));
+  }
+}
+
+namespace {
+
+TriangleMesh repairUnchecked(PolygonSoup soup, RepairReport* report, const RepairOptions& options) {
   if (soup.polygons.empty()) throw Error("no surface: the mesh has no faces");
   std::vector<Point> points;
   points.reserve(soup.points.size());
@@ -178,5 +192,7 @@ TriangleMesh repairMesh(PolygonSoup soup, RepairReport* report, const RepairOpti
 
   return cgal::fromCgal(mesh);
 }
+
+}  // namespace
 
 }  // namespace polyp::model

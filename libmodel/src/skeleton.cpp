@@ -36,7 +36,20 @@ Vec3 toVec(const Point& p) {
 }
 }  // namespace
 
+namespace {
+CurveSkeleton skeletonUnchecked(const TriangleMesh& input, const Progress& progress, int maxFaces);
+}  // namespace
+
 CurveSkeleton curveSkeleton(const TriangleMesh& input, const Progress& progress, int maxFaces) {
+  try {
+    return skeletonUnchecked(input, progress, maxFaces);
+  } catch (const CGAL::Failure_exception& e) {
+    throw Error(message("no curve skeleton could be made of this mesh (CGAL: ", e.expression(), ")"));
+  }
+}
+
+namespace {
+CurveSkeleton skeletonUnchecked(const TriangleMesh& input, const Progress& progress, int maxFaces) {
   const MeshTopology t = topology(input);
   if (!t.closedManifold() || t.components != 1 || !(signedVolume(input) > 0.0)) {
     throw Error("the skeleton needs one closed, manifold, outward-oriented surface: repair the mesh first");
@@ -130,6 +143,7 @@ CurveSkeleton curveSkeleton(const TriangleMesh& input, const Progress& progress,
   reportProgress(progress, 0.9, 1.0, 1.0, "skeleton");
   return out;
 }
+}  // namespace
 
 struct SurfaceQueries::Impl {
   using Primitive = CGAL::AABB_face_graph_triangle_primitive<Mesh>;

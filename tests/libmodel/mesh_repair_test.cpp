@@ -137,3 +137,22 @@ TEST(MeshIo, WritesAndReadsEveryFormat) {
   EXPECT_THROW((void)model::readMesh(dir / "cactus.txt"), anim::Error);
   std::filesystem::remove_all(dir);
 }
+
+// Found by the fuzz_mesh target: a cube whose faces were mangled into a degenerate piece made
+// CGAL's orientation check assert (an exception that used to end the process). Refused instead.
+TEST(MeshRepair, AMeshThatTripsACgalAssertionIsRefused) {
+  const std::string file =
+      std::string(POLYP_TEST_DATA) + "/../tests/fuzz/seeds/mesh/regression_coplanar_orientation.off";
+  model::TriangleMesh repaired;
+  try {
+    repaired = model::repairMesh(model::readMesh(file));
+  } catch (const anim::Error& e) {
+    // Debug builds (CGAL's assertions on): "too degenerate to repair (CGAL: …)"; release builds
+    // find the missing volume first. Either way a reason, not a crash.
+    const std::string why = e.what();
+    EXPECT_TRUE(why.find("degenerate") != std::string::npos || why.find("volume") != std::string::npos)
+        << why;
+    return;
+  }
+  EXPECT_TRUE(model::topology(repaired).closedManifold());  // repaired is fine too, if closed
+}
