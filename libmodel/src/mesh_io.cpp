@@ -4,6 +4,9 @@
 #include <OpenMesh/Core/Mesh/PolyMesh_ArrayKernelT.hh>
 #include <algorithm>
 #include <cctype>
+#include <fstream>
+#include <sstream>
+#include <string>
 #include <system_error>
 
 #include "polyp/anim/message.h"
@@ -22,6 +25,51 @@ std::string extension(const std::filesystem::path& path) {
                  [](unsigned char c) { return static_cast<char>(std::tolower(c)); });
   return e;
 }
+/// OpenMesh's OFF reader believes a face's vertex count and reserves that much: a count of a
+/// billion exhausts memory (found by the fuzz_mesh target). Checks an ASCII OFF's counts first.
+void checkOff(const std::filesystem::path& path) {
+  std::ifstream in(path);
+  std::string line;
+  const auto next = [&](std::string& out) {
+    while (std::getline(in, line)) {
+      const auto hash = line.find('#');
+      if (hash != std::string::npos) line.resize(hash);
+      if (line.find_first_not_of(" \t\r") != std::string::npos) {
+        out = line;
+        return true;
+      }
+    }
+    return false;
+  };
+  std::string header;
+  if (!next(header)) return;  // OpenMesh says what is wrong
+  std::istringstream words(header);
+  std::string keyword;
+  words >> keyword;
+  if (keyword.find("OFF") == std::string::npos || header.find("BINARY") != std::string::npos) return;
+  long long vertices = -1, faces = -1;
+  if (!(words >> vertices >> faces)) {
+    std::string counts;
+    if (!next(counts)) return;
+    std::istringstream(counts) >> vertices >> faces;
+  }
+  if (vertices < 0 || faces < 0 || vertices > 100'000'000 || faces > 100'000'000)
+    throw Error(message(path.string(), ": the OFF header's counts (", vertices, " vertices, ", faces,
+                        " faces) are not valid"));
+  std::string row;
+  for (long long v = 0; v < vertices; ++v) {
+    if (!next(row)) throw Error(message(path.string(), ": the file ends before vertex ", v));
+  }
+  for (long long f = 0; f < faces; ++f) {
+    if (!next(row)) throw Error(message(path.string(), ": the file ends before face ", f));
+    long long n = -1;
+    if (!(std::istringstream(row) >> n))
+      throw Error(message(path.string(), ": face ", f, " does not start with its vertex count"));
+    if (n < 1 || n > vertices)
+      throw Error(message(path.string(), ": face ", f, " says it has ", n, " vertices (the file has ",
+                          vertices, ")"));
+  }
+}
 }  // namespace
 
 bool isMeshFile(const std::filesystem::path& path) {
@@ -35,6 +83,7 @@ PolygonSoup readMesh(const std::filesystem::path& path) {
   }
   std::error_code ec;
   if (!std::filesystem::is_regular_file(path, ec)) throw Error(message(path.string(), ": no such file"));
+  if (extension(path) == ".off") checkOff(path);
   OmMesh mesh;
   OpenMesh::IO::Options options;
   if (!OpenMesh::IO::read_mesh(mesh, path.string(), options)) {

@@ -147,12 +147,26 @@ TEST(MeshRepair, AMeshThatTripsACgalAssertionIsRefused) {
   try {
     repaired = model::repairMesh(model::readMesh(file));
   } catch (const anim::Error& e) {
-    // Debug builds (CGAL's assertions on): "too degenerate to repair (CGAL: …)"; release builds
-    // find the missing volume first. Either way a reason, not a crash.
+    // The OFF check now refuses its mangled face line before CGAL sees it; without that check,
+    // debug builds (CGAL's assertions on) say "too degenerate to repair (CGAL: …)" and release
+    // builds find the missing volume. Either way a reason, not a crash.
     const std::string why = e.what();
-    EXPECT_TRUE(why.find("degenerate") != std::string::npos || why.find("volume") != std::string::npos)
+    EXPECT_TRUE(why.find("degenerate") != std::string::npos || why.find("volume") != std::string::npos ||
+                why.find("face 5 does not start with its vertex count") != std::string::npos)
         << why;
     return;
   }
   EXPECT_TRUE(model::topology(repaired).closedManifold());  // repaired is fine too, if closed
+}
+
+// Found by the fuzz_mesh target: an OFF face claiming a huge vertex count made OpenMesh's reader
+// reserve gigabytes. The counts are checked first and the file refused with the reason.
+TEST(MeshRepair, AnOffWithAnImpossibleFaceSizeIsRefused) {
+  try {
+    (void)model::readMesh(std::string(POLYP_TEST_DATA) +
+                          "/../tests/fuzz/seeds/mesh/regression_huge_face_count.off");
+    FAIL() << "read";
+  } catch (const anim::Error& e) {
+    EXPECT_NE(std::string(e.what()).find("vertices (the file has 7)"), std::string::npos) << e.what();
+  }
 }
