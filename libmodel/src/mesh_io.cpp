@@ -4,9 +4,12 @@
 #include <OpenMesh/Core/Mesh/PolyMesh_ArrayKernelT.hh>
 #include <algorithm>
 #include <cctype>
+#include <cstdint>
+#include <cstring>
 #include <fstream>
 #include <sstream>
 #include <string>
+#include <string_view>
 #include <system_error>
 
 #include "polyp/anim/message.h"
@@ -46,7 +49,9 @@ void checkOff(const std::filesystem::path& path) {
   std::istringstream words(header);
   std::string keyword;
   words >> keyword;
-  if (keyword.find("OFF") == std::string::npos || header.find("BINARY") != std::string::npos) return;
+  if (keyword.find("OFF") == std::string::npos) return;
+  if (header.find("BINARY") != std::string::npos)
+    throw Error(message(path.string(), ": binary OFF is not read; save it as ASCII OFF, OBJ, PLY or STL"));
   long long vertices = -1, faces = -1;
   if (!(words >> vertices >> faces)) {
     std::string counts;
@@ -70,6 +75,75 @@ void checkOff(const std::filesystem::path& path) {
                           vertices, ")"));
   }
 }
+/// Binary STL and PLY headers give element counts OpenMesh reserves memory for: a count larger
+/// than the file could hold is refused before reading.
+void checkCounts(const std::filesystem::path& path, const std::string& ext) {
+  std::error_code ec;
+  const auto size = static_cast<unsigned long long>(std::filesystem::file_size(path, ec));
+  if (ec) return;
+  std::ifstream in(path, std::ios::binary);
+  if (ext == ".stl") {
+    char head[84] = {};
+    in.read(head, sizeof head);
+    if (in.gcount() < 84 || std::string_view(head, 5) == "solid") return;  // ASCII, or OpenMesh says
+    std::uint32_t count = 0;
+    std::memcpy(&count, head + 80, 4);
+    if (84ULL + 50ULL * count > size + 2)
+      throw Error(message(path.string(), ": the STL says it has ", count, " triangles but holds at most ",
+                          (size - 84) / 50));
+    return;
+  }
+  std::string line;
+  for (int k = 0; k < 200 && std::getline(in, line) && line.rfind("end_header", 0) != 0; ++k) {
+    std::istringstream words(line);
+    std::string element, name;
+    unsigned long long count = 0;
+    if (words >> element >> name >> count && element == "element" && count > size)
+      throw Error(message(path.string(), ": the PLY says it has ", count, " ", name,
+                          " elements, more than its ", size, " bytes can hold"));
+  }
+}
+/// OBJ read by Polyp itself (vertices and faces; `f a/b/c`, negative indices): OpenMesh's OBJ
+/// reader aborts the process on some malformed files (an assert in the library, found by the
+/// fuzz_mesh target). Texture coordinates, normals, groups and materials are ignored.
+PolygonSoup readObj(const std::filesystem::path& path) {
+  std::ifstream in(path);
+  if (!in) throw Error(message(path.string(), ": cannot be opened"));
+  PolygonSoup soup;
+  std::string line;
+  for (long long number = 1; std::getline(in, line); ++number) {
+    std::istringstream words(line);
+    std::string kind;
+    if (!(words >> kind)) continue;
+    if (kind == "v") {
+      anim::Vec3 p;
+      if (!(words >> p.x() >> p.y() >> p.z()))
+        throw Error(message(path.string(), ": line ", number, ": a vertex needs three numbers"));
+      soup.points.push_back(p);
+    } else if (kind == "f") {
+      std::vector<std::size_t> polygon;
+      for (std::string corner; words >> corner;) {
+        long long i = 0;
+        std::size_t used = 0;
+        try {
+          i = std::stoll(corner, &used);
+        } catch (const std::exception&) {
+          used = 0;
+        }
+        const auto n = static_cast<long long>(soup.points.size());
+        if (used == 0 || i == 0 || i > n || i < -n)
+          throw Error(message(path.string(), ": line ", number, ": face corner '", corner,
+                              "' is not one of the ", n, " vertices so far"));
+        polygon.push_back(static_cast<std::size_t>(i > 0 ? i - 1 : n + i));
+      }
+      if (polygon.size() < 3)
+        throw Error(message(path.string(), ": line ", number, ": a face needs 3 corners"));
+      soup.polygons.push_back(std::move(polygon));
+    }
+  }
+  if (soup.polygons.empty()) throw Error(message(path.string(), ": the file has no faces"));
+  return soup;
+}
 }  // namespace
 
 bool isMeshFile(const std::filesystem::path& path) {
@@ -83,7 +157,9 @@ PolygonSoup readMesh(const std::filesystem::path& path) {
   }
   std::error_code ec;
   if (!std::filesystem::is_regular_file(path, ec)) throw Error(message(path.string(), ": no such file"));
+  if (extension(path) == ".obj") return readObj(path);
   if (extension(path) == ".off") checkOff(path);
+  if (extension(path) == ".stl" || extension(path) == ".ply") checkCounts(path, extension(path));
   OmMesh mesh;
   OpenMesh::IO::Options options;
   if (!OpenMesh::IO::read_mesh(mesh, path.string(), options)) {

@@ -170,3 +170,54 @@ TEST(MeshRepair, AnOffWithAnImpossibleFaceSizeIsRefused) {
     EXPECT_NE(std::string(e.what()).find("vertices (the file has 7)"), std::string::npos) << e.what();
   }
 }
+
+// Also from the fuzzer: binary OFF headers with absurd counts; binary OFF is refused outright, and
+// binary STL / PLY counts larger than the file can hold are refused before reading.
+TEST(MeshRepair, ImpossibleCountsInBinaryHeadersAreRefused) {
+  const auto dir = std::filesystem::temp_directory_path();
+  const auto refused = [](const std::filesystem::path& file) {
+    try {
+      (void)model::readMesh(file);
+    } catch (const anim::Error& e) {
+      return std::string(e.what());
+    }
+    return std::string();
+  };
+  {
+    std::ofstream(dir / "polyp_bin.off", std::ios::binary) << "OFF BINARY\n" << std::string(16, '\xff');
+    EXPECT_NE(refused(dir / "polyp_bin.off").find("binary OFF is not read"), std::string::npos);
+  }
+  {
+    std::string stl(84, '\0');
+    const std::uint32_t count = 100000000;
+    std::memcpy(stl.data() + 80, &count, 4);
+    std::ofstream(dir / "polyp_bin.stl", std::ios::binary) << stl;
+    EXPECT_NE(refused(dir / "polyp_bin.stl").find("says it has 100000000 triangles"), std::string::npos);
+  }
+  {
+    std::ofstream(dir / "polyp_bin.ply", std::ios::binary)
+        << "ply\nformat binary_little_endian 1.0\nelement vertex 4000000000\nproperty float x\nend_header\n";
+    EXPECT_NE(refused(dir / "polyp_bin.ply").find("says it has 4000000000 vertex elements"),
+              std::string::npos)
+        << refused(dir / "polyp_bin.ply");
+  }
+}
+
+// From the fuzzer: a malformed OBJ made OpenMesh's reader abort the process (an assert in the
+// library). Polyp reads OBJ itself now: the file is refused with the line that is wrong.
+TEST(MeshRepair, AMalformedObjIsRefusedWithItsLine) {
+  try {
+    (void)model::readMesh(std::string(POLYP_TEST_DATA) +
+                          "/../tests/fuzz/seeds/mesh/regression_obj_assert.obj");
+    FAIL() << "read";
+  } catch (const anim::Error& e) {
+    EXPECT_NE(std::string(e.what()).find(": line "), std::string::npos) << e.what();
+  }
+  const auto dir = std::filesystem::temp_directory_path();
+  std::ofstream(dir / "polyp_quad.obj")
+      << "# a quad\nv 0 0 0\nv 1 0 0\nv 1 1 0\nv 0 1 0\nf 1/1/1 2/2/2 -2 -1\n";
+  const auto soup = model::readMesh(dir / "polyp_quad.obj");
+  ASSERT_EQ(soup.points.size(), 4u);
+  ASSERT_EQ(soup.polygons.size(), 1u);
+  EXPECT_EQ(soup.polygons[0], (std::vector<std::size_t>{0, 1, 2, 3}));
+}
