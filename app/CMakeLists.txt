@@ -16,6 +16,7 @@ add_library(polyp_app_lib STATIC
   motion_panel.cpp
   outliner.cpp
   rig_job.cpp
+  rig_menu.cpp
   secondary_panel.cpp
   selection.cpp
   viewport.cpp

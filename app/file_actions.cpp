@@ -78,8 +78,6 @@ bool FileActions::exportTo(const QString& path, bool interactive) {
 
 bool FileActions::renderTo(const QString& target, int width, int height, bool interactive) {
   const std::filesystem::path out = target.toStdString();
-  const std::string ext = out.extension().string();
-  const bool video = ext == ".mp4" || ext == ".gif";
   RenderOptions options;
   options.fps = document_->scene().tools.exportFps;
   options.width = width;
@@ -91,33 +89,21 @@ bool FileActions::renderTo(const QString& target, int width, int height, bool in
   progress.setObjectName("renderProgress");
   progress.setWindowModality(Qt::WindowModal);
   progress.setMinimumDuration(300);
-  std::filesystem::path folder = out;
-  if (video) {
-    std::string hidden = ".";
-    hidden.append(out.stem().string()).append(".frames");
-    folder = out.parent_path() / hidden;
-  }
   try {
-    if (video && findFfmpeg().empty()) encodeVideo({}, 0, 1.0, out);  // says ffmpeg is missing
-    const auto files = renderFrames(scene, folder, options, [&](double f) {
+    const std::size_t frames = app::renderTo(scene, out, options, [&](double f) {
       progress.setValue(static_cast<int>(f * 1000));
+      if (f >= 1.0 && isVideo(out))
+        progress.setLabelText(tr("Encoding %1…").arg(QFileInfo(target).fileName()));
       QApplication::processEvents();
       return !progress.wasCanceled();
     });
-    if (video) {
-      progress.setLabelText(tr("Encoding %1…").arg(QFileInfo(target).fileName()));
-      encodeVideo(folder, first, options.fps, out);
-      std::filesystem::remove_all(folder);
-    }
     viewport_->update();
-    emit message(tr("Rendered %1 frames into %2").arg(files.size()).arg(target));
+    emit message(tr("Rendered %1 frames into %2").arg(frames).arg(target));
     return true;
   } catch (const model::Cancelled&) {
-    if (video) std::filesystem::remove_all(folder);
     emit message(tr("Rendering cancelled"));
     return false;
   } catch (const anim::Error& e) {
-    if (video) std::filesystem::remove_all(folder);
     fail(tr("Cannot render"), QString::fromStdString(e.what()), interactive);
     return false;
   }

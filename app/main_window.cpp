@@ -31,9 +31,9 @@
 #include "polyp/model/coral.h"
 #include "polyp/model/paint.h"
 #include "polyp/model/project_file.h"
-#include "polyp/model/rig_edit.h"
 #include "polyp/plugin/registry.h"
 #include "rig_job.h"
+#include "rig_menu.h"
 #include "secondary_panel.h"
 #include "viewport.h"
 
@@ -217,72 +217,10 @@ void MainWindow::buildActions() {
   group->setObjectName("groupSelection");
   group->setShortcut(QKeySequence(Qt::CTRL | Qt::Key_G));
 
-  QMenu* rigMenu = menuBar()->addMenu(tr("&Rig"));
-  QAction* split = rigMenu->addAction(tr("&Split Part at Picked Joint"), this, [this] {
-    const Viewport::Pick pick = viewport_->picked();
-    if (pick.part < 0) {
-      statusBar()->showMessage(tr("Click a joint of the part to split there"));
-      return;
-    }
-    try {
-      const auto& c = document_.scene().creatures[pick.creature];
-      document_.undoStack()->push(new SetCreatureCommand(
-          &document_, pick.creature, model::splitPart(c, pick.part, pick.joint),
-          tr("Split %1 at joint %2").arg(QString::fromStdString(c.parts[pick.part].name)).arg(pick.joint)));
-    } catch (const anim::Error& e) {
-      statusBar()->showMessage(tr("Not split: %1").arg(QString::fromStdString(e.what())));
-    }
-  });
-  split->setObjectName("splitPart");
-  QAction* merge = rigMenu->addAction(tr("&Merge Active Part into Its Parent"), this, [this] {
-    const Selection& s = document_.selection();
-    if (s.active < 0) {
-      statusBar()->showMessage(tr("Select the part to merge into its parent"));
-      return;
-    }
-    try {
-      const auto& c = document_.scene().creatures[s.creature];
-      document_.undoStack()->push(new SetCreatureCommand(
-          &document_, s.creature, model::mergeIntoParent(c, s.active),
-          tr("Merge %1 into its parent").arg(QString::fromStdString(c.parts[s.active].name))));
-    } catch (const anim::Error& e) {
-      statusBar()->showMessage(tr("Not merged: %1").arg(QString::fromStdString(e.what())));
-    }
-  });
-  merge->setObjectName("mergePart");
-  QAction* reroot = rigMenu->addAction(tr("Make Active Part the R&oot"), this, [this] {
-    const Selection& s = document_.selection();
-    if (s.active < 0) {
-      statusBar()->showMessage(tr("Select the part to make the root"));
-      return;
-    }
-    try {
-      const auto& c = document_.scene().creatures[s.creature];
-      document_.undoStack()->push(
-          new SetCreatureCommand(&document_, s.creature, model::rerootAt(c, s.active),
-                                 tr("Make %1 the root").arg(QString::fromStdString(c.parts[s.active].name))));
-    } catch (const anim::Error& e) {
-      statusBar()->showMessage(tr("Root unchanged: %1").arg(QString::fromStdString(e.what())));
-    }
-  });
-  reroot->setObjectName("rerootPart");
-  reroot->setToolTip(tr("The hierarchy hangs from this part; parts on the way to the old root turn around"));
-  QAction* rigid = rigMenu->addAction(tr("Toggle Active Part &Rigid"), this, [this] {
-    const Selection& s = document_.selection();
-    if (s.active < 0) {
-      statusBar()->showMessage(tr("Select the part to make rigid (or flexible again)"));
-      return;
-    }
-    anim::Creature c = document_.scene().creatures[s.creature];
-    anim::Part& p = c.parts[s.active];
-    p.rigid = !p.rigid;
-    const QString text =
-        (p.rigid ? tr("Make %1 rigid") : tr("Make %1 flexible")).arg(QString::fromStdString(p.name));
-    document_.undoStack()->push(new SetCreatureCommand(&document_, s.creature, std::move(c), text));
-    statusBar()->showMessage(text);
-  });
-  rigid->setObjectName("toggleRigid");
-  rigid->setToolTip(tr("A rigid part (a shell, a horn) turns as one piece and never bends"));
+  auto* rig = new RigMenu(&document_, viewport_, this);
+  connect(rig, &RigMenu::statusMessage, this,
+          [this](const QString& text) { statusBar()->showMessage(text); });
+  rig->build(menuBar());
 
   QMenu* view = menuBar()->addMenu(tr("&View"));
   QAction* frame = view->addAction(tr("&Frame All"), this, [this] { viewport_->frameAll(); });

@@ -36,20 +36,12 @@ int render(const Args& args) {
       throw Error(message("--view takes a direction x,y,z (got '", *view, "')"));
     options.view = v;
   }
-  const std::string ext = out.extension().string();
-  const bool video = ext == ".mp4" || ext == ".gif";
-  if (video && app::findFfmpeg().empty()) app::encodeVideo({}, 0, 1.0, out);  // says ffmpeg is missing
-  std::string hidden = ".";
-  hidden.append(out.stem().string()).append(".frames");
-  const std::filesystem::path folder = video ? out.parent_path() / hidden : out;
-  const auto files = app::renderFrames(scene, folder, options);
-  if (video) {
-    app::encodeVideo(folder, app::renderedFrames(scene, options).first, options.fps, out);
-    std::filesystem::remove_all(folder);
-    std::cerr << message("rendered ", files.size(), " frames into ", out.string(), "\n");
+  const std::size_t rendered = app::renderTo(scene, out, options);
+  if (app::isVideo(out)) {
+    std::cerr << message("rendered ", rendered, " frames into ", out.string(), "\n");
   } else {
-    std::cerr << message("rendered ", files.size(), " frames (", options.width, "×", options.height,
-                         ") into ", folder.string(), "\n");
+    std::cerr << message("rendered ", rendered, " frames (", options.width, "×", options.height, ") into ",
+                         out.string(), "\n");
   }
   return 0;
 }

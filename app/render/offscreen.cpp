@@ -89,6 +89,29 @@ std::vector<std::filesystem::path> renderFrames(const anim::Scene& scene, const 
   return files;
 }
 
+bool isVideo(const std::filesystem::path& out) {
+  const std::string ext = out.extension().string();
+  return ext == ".mp4" || ext == ".gif";
+}
+
+std::size_t renderTo(const anim::Scene& scene, const std::filesystem::path& out, const RenderOptions& options,
+                     const std::function<bool(double)>& progress) {
+  if (!isVideo(out)) return renderFrames(scene, out, options, progress).size();
+  if (findFfmpeg().empty()) encodeVideo({}, 0, 1.0, out);  // says ffmpeg is missing
+  std::string hidden = ".";
+  hidden.append(out.stem().string()).append(".frames");
+  const std::filesystem::path folder = out.parent_path() / hidden;
+  try {
+    const std::size_t frames = renderFrames(scene, folder, options, progress).size();
+    encodeVideo(folder, renderedFrames(scene, options).first, options.fps, out);
+    std::filesystem::remove_all(folder);
+    return frames;
+  } catch (...) {
+    std::filesystem::remove_all(folder);
+    throw;
+  }
+}
+
 std::filesystem::path findFfmpeg() {
   const char* path = std::getenv("PATH");
   if (!path) return {};

@@ -34,6 +34,15 @@ std::vector<std::filesystem::path> renderFrames(const anim::Scene& scene, const 
 void encodeVideo(const std::filesystem::path& folder, int first, double fps,
                  const std::filesystem::path& video);
 
+/// Whether `out` names a video (.mp4 or .gif) rather than a folder of frames.
+bool isVideo(const std::filesystem::path& out);
+
+/// Renders to `out`: PNG frames into that folder, or a video (.mp4, .gif) through ffmpeg — its
+/// frames go to a hidden folder beside it, removed afterwards (also on failure or cancel); a
+/// missing ffmpeg is said before anything is rendered. Returns the number of frames.
+std::size_t renderTo(const anim::Scene& scene, const std::filesystem::path& out, const RenderOptions& options,
+                     const std::function<bool(double)>& progress = {});
+
 /// The ffmpeg program on PATH, or empty.
 std::filesystem::path findFfmpeg();
 

@@ -22,6 +22,20 @@ struct SceneActors::Creature {
   std::vector<std::array<std::uint32_t, 3>> triangles;  ///< every triangle of the skin
   std::vector<int> trianglePart;
   anim::SkinMatrices matrices;
+  /// Draws the triangles of the parts not marked hidden (only drawn cells can be picked).
+  void showParts(const std::vector<bool>& hidden) {
+    vtkNew<vtkCellArray> cells;
+    cellPart.clear();
+    for (std::size_t f = 0; f < triangles.size(); ++f) {
+      const auto p = static_cast<std::size_t>(trianglePart[f]);
+      if (p < hidden.size() && hidden[p]) continue;
+      const vtkIdType ids[3] = {triangles[f][0], triangles[f][1], triangles[f][2]};
+      cells->InsertNextCell(3, ids);
+      cellPart.push_back(trianglePart[f]);
+    }
+    mesh->SetPolys(cells);
+    mesh->Modified();
+  }
 };
 
 namespace {
@@ -112,16 +126,9 @@ void SceneActors::rebuild(const anim::Scene& scene) {
     vtkNew<vtkPoints> points;
     points->SetDataTypeToFloat();
     points->SetNumberOfPoints(static_cast<vtkIdType>(skin.vertexCount()));
-    vtkNew<vtkCellArray> triangles;
-    c.cellPart.clear();
     c.triangles = skin.triangles;
     c.trianglePart.clear();
-    for (const auto& t : skin.triangles) {
-      const vtkIdType ids[3] = {t[0], t[1], t[2]};
-      triangles->InsertNextCell(3, ids);
-      c.cellPart.push_back(skin.vertexPart[t[0]]);
-      c.trianglePart.push_back(skin.vertexPart[t[0]]);
-    }
+    for (const auto& t : skin.triangles) c.trianglePart.push_back(skin.vertexPart[t[0]]);
     vtkNew<vtkFloatArray> normals;
     normals->SetNumberOfComponents(3);
     normals->SetNumberOfTuples(static_cast<vtkIdType>(skin.vertexCount()));
@@ -134,7 +141,7 @@ void SceneActors::rebuild(const anim::Scene& scene) {
       colours->SetTypedTuple(static_cast<vtkIdType>(v), rgb.data());
     }
     c.mesh->SetPoints(points);
-    c.mesh->SetPolys(triangles);
+    c.showParts({});
     c.mesh->GetPointData()->SetNormals(normals);
     c.mesh->GetPointData()->SetScalars(colours);
     c.actor->SetMapper(mapperFor(c.mesh));
@@ -166,19 +173,7 @@ void SceneActors::update(const anim::Scene& scene, const anim::ScenePose& pose) 
 
 void SceneActors::setHiddenParts(int creature, const std::vector<bool>& hidden) {
   if (creature < 0 || static_cast<std::size_t>(creature) >= creatures_.size()) return;
-  Creature& c = creatures_[static_cast<std::size_t>(creature)];
-  // Only the triangles of shown parts are drawn (and so can be picked).
-  vtkNew<vtkCellArray> triangles;
-  c.cellPart.clear();
-  for (std::size_t f = 0; f < c.triangles.size(); ++f) {
-    const auto p = static_cast<std::size_t>(c.trianglePart[f]);
-    if (p < hidden.size() && hidden[p]) continue;
-    const vtkIdType ids[3] = {c.triangles[f][0], c.triangles[f][1], c.triangles[f][2]};
-    triangles->InsertNextCell(3, ids);
-    c.cellPart.push_back(c.trianglePart[f]);
-  }
-  c.mesh->SetPolys(triangles);
-  c.mesh->Modified();
+  creatures_[static_cast<std::size_t>(creature)].showParts(hidden);
 }
 
 void SceneActors::setHighlight(const anim::Vec3* position) {

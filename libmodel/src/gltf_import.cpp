@@ -28,7 +28,7 @@ namespace {
 /// it lies inside its buffer. Sparse accessors are refused.
 class AccessorReader {
  public:
-  AccessorReader(const tinygltf::Model& m, int index, const char* what) : m_(m), what_(what) {
+  AccessorReader(const tinygltf::Model& m, int index, const char* what) : what_(what) {
     if (index < 0 || static_cast<std::size_t>(index) >= m.accessors.size())
       throw Error(message(what, ": accessor ", index, " does not exist"));
     a_ = &m.accessors[static_cast<std::size_t>(index)];
@@ -94,7 +94,6 @@ class AccessorReader {
   }
 
  private:
-  const tinygltf::Model& m_;
   const char* what_;
   const tinygltf::Accessor* a_ = nullptr;
   const unsigned char* data_ = nullptr;

@@ -154,10 +154,6 @@ anim::Creature mergeIntoParent(const anim::Creature& creature, int child) {
   return c;
 }
 
-}  // namespace polyp::model
-
-namespace polyp::model {
-
 namespace {
 
 /// One part of the re-rooted creature: a run of an old part's joints (in either direction).

@@ -1,0 +1,87 @@
+#include "rig_menu.h"
+
+#include <QAction>
+#include <QMenu>
+#include <QMenuBar>
+#include <QUndoStack>
+
+#include "commands.h"
+#include "document.h"
+#include "polyp/model/rig_edit.h"
+#include "viewport.h"
+
+namespace polyp::app {
+
+RigMenu::RigMenu(Document* document, Viewport* viewport, QObject* parent)
+    : QObject(parent), document_(document), viewport_(viewport) {}
+
+bool RigMenu::correct(int c, const std::function<anim::Creature(const anim::Creature&)>& edit,
+                      const QString& text, const QString& refused) {
+  try {
+    anim::Creature corrected = edit(document_->scene().creatures[static_cast<std::size_t>(c)]);
+    document_->undoStack()->push(new SetCreatureCommand(document_, c, std::move(corrected), text));
+    return true;
+  } catch (const anim::Error& e) {
+    emit statusMessage(refused.arg(QString::fromStdString(e.what())));
+    return false;
+  }
+}
+
+int RigMenu::activePart(const QString& hint) {
+  if (document_->selection().active < 0) emit statusMessage(hint);
+  return document_->selection().active;
+}
+
+void RigMenu::build(QMenuBar* bar) {
+  QMenu* menu = bar->addMenu(tr("&Rig"));
+  const auto name = [this](int c, int part) {
+    return QString::fromStdString(document_->scene().creatures[static_cast<std::size_t>(c)].parts[part].name);
+  };
+  QAction* split = menu->addAction(tr("&Split Part at Picked Joint"), this, [this, name] {
+    const Viewport::Pick pick = viewport_->picked();
+    if (pick.part < 0) {
+      emit statusMessage(tr("Click a joint of the part to split there"));
+      return;
+    }
+    correct(
+        pick.creature, [&](const anim::Creature& c) { return model::splitPart(c, pick.part, pick.joint); },
+        tr("Split %1 at joint %2").arg(name(pick.creature, pick.part)).arg(pick.joint), tr("Not split: %1"));
+  });
+  split->setObjectName("splitPart");
+  QAction* merge = menu->addAction(tr("&Merge Active Part into Its Parent"), this, [this, name] {
+    const int part = activePart(tr("Select the part to merge into its parent"));
+    if (part < 0) return;
+    const int c = document_->selection().creature;
+    correct(
+        c, [&](const anim::Creature& creature) { return model::mergeIntoParent(creature, part); },
+        tr("Merge %1 into its parent").arg(name(c, part)), tr("Not merged: %1"));
+  });
+  merge->setObjectName("mergePart");
+  QAction* reroot = menu->addAction(tr("Make Active Part the R&oot"), this, [this, name] {
+    const int part = activePart(tr("Select the part to make the root"));
+    if (part < 0) return;
+    const int c = document_->selection().creature;
+    correct(
+        c, [&](const anim::Creature& creature) { return model::rerootAt(creature, part); },
+        tr("Make %1 the root").arg(name(c, part)), tr("Root unchanged: %1"));
+  });
+  reroot->setObjectName("rerootPart");
+  reroot->setToolTip(tr("The hierarchy hangs from this part; parts on the way to the old root turn around"));
+  QAction* rigid = menu->addAction(tr("Toggle Active Part &Rigid"), this, [this, name] {
+    const int part = activePart(tr("Select the part to make rigid (or flexible again)"));
+    if (part < 0) return;
+    const int c = document_->selection().creature;
+    const bool rigidNow = document_->scene().creatures[static_cast<std::size_t>(c)].parts[part].rigid;
+    const QString text = (rigidNow ? tr("Make %1 flexible") : tr("Make %1 rigid")).arg(name(c, part));
+    const auto toggle = [&](const anim::Creature& creature) {
+      anim::Creature toggled = creature;
+      toggled.parts[static_cast<std::size_t>(part)].rigid = !rigidNow;
+      return toggled;
+    };
+    if (correct(c, toggle, text, tr("Not changed: %1"))) emit statusMessage(text);
+  });
+  rigid->setObjectName("toggleRigid");
+  rigid->setToolTip(tr("A rigid part (a shell, a horn) turns as one piece and never bends"));
+}
+
+}  // namespace polyp::app
