@@ -13,8 +13,11 @@ add_library(polyp_app_lib STATIC
   group_tools.cpp
   groups_panel.cpp
   main_window.cpp
+  modes.cpp
+  timeline.cpp
   motion_panel.cpp
   outliner.cpp
+  properties_panel.cpp
   rig_job.cpp
   rig_menu.cpp
   secondary_panel.cpp

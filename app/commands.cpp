@@ -84,6 +84,16 @@ void SetMotionsCommand::undo() {
   document_->setMotions(creature_, before_);
 }
 
+SetCreatureCommand* rigidCommand(Document* document, int creature, int part, bool rigid) {
+  anim::Creature changed = document->scene().creatures.at(static_cast<std::size_t>(creature));
+  anim::Part& p = changed.parts.at(static_cast<std::size_t>(part));
+  const QString name = QString::fromStdString(p.name);
+  p.rigid = rigid;
+  return new SetCreatureCommand(
+      document, creature, std::move(changed),
+      (rigid ? QObject::tr("Make %1 rigid") : QObject::tr("Make %1 flexible")).arg(name));
+}
+
 bool SetMotionsCommand::mergeWith(const QUndoCommand* other) {
   const auto* o = static_cast<const SetMotionsCommand*>(other);
   if (o->session_ != session_ || o->creature_ != creature_ || o->after_.size() != after_.size()) return false;

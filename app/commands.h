@@ -157,4 +157,7 @@ class SetCreatureCommand : public QUndoCommand {
   anim::Creature before_, after_;
 };
 
+/// Marks a part rigid or flexible again (Rig menu, Properties).
+SetCreatureCommand* rigidCommand(Document* document, int creature, int part, bool rigid);
+
 }  // namespace polyp::app

@@ -77,6 +77,8 @@ class Document : public QObject {
   void setPlaying(bool playing);
   /// Length the time slider covers: the scene loop, else the longest cycle (at least 2 s).
   double timelineLength() const;
+  /// A new number for a run of commands that merge into one undo step (a drag, a spin box).
+  int nextDragSession() { return ++dragSessions_; }
 
  signals:
   void sceneReset();
@@ -101,6 +103,7 @@ class Document : public QObject {
   model::TriangleMesh paintedMesh_;
   double time_ = 0.0;
   bool playing_ = false;
+  int dragSessions_ = 0;
 };
 
 }  // namespace polyp::app

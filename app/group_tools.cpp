@@ -19,7 +19,8 @@ GroupTools::GroupTools(Document* document, Viewport* viewport, QObject* parent)
     : QObject(parent), document_(document), viewport_(viewport) {
   connect(viewport_, &Viewport::gradientDrawn, this, &GroupTools::applyGradient);
   connect(viewport_, &Viewport::handleDragged, this, &GroupTools::moveHandle);
-  connect(viewport_, &Viewport::handleReleased, this, [this] { ++dragSession_; });
+  connect(viewport_, &Viewport::handleReleased, this,
+          [this] { dragSession_ = document_->nextDragSession(); });
   connect(document_, &Document::sceneReset, this, [this] { copied_.reset(); });
 }
 
@@ -274,9 +275,9 @@ void GroupTools::orientTowardTarget() {
   const double n = static_cast<double>(handle.parts.size());
   handle.position = handle.position / n + anim::Vec3(length / n, 0.0, 0.0);
   document_->setTargetHandle(handle);
-  ++dragSession_;
+  dragSession_ = document_->nextDragSession();
   moveHandle(handle.position);
-  ++dragSession_;
+  dragSession_ = document_->nextDragSession();
   emit statusMessage(
       tr("Drag the green handle: the selected motions reach toward it (Esc hides it; Ctrl+Z undoes)"));
 }

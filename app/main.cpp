@@ -1,4 +1,4 @@
-// polyp: the desktop app. `polyp [FILE.polyp] [--screenshot OUT.png --time T]`.
+// polyp: the desktop app. `polyp [FILE.polyp] [--screenshot OUT.png --time T [--whole-window]]`.
 
 #include <QApplication>
 #include <QCommandLineParser>
@@ -40,6 +40,8 @@ int main(int argc, char** argv) {
   QCommandLineOption view("view", "Camera direction for the screenshot: x,y,z (looking toward the origin).",
                           "x,y,z");
   parser.addOption(view);
+  QCommandLineOption whole("whole-window", "The screenshot shows the whole window, not only the 3D view.");
+  parser.addOption(whole);
   parser.addOption(screenshot);
   parser.addOption(time);
   parser.process(app);
@@ -76,7 +78,9 @@ int main(int argc, char** argv) {
         window.viewport()->frameAll({xyz[0].toDouble(), xyz[1].toDouble(), xyz[2].toDouble()});
     }
     QTimer::singleShot(300, &window, [&] {
-      const bool ok = window.viewport()->grabFramebuffer().save(parser.value(screenshot));
+      const QImage image =
+          parser.isSet(whole) ? window.grab().toImage() : window.viewport()->grabFramebuffer();
+      const bool ok = image.save(parser.value(screenshot));
       if (!ok) std::cerr << "polyp: cannot write " << parser.value(screenshot).toStdString() << "\n";
       QApplication::exit(ok ? 0 : 1);
     });

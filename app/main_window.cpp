@@ -14,36 +14,36 @@
 #include <QMessageBox>
 #include <QMimeData>
 #include <QSaveFile>
+#include <QScrollArea>
 #include <QSettings>
 #include <QSlider>
 #include <QStatusBar>
 #include <QStyle>
 #include <QToolBar>
+#include <cmath>
 
 #include "autosave.h"
 #include "commands.h"
 #include "file_actions.h"
 #include "group_tools.h"
 #include "groups_panel.h"
-#include "motion_panel.h"
+#include "modes.h"
 #include "outliner.h"
 #include "polyp/model/anemone.h"
 #include "polyp/model/coral.h"
 #include "polyp/model/paint.h"
 #include "polyp/model/project_file.h"
 #include "polyp/plugin/registry.h"
+#include "properties_panel.h"
 #include "rig_job.h"
 #include "rig_menu.h"
-#include "secondary_panel.h"
+#include "timeline.h"
 #include "viewport.h"
 
 namespace polyp::app {
 
 namespace {
 constexpr int kSliderTicksPerSecond = 1000;
-const char* kHint =
-    "Drag from a joint to draw a motion · click: select (shift adds, ctrl toggles) · ctrl-drag or L: lasso · "
-    "left-drag: orbit · shift-drag: pan · wheel: zoom · F: frame all · Space: play";
 }  // namespace
 
 MainWindow::MainWindow(QWidget* parent) : QMainWindow(parent) {
@@ -73,22 +73,26 @@ MainWindow::MainWindow(QWidget* parent) : QMainWindow(parent) {
   connect(rigJob_, &RigJob::failed, this, &MainWindow::rigFailed);
   groups_ = new GroupsPanel(&document_, this);
   buildActions();
-  buildModelBar();
+  QToolBar* modelBar = buildModelBar();
   buildPlaybackBar();
-  statusBar()->showMessage(tr(kHint));
+  modes_ = new Modes(this, viewport_, modelBar);
+  connect(modes_, &Modes::statusMessage, this,
+          [this](const QString& text) { statusBar()->showMessage(text); });
+  connect(&document_, &Document::sceneReset, modes_,
+          [this] { modes_->setMode(document_.scene().creatures.empty() ? Mode::Model : Mode::Animate); });
 
   connect(viewport_, &Viewport::strokeDrawn, this, &MainWindow::applyStroke);
-  auto* secondary = new SecondaryPanel(&document_, this);
-  auto* dock = new QDockWidget(tr("Secondary Motion"), this);
-  dock->setObjectName("secondaryDock");
-  dock->setWidget(secondary);
+  properties_ = new PropertiesPanel(&document_, this);
+  auto* propertiesScroll = new QScrollArea(this);
+  propertiesScroll->setWidget(properties_);
+  propertiesScroll->setWidgetResizable(true);
+  propertiesScroll->setHorizontalScrollBarPolicy(Qt::ScrollBarAlwaysOff);
+  auto* dock = new QDockWidget(tr("Properties"), this);
+  dock->setObjectName("propertiesDock");
+  dock->setWidget(propertiesScroll);
   addDockWidget(Qt::RightDockWidgetArea, dock);
-  auto* motion = new MotionPanel(&document_, this);
-  auto* motionDock = new QDockWidget(tr("Motion"), this);
-  motionDock->setObjectName("motionDock");
-  motionDock->setWidget(motion);
-  addDockWidget(Qt::RightDockWidgetArea, motionDock);
-  connect(motion, &MotionPanel::statusMessage, this,
+  resizeDocks({dock}, {300}, Qt::Horizontal);
+  connect(properties_, &PropertiesPanel::statusMessage, this,
           [this](const QString& text) { statusBar()->showMessage(text); });
   outliner_ = new Outliner(&document_, viewport_, this);
   auto* outlinerDock = new QDockWidget(tr("Outliner"), this);
@@ -99,17 +103,20 @@ MainWindow::MainWindow(QWidget* parent) : QMainWindow(parent) {
   groupsDock->setObjectName("groupsDock");
   groupsDock->setWidget(groups_);
   addDockWidget(Qt::LeftDockWidgetArea, groupsDock);
-  resizeDocks({outlinerDock, groupsDock}, {190, 190}, Qt::Horizontal);
+  resizeDocks({outlinerDock, groupsDock}, {230, 230}, Qt::Horizontal);
+  timeline_ = new Timeline(&document_, this);
+  auto* timelineScroll = new QScrollArea(this);
+  timelineScroll->setWidget(timeline_);
+  timelineScroll->setWidgetResizable(true);
+  auto* timelineDock = new QDockWidget(tr("Timeline"), this);
+  timelineDock->setObjectName("timelineDock");
+  timelineDock->setWidget(timelineScroll);
+  addDockWidget(Qt::BottomDockWidgetArea, timelineDock);
+  resizeDocks({timelineDock}, {130}, Qt::Vertical);
   const auto showStatus = [this](const QString& text) { statusBar()->showMessage(text); };
   connect(outliner_, &Outliner::statusMessage, this, showStatus);
   connect(tools_, &GroupTools::statusMessage, this, showStatus);
   connect(groups_, &GroupsPanel::statusMessage, this, showStatus);
-  // The panels show the active part of the selection.
-  connect(&document_, &Document::selectionChanged, this, [this, secondary, motion] {
-    const Selection& s = document_.selection();
-    secondary->setPart(s.creature, s.active);
-    motion->setPart(s.creature, s.active);
-  });
   connect(&document_, &Document::secondaryChanged, viewport_, [this] { viewport_->refresh(); });
   connect(viewport_, &Viewport::statusMessage, this,
           [this](const QString& text) { statusBar()->showMessage(text); });
@@ -165,8 +172,7 @@ void MainWindow::buildActions() {
   connect(recentMenu_, &QMenu::aboutToShow, this, &MainWindow::fillRecentMenu);
   QAction* empty = file->addAction(tr("New &Empty Scene (to paint)"), this, [this] {
     if (!maybeSave()) return;
-    document_.reset({}, {});
-    viewport_->setTool(Viewport::Tool::Paint);
+    document_.reset({}, {});  // an empty scene opens in Model mode
     statusBar()->showMessage(
         tr("Paint a body with a wide brush, then tentacles starting on it; then Rig (Ctrl+R)"));
   });
@@ -237,7 +243,7 @@ void MainWindow::buildActions() {
   });
 }
 
-void MainWindow::buildModelBar() {
+QToolBar* MainWindow::buildModelBar() {
   QToolBar* bar = new QToolBar(tr("Model"), this);
   bar->setObjectName("modelToolBar");
   addToolBar(Qt::TopToolBarArea, bar);
@@ -300,6 +306,7 @@ void MainWindow::buildModelBar() {
     statusBar()->showMessage(
         tr("%1 strokes painted: paint more, or Rig (Ctrl+R)").arg(document_.scene().painting.size()));
   });
+  return bar;
 }
 
 void MainWindow::buildPlaybackBar() {
@@ -318,6 +325,25 @@ void MainWindow::buildPlaybackBar() {
     document_.setPlaying(false);
     document_.setTime(0.0);
   });
+  const auto step = [this](int frames) {
+    document_.setPlaying(false);
+    const double length = document_.timelineLength();
+    const double frame = 1.0 / std::max(1.0, document_.scene().tools.exportFps);
+    double t = std::round(document_.time() / frame + frames) * frame;
+    if (t < 0.0) t += length;
+    if (t > length + 1e-9) t -= length;
+    document_.setTime(t);
+  };
+  QAction* back = bar->addAction(style()->standardIcon(QStyle::SP_MediaSeekBackward), tr("Step Back"));
+  back->setObjectName("stepBack");
+  back->setShortcut(Qt::Key_Comma);
+  back->setToolTip(tr("One frame back (,)"));
+  connect(back, &QAction::triggered, this, [step] { step(-1); });
+  QAction* forward = bar->addAction(style()->standardIcon(QStyle::SP_MediaSeekForward), tr("Step Forward"));
+  forward->setObjectName("stepForward");
+  forward->setShortcut(Qt::Key_Period);
+  forward->setToolTip(tr("One frame forward (.)"));
+  connect(forward, &QAction::triggered, this, [step] { step(1); });
   slider_ = new QSlider(Qt::Horizontal, bar);
   slider_->setObjectName("timeSlider");
   slider_->setToolTip(tr("Scene time: drag to scrub"));
@@ -404,7 +430,7 @@ void MainWindow::applyStroke(int creature, int part, int effector, const anim::S
     document_.undoStack()->push(new SetMotionCommand(&document_, creature, part, std::move(motion)));
     document_.setTime(startTime);
     document_.setPlaying(true);
-    statusBar()->showMessage(tr(kHint));
+    statusBar()->showMessage(Modes::hint(Mode::Animate));
   } catch (const anim::Error& e) {
     statusBar()->showMessage(tr("Stroke not used: %1").arg(QString::fromStdString(e.what())));
   }
@@ -428,6 +454,7 @@ bool MainWindow::importMesh(const QString& path, bool interactive) {
 
 void MainWindow::rigFinished(const anim::Scene& scene, const QString& path, const QStringList& notes) {
   document_.reset(scene, {});
+  modes_->setMode(Mode::Rig);  // check the parts, then animate
   const auto& c = document_.scene().creatures.front();
   statusBar()->showMessage(tr("Rigged %1: %2 parts — %3")
                                .arg(QFileInfo(path).fileName())

@@ -12,6 +12,7 @@ class QSlider;
 class QDoubleSpinBox;
 class QAction;
 class QMenu;
+class QToolBar;
 
 namespace polyp::app {
 
@@ -22,6 +23,9 @@ class RigJob;
 class FileActions;
 class Outliner;
 class Autosave;
+class Modes;
+class Timeline;
+class PropertiesPanel;
 
 class MainWindow : public QMainWindow {
   Q_OBJECT
@@ -33,6 +37,9 @@ class MainWindow : public QMainWindow {
   GroupTools* tools() { return tools_; }
   GroupsPanel* groups() { return groups_; }
   Outliner* outliner() { return outliner_; }
+  Modes* modes() { return modes_; }
+  Timeline* timeline() { return timeline_; }
+  PropertiesPanel* properties() { return properties_; }
   /// Opens a project; on error shows a message and keeps the current scene. Returns success.
   bool openProject(const QString& path, bool interactive = true);
   /// Imports and rigs a mesh off the GUI thread, with a progress dialog (Cancel keeps the scene);
@@ -63,7 +70,7 @@ class MainWindow : public QMainWindow {
   void buildActions();
   void rigFinished(const anim::Scene& scene, const QString& path, const QStringList& notes);
   void rigFailed(const QString& reason, bool cancelled);
-  void buildModelBar();
+  QToolBar* buildModelBar();
   void buildPlaybackBar();
   void tick();
   void applyStroke(int creature, int part, int effector, const anim::Stroke& stroke, double startTime,
@@ -84,6 +91,9 @@ class MainWindow : public QMainWindow {
   QMenu* recentMenu_ = nullptr;
   Outliner* outliner_ = nullptr;
   Autosave* autosave_ = nullptr;
+  Modes* modes_ = nullptr;
+  Timeline* timeline_ = nullptr;
+  PropertiesPanel* properties_ = nullptr;
   bool importInteractive_ = true;
   QSlider* slider_ = nullptr;
   QLabel* timeLabel_ = nullptr;

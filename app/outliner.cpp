@@ -21,6 +21,7 @@ Outliner::Outliner(Document* document, Viewport* viewport, QWidget* parent)
   setObjectName("outliner");
   tree_->setObjectName("outlinerTree");
   tree_->setColumnCount(2);
+  tree_->setIndentation(12);
   tree_->setHeaderLabels({tr("Part"), tr("Shown")});
   tree_->header()->setStretchLastSection(false);
   tree_->header()->setSectionResizeMode(0, QHeaderView::Stretch);

@@ -72,13 +72,10 @@ void RigMenu::build(QMenuBar* bar) {
     if (part < 0) return;
     const int c = document_->selection().creature;
     const bool rigidNow = document_->scene().creatures[static_cast<std::size_t>(c)].parts[part].rigid;
-    const QString text = (rigidNow ? tr("Make %1 flexible") : tr("Make %1 rigid")).arg(name(c, part));
-    const auto toggle = [&](const anim::Creature& creature) {
-      anim::Creature toggled = creature;
-      toggled.parts[static_cast<std::size_t>(part)].rigid = !rigidNow;
-      return toggled;
-    };
-    if (correct(c, toggle, text, tr("Not changed: %1"))) emit statusMessage(text);
+    auto* command = rigidCommand(document_, c, part, !rigidNow);
+    const QString text = command->text();
+    document_->undoStack()->push(command);
+    emit statusMessage(text);
   });
   rigid->setObjectName("toggleRigid");
   rigid->setToolTip(tr("A rigid part (a shell, a horn) turns as one piece and never bends"));

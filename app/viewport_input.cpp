@@ -167,6 +167,10 @@ void Viewport::mousePressEvent(QMouseEvent* event) {
     beginGradient();
     return;
   }
+  if (modifiers & Qt::AltModifier) {  // Alt-drag turns the view in every tool (paint from another side)
+    d_->drag = shift ? Impl::Drag::Pan : Impl::Drag::Orbit;
+    return;
+  }
   if (d_->tool == Tool::Paint) {
     beginPaint(event->position());
     return;

@@ -1,0 +1,52 @@
+#pragma once
+// The timeline (report Fig. 29): the scene time and loop on a ruler, and under it one row per
+// animated part with its cycles drawn as bars on their own timeline — where each cycle starts and
+// how long it plays (retimed by the scene loop, warped when synchronized). Clicking the ruler
+// seeks; clicking a row selects its part.
+
+#include <QWidget>
+#include <vector>
+
+#include "document.h"
+
+namespace polyp::app {
+
+class Timeline : public QWidget {
+  Q_OBJECT
+ public:
+  explicit Timeline(Document* document, QWidget* parent = nullptr);
+
+  /// One animated part: its cycles start at `start` + k × `cycle` (scene seconds).
+  struct Row {
+    int creature = 0, part = 0;
+    QString name;
+    double start = 0.0;  ///< scene time a cycle starts (any one of them)
+    double cycle = 0.0;  ///< scene seconds per cycle, as it plays
+    bool keyframed = false;
+  };
+  const std::vector<Row>& rows() const { return rows_; }
+  /// The widget x of a scene time, and back.
+  double xOf(double t) const;
+  double timeAt(double x) const;
+  /// The widget y of row i's centre.
+  int rowY(std::size_t i) const;
+  QSize sizeHint() const override;
+  QSize minimumSizeHint() const override { return {200, kRuler + kRow}; }
+
+  static constexpr int kRuler = 22, kRow = 16, kLabel = 120;
+
+ protected:
+  void paintEvent(QPaintEvent* event) override;
+  void mousePressEvent(QMouseEvent* event) override;
+  void mouseMoveEvent(QMouseEvent* event) override;
+
+ private:
+  void rebuildRows();
+  void seek(double x);
+
+  Document* document_;
+  std::vector<Row> rows_;
+  bool scrubbing_ = false;
+};
+
+}  // namespace polyp::app
