@@ -17,13 +17,16 @@ add_library(polyp_app_lib STATIC
   timeline.cpp
   motion_panel.cpp
   outliner.cpp
+  preferences.cpp
   properties_panel.cpp
+  quick_tour.cpp
   rig_job.cpp
   rig_menu.cpp
   secondary_panel.cpp
   selection.cpp
   viewport.cpp
   viewport_input.cpp
+  window_menus.cpp
 )
 target_include_directories(polyp_app_lib PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(polyp_app_lib PUBLIC polyp::model polyp::plugin polyp_render Qt6::Widgets Qt6::OpenGLWidgets ${VTK_LIBRARIES})

@@ -25,11 +25,17 @@ QString dataFolder() {
 
 Autosave::Autosave(Document* document, std::function<std::string()> serialize, QObject* parent)
     : QObject(parent), document_(document), serialize_(std::move(serialize)) {
-  const int seconds = QSettings().value("autosave/intervalSeconds", 60).toInt();
-  timer_.setInterval(std::max(5, seconds) * 1000);
   connect(&timer_, &QTimer::timeout, this, [this] { saveNow(); });
-  timer_.start();
+  setIntervalSeconds(QSettings().value("autosave/intervalSeconds", 60).toInt());
   writeLock();
+}
+
+void Autosave::setIntervalSeconds(int seconds) {
+  if (seconds <= 0) {
+    timer_.stop();
+    return;
+  }
+  timer_.start(std::max(5, seconds) * 1000);
 }
 
 Autosave::~Autosave() = default;

@@ -25,6 +25,8 @@ class Autosave : public QObject {
   /// Where the current document autosaves.
   QString path() const;
   void setInterval(int milliseconds) { timer_.setInterval(milliseconds); }
+  /// The autosave interval (Preferences); 0 or less turns autosave off.
+  void setIntervalSeconds(int seconds);
   /// Writes the autosave now when there are unsaved changes; true when written.
   bool saveNow();
   /// After a save, an open or a new scene: the autosave is out of date, remove it.

@@ -34,6 +34,7 @@
 #include "polyp/model/paint.h"
 #include "polyp/model/project_file.h"
 #include "polyp/plugin/registry.h"
+#include "preferences.h"
 #include "properties_panel.h"
 #include "rig_job.h"
 #include "rig_menu.h"
@@ -146,7 +147,12 @@ MainWindow::MainWindow(QWidget* parent) : QMainWindow(parent) {
   QSettings settings;
   restoreGeometry(settings.value("window/geometry").toByteArray());
   restoreState(settings.value("window/state").toByteArray());
-  newDemo();
+  const Preferences preferences = Preferences::load();
+  playbackSpeed_->setValue(preferences.playbackSpeed);
+  if (preferences.startWithDemo)
+    newDemo();
+  else
+    document_.reset(newScene(), {});
 }
 
 void MainWindow::buildActions() {
@@ -157,7 +163,7 @@ void MainWindow::buildActions() {
   demo->setShortcut(QKeySequence::New);
   file->addAction(tr("New Demo &Coral (three levels)"), this, [this] {
     if (!maybeSave()) return;
-    anim::Scene scene;
+    anim::Scene scene = newScene();
     scene.creatures.push_back(model::buildCoral({}));
     document_.reset(std::move(scene), {});
   });
@@ -172,7 +178,7 @@ void MainWindow::buildActions() {
   connect(recentMenu_, &QMenu::aboutToShow, this, &MainWindow::fillRecentMenu);
   QAction* empty = file->addAction(tr("New &Empty Scene (to paint)"), this, [this] {
     if (!maybeSave()) return;
-    document_.reset({}, {});  // an empty scene opens in Model mode
+    document_.reset(newScene(), {});  // an empty scene opens in Model mode
     statusBar()->showMessage(
         tr("Paint a body with a wide brush, then tentacles starting on it; then Rig (Ctrl+R)"));
   });
@@ -205,6 +211,7 @@ void MainWindow::buildActions() {
   file->addAction(tr("&Quit"), QKeySequence::Quit, this, &QWidget::close);
 
   QMenu* edit = menuBar()->addMenu(tr("&Edit"));
+  edit->setObjectName("editMenu");
   QAction* undo = document_.undoStack()->createUndoAction(this, tr("&Undo"));
   undo->setShortcut(QKeySequence::Undo);
   QAction* redo = document_.undoStack()->createRedoAction(this, tr("&Redo"));
@@ -228,19 +235,8 @@ void MainWindow::buildActions() {
           [this](const QString& text) { statusBar()->showMessage(text); });
   rig->build(menuBar());
 
-  QMenu* view = menuBar()->addMenu(tr("&View"));
-  QAction* frame = view->addAction(tr("&Frame All"), this, [this] { viewport_->frameAll(); });
-  frame->setShortcut(Qt::Key_F);
-  frame->setShortcutContext(Qt::WidgetWithChildrenShortcut);
-
-  QMenu* help = menuBar()->addMenu(tr("&Help"));
-  help->addAction(tr("&About Polyp"), this, [this] {
-    QMessageBox::about(
-        this, tr("About Polyp"),
-        tr("<b>Polyp</b> %1<br>Paint an organic shape, sketch a few cyclic strokes, watch it move."
-           "<br>GPL-3.0-or-later.")
-            .arg(QApplication::applicationVersion()));
-  });
+  buildViewMenu();
+  buildHelpMenu();
 }
 
 QToolBar* MainWindow::buildModelBar() {
@@ -437,7 +433,7 @@ void MainWindow::applyStroke(int creature, int part, int effector, const anim::S
 }
 
 void MainWindow::newDemo() {
-  anim::Scene scene;
+  anim::Scene scene = newScene();
   scene.creatures.push_back(model::buildAnemone({}));
   document_.reset(std::move(scene), {});
 }
@@ -594,6 +590,9 @@ bool MainWindow::maybeSave() {
 void MainWindow::closeEvent(QCloseEvent* event) {
   if (maybeSave()) {
     autosave_->finish();  // a clean exit: nothing to recover next time
+    QSettings settings;   // the layout comes back next time
+    settings.setValue("window/geometry", saveGeometry());
+    settings.setValue("window/state", saveState());
     event->accept();
   } else {
     event->ignore();

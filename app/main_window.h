@@ -26,6 +26,8 @@ class Autosave;
 class Modes;
 class Timeline;
 class PropertiesPanel;
+class QuickTour;
+struct Preferences;
 
 class MainWindow : public QMainWindow {
   Q_OBJECT
@@ -60,6 +62,12 @@ class MainWindow : public QMainWindow {
   QStringList recentFiles() const;
   /// Replaces the scene with the demo anemone.
   void newDemo();
+  /// An empty scene with the preferred tool settings (brush width, frame rate).
+  anim::Scene newScene() const;
+  /// Saves and applies preferences (Edit → Preferences).
+  void applyPreferences(const Preferences& preferences);
+  /// Help → Quick Tour: opens (or reopens) the tour at its first page.
+  QuickTour* showQuickTour();
 
  protected:
   void closeEvent(QCloseEvent* event) override;
@@ -71,6 +79,8 @@ class MainWindow : public QMainWindow {
   void rigFinished(const anim::Scene& scene, const QString& path, const QStringList& notes);
   void rigFailed(const QString& reason, bool cancelled);
   QToolBar* buildModelBar();
+  void buildViewMenu();
+  void buildHelpMenu();
   void buildPlaybackBar();
   void tick();
   void applyStroke(int creature, int part, int effector, const anim::Stroke& stroke, double startTime,
@@ -94,6 +104,7 @@ class MainWindow : public QMainWindow {
   Modes* modes_ = nullptr;
   Timeline* timeline_ = nullptr;
   PropertiesPanel* properties_ = nullptr;
+  QuickTour* tour_ = nullptr;
   bool importInteractive_ = true;
   QSlider* slider_ = nullptr;
   QLabel* timeLabel_ = nullptr;

@@ -148,15 +148,85 @@ void Viewport::rebuildScene() {
   d_->drawing.reset();
   d_->pick = {};
   hidden_.clear();  // a new scene or new parts: everything shown
+  d_->rest.reset();
   d_->actors->rebuild(document_->scene());
   d_->actors->setHighlight(nullptr);
   d_->actors->setStroke({});
   updatePose();
 }
 
+void Viewport::setAids(const Aids& aids) {
+  aids_ = aids;
+  d_->actors->setJointsVisible(aids.joints);
+  d_->actors->setPartColours(aids.partColours);
+  const Selection& selection = document_->selection();
+  d_->actors->setSelection(document_->scene(), selection.creature, selection.parts);
+  updatePose();
+}
+
+long Viewport::trajectoryPoints() const {
+  return static_cast<long>(d_->actors->trajectoryPoints());
+}
+
+long Viewport::effectorsShown() const {
+  return static_cast<long>(d_->actors->effectorsShown());
+}
+
+void Viewport::updateAids() {
+  // Each trajectory is drawn in its part's frame as posed now, so it travels with the parent
+  // (report Fig. 5); the target is where the effector is reaching for at this time.
+  std::vector<std::vector<Vec3>> lines;
+  std::vector<Vec3> effectors, targets;
+  const anim::Scene& scene = document_->scene();
+  const double t = document_->time();
+  for (std::size_t c = 0; c < scene.creatures.size() && !aids_.restPose; ++c) {
+    const anim::Creature& creature = scene.creatures[c];
+    const anim::CreaturePose& pose = d_->pose.creatures[c];
+    const auto offsets = creature.jointOffsets();
+    for (std::size_t p = 0; p < creature.parts.size(); ++p) {
+      const auto& motion = creature.parts[p].motion;
+      if (!motion) continue;
+      const anim::RigidTransform& frame = pose.partFrames[p];
+      if (aids_.trajectories) {
+        const anim::Trajectory& played = motion->played();
+        const int samples = std::clamp(static_cast<int>(played.points.size()), 2, 64);
+        std::vector<Vec3> line;
+        for (int k = 0; k <= samples; ++k)
+          line.push_back(frame * motion->oriented(played.sample(played.period() * k / samples)));
+        lines.push_back(std::move(line));
+      }
+      if (aids_.effectors) {
+        effectors.push_back(pose.positions[static_cast<std::size_t>(offsets[p] + motion->effector)]);
+        targets.push_back(frame * motion->target(t));
+      }
+    }
+  }
+  d_->actors->setTrajectories(lines);
+  d_->actors->setEffectors(effectors, targets);
+}
+
 void Viewport::updatePose() {
   const anim::Scene& scene = document_->scene();
-  d_->pose = anim::evaluate(scene, document_->time());
+  if (aids_.restPose) {
+    if (!d_->rest) {  // every part straight, as rigged: evaluated without motions
+      anim::ScenePose rest;
+      for (const auto& c : scene.creatures) {
+        anim::Creature still;
+        still.placement = c.placement;
+        still.parts = c.parts;
+        for (auto& part : still.parts) {
+          part.motion.reset();
+          part.keyframes.reset();
+        }
+        rest.creatures.emplace_back();
+        anim::evaluateCreature(still, 0.0, rest.creatures.back(), {});
+      }
+      d_->rest = std::move(rest);
+    }
+    d_->pose = *d_->rest;
+  } else {
+    d_->pose = anim::evaluate(scene, document_->time());
+  }
   if (d_->drawing && !d_->drawing->world.empty()) {
     // While drawing, the part follows the pointer: bend it toward the latest stroke point.
     const Impl::Drawing& dr = *d_->drawing;
@@ -170,6 +240,7 @@ void Viewport::updatePose() {
     anim::evaluateCreature(preview, document_->time(), d_->pose.creatures[dr.on.creature]);
   }
   d_->actors->update(scene, d_->pose);
+  updateAids();
   if (d_->pick.part >= 0) {
     const int j = scene.creatures[d_->pick.creature].jointOffsets()[d_->pick.part] + d_->pick.joint;
     d_->actors->setHighlight(&d_->pose.creatures[d_->pick.creature].positions[j]);

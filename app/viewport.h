@@ -30,6 +30,17 @@ class Viewport : public QOpenGLWidget {
   /// Shows or hides a part's surface (the outliner's eye; a view setting, not an edit).
   void setPartHidden(int creature, int part, bool hidden);
   bool partHidden(int creature, int part) const;
+  /// What the view shows besides the surfaces (View menu): joint dots, each animated part's
+  /// trajectory in its moving frame, its effector and current target, part colours (else one
+  /// clay colour), and the rest pose instead of the animated one.
+  struct Aids {
+    bool joints = true, trajectories = true, effectors = true, partColours = true, restPose = false;
+  };
+  const Aids& aids() const { return aids_; }
+  void setAids(const Aids& aids);
+  /// Points of the trajectories shown, and effectors shown (0 when hidden).
+  long trajectoryPoints() const;
+  long effectorsShown() const;
   /// Re-evaluates and redraws the pose at the document's time (after an edit).
   void refresh() { updatePose(); }
   /// The joint picked for drawing, as (creature, part, joint), or part = -1.
@@ -101,11 +112,13 @@ class Viewport : public QOpenGLWidget {
   void beginLasso(const QPointF& position);
   void beginDrawing(const Pick& on, bool shift, bool ctrl);
   void updatePose();
+  void updateAids();
   struct Impl;
   std::unique_ptr<Impl> d_;
   Document* document_;
   double brushWidth_ = 12.0;
   bool paintOutline_ = false;
+  Aids aids_;
   std::vector<std::vector<bool>> hidden_;  ///< per creature, per part
 };
 

@@ -29,6 +29,7 @@ struct Viewport::Impl {
   vtkNew<vtkCellPicker> picker;
   std::unique_ptr<SceneActors> actors;
   anim::ScenePose pose;
+  std::optional<anim::ScenePose> rest;  ///< the rest pose, made when first shown after a change
   Pick pick;
 
   /// The stroke being drawn: in the plane through the effector facing the camera (report §3.2.1).

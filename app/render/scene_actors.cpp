@@ -102,17 +102,53 @@ SceneActors::SceneActors(vtkRenderer* renderer) : renderer_(renderer) {
   ghostActor_->GetProperty()->SetOpacity(0.45);
   ghostActor_->GetProperty()->SetLineWidth(2.0f);
   ghostActor_->GetProperty()->LightingOff();
+  trajectoriesActor_->SetMapper(mapperFor(trajectories_));
+  trajectoriesActor_->GetProperty()->SetColor(0.55, 0.9, 1.0);
+  trajectoriesActor_->GetProperty()->SetOpacity(0.7);
+  trajectoriesActor_->GetProperty()->SetLineWidth(1.5f);
+  trajectoriesActor_->GetProperty()->LightingOff();
+  effectorsActor_->SetMapper(mapperFor(effectors_));
+  effectorsActor_->GetProperty()->SetColor(1.0, 0.55, 0.2);
+  effectorsActor_->GetProperty()->SetPointSize(8.0f);
+  effectorsActor_->GetProperty()->RenderPointsAsSpheresOn();
+  targetsActor_->SetMapper(mapperFor(targets_));
+  targetsActor_->GetProperty()->SetColor(0.55, 0.9, 1.0);
+  targetsActor_->GetProperty()->SetPointSize(6.0f);
+  targetsActor_->GetProperty()->RenderPointsAsSpheresOn();
   for (vtkActor* a : {jointsActor_.Get(), highlightActor_.Get(), strokeActor_.Get(), ghostActor_.Get(),
-                      handleActor_.Get()}) {
+                      handleActor_.Get(), trajectoriesActor_.Get(), effectorsActor_.Get(), targetsActor_.Get()}) {
     renderer_->AddActor(a);
   }
   setHandle(nullptr);
   setGhost({});
   setHighlight(nullptr);
   setStroke({});
+  setTrajectories({});
+  setEffectors({}, {});
 }
 
 SceneActors::~SceneActors() = default;
+
+void SceneActors::setTrajectories(const std::vector<std::vector<anim::Vec3>>& lines) {
+  vtkNew<vtkPoints> points;
+  vtkNew<vtkCellArray> cells;
+  for (const auto& line : lines) {
+    if (line.size() < 2) continue;
+    cells->InsertNextCell(static_cast<vtkIdType>(line.size()));
+    for (const auto& p : line) cells->InsertCellPoint(points->InsertNextPoint(p.data()));
+  }
+  trajectories_->SetPoints(points);
+  trajectories_->SetLines(cells);
+  trajectories_->Modified();
+  trajectoriesActor_->SetVisibility(points->GetNumberOfPoints() > 0);
+}
+
+void SceneActors::setEffectors(const std::vector<anim::Vec3>& effectors, const std::vector<anim::Vec3>& targets) {
+  setPoints(effectors_, effectors, true);
+  setPoints(targets_, targets, true);
+  effectorsActor_->SetVisibility(!effectors.empty());
+  targetsActor_->SetVisibility(!targets.empty());
+}
 
 void SceneActors::rebuild(const anim::Scene& scene) {
   for (auto& c : creatures_) renderer_->RemoveActor(c.actor);
@@ -190,7 +226,7 @@ void SceneActors::setSelection(const anim::Scene& scene, int creature, const std
     }
     auto* colours = vtkUnsignedCharArray::SafeDownCast(creatures_[i].mesh->GetPointData()->GetScalars());
     for (std::size_t v = 0; v < skin.vertexCount(); ++v) {
-      auto rgb = partColour(skin.vertexPart[v]);
+      auto rgb = partColours_ ? partColour(skin.vertexPart[v]) : std::array<unsigned char, 3>{219, 204, 189};
       if (selected[static_cast<std::size_t>(skin.vertexPart[v])]) {
         // Selected: toward a warm yellow, clearly apart from every part colour.
         rgb = {static_cast<unsigned char>((rgb[0] + 255) / 2), static_cast<unsigned char>((rgb[1] + 236) / 2),

@@ -43,6 +43,16 @@ class SceneActors {
   void setGhost(const std::vector<anim::Vec3>& points);
   /// Points of the ghost shown now (0 when hidden).
   vtkIdType ghostPoints() const { return ghostActor_->GetVisibility() ? ghost_->GetNumberOfPoints() : 0; }
+  /// Viewport aids: each animated part's trajectory (world polylines, one per part) …
+  void setTrajectories(const std::vector<std::vector<anim::Vec3>>& lines);
+  vtkIdType trajectoryPoints() const {
+    return trajectoriesActor_->GetVisibility() ? trajectories_->GetNumberOfPoints() : 0;
+  }
+  /// … its effector joints and the targets they reach for now (empty: hidden).
+  void setEffectors(const std::vector<anim::Vec3>& effectors, const std::vector<anim::Vec3>& targets);
+  vtkIdType effectorsShown() const { return effectorsActor_->GetVisibility() ? effectors_->GetNumberOfPoints() : 0; }
+  /// Part colours (on) or one clay colour for the whole creature (off); applied with the selection.
+  void setPartColours(bool on) { partColours_ = on; }
   /// Which creature and part own a cell of a creature actor (for picking), or {-1, -1}.
   std::pair<int, int> partOfCell(vtkActor* actor, vtkIdType cell) const;
   std::vector<vtkActor*> meshActors() const;
@@ -63,6 +73,13 @@ class SceneActors {
   vtkNew<vtkActor> handleActor_;
   vtkNew<vtkPolyData> ghost_;
   vtkNew<vtkActor> ghostActor_;
+  vtkNew<vtkPolyData> trajectories_;
+  vtkNew<vtkActor> trajectoriesActor_;
+  vtkNew<vtkPolyData> effectors_;
+  vtkNew<vtkActor> effectorsActor_;
+  vtkNew<vtkPolyData> targets_;
+  vtkNew<vtkActor> targetsActor_;
+  bool partColours_ = true;
 };
 
 }  // namespace polyp::app
