@@ -34,11 +34,20 @@ void MainWindow::buildViewMenu() {
   };
   const std::vector<AidAction> aids = {
       {"showJoints", tr("&Joints"), &Viewport::Aids::joints, Qt::Key_J, tr("The joint dots (J)")},
-      {"showTrajectories", tr("&Trajectories"), &Viewport::Aids::trajectories, {},
+      {"showTrajectories",
+       tr("&Trajectories"),
+       &Viewport::Aids::trajectories,
+       {},
        tr("Each animated part's cycle, drawn in its moving frame")},
-      {"showEffectors", tr("&Effectors and Targets"), &Viewport::Aids::effectors, {},
+      {"showEffectors",
+       tr("&Effectors and Targets"),
+       &Viewport::Aids::effectors,
+       {},
        tr("The joint each motion drives (orange) and the point it reaches for now (blue)")},
-      {"showPartColours", tr("Part &Colours"), &Viewport::Aids::partColours, {},
+      {"showPartColours",
+       tr("Part &Colours"),
+       &Viewport::Aids::partColours,
+       {},
        tr("A colour per part, or one clay colour for the whole creature")},
       {"showRestPose", tr("&Rest Pose"), &Viewport::Aids::restPose, Qt::Key_R,
        tr("Show the creature as rigged, every part straight (R)")},
@@ -63,7 +72,6 @@ void MainWindow::buildViewMenu() {
     });
   }
   viewport_->setAids(shown);
-
 }
 
 void MainWindow::buildHelpMenu() {
@@ -85,7 +93,8 @@ void MainWindow::buildHelpMenu() {
         tr("<b>Polyp</b> %1<br>Paint an organic shape, sketch a few cyclic strokes, watch it move."
            "<br>GPL-3.0-or-later.")
             .arg(QApplication::applicationVersion()));
-  });}
+  });
+}
 
 void MainWindow::applyPreferences(const Preferences& preferences) {
   preferences.save();
@@ -107,28 +116,36 @@ QuickTour* MainWindow::showQuickTour() {
     const auto mode = [this](Mode m) { return [this, m] { modes_->setMode(m); }; };
     std::vector<QuickTour::Page> pages = {
         {tr("Welcome"),
-         tr("Polyp turns a painted shape into a creature you animate with a few strokes. The window has three "
-            "modes, on the left of the toolbar: <b>Model</b> (Ctrl+1), <b>Rig</b> (Ctrl+2) and <b>Animate</b> "
+         tr("Polyp turns a painted shape into a creature you animate with a few strokes. The window has "
+            "three "
+            "modes, on the left of the toolbar: <b>Model</b> (Ctrl+1), <b>Rig</b> (Ctrl+2) and "
+            "<b>Animate</b> "
             "(Ctrl+3). Everything can be undone (Ctrl+Z) and redone (Ctrl+Shift+Z)."),
          {}},
         {tr("Model: paint a shape"),
-         tr("File → New Empty Scene, then drag in the view to paint: a wide brush for the body, thinner strokes "
-            "starting on it for tentacles. Set the brush width in the toolbar; <b>O</b> paints closed outlines. "
+         tr("File → New Empty Scene, then drag in the view to paint: a wide brush for the body, thinner "
+            "strokes "
+            "starting on it for tentacles. Set the brush width in the toolbar; <b>O</b> paints closed "
+            "outlines. "
             "Alt-drag turns the view to paint from another side. Or import a mesh of your own (Ctrl+I)."),
          mode(Mode::Model)},
         {tr("Rig: parts and skeletons"),
-         tr("<b>Rig</b> (Ctrl+R) splits the shape into coloured parts, each with a chain of joints, arranged in "
-            "a hierarchy shown in the Outliner. Click a part to select it; the Rig toolbar splits a part at the "
+         tr("<b>Rig</b> (Ctrl+R) splits the shape into coloured parts, each with a chain of joints, arranged "
+            "in "
+            "a hierarchy shown in the Outliner. Click a part to select it; the Rig toolbar splits a part at "
+            "the "
             "picked joint, merges it into its parent, makes it the root or marks it rigid."),
          mode(Mode::Rig)},
         {tr("Animate: draw a motion"),
-         tr("Press on a joint and draw a loop beside it, in the rhythm you want: the part bends to follow it, "
+         tr("Press on a joint and draw a loop beside it, in the rhythm you want: the part bends to follow "
+            "it, "
             "again and again. The thin blue line is each part's cycle, the orange dot the joint it drives. "
             "Details sway with the motion of their parents (Properties → Secondary motion)."),
          mode(Mode::Animate)},
         {tr("Many parts at once"),
          tr("Select the parts (click, Shift-click, or L for the lasso), copy a motion (Ctrl+C) and paste it "
-            "(Ctrl+V, or Ctrl+Shift+V to the siblings). The Animate toolbar turns the copies (random, toward a "
+            "(Ctrl+V, or Ctrl+Shift+V to the siblings). The Animate toolbar turns the copies (random, toward "
+            "a "
             "target, mirrored) and shifts their timing (random, along a stroke: a wave)."),
          mode(Mode::Animate)},
         {tr("Timeline and loop"),
@@ -138,7 +155,8 @@ QuickTour* MainWindow::showQuickTour() {
          mode(Mode::Animate)},
         {tr("Save and export"),
          tr("Ctrl+S saves the project (work is also autosaved beside it). File → Export (Ctrl+E) writes glTF "
-            "for Blender, three.js and game engines, or meshes; File → Render Loop writes frames or a video."),
+            "for Blender, three.js and game engines, or meshes; File → Render Loop writes frames or a "
+            "video."),
          {}},
     };
     tour_ = new QuickTour(std::move(pages), this);

@@ -115,8 +115,9 @@ SceneActors::SceneActors(vtkRenderer* renderer) : renderer_(renderer) {
   targetsActor_->GetProperty()->SetColor(0.55, 0.9, 1.0);
   targetsActor_->GetProperty()->SetPointSize(6.0f);
   targetsActor_->GetProperty()->RenderPointsAsSpheresOn();
-  for (vtkActor* a : {jointsActor_.Get(), highlightActor_.Get(), strokeActor_.Get(), ghostActor_.Get(),
-                      handleActor_.Get(), trajectoriesActor_.Get(), effectorsActor_.Get(), targetsActor_.Get()}) {
+  for (vtkActor* a :
+       {jointsActor_.Get(), highlightActor_.Get(), strokeActor_.Get(), ghostActor_.Get(), handleActor_.Get(),
+        trajectoriesActor_.Get(), effectorsActor_.Get(), targetsActor_.Get()}) {
     renderer_->AddActor(a);
   }
   setHandle(nullptr);
@@ -143,7 +144,8 @@ void SceneActors::setTrajectories(const std::vector<std::vector<anim::Vec3>>& li
   trajectoriesActor_->SetVisibility(points->GetNumberOfPoints() > 0);
 }
 
-void SceneActors::setEffectors(const std::vector<anim::Vec3>& effectors, const std::vector<anim::Vec3>& targets) {
+void SceneActors::setEffectors(const std::vector<anim::Vec3>& effectors,
+                               const std::vector<anim::Vec3>& targets) {
   setPoints(effectors_, effectors, true);
   setPoints(targets_, targets, true);
   effectorsActor_->SetVisibility(!effectors.empty());

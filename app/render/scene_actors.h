@@ -50,7 +50,9 @@ class SceneActors {
   }
   /// … its effector joints and the targets they reach for now (empty: hidden).
   void setEffectors(const std::vector<anim::Vec3>& effectors, const std::vector<anim::Vec3>& targets);
-  vtkIdType effectorsShown() const { return effectorsActor_->GetVisibility() ? effectors_->GetNumberOfPoints() : 0; }
+  vtkIdType effectorsShown() const {
+    return effectorsActor_->GetVisibility() ? effectors_->GetNumberOfPoints() : 0;
+  }
   /// Part colours (on) or one clay colour for the whole creature (off); applied with the selection.
   void setPartColours(bool on) { partColours_ = on; }
   /// Which creature and part own a cell of a creature actor (for picking), or {-1, -1}.

@@ -28,6 +28,40 @@ inline double differingFraction(const QImage& a, const QImage& b) {
   return static_cast<double>(differing) / (static_cast<double>(x.width()) * x.height());
 }
 
+/// Compares a frame with tests/baselines/NAME (written instead when POLYP_UPDATE_BASELINES is
+/// set). Software GL (Mesa) renders the same pixels run after run; the tolerance absorbs
+/// driver-level noise: a mean difference under 2 of 255 per channel and under 1% of pixels off by
+/// more than 24. Returns an empty string on a match, else what differs.
+inline QString baselineMismatch(const QImage& frame, const QString& name) {
+  const QString path = QString(POLYP_SOURCE_DIR) + "/tests/baselines/" + name;
+  if (qEnvironmentVariableIsSet("POLYP_UPDATE_BASELINES")) frame.save(path);
+  const QImage baseline(path);
+  if (baseline.isNull()) return "no baseline at " + path;
+  if (baseline.size() != frame.size())
+    return QString("size %1×%2, baseline %3×%4")
+        .arg(frame.width())
+        .arg(frame.height())
+        .arg(baseline.width())
+        .arg(baseline.height());
+  const QImage a = frame.convertToFormat(QImage::Format_RGB32),
+               b = baseline.convertToFormat(QImage::Format_RGB32);
+  double sum = 0.0;
+  int off = 0;
+  for (int y = 0; y < a.height(); ++y) {
+    for (int x = 0; x < a.width(); ++x) {
+      const QColor p = a.pixelColor(x, y), q = b.pixelColor(x, y);
+      const int dr = std::abs(p.red() - q.red()), dg = std::abs(p.green() - q.green()),
+                db = std::abs(p.blue() - q.blue());
+      sum += (dr + dg + db) / 3.0;
+      off += std::max({dr, dg, db}) > 24 ? 1 : 0;
+    }
+  }
+  const double pixels = static_cast<double>(a.width()) * a.height();
+  if (sum / pixels >= 2.0) return QString("%1: mean difference %2").arg(name).arg(sum / pixels);
+  if (off / pixels >= 0.01) return QString("%1: %2 pixels differ").arg(name).arg(off);
+  return {};
+}
+
 /// Shows the window and lets it paint its first frames.
 inline bool shown(polyp::app::MainWindow& window) {
   window.show();

@@ -7,6 +7,8 @@
 #include <QTemporaryDir>
 #include <QtTest>
 
+#include "gui_helpers.h"
+
 class RenderTest : public QObject {
   Q_OBJECT
 
@@ -39,29 +41,17 @@ class RenderTest : public QObject {
     const QImage frame(dir_.filePath("frames/frame_0030.png"));
     QVERIFY2(!frame.isNull(), qPrintable(err));
     QCOMPARE(frame.size(), QSize(320, 240));
-    const QString baselinePath = QString(POLYP_SOURCE_DIR) + "/tests/baselines/render_demo_f30.png";
-    if (qEnvironmentVariableIsSet("POLYP_UPDATE_BASELINES")) frame.save(baselinePath);
-    const QImage baseline(baselinePath);
-    QVERIFY2(!baseline.isNull(), qPrintable("no baseline at " + baselinePath));
-    const QImage a = frame.convertToFormat(QImage::Format_RGB32),
-                 b = baseline.convertToFormat(QImage::Format_RGB32);
-    double sum = 0.0;
-    int off = 0, creature = 0;
+    const QString mismatch = gui_test::baselineMismatch(frame, "render_demo_f30.png");
+    QVERIFY2(mismatch.isEmpty(), qPrintable(mismatch));
+    const QImage a = frame.convertToFormat(QImage::Format_RGB32);
+    int creature = 0;
     for (int y = 0; y < a.height(); ++y) {
       for (int x = 0; x < a.width(); ++x) {
-        const QColor p = a.pixelColor(x, y), q = b.pixelColor(x, y);
-        const int d = std::max(
-            {std::abs(p.red() - q.red()), std::abs(p.green() - q.green()), std::abs(p.blue() - q.blue())});
-        sum +=
-            (std::abs(p.red() - q.red()) + std::abs(p.green() - q.green()) + std::abs(p.blue() - q.blue())) /
-            3.0;
-        off += d > 24 ? 1 : 0;
+        const QColor p = a.pixelColor(x, y);
         creature += p.red() > p.blue() ? 1 : 0;  // the warm body against the blue water
       }
     }
     const double pixels = a.width() * a.height();
-    QVERIFY2(sum / pixels < 2.0, qPrintable(QString("mean difference %1").arg(sum / pixels)));
-    QVERIFY2(off / pixels < 0.01, qPrintable(QString("%1 pixels differ").arg(off)));
     QVERIFY2(creature > pixels * 0.05, "the creature is missing from the frame");
     // A frame later in the loop shows a different pose.
     QCOMPARE(cli({"render", dir_.filePath("a.polyp"), "-o", dir_.filePath("later"), "--frames", "75:75",
