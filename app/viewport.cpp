@@ -12,6 +12,7 @@
 #include <cmath>
 #include <optional>
 
+#include "aids.h"
 #include "scene_actors.h"
 #include "scene_style.h"
 #include "viewport_impl.h"
@@ -173,36 +174,10 @@ long Viewport::effectorsShown() const {
 }
 
 void Viewport::updateAids() {
-  // Each trajectory is drawn in its part's frame as posed now, so it travels with the parent
-  // (report Fig. 5); the target is where the effector is reaching for at this time.
-  std::vector<std::vector<Vec3>> lines;
-  std::vector<Vec3> effectors, targets;
-  const anim::Scene& scene = document_->scene();
-  const double t = document_->time();
-  for (std::size_t c = 0; c < scene.creatures.size() && !aids_.restPose; ++c) {
-    const anim::Creature& creature = scene.creatures[c];
-    const anim::CreaturePose& pose = d_->pose.creatures[c];
-    const auto offsets = creature.jointOffsets();
-    for (std::size_t p = 0; p < creature.parts.size(); ++p) {
-      const auto& motion = creature.parts[p].motion;
-      if (!motion) continue;
-      const anim::RigidTransform& frame = pose.partFrames[p];
-      if (aids_.trajectories) {
-        const anim::Trajectory& played = motion->played();
-        const int samples = std::clamp(static_cast<int>(played.points.size()), 2, 64);
-        std::vector<Vec3> line;
-        for (int k = 0; k <= samples; ++k)
-          line.push_back(frame * motion->oriented(played.sample(played.period() * k / samples)));
-        lines.push_back(std::move(line));
-      }
-      if (aids_.effectors) {
-        effectors.push_back(pose.positions[static_cast<std::size_t>(offsets[p] + motion->effector)]);
-        targets.push_back(frame * motion->target(t));
-      }
-    }
-  }
-  d_->actors->setTrajectories(lines);
-  d_->actors->setEffectors(effectors, targets);
+  aidGeometry(document_->scene(), d_->pose, document_->time(), aids_.trajectories && !aids_.restPose,
+              aids_.effectors && !aids_.restPose, d_->aidGeometry);
+  d_->actors->setTrajectories(d_->aidGeometry.trajectories);
+  d_->actors->setEffectors(d_->aidGeometry.effectors, d_->aidGeometry.targets);
 }
 
 void Viewport::updatePose() {

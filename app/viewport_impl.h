@@ -14,6 +14,7 @@
 #include <memory>
 #include <optional>
 
+#include "aids.h"
 #include "scene_actors.h"
 #include "viewport.h"
 
@@ -30,6 +31,7 @@ struct Viewport::Impl {
   std::unique_ptr<SceneActors> actors;
   anim::ScenePose pose;
   std::optional<anim::ScenePose> rest;  ///< the rest pose, made when first shown after a change
+  AidGeometry aidGeometry;              ///< the viewport aids of the pose shown
   Pick pick;
 
   /// The stroke being drawn: in the plane through the effector facing the camera (report §3.2.1).

@@ -1,0 +1,38 @@
+#include "aids.h"
+
+#include <algorithm>
+
+namespace polyp::app {
+
+void aidGeometry(const anim::Scene& scene, const anim::ScenePose& pose, double t, bool trajectories,
+                 bool effectors, AidGeometry& out) {
+  std::size_t line = 0;
+  out.effectors.clear();
+  out.targets.clear();
+  for (std::size_t c = 0; c < scene.creatures.size() && c < pose.creatures.size(); ++c) {
+    const anim::Creature& creature = scene.creatures[c];
+    const anim::CreaturePose& posed = pose.creatures[c];
+    const auto offsets = creature.jointOffsets();
+    for (std::size_t p = 0; p < creature.parts.size(); ++p) {
+      const auto& motion = creature.parts[p].motion;
+      if (!motion) continue;
+      const anim::RigidTransform& frame = posed.partFrames[p];
+      if (trajectories) {
+        const anim::Trajectory& played = motion->played();
+        const int samples = std::clamp(static_cast<int>(played.points.size()), 2, 64);
+        if (out.trajectories.size() <= line) out.trajectories.emplace_back();
+        std::vector<anim::Vec3>& points = out.trajectories[line++];
+        points.clear();
+        for (int k = 0; k <= samples; ++k)
+          points.push_back(frame * motion->oriented(played.sample(played.period() * k / samples)));
+      }
+      if (effectors) {
+        out.effectors.push_back(posed.positions[static_cast<std::size_t>(offsets[p] + motion->effector)]);
+        out.targets.push_back(frame * motion->target(t));
+      }
+    }
+  }
+  out.trajectories.resize(line);
+}
+
+}  // namespace polyp::app

@@ -1,0 +1,62 @@
+// One viewport frame's CPU work for the 56-tentacle demo with every aid on (issue 8: display
+// rate with aids on): evaluate with secondary motion, skin into the VTK arrays, and the aids'
+// geometry (trajectories, effectors, targets) into theirs. The GL draw itself is not included.
+
+#include <benchmark/benchmark.h>
+#include <vtkNew.h>
+#include <vtkRenderer.h>
+
+#include "aids.h"
+#include "polyp/model/anemone.h"
+#include "scene_actors.h"
+
+using namespace polyp;
+
+namespace {
+
+anim::Scene animatedScene(int tentacles) {
+  anim::Scene scene;
+  anim::Creature c = model::buildAnemone({.tentacles = tentacles});
+  for (auto& part : c.parts) {
+    const double length = part.chainLength();
+    anim::Stroke s;
+    for (int k = 0; k <= 40; ++k) {
+      s.samples.push_back({k * 0.025, anim::Vec3(0.4 * length * std::sin(k * 0.16), 0.75 * length,
+                                                 0.4 * length * std::cos(k * 0.16))});
+    }
+    part.motion = anim::makeMotion(part, part.jointCount() * 3 / 4, s, {}, 0.0);
+  }
+  scene.creatures.push_back(std::move(c));
+  return scene;
+}
+
+void frameWithAids(benchmark::State& state) {
+  const anim::Scene scene = animatedScene(static_cast<int>(state.range(0)));
+  const bool aids = state.range(1) != 0;
+  vtkNew<vtkRenderer> renderer;
+  app::SceneActors actors(renderer);
+  actors.rebuild(scene);
+  app::AidGeometry geometry;
+  double t = 0.0;
+  for (auto _ : state) {
+    const anim::ScenePose pose = anim::evaluate(scene, t);
+    actors.update(scene, pose);
+    if (aids) {
+      app::aidGeometry(scene, pose, t, true, true, geometry);
+      actors.setTrajectories(geometry.trajectories);
+      actors.setEffectors(geometry.effectors, geometry.targets);
+    }
+    t += 1.0 / 60.0;
+  }
+  state.counters["parts"] = static_cast<double>(scene.creatures[0].parts.size());
+  state.counters["trajectory_points"] = static_cast<double>(actors.trajectoryPoints());
+}
+
+}  // namespace
+
+// Args: tentacles, aids (0 = off, 1 = trajectories + effectors + targets).
+BENCHMARK(frameWithAids)
+    ->ArgNames({"tentacles", "aids"})
+    ->ArgsProduct({{56}, {0, 1}})
+    ->Unit(benchmark::kMillisecond)
+    ->UseRealTime();
