@@ -31,4 +31,7 @@ cp "$work/rigged/frame_0000.png" docs/images/rigged.png
 "$cli" demo coral --animated -o "$work/coral.polyp"
 render "$work/coral.polyp" -o "$work/coral" --frames 30:30 --size 480x360
 cp "$work/coral/frame_0030.png" docs/images/coral.png
-echo "wrote docs/images/demo.gif, rigged.png, coral.png"
+# The whole window in Animate mode at t = 1.3 s (the app's own screenshot option).
+xvfb-run -a -s "-screen 0 1400x900x24" "$build/app/polyp" "$work/anemone.polyp" --time 1.3 \
+  --screenshot docs/images/window.png --whole-window
+echo "wrote docs/images/demo.gif, rigged.png, coral.png, window.png"
