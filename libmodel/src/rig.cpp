@@ -149,7 +149,22 @@ double volume(const CurveSkeleton& s, const std::vector<int>& chain) {
   return v;
 }
 
-/// Removes tip branches shorter than pruneRatio × their junction's radius, until none is left.
+/// How far a tip chain's material reaches past its junction's ball: max over its nodes of
+/// (distance to the junction + radius) − the junction's radius. A spurious branch (MCF's path to
+/// a bump of the surface) stays nearly inside the ball; a stubby but thick part (the lower half
+/// of a body under a junction) reaches far out of it, even when its skeleton is short.
+double protrusion(const CurveSkeleton& s, const std::vector<int>& chain, int junction) {
+  const auto j = static_cast<std::size_t>(junction);
+  double reach = 0.0;
+  for (const int n : chain) {
+    const auto i = static_cast<std::size_t>(n);
+    reach = std::max(reach, (s.nodes[i] - s.nodes[j]).norm() + s.radius[i]);
+  }
+  return reach - s.radius[j];
+}
+
+/// Removes tip branches that protrude less than (pruneRatio − 1) × their junction's radius out
+/// of it (for a thin branch: shorter than pruneRatio × that radius), until none is left.
 void prune(const CurveSkeleton& s, Tree& tree, const RigOptions& options, RigReport* report) {
   int pruned = 0;
   for (bool changed = true; changed;) {
@@ -159,7 +174,9 @@ void prune(const CurveSkeleton& s, Tree& tree, const RigOptions& options, RigRep
       const bool tipA = tree.degree(a) == 1, tipB = tree.degree(b) == 1;
       if (tipA == tipB) continue;  // an inner chain, or the whole tree
       const int junction = tipA ? b : a;
-      if (length(s, chain) >= options.pruneRatio * s.radius[static_cast<std::size_t>(junction)]) continue;
+      if (protrusion(s, chain, junction) >=
+          (options.pruneRatio - 1.0) * s.radius[static_cast<std::size_t>(junction)])
+        continue;
       for (const int node : chain) {
         if (node == junction) continue;
         for (const int m : tree.next[static_cast<std::size_t>(node)])

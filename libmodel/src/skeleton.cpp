@@ -13,6 +13,10 @@
 #include <CGAL/Surface_mesh_simplification/edge_collapse.h>
 
 #include "cgal_mesh.h"
+
+#include <functional>
+#include <map>
+#include <set>
 #include "polyp/anim/message.h"
 
 namespace polyp::model {
@@ -35,6 +39,71 @@ Vec3 toVec(const Point& p) {
   return {p.x(), p.y(), p.z()};
 }
 }  // namespace
+}  // namespace polyp::model
+
+/// CGAL 5.5's mean curvature flow collapses short edges in the order of a std::set of edge
+/// handles, which compares their addresses: the skeleton then depends on where the allocator put
+/// each halfedge, so the same mesh rigged twice in one process (or under address randomization)
+/// could give different parts. This is CGAL's own collapse_short_edges for Polyp's mesh type,
+/// with one change: the edges are ordered by their place in the mesh's halfedge list when the
+/// pass starts (no halfedge is created while collapsing), so the result depends on the mesh only.
+template <>
+std::size_t CGAL::Mean_curvature_flow_skeletonization<polyp::model::cgal::Mesh>::collapse_short_edges() {
+  std::map<halfedge_descriptor, std::size_t> place;  // lookups only: its order is never used
+  for (halfedge_descriptor hd : halfedges(m_tmesh)) place.emplace(hd, place.size());
+  const std::function<std::size_t(edge_descriptor)> key = [&](edge_descriptor ed) {
+    const halfedge_descriptor h = halfedge(ed, m_tmesh);
+    return std::min(place.at(h), place.at(opposite(h, m_tmesh)));
+  };
+  struct Before {
+    const std::function<std::size_t(edge_descriptor)>* key;
+    bool operator()(edge_descriptor a, edge_descriptor b) const { return (*key)(a) < (*key)(b); }
+  };
+  using Edges = std::set<edge_descriptor, Before>;
+  Edges edges_to_collapse(Before{&key}), non_topologically_valid_collapses(Before{&key});
+  std::size_t cnt = 0, prev_cnt = 0;
+  for (edge_descriptor ed : edges(m_tmesh))
+    if (edge_should_be_collapsed(ed)) edges_to_collapse.insert(ed);
+  do {
+    prev_cnt = cnt;
+    while (!edges_to_collapse.empty()) {
+      edge_descriptor ed = *edges_to_collapse.begin();
+      edges_to_collapse.erase(edges_to_collapse.begin());
+      if (!edge_should_be_collapsed(ed)) continue;  // it became long enough
+      if (!Euler::does_satisfy_link_condition(ed, m_tmesh)) {
+        non_topologically_valid_collapses.insert(ed);
+        continue;
+      }
+      halfedge_descriptor h = halfedge(ed, m_tmesh);
+      vertex_descriptor vi = source(h, m_tmesh);
+      vertex_descriptor vj = target(h, m_tmesh);
+      Point p = m_traits.construct_midpoint_3_object()(get(vertex_point, m_tmesh, vi),
+                                                       get(vertex_point, m_tmesh, vj));
+      // The edges that vanish with this collapse leave both sets.
+      for (Edges* set : {&edges_to_collapse, &non_topologically_valid_collapses}) {
+        set->erase(ed);
+        set->erase(edge(prev(h, m_tmesh), m_tmesh));
+        set->erase(edge(prev(opposite(h, m_tmesh), m_tmesh), m_tmesh));
+      }
+      put(m_tmesh_point_pmap, vj, p);  // the mesh is closed: the target of h is the one kept
+      std::vector<Input_vertex_descriptor>& kept = vj->vertices;
+      const std::vector<Input_vertex_descriptor>& removed = vi->vertices;
+      kept.insert(kept.end(), removed.begin(), removed.end());
+      if (vi->is_fixed) vj->is_fixed = true;
+      update_pole(vi, vj);
+      vertex_descriptor v = Euler::collapse_edge(ed, m_tmesh);
+      CGAL_assertion(vj == v);
+      for (edge_descriptor oed : out_edges(v, m_tmesh))
+        if (edge_should_be_collapsed(oed)) edges_to_collapse.insert(oed);
+      ++cnt;
+    }
+    if (prev_cnt == cnt) break;
+    edges_to_collapse.swap(non_topologically_valid_collapses);
+  } while (!edges_to_collapse.empty());
+  return cnt;
+}
+
+namespace polyp::model {
 
 namespace {
 CurveSkeleton skeletonUnchecked(const TriangleMesh& input, const Progress& progress, int maxFaces);

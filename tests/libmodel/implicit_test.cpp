@@ -22,14 +22,23 @@ SkeletonCurve line(const Vec3& a, const Vec3& b, double ra, double rb, int point
   return c;
 }
 
-/// A body (radius 12, 50 tall) with k tentacles (radius 2.5, 30 long) around its top, leaning out.
+/// A body (radius 12, 50 tall) with k tentacles (radius 2.5, 30 long) leaning out: up to 8 in a
+/// crown around its top; past 8 (they would touch there) the crown keeps half of them and the
+/// others leave the side of the body lower down, between them.
 std::vector<SkeletonCurve> anemone(int k) {
   std::vector<SkeletonCurve> curves{line({0, 0, 0}, {0, 50, 0}, 12, 12)};
-  for (int i = 0; i < k; ++i) {
-    const double a = 2.0 * M_PI * i / k;
+  const int crown = k <= 8 ? k : (k + 1) / 2;
+  for (int i = 0; i < crown; ++i) {
+    const double a = 2.0 * M_PI * i / crown;
     const Vec3 out(std::cos(a), 0.0, std::sin(a));
     const Vec3 start = Vec3(0, 46, 0) + 6.0 * out;
     curves.push_back(line(start, start + 26.0 * out + Vec3(0, 18, 0), 2.5, 2.0));
+  }
+  for (int i = 0; i < k - crown; ++i) {
+    const double a = 2.0 * M_PI * (i + 0.5) / (k - crown);
+    const Vec3 out(std::cos(a), 0.0, std::sin(a));
+    const Vec3 start = Vec3(0, 30, 0) + 9.0 * out;
+    curves.push_back(line(start, start + 28.0 * out + Vec3(0, 12, 0), 2.5, 2.0));
   }
   return curves;
 }
@@ -80,7 +89,7 @@ TEST(ConvolutionSurface, BadCurvesAreRefused) {
 
 // Procedural shapes of known structure: k tentacles give k + 1 parts, the body the root.
 TEST(RigProcedural, BodyWithKTentaclesGivesKPlusOneParts) {
-  for (int k = 1; k <= 8; ++k) {
+  for (int k = 1; k <= 12; ++k) {
     const auto mesh = model::convolutionSurface(anemone(k));
     model::RigReport report;
     const anim::Creature c = model::rigMesh(mesh, "anemone", {}, &report);
@@ -94,7 +103,7 @@ TEST(RigProcedural, BodyWithKTentaclesGivesKPlusOneParts) {
     // The root is the body: the part with the base in it, and every tentacle is its child.
     const model::SurfaceQueries surface(mesh);
     for (std::size_t i = 1; i < c.parts.size(); ++i) EXPECT_EQ(c.parts[i].parent, 0) << "k = " << k;
-    EXPECT_LT((c.parts[0].restFrame * c.parts[0].restJoints.front()).y(), 25.0);
+    EXPECT_LT((c.parts[0].restFrame * c.parts[0].restJoints.front()).y(), 25.0) << "k = " << k;
     for (const auto& p : c.parts) {
       for (const auto& j : p.restJoints) EXPECT_TRUE(surface.inside(p.restFrame * j)) << p.name << " k=" << k;
     }

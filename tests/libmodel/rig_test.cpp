@@ -98,14 +98,29 @@ TEST(Rig, ElephantLoopsAreCutIntoATree) {
   int cuts = 0;
   for (const auto& line : report.notes) cuts += line.rfind("cut a skeleton loop at (", 0) == 0;
   EXPECT_EQ(cuts, 3);
-  // The torso is the root with the limbs on it, and the raised trunk's tip (the highest point)
-  // is in a limb. (Which legs end up as limbs varies with CGAL's skeleton from run to run: a leg
-  // in line with the torso can be taken as its continuation — see docs/rigging.md.)
-  const int trunk = partAt(c, {0.183, 0.4985, 0.089});
-  EXPECT_NE(trunk, 0);
-  int children = 0;
-  for (const auto& p : c.parts) children += p.parent == 0;
-  EXPECT_GE(children, 4);
+  // A body with legs, trunk, tail and ears as parts: a landmark on each (the mesh points nearest
+  // these places, found by bending each part in turn and looking — docs/rigging.md) lies in a part
+  // of its own, none in the torso. The elephant rears up on its hind legs with its trunk raised.
+  struct Landmark {
+    const char* name;
+    anim::Vec3 at;
+  };
+  const std::vector<Landmark> landmarks = {
+      {"front foot", {0.11, -0.42, -0.06}}, {"raised front foot", {0.29, -0.28, -0.24}},
+      {"hind foot", {-0.12, -0.44, -0.05}}, {"other hind foot", {-0.30, -0.39, -0.19}},
+      {"tail", {-0.275, -0.255, -0.03}},    {"trunk tip", {0.183, 0.4985, 0.089}},
+      {"near ear", {0.18, -0.05, 0.17}},    {"far ear", {0.07, 0.06, -0.07}}};
+  std::vector<int> parts;
+  for (const auto& l : landmarks) {
+    const int part = partAt(c, l.at);
+    EXPECT_NE(part, 0) << l.name << " is in the torso";
+    for (std::size_t i = 0; i < parts.size(); ++i)
+      EXPECT_NE(part, parts[i]) << l.name << " shares its part with the " << landmarks[i].name;
+    parts.push_back(part);
+  }
+  // The legs and the tail hang from the torso.
+  for (std::size_t i = 0; i < 5; ++i)
+    EXPECT_EQ(c.parts[static_cast<std::size_t>(parts[i])].parent, 0) << landmarks[i].name;
   const auto depths = model::partDepths(c);
   EXPECT_LE(*std::max_element(depths.begin(), depths.end()), 3);
 }
