@@ -15,8 +15,8 @@
 #include "cgal_mesh.h"
 
 #include <functional>
-#include <map>
 #include <set>
+#include <unordered_map>
 #include "polyp/anim/message.h"
 
 namespace polyp::model {
@@ -49,26 +49,42 @@ Vec3 toVec(const Point& p) {
 /// pass starts (no halfedge is created while collapsing), so the result depends on the mesh only.
 template <>
 std::size_t CGAL::Mean_curvature_flow_skeletonization<polyp::model::cgal::Mesh>::collapse_short_edges() {
-  std::map<halfedge_descriptor, std::size_t> place;  // lookups only: its order is never used
-  for (halfedge_descriptor hd : halfedges(m_tmesh)) place.emplace(hd, place.size());
-  const std::function<std::size_t(edge_descriptor)> key = [&](edge_descriptor ed) {
+  // Each edge's place: the lower list position of its two halfedges (unique per edge), looked up
+  // once per insertion or removal; the sets hold (place, edge) and order by place only.
+  std::unordered_map<const void*, std::size_t> position;  // lookups only: its order is never used
+  position.reserve(2 * num_edges(m_tmesh));
+  for (halfedge_descriptor hd : halfedges(m_tmesh)) position.emplace(&*hd, position.size());
+  const auto keyed = [&](edge_descriptor ed) {
     const halfedge_descriptor h = halfedge(ed, m_tmesh);
-    return std::min(place.at(h), place.at(opposite(h, m_tmesh)));
+    return std::pair(std::min(position.at(&*h), position.at(&*opposite(h, m_tmesh))), ed);
   };
   struct Before {
-    const std::function<std::size_t(edge_descriptor)>* key;
-    bool operator()(edge_descriptor a, edge_descriptor b) const { return (*key)(a) < (*key)(b); }
+    bool operator()(const std::pair<std::size_t, edge_descriptor>& a,
+                    const std::pair<std::size_t, edge_descriptor>& b) const {
+      return a.first < b.first;
+    }
   };
-  using Edges = std::set<edge_descriptor, Before>;
-  Edges edges_to_collapse(Before{&key}), non_topologically_valid_collapses(Before{&key});
+  struct Edges {
+    std::set<std::pair<std::size_t, edge_descriptor>, Before> set;
+    std::function<std::pair<std::size_t, edge_descriptor>(edge_descriptor)> keyed;
+    bool empty() const { return set.empty(); }
+    void insert(edge_descriptor ed) { set.insert(keyed(ed)); }
+    void erase(edge_descriptor ed) { set.erase(keyed(ed)); }
+    edge_descriptor takeFirst() {
+      const edge_descriptor ed = set.begin()->second;
+      set.erase(set.begin());
+      return ed;
+    }
+    void swap(Edges& other) { set.swap(other.set); }
+  };
+  Edges edges_to_collapse{{}, keyed}, non_topologically_valid_collapses{{}, keyed};
   std::size_t cnt = 0, prev_cnt = 0;
   for (edge_descriptor ed : edges(m_tmesh))
     if (edge_should_be_collapsed(ed)) edges_to_collapse.insert(ed);
   do {
     prev_cnt = cnt;
     while (!edges_to_collapse.empty()) {
-      edge_descriptor ed = *edges_to_collapse.begin();
-      edges_to_collapse.erase(edges_to_collapse.begin());
+      edge_descriptor ed = edges_to_collapse.takeFirst();
       if (!edge_should_be_collapsed(ed)) continue;  // it became long enough
       if (!Euler::does_satisfy_link_condition(ed, m_tmesh)) {
         non_topologically_valid_collapses.insert(ed);
