@@ -153,6 +153,10 @@ MainWindow::MainWindow(QWidget* parent) : QMainWindow(parent) {
     newDemo();
   else
     document_.reset(newScene(), {});
+  if (!settings.value("tour/offered", false).toBool()) {  // a first start: point at the tour once
+    settings.setValue("tour/offered", true);
+    statusBar()->showMessage(tr("New to Polyp? Help → Quick Tour (F1) shows the way round in a minute"));
+  }
 }
 
 void MainWindow::buildActions() {

@@ -299,6 +299,10 @@ class DesktopTest : public QObject {
   void quickTourSwitchesModes() {
     app::MainWindow window;
     QVERIFY(shown(window));
+    // A first start points at the tour, once.
+    QVERIFY2(window.statusBar()->currentMessage().contains("Quick Tour (F1)"),
+             qPrintable(window.statusBar()->currentMessage()));
+    QVERIFY(!app::MainWindow().statusBar()->currentMessage().contains("Quick Tour"));
     window.findChild<QAction*>("quickTourAction")->trigger();
     auto* tour = window.findChild<app::QuickTour*>("quickTour");
     QVERIFY(tour && tour->isVisible());
