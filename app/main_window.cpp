@@ -297,7 +297,7 @@ QToolBar* MainWindow::buildModelBar() {
     try {
       shape = model::paintedShape(next);  // a stroke that cannot make a shape changes nothing
     } catch (const anim::Error& e) {
-      statusBar()->showMessage(tr("Stroke not used: %1").arg(QString::fromStdString(e.what())));
+      strokeRefused(QString::fromStdString(e.what()));
       return;
     }
     document_.undoStack()->push(
@@ -432,8 +432,20 @@ void MainWindow::applyStroke(int creature, int part, int effector, const anim::S
     document_.setPlaying(true);
     statusBar()->showMessage(Modes::hint(Mode::Animate));
   } catch (const anim::Error& e) {
-    statusBar()->showMessage(tr("Stroke not used: %1").arg(QString::fromStdString(e.what())));
+    strokeRefused(QString::fromStdString(e.what()));
   }
+}
+
+void MainWindow::strokeRefused(const QString& reason) {
+  // A message box that does not block: the scene is as it was, and the next stroke can follow.
+  statusBar()->showMessage(tr("Stroke not used: %1").arg(reason));
+  if (!strokeWarning_) {
+    strokeWarning_ = new QMessageBox(QMessageBox::Warning, tr("Stroke not used"), {}, QMessageBox::Ok, this);
+    strokeWarning_->setObjectName("strokeWarning");
+    strokeWarning_->setModal(false);
+  }
+  strokeWarning_->setText(tr("This stroke was not used: %1.\nNothing changed; draw it again.").arg(reason));
+  strokeWarning_->show();
 }
 
 void MainWindow::newDemo() {

@@ -13,6 +13,7 @@ class QDoubleSpinBox;
 class QAction;
 class QMenu;
 class QToolBar;
+class QMessageBox;
 
 namespace polyp::app {
 
@@ -78,6 +79,9 @@ class MainWindow : public QMainWindow {
   void buildActions();
   void rigFinished(const anim::Scene& scene, const QString& path, const QStringList& notes);
   void rigFailed(const QString& reason, bool cancelled);
+  /// A stroke that cannot be used: the reason in a message box that does not block, and the
+  /// status bar; the scene is unchanged.
+  void strokeRefused(const QString& reason);
   QToolBar* buildModelBar();
   void buildViewMenu();
   void buildHelpMenu();
@@ -105,6 +109,7 @@ class MainWindow : public QMainWindow {
   Timeline* timeline_ = nullptr;
   PropertiesPanel* properties_ = nullptr;
   QuickTour* tour_ = nullptr;
+  QMessageBox* strokeWarning_ = nullptr;
   bool importInteractive_ = true;
   QSlider* slider_ = nullptr;
   QLabel* timeLabel_ = nullptr;

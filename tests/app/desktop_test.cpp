@@ -6,6 +6,7 @@
 #include <QCheckBox>
 #include <QDoubleSpinBox>
 #include <QLabel>
+#include <QMessageBox>
 #include <QPushButton>
 #include <QSettings>
 #include <QStatusBar>
@@ -266,6 +267,28 @@ class DesktopTest : public QObject {
     app::MainWindow second;
     QVERIFY(!second.viewport()->aids().joints);
     QVERIFY(second.viewport()->aids().trajectories);
+  }
+
+  // A stroke that cannot make a motion (drawn in a millisecond: shorter than one trajectory step)
+  // gives a message box that does not block, and leaves the scene as it was.
+  void aDegenerateStrokeIsRefusedWithAMessage() {
+    app::MainWindow window;
+    QVERIFY(shown(window));
+    app::Viewport* viewport = window.viewport();
+    const std::string before = bytes(window.document());
+    const int part = window.document()->scene().creatures[0].findPart("tentacle_2");
+    anim::Stroke flick;
+    flick.samples = {{0.0, anim::Vec3(0.0, 20.0, 0.0)}, {0.001, anim::Vec3(3.0, 20.0, 0.0)}};
+    emit viewport->strokeDrawn(0, part, 15, flick, 0.0, -1);  // as the viewport reports a drawn stroke
+    auto* box = window.findChild<QMessageBox*>("strokeWarning");
+    QVERIFY2(box && box->isVisible() && !box->isModal(), qPrintable(window.statusBar()->currentMessage()));
+    QVERIFY2(box->text().contains("not used"), qPrintable(box->text()));
+    QCOMPARE(bytes(window.document()), before);
+    QVERIFY(window.document()->undoStack()->isClean());
+    // The window is not blocked: the next stroke is drawn with the mouse as usual.
+    const anim::Creature& c = window.document()->scene().creatures[0];
+    drag(viewport, viewport->jointScreenPosition(0, c.jointOffsets()[part] + 15), QPointF(9.0, -2.0), 12);
+    QVERIFY(window.document()->scene().creatures[0].parts[static_cast<std::size_t>(part)].motion.has_value());
   }
 
   // Preferences are kept in QSettings and used by the next window and new scenes.

@@ -3,6 +3,7 @@
 
 #include <QAction>
 #include <QDoubleSpinBox>
+#include <QMessageBox>
 #include <QProgressDialog>
 #include <QSignalSpy>
 #include <QStatusBar>
@@ -176,6 +177,10 @@ class RigJobTest : public QObject {
     QCOMPARE(model::serializeProject(document->scene()), before);
     QVERIFY2(window.statusBar()->currentMessage().contains("crosses itself"),
              qPrintable(window.statusBar()->currentMessage()));
+    // … and in a message box that does not block the window.
+    auto* box = window.findChild<QMessageBox*>("strokeWarning");
+    QVERIFY(box && box->isVisible() && !box->isModal());
+    QVERIFY(box->text().contains("crosses itself"));
   }
 
   // Corrections: split a tentacle at a clicked joint, merge it back; each one undo step that
