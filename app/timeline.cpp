@@ -2,7 +2,10 @@
 
 #include <QMouseEvent>
 #include <QPainter>
+#include <QUndoStack>
 #include <cmath>
+
+#include "commands.h"
 
 namespace polyp::app {
 
@@ -123,15 +126,51 @@ void Timeline::mousePressEvent(QMouseEvent* event) {
   const int i = static_cast<int>((p.y() - kRuler) / kRow);
   if (i < 0 || i >= static_cast<int>(rows_.size())) return;
   const Row& row = rows_[static_cast<std::size_t>(i)];
-  Selection s;
-  s.creature = row.creature;
-  s.parts = {row.part};
-  s.active = row.part;
-  document_->setSelection(s);
+  const Selection& current = document_->selection();
+  if (!(current.creature == row.creature && current.contains(row.part))) {
+    Selection s;
+    s.creature = row.creature;
+    s.parts = {row.part};
+    s.active = row.part;
+    document_->setSelection(s);
+  }
+  if (p.x() < kLabel || row.keyframed) return;
+  // Dragging the bars shifts the selected animated parts' cycles.
+  Shift shift{row.creature, {}, timeAt(p.x()), document_->nextDragSession()};
+  const auto& parts = document_->scene().creatures[static_cast<std::size_t>(row.creature)].parts;
+  for (const int part : document_->selection().parts) {
+    if (const auto& m = parts[static_cast<std::size_t>(part)].motion)
+      shift.starts.emplace_back(part, m->startTime);
+  }
+  if (!shift.starts.empty()) shift_ = std::move(shift);
+}
+
+void Timeline::mouseReleaseEvent(QMouseEvent*) {
+  shift_.reset();
+  scrubbing_ = false;
 }
 
 void Timeline::mouseMoveEvent(QMouseEvent* event) {
-  if (scrubbing_ && (event->buttons() & Qt::LeftButton)) seek(event->position().x());
+  if (!(event->buttons() & Qt::LeftButton)) return;
+  if (scrubbing_) {
+    seek(event->position().x());
+    return;
+  }
+  if (!shift_) return;
+  const double length = document_->timelineLength();
+  const double dt =
+      (event->position().x() - xOf(shift_->pressedAt)) / std::max(1, width() - kLabel - 8) * length;
+  const auto& parts = document_->scene().creatures[static_cast<std::size_t>(shift_->creature)].parts;
+  anim::MotionChanges changes;
+  for (const auto& [part, start] : shift_->starts) {
+    const auto& motion = parts[static_cast<std::size_t>(part)].motion;
+    if (!motion) return;  // changed under the drag
+    anim::Motion m = *motion;
+    m.startTime = start + dt;
+    changes.emplace_back(part, std::move(m));
+  }
+  document_->undoStack()->push(new SetMotionsCommand(
+      document_, shift_->creature, changes, tr("Shift cycles by %1 s").arg(dt, 0, 'f', 2), shift_->session));
 }
 
 }  // namespace polyp::app

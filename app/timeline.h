@@ -2,9 +2,11 @@
 // The timeline (report Fig. 29): the scene time and loop on a ruler, and under it one row per
 // animated part with its cycles drawn as bars on their own timeline — where each cycle starts and
 // how long it plays (retimed by the scene loop, warped when synchronized). Clicking the ruler
-// seeks; clicking a row selects its part.
+// seeks; clicking a row selects its part; dragging a row's bars sideways shifts when its cycles
+// start (every selected part with it, keeping their offsets), one undo step per drag.
 
 #include <QWidget>
+#include <optional>
 #include <vector>
 
 #include "document.h"
@@ -39,6 +41,7 @@ class Timeline : public QWidget {
   void paintEvent(QPaintEvent* event) override;
   void mousePressEvent(QMouseEvent* event) override;
   void mouseMoveEvent(QMouseEvent* event) override;
+  void mouseReleaseEvent(QMouseEvent* event) override;
 
  private:
   void rebuildRows();
@@ -47,6 +50,14 @@ class Timeline : public QWidget {
   Document* document_;
   std::vector<Row> rows_;
   bool scrubbing_ = false;
+  /// A drag of a row's bars: the parts it shifts, their start times at the press, where it began.
+  struct Shift {
+    int creature = 0;
+    std::vector<std::pair<int, double>> starts;
+    double pressedAt = 0.0;
+    int session = 0;
+  };
+  std::optional<Shift> shift_;
 };
 
 }  // namespace polyp::app

@@ -150,6 +150,23 @@ class DesktopTest : public QObject {
     const auto& row = timeline->rows()[1];
     QTest::mouseClick(timeline, Qt::LeftButton, {}, QPoint(30, timeline->rowY(1)));
     QCOMPARE(document->selection().active, row.part);
+    // Drag the row's bars 60 px to the right: its cycles start that much later, in one undo step.
+    const double start = c.parts[static_cast<std::size_t>(row.part)].motion->startTime;
+    const int undoSteps = document->undoStack()->index();
+    const QPoint from(qRound(timeline->xOf(3.0)), timeline->rowY(1));
+    QTest::mousePress(timeline, Qt::LeftButton, {}, from);
+    for (int k = 1; k <= 6; ++k) QTest::mouseMove(timeline, from + QPoint(10 * k, 0));
+    QTest::mouseRelease(timeline, Qt::LeftButton, {}, from + QPoint(60, 0));
+    const double moved = timeline->timeAt(from.x() + 60) - timeline->timeAt(from.x());
+    const double shifted =
+        document->scene().creatures[0].parts[static_cast<std::size_t>(row.part)].motion->startTime;
+    QVERIFY2(std::abs(shifted - (start + moved)) < 1e-6,
+             qPrintable(QString("%1 %2").arg(shifted).arg(start + moved)));
+    QCOMPARE(document->undoStack()->index(), undoSteps + 1);  // one step for the whole drag
+    QVERIFY(std::abs(timeline->rows()[1].start - shifted) < 1e-9);
+    document->undoStack()->undo();
+    QCOMPARE(document->scene().creatures[0].parts[static_cast<std::size_t>(row.part)].motion->startTime,
+             start);
     // Step forward and back: one frame of the export rate.
     document->setTime(1.0);
     window.findChild<QAction*>("stepForward")->trigger();
