@@ -22,6 +22,7 @@ struct SceneActors::Creature {
   std::vector<std::array<std::uint32_t, 3>> triangles;  ///< every triangle of the skin
   std::vector<int> trianglePart;
   anim::SkinMatrices matrices;
+  std::vector<std::array<unsigned char, 3>> colours;  ///< per part
   /// Draws the triangles of the parts not marked hidden (only drawn cells can be picked).
   void showParts(const std::vector<bool>& hidden) {
     vtkNew<vtkCellArray> cells;
@@ -40,12 +41,37 @@ struct SceneActors::Creature {
 
 namespace {
 
-// Sea-creature colours: the root warm, details cooler, alternating so neighbours stand apart.
-std::array<unsigned char, 3> partColour(int part) {
-  if (part == 0) return {222, 128, 96};
-  static constexpr std::array<std::array<unsigned char, 3>, 4> details = {
-      {{236, 170, 200}, {214, 150, 220}, {246, 196, 170}, {190, 160, 230}}};
-  return details[static_cast<std::size_t>(part) % details.size()];
+// Sea-creature colours: the root warm, details cooler.
+constexpr std::array<unsigned char, 3> kRootColour = {222, 128, 96};
+constexpr std::array<std::array<unsigned char, 3>, 6> kDetailColours = {
+    {{236, 170, 200}, {214, 150, 220}, {246, 196, 170}, {190, 160, 230}, {160, 200, 225}, {240, 215, 150}}};
+
+/// A colour for each part that differs from its parent's and from every sibling's it can (the
+/// parts that meet at a junction stand apart), spread round the palette by part number.
+std::vector<std::array<unsigned char, 3>> partColours(const anim::Creature& creature) {
+  const std::size_t n = creature.parts.size(), k = kDetailColours.size();
+  std::vector<int> index(n, -1);
+  std::vector<std::array<unsigned char, 3>> colours(n, kRootColour);
+  for (std::size_t p = 1; p < n; ++p) {
+    const int parent = creature.parts[p].parent;
+    std::vector<bool> taken(k, false);
+    if (parent >= 0 && index[static_cast<std::size_t>(parent)] >= 0)
+      taken[static_cast<std::size_t>(index[static_cast<std::size_t>(parent)])] = true;
+    for (std::size_t q = 1; q < p; ++q) {
+      if (creature.parts[q].parent == parent) taken[static_cast<std::size_t>(index[q])] = true;
+    }
+    std::size_t c = p % k;
+    for (std::size_t tries = 0; tries < k && taken[c]; ++tries) c = (c + 1) % k;
+    if (taken[c]) {  // more siblings than colours: at least differ from the parent and the last one
+      c = p % k;
+      while ((parent >= 0 && static_cast<int>(c) == index[static_cast<std::size_t>(parent)]) ||
+             (p > 1 && static_cast<int>(c) == index[p - 1]))
+        c = (c + 1) % k;
+    }
+    index[p] = static_cast<int>(c);
+    colours[p] = kDetailColours[c];
+  }
+  return colours;
 }
 
 vtkNew<vtkPolyDataMapper> mapperFor(vtkPolyData* data) {
@@ -174,8 +200,9 @@ void SceneActors::rebuild(const anim::Scene& scene) {
     colours->SetName("colours");
     colours->SetNumberOfComponents(3);
     colours->SetNumberOfTuples(static_cast<vtkIdType>(skin.vertexCount()));
+    c.colours = partColours(scene.creatures[i]);
     for (std::size_t v = 0; v < skin.vertexCount(); ++v) {
-      const auto rgb = partColour(skin.vertexPart[v]);
+      const auto rgb = c.colours[static_cast<std::size_t>(skin.vertexPart[v])];
       colours->SetTypedTuple(static_cast<vtkIdType>(v), rgb.data());
     }
     c.mesh->SetPoints(points);
@@ -228,7 +255,8 @@ void SceneActors::setSelection(const anim::Scene& scene, int creature, const std
     }
     auto* colours = vtkUnsignedCharArray::SafeDownCast(creatures_[i].mesh->GetPointData()->GetScalars());
     for (std::size_t v = 0; v < skin.vertexCount(); ++v) {
-      auto rgb = partColours_ ? partColour(skin.vertexPart[v]) : std::array<unsigned char, 3>{219, 204, 189};
+      auto rgb = partColours_ ? creatures_[i].colours[static_cast<std::size_t>(skin.vertexPart[v])]
+                              : std::array<unsigned char, 3>{219, 204, 189};
       if (selected[static_cast<std::size_t>(skin.vertexPart[v])]) {
         // Selected: toward a warm yellow, clearly apart from every part colour.
         rgb = {static_cast<unsigned char>((rgb[0] + 255) / 2), static_cast<unsigned char>((rgb[1] + 236) / 2),
