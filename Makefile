@@ -6,10 +6,11 @@
 PRESET ?= dev
 BUILD = build/$(PRESET)
 JOBS ?= $(shell nproc)
-# A failed test is run once more (--repeat until-pass:2): rig_job_tests has crashed twice in many
-# runs under a loaded machine, never alone (under investigation, see the issue notes).
-# Tests run with address-space randomization off: CGAL's mean curvature flow orders its edge
-# collapses by address, so a rig's details can differ between runs (docs/rigging.md).
+# A failed test is run once more (--repeat until-pass:2), and the log shows it: a guard kept while
+# the fixes of the two flakes found so far settle (rig_job_tests' crash when the job finished inside
+# the progress dialog's own event processing; CGAL's address-ordered edge collapses).
+# Tests run with address-space randomization off as a second guard for the rig's reproducibility
+# (docs/rigging.md).
 NORANDOM := setarch $(shell uname -m) -R
 # GL needs an X server: use the real display when there is one, Xvfb otherwise.
 XRUN := $(if $(DISPLAY),,xvfb-run -a -s "-screen 0 1600x1000x24")

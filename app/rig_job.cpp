@@ -96,8 +96,10 @@ bool RigJob::run(const QString& label, std::function<anim::Scene(const model::Pr
       cancel_ = true;
       dialog_->setLabelText(tr("Cancelling…"));
     }
-    dialog_->setValue(permille_.load());
     if (!cancel_) dialog_->setLabelText(tr("Rigging %1: %2").arg(label_, stage_.load()));
+    // Last: on a modal dialog setValue() processes events, and the job may finish in there
+    // (finish() deletes the dialog and clears dialog_), so nothing may touch it afterwards.
+    dialog_->setValue(permille_.load());
   });
   poll_->start(50);
   connect(thread_, &QThread::finished, this, &RigJob::finish);

@@ -74,9 +74,14 @@ class DesktopTest : public QObject {
   void modesSwitchToolbarsToolsAndHints() {
     app::MainWindow window;
     QVERIFY(shown(window));
-    window.activateWindow();  // shortcuts go to the active window
-    QVERIFY(QTest::qWaitForWindowActive(&window));
     app::Modes* modes = window.modes();
+    // Each key as the user presses it: the action's shortcut, triggered. (Key events would need
+    // the window active, which parallel GUI tests on one X display cannot promise.)
+    const auto press = [&](const char* action, const QKeySequence& keys) {
+      QAction* a = window.findChild<QAction*>(action);
+      QCOMPARE(a->shortcut(), keys);
+      a->trigger();
+    };
     QCOMPARE(modes->mode(), app::Mode::Animate);  // the demo opens ready to animate
     const auto visible = [&](const char* name) { return window.findChild<QToolBar*>(name)->isVisible(); };
     QVERIFY(visible("animateToolBar") && !visible("modelToolBar") && !visible("rigToolBar"));
@@ -88,7 +93,7 @@ class DesktopTest : public QObject {
     QCOMPARE(window.viewport()->tool(), app::Viewport::Tool::Paint);
     QVERIFY(window.statusBar()->currentMessage().startsWith("Model:"));
 
-    QTest::keyClick(&window, Qt::Key_2, Qt::ControlModifier);
+    press("modeRig", QKeySequence(Qt::CTRL | Qt::Key_2));
     QCOMPARE(modes->mode(), app::Mode::Rig);
     QVERIFY(visible("rigToolBar") && !visible("modelToolBar"));
     QCOMPARE(window.viewport()->tool(), app::Viewport::Tool::Draw);
@@ -102,12 +107,12 @@ class DesktopTest : public QObject {
     QVERIFY(has("animateToolBar", "pasteToSiblings") && has("animateToolBar", "timingStroke"));
 
     // B paints from any mode, and so enters Model mode.
-    QTest::keyClick(&window, Qt::Key_3, Qt::ControlModifier);
+    press("modeAnimate", QKeySequence(Qt::CTRL | Qt::Key_3));
     QCOMPARE(modes->mode(), app::Mode::Animate);
-    QTest::keyClick(window.viewport(), Qt::Key_B);
+    press("paintTool", QKeySequence(Qt::Key_B));
     QCOMPARE(modes->mode(), app::Mode::Model);
     // An empty scene opens in Model mode.
-    QTest::keyClick(&window, Qt::Key_3, Qt::ControlModifier);
+    press("modeAnimate", QKeySequence(Qt::CTRL | Qt::Key_3));
     window.findChild<QAction*>("newEmptyScene")->trigger();
     QCOMPARE(modes->mode(), app::Mode::Model);
   }
@@ -249,9 +254,9 @@ class DesktopTest : public QObject {
     app::Document* document = window.document();
     document->reset(animatedDemo(), {});
     document->setTime(1.3);
-    window.activateWindow();  // shortcuts go to the active window
-    QVERIFY(QTest::qWaitForWindowActive(&window));
     app::Viewport* viewport = window.viewport();
+    QAction* restPose = window.findChild<QAction*>("showRestPose");
+    QCOMPARE(restPose->shortcut(), QKeySequence(Qt::Key_R));
     QCOMPARE(viewport->effectorsShown(), 2L);
     QVERIFY(viewport->trajectoryPoints() > 2 * 10);
     window.findChild<QAction*>("showTrajectories")->toggle();
@@ -264,7 +269,7 @@ class DesktopTest : public QObject {
     anim::Scene still = document->scene();
     for (auto& p : still.creatures[0].parts) p.motion.reset();
     const std::vector<anim::Vec3> rest = anim::evaluate(still, 0.0).creatures[0].positions;
-    QTest::keyClick(viewport, Qt::Key_R);
+    restPose->trigger();
     QVERIFY(viewport->aids().restPose);
     double worst = 0.0, moved = 0.0;
     for (std::size_t j = 0; j < rest.size(); ++j) {
@@ -277,7 +282,7 @@ class DesktopTest : public QObject {
     // Time does not move the rest pose.
     document->setTime(2.7);
     QVERIFY((viewport->pose().creatures[0].positions.back() - rest.back()).norm() < 1e-9);
-    QTest::keyClick(viewport, Qt::Key_R);
+    restPose->trigger();
     QVERIFY((viewport->pose().creatures[0].positions.back() - rest.back()).norm() > 1e-3);
     // A second window comes up with the remembered aids.
     window.findChild<QAction*>("showJoints")->toggle();
