@@ -23,9 +23,8 @@ QString Modes::hint(Mode mode) {
       break;
   }
   return tr(
-      "Animate: drag from a joint to draw a motion · click: select (shift adds, ctrl toggles) · ctrl-drag "
-      "or L: lasso · Ctrl+C/Ctrl+V: copy/paste motion · left-drag: orbit · shift-drag: pan · wheel: zoom "
-      "· F: frame all · Space: play");
+      "Animate: drag from a joint to draw a motion · click: select (Shift adds) · L: lasso · Ctrl+C / "
+      "Ctrl+V: copy / paste a motion · drag: orbit · wheel: zoom · Space: play");
 }
 
 Modes::Modes(QMainWindow* window, Viewport* viewport, QToolBar* modelBar)
@@ -59,6 +58,32 @@ Modes::Modes(QMainWindow* window, Viewport* viewport, QToolBar* modelBar)
                    {"lassoTool", "copyMotion", "pasteMotion", "pasteToSiblings", nullptr, "orientRandom",
                     "orientTarget", "mirrorSagittal", nullptr, "timingSame", "timingRandom", "timingStroke",
                     "timingAnchor", nullptr, "groupSelection"});
+  // Short names on the toolbars (the menus keep the long ones), so each bar fits the window.
+  const std::initializer_list<std::pair<const char*, QString>> shortNames = {
+      {"importMesh", tr("Import")},
+      {"rigPainted", tr("Rig")},
+      {"splitPart", tr("Split")},
+      {"mergePart", tr("Merge")},
+      {"rerootPart", tr("Make Root")},
+      {"toggleRigid", tr("Rigid")},
+      {"copyMotion", tr("Copy")},
+      {"pasteMotion", tr("Paste")},
+      {"pasteToSiblings", tr("To Siblings")},
+      {"orientRandom", tr("Random Turn")},
+      {"orientTarget", tr("Target")},
+      {"mirrorSagittal", tr("Mirror")},
+      {"timingSame", tr("Same Time")},
+      {"timingRandom", tr("Random Time")},
+      {"timingStroke", tr("Wave")},
+      {"timingAnchor", tr("Start Now")},
+      {"groupSelection", tr("Group")}};
+  for (const auto& [id, text] : shortNames) {
+    QAction* a = window->findChild<QAction*>(id);
+    if (!a) continue;
+    if (a->toolTip().isEmpty() || a->toolTip() == a->iconText())
+      a->setToolTip(QString(a->text()).remove('&'));
+    a->setIconText(text);
+  }
   // The Model tools keep their shortcuts in every mode (B paints, and so enters Model mode).
   for (QAction* a : modelBar->actions()) {
     if (!a->shortcut().isEmpty()) window->addAction(a);

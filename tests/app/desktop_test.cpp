@@ -105,6 +105,12 @@ class DesktopTest : public QObject {
     QVERIFY(has("rigToolBar", "splitPart") && has("rigToolBar", "rerootPart") &&
             has("rigToolBar", "toggleRigid"));
     QVERIFY(has("animateToolBar", "pasteToSiblings") && has("animateToolBar", "timingStroke"));
+    // Every mode's toolbar fits beside the mode switch in a 1280-pixel window (nothing hidden).
+    for (const char* bar : {"modelToolBar", "rigToolBar", "animateToolBar"}) {
+      const int width = window.findChild<QToolBar*>("modesToolBar")->sizeHint().width() +
+                        window.findChild<QToolBar*>(bar)->sizeHint().width();
+      QVERIFY2(width <= 1280, qPrintable(QString("%1: %2 px").arg(bar).arg(width)));
+    }
 
     // B paints from any mode, and so enters Model mode.
     press("modeAnimate", QKeySequence(Qt::CTRL | Qt::Key_3));
