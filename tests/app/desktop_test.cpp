@@ -4,6 +4,7 @@
 
 #include <QAction>
 #include <QCheckBox>
+#include <QDockWidget>
 #include <QDoubleSpinBox>
 #include <QLabel>
 #include <QMessageBox>
@@ -344,6 +345,22 @@ class DesktopTest : public QObject {
     // The dialog shows them and gives back what it shows.
     app::PreferencesDialog dialog(app::Preferences::load());
     QCOMPARE(dialog.value(), p);
+  }
+
+  // The layout comes back: a dock closed and the window resized in one session stay so in the next.
+  void windowLayoutIsRestored() {
+    {
+      app::MainWindow window;
+      QVERIFY(shown(window));
+      window.findChild<QDockWidget*>("timelineDock")->hide();
+      window.resize(1100, 700);
+      QVERIFY(window.close());
+    }
+    app::MainWindow window;
+    QVERIFY(shown(window));
+    QVERIFY(!window.findChild<QDockWidget*>("timelineDock")->isVisible());
+    QVERIFY(window.findChild<QDockWidget*>("propertiesDock")->isVisible());
+    QCOMPARE(window.size(), QSize(1100, 700));
   }
 
   // Help → Quick Tour walks through the modes.
