@@ -9,6 +9,7 @@
 
 #include "commands.h"
 #include "polyp/anim/groups.h"
+#include "viewport.h"
 
 namespace polyp::app {
 
@@ -47,6 +48,7 @@ GroupsPanel::GroupsPanel(Document* document, QWidget* parent) : QWidget(parent),
   connect(tree_, &QTreeWidget::itemChanged, this, &GroupsPanel::onRenamed);
   connect(document_, &Document::groupsChanged, this, &GroupsPanel::rebuild);
   connect(document_, &Document::sceneReset, this, &GroupsPanel::rebuild);
+  connect(document_, &Document::creatureChanged, this, &GroupsPanel::rebuild);
   connect(document_, &Document::selectionChanged, this, [this] {
     if (!picking_ && document_->selection().group < 0) {
       const QSignalBlocker block(tree_);
@@ -62,7 +64,9 @@ QTreeWidgetItem* GroupsPanel::addGroupItem(QTreeWidgetItem* parent, int g, int d
   auto* item = parent ? new QTreeWidgetItem(parent) : new QTreeWidgetItem(tree_);
   item->setText(0, QString::fromStdString(group.name));
   item->setData(0, kGroupRole, g);
-  item->setFlags(item->flags() | Qt::ItemIsEditable);
+  item->setFlags(item->flags() | Qt::ItemIsEditable |
+                 (viewport_ ? Qt::ItemIsUserCheckable : Qt::NoItemFlags));
+  if (viewport_) item->setCheckState(0, Qt::Checked);
   item->setToolTip(0, tr("%1 parts").arg(anim::groupMembers(c, g).size()));
   if (depth >= kMaxDepth) return item;
   for (const int sub : group.groups) addGroupItem(item, sub, depth + 1);
@@ -74,6 +78,26 @@ QTreeWidgetItem* GroupsPanel::addGroupItem(QTreeWidgetItem* parent, int g, int d
     part->setForeground(0, palette().color(QPalette::PlaceholderText));
   }
   return item;
+}
+
+void GroupsPanel::setViewport(Viewport* viewport) {
+  viewport_ = viewport;
+  connect(viewport_, &Viewport::partHiddenChanged, this, &GroupsPanel::showVisibility);
+  rebuild();
+}
+
+void GroupsPanel::showVisibility() {
+  if (!viewport_ || document_->scene().creatures.empty()) return;
+  const int creature = document_->selection().creature;
+  const auto& c = document_->scene().creatures[static_cast<std::size_t>(creature)];
+  const QSignalBlocker block(tree_);
+  for (QTreeWidgetItemIterator it(tree_); *it; ++it) {
+    const int g = (*it)->data(0, kGroupRole).toInt();
+    if (g < 0) continue;
+    bool shown = true;
+    for (const int p : anim::groupMembers(c, g)) shown = shown && !viewport_->partHidden(creature, p);
+    (*it)->setCheckState(0, shown ? Qt::Checked : Qt::Unchecked);
+  }
 }
 
 void GroupsPanel::rebuild() {
@@ -90,6 +114,7 @@ void GroupsPanel::rebuild() {
     if (!held[g]) addGroupItem(nullptr, g, 0);
   }
   tree_->expandAll();
+  showVisibility();
 }
 
 std::vector<int> GroupsPanel::pickedGroups() const {
@@ -129,7 +154,13 @@ void GroupsPanel::onRenamed(QTreeWidgetItem* item) {
   const auto& c = document_->scene().creatures[creature];
   if (g < 0 || g >= static_cast<int>(c.groups.size())) return;
   const std::string name = item->text(0).trimmed().toStdString();
-  if (name == c.groups[g].name) return;
+  if (name == c.groups[g].name) {  // not a rename: the box was ticked or unticked
+    if (!viewport_) return;
+    const bool hide = item->checkState(0) != Qt::Checked;
+    for (const int p : anim::groupMembers(c, g)) viewport_->setPartHidden(creature, p, hide);
+    showVisibility();
+    return;
+  }
   std::vector<anim::Group> groups = c.groups;
   groups[g].name = name;
   anim::Creature check;

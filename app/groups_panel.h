@@ -1,7 +1,8 @@
 #pragma once
 // The Groups dock (issue 5): named groups of parts and groups of groups as a tree. Picking a
 // group selects its members, so the group tools apply to it (per sub-group for a group of
-// groups); groups are made from the selection, renamed in place and deleted — each undoable.
+// groups); groups are made from the selection, renamed in place and deleted — each undoable; a
+// group's box shows or hides all its members' surfaces (a view setting, as in the Outliner).
 
 #include <QWidget>
 
@@ -12,6 +13,8 @@ class QTreeWidgetItem;
 class QPushButton;
 
 namespace polyp::app {
+
+class Viewport;
 
 class GroupsPanel : public QWidget {
   Q_OBJECT
@@ -26,6 +29,8 @@ class GroupsPanel : public QWidget {
   /// Picks group g in the tree (selecting its members).
   void pickGroup(int g);
   QTreeWidget* tree() const { return tree_; }
+  /// The view whose parts the groups' boxes show and hide.
+  void setViewport(Viewport* viewport);
 
  signals:
   void statusMessage(const QString& text);
@@ -34,6 +39,8 @@ class GroupsPanel : public QWidget {
   void rebuild();
   void onPicked();
   void onRenamed(QTreeWidgetItem* item);
+  /// Ticks each group whose members are all shown.
+  void showVisibility();
   std::vector<int> pickedGroups() const;
   QTreeWidgetItem* addGroupItem(QTreeWidgetItem* parent, int g, int depth);
 
@@ -42,6 +49,7 @@ class GroupsPanel : public QWidget {
   QPushButton* group_;
   QPushButton* delete_;
   bool picking_ = false;  ///< the selection is being set from the tree
+  Viewport* viewport_ = nullptr;
 };
 
 }  // namespace polyp::app

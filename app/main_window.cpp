@@ -95,6 +95,7 @@ MainWindow::MainWindow(QWidget* parent) : QMainWindow(parent) {
   resizeDocks({dock}, {300}, Qt::Horizontal);
   connect(properties_, &PropertiesPanel::statusMessage, this,
           [this](const QString& text) { statusBar()->showMessage(text); });
+  groups_->setViewport(viewport_);
   outliner_ = new Outliner(&document_, viewport_, this);
   auto* outlinerDock = new QDockWidget(tr("Outliner"), this);
   outlinerDock->setObjectName("outlinerDock");

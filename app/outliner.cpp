@@ -38,6 +38,13 @@ Outliner::Outliner(Document* document, Viewport* viewport, QWidget* parent)
   connect(document_, &Document::selectionChanged, this, &Outliner::showSelection);
   connect(tree_, &QTreeWidget::itemSelectionChanged, this, &Outliner::onPicked);
   connect(tree_, &QTreeWidget::itemChanged, this, &Outliner::onChanged);
+  connect(viewport_, &Viewport::partHiddenChanged, this, [this](int creature, int part, bool hidden) {
+    if (QTreeWidgetItem* item = itemOf(creature, part)) {  // hidden elsewhere (a group): follow
+      updating_ = true;
+      item->setCheckState(1, hidden ? Qt::Unchecked : Qt::Checked);
+      updating_ = false;
+    }
+  });
   rebuild();
 }
 

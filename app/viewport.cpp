@@ -134,9 +134,11 @@ void Viewport::setPartHidden(int creature, int part, bool hidden) {
     hidden_.resize(static_cast<std::size_t>(creature) + 1);
   auto& h = hidden_[static_cast<std::size_t>(creature)];
   if (h.size() <= static_cast<std::size_t>(part)) h.resize(static_cast<std::size_t>(part) + 1, false);
+  if (h[static_cast<std::size_t>(part)] == hidden) return;
   h[static_cast<std::size_t>(part)] = hidden;
   d_->actors->setHiddenParts(creature, h);
   update();
+  emit partHiddenChanged(creature, part, hidden);
 }
 
 bool Viewport::partHidden(int creature, int part) const {

@@ -82,6 +82,8 @@ class Viewport : public QOpenGLWidget {
   /// A joint was picked (a press on it or on its part).
   void pickChanged(const Viewport::Pick& pick);
   void toolChanged(Viewport::Tool tool);
+  /// A part's surface was shown or hidden (setPartHidden).
+  void partHiddenChanged(int creature, int part, bool hidden);
   /// A brush stroke was painted (Tool::Paint).
   void painted(const anim::PaintStroke& stroke);
   /// The gradient stroke of the timing tool was drawn (world, seconds from the press).

@@ -12,14 +12,17 @@
 #include <QSettings>
 #include <QStatusBar>
 #include <QToolBar>
+#include <QTreeWidget>
 #include <QUndoStack>
 #include <QtTest>
 #include <numbers>
 
 #include "commands.h"
+#include "groups_panel.h"
 #include "gui_helpers.h"
 #include "main_window.h"
 #include "modes.h"
+#include "outliner.h"
 #include "polyp/anim/tools.h"
 #include "polyp/model/anemone.h"
 #include "polyp/model/coral.h"
@@ -345,6 +348,32 @@ class DesktopTest : public QObject {
     // The dialog shows them and gives back what it shows.
     app::PreferencesDialog dialog(app::Preferences::load());
     QCOMPARE(dialog.value(), p);
+  }
+
+  // A group's box in the Groups dock hides or shows all its members, and the Outliner follows.
+  void groupsShowAndHideTheirMembers() {
+    app::MainWindow window;
+    QVERIFY(shown(window));
+    app::Document* document = window.document();
+    const auto& c = [&]() -> const anim::Creature& { return document->scene().creatures[0]; };
+    const int a = c().findPart("tentacle_1"), b = c().findPart("tentacle_4");
+    document->undoStack()->push(new app::SetGroupsCommand(document, 0, {{"pair", {a, b}, {}}}, "Group"));
+    QTreeWidgetItem* group = window.groups()->tree()->topLevelItem(0);
+    QVERIFY(group && group->flags().testFlag(Qt::ItemIsUserCheckable));
+    QCOMPARE(group->checkState(0), Qt::Checked);
+    group->setCheckState(0, Qt::Unchecked);
+    QVERIFY(window.viewport()->partHidden(0, a) && window.viewport()->partHidden(0, b));
+    QVERIFY(!window.viewport()->partHidden(0, c().findPart("tentacle_2")));
+    QCOMPARE(window.outliner()->itemOf(0, a)->checkState(1), Qt::Unchecked);
+    QCOMPARE(QString::fromStdString(c().groups[0].name), QString("pair"));  // not renamed
+    // Showing one member again in the Outliner: the group is no longer all hidden… nor all shown.
+    window.outliner()->itemOf(0, a)->setCheckState(1, Qt::Checked);
+    QVERIFY(!window.viewport()->partHidden(0, a));
+    QCOMPARE(window.groups()->tree()->topLevelItem(0)->checkState(0), Qt::Unchecked);
+    window.groups()->tree()->topLevelItem(0)->setCheckState(0, Qt::Checked);
+    QVERIFY(!window.viewport()->partHidden(0, a) && !window.viewport()->partHidden(0, b));
+    QCOMPARE(window.outliner()->itemOf(0, b)->checkState(1), Qt::Checked);
+    QVERIFY(document->undoStack()->index() == 1);  // showing and hiding are view settings, not edits
   }
 
   // The layout comes back: a dock closed and the window resized in one session stay so in the next.
