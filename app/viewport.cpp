@@ -237,6 +237,10 @@ long Viewport::ghostPoints() const {
   return static_cast<long>(d_->actors->ghostPoints());
 }
 
+std::vector<Vec3> Viewport::ghostPath() const {
+  return d_->actors->ghostPath();
+}
+
 QPointF Viewport::jointScreenPosition(int creature, int joint) const {
   return screenPosition(d_->pose.creatures.at(creature).positions.at(joint));
 }

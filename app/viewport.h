@@ -50,6 +50,8 @@ class Viewport : public QOpenGLWidget {
   Pick picked() const;
   /// Points of the parent's ghost shown while drawing (0 when none).
   long ghostPoints() const;
+  /// The ghost's points (world): the parent's effector over one cycle as it plays.
+  std::vector<anim::Vec3> ghostPath() const;
 
   /// What a left drag does. Draw (the default): on a joint, draw a motion; a click selects (shift
   /// adds, ctrl toggles); Ctrl-drag on empty space lassoes. Lasso: every left drag lassoes.

@@ -130,7 +130,8 @@ void Viewport::beginDrawing(const Pick& best, bool shift, bool ctrl) {
         scene.creatures[best.creature].jointOffsets()[drawnPart.parent] + parent.motion->effector;
     std::vector<Vec3> ghost;
     anim::CreaturePose pose;
-    const double period = parent.motion->played().period();
+    // One cycle of the parent as it plays: retimed by the scene loop.
+    const double period = parent.motion->played().period() / std::max(1e-9, parent.motion->loopRate);
     for (int k = 0; k <= 48; ++k) {
       anim::evaluateCreature(scene.creatures[best.creature], dr.startTime + period * k / 48.0, pose,
                              scene.secondary);

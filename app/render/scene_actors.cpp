@@ -312,6 +312,16 @@ void SceneActors::setGhost(const std::vector<anim::Vec3>& points) {
   ghostActor_->SetVisibility(points.size() >= 2);
 }
 
+std::vector<anim::Vec3> SceneActors::ghostPath() const {
+  std::vector<anim::Vec3> path;
+  for (vtkIdType i = 0; i < ghostPoints(); ++i) {
+    double p[3];
+    ghost_->GetPoint(i, p);
+    path.emplace_back(p[0], p[1], p[2]);
+  }
+  return path;
+}
+
 std::pair<int, int> SceneActors::partOfCell(vtkActor* actor, vtkIdType cell) const {
   for (std::size_t i = 0; i < creatures_.size(); ++i) {
     if (creatures_[i].actor.Get() == actor && cell >= 0 &&

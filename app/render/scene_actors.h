@@ -43,6 +43,8 @@ class SceneActors {
   void setGhost(const std::vector<anim::Vec3>& points);
   /// Points of the ghost shown now (0 when hidden).
   vtkIdType ghostPoints() const { return ghostActor_->GetVisibility() ? ghost_->GetNumberOfPoints() : 0; }
+  /// The ghost's points (world), empty when hidden.
+  std::vector<anim::Vec3> ghostPath() const;
   /// Viewport aids: each animated part's trajectory (world polylines, one per part) …
   void setTrajectories(const std::vector<std::vector<anim::Vec3>>& lines);
   vtkIdType trajectoryPoints() const {

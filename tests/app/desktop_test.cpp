@@ -350,6 +350,32 @@ class DesktopTest : public QObject {
     QCOMPARE(dialog.value(), p);
   }
 
+  // The parent's ghost while drawing covers one of its cycles as it plays, also when the scene
+  // loop retimes it: the path comes back to where it started.
+  void theGhostIsOneCycleAsItPlays() {
+    app::MainWindow window;
+    QVERIFY(shown(window));
+    app::Document* document = window.document();
+    document->reset(animatedDemo(), {});
+    document->undoStack()->push(new app::SetLoopCommand(document, 7.0));  // the body's 2 s cycle retimed
+    const anim::Motion& body = *document->scene().creatures[0].parts[0].motion;
+    QVERIFY(std::abs(body.loopRate - 1.0) > 0.05);
+    const anim::Creature& c = document->scene().creatures[0];
+    app::Viewport* viewport = window.viewport();
+    const QPointF joint = viewport->jointScreenPosition(0, c.jointOffsets()[c.findPart("tentacle_3")] + 12);
+    QTest::mousePress(viewport, Qt::LeftButton, {}, joint.toPoint());
+    const std::vector<anim::Vec3> ghost = viewport->ghostPath();
+    QTest::mouseRelease(viewport, Qt::LeftButton, {}, joint.toPoint());
+    QVERIFY(ghost.size() > 10);
+    double extent = 0.0;
+    for (const auto& p : ghost) extent = std::max(extent, (p - ghost.front()).norm());
+    QVERIFY(extent > 1.0);  // the body does swing
+    QVERIFY2((ghost.back() - ghost.front()).norm() < 1e-3 * extent,
+             qPrintable(QString("ends %1 apart over a swing of %2")
+                            .arg((ghost.back() - ghost.front()).norm())
+                            .arg(extent)));
+  }
+
   // A group's box in the Groups dock hides or shows all its members, and the Outliner follows.
   void groupsShowAndHideTheirMembers() {
     app::MainWindow window;
