@@ -26,6 +26,7 @@ add_library(polyp_app_lib STATIC
   selection.cpp
   viewport.cpp
   viewport_input.cpp
+  window_files.cpp
   window_menus.cpp
 )
 target_include_directories(polyp_app_lib PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})

@@ -82,7 +82,7 @@ QTreeWidgetItem* GroupsPanel::addGroupItem(QTreeWidgetItem* parent, int g, int d
 
 void GroupsPanel::setViewport(Viewport* viewport) {
   viewport_ = viewport;
-  connect(viewport_, &Viewport::partHiddenChanged, this, &GroupsPanel::showVisibility);
+  connect(viewport_, &Viewport::partsHiddenChanged, this, &GroupsPanel::showVisibility);
   rebuild();
 }
 
@@ -156,9 +156,8 @@ void GroupsPanel::onRenamed(QTreeWidgetItem* item) {
   const std::string name = item->text(0).trimmed().toStdString();
   if (name == c.groups[g].name) {  // not a rename: the box was ticked or unticked
     if (!viewport_) return;
-    const bool hide = item->checkState(0) != Qt::Checked;
-    for (const int p : anim::groupMembers(c, g)) viewport_->setPartHidden(creature, p, hide);
-    showVisibility();
+    viewport_->setPartsHidden(creature, anim::groupMembers(c, g), item->checkState(0) != Qt::Checked);
+    showVisibility();  // also when nothing changed: the box goes back to what the members show
     return;
   }
   std::vector<anim::Group> groups = c.groups;

@@ -2,19 +2,12 @@
 
 #include <QAction>
 #include <QApplication>
-#include <QCloseEvent>
-#include <QDockWidget>
 #include <QDoubleSpinBox>
-#include <QDragEnterEvent>
-#include <QDropEvent>
 #include <QFileDialog>
 #include <QFileInfo>
 #include <QLabel>
 #include <QMenuBar>
 #include <QMessageBox>
-#include <QMimeData>
-#include <QSaveFile>
-#include <QScrollArea>
 #include <QSettings>
 #include <QSlider>
 #include <QStatusBar>
@@ -32,13 +25,11 @@
 #include "polyp/model/anemone.h"
 #include "polyp/model/coral.h"
 #include "polyp/model/paint.h"
-#include "polyp/model/project_file.h"
 #include "polyp/plugin/registry.h"
 #include "preferences.h"
 #include "properties_panel.h"
 #include "rig_job.h"
 #include "rig_menu.h"
-#include "timeline.h"
 #include "viewport.h"
 
 namespace polyp::app {
@@ -55,8 +46,8 @@ MainWindow::MainWindow(QWidget* parent) : QMainWindow(parent) {
   tools_ = new GroupTools(&document_, viewport_, this);
   rigJob_ = new RigJob(this);
   fileActions_ = new FileActions(&document_, viewport_, this);
-  connect(fileActions_, &FileActions::message, this,
-          [this](const QString& text) { statusBar()->showMessage(text); });
+  const auto showStatus = [this](const QString& text) { statusBar()->showMessage(text); };
+  connect(fileActions_, &FileActions::message, this, showStatus);
   autosave_ = new Autosave(
       &document_, [this] { return projectBytes(); }, this);
   connect(&document_, &Document::sceneReset, autosave_, [this] { autosave_->discard(); });
@@ -77,51 +68,18 @@ MainWindow::MainWindow(QWidget* parent) : QMainWindow(parent) {
   QToolBar* modelBar = buildModelBar();
   buildPlaybackBar();
   modes_ = new Modes(this, viewport_, modelBar);
-  connect(modes_, &Modes::statusMessage, this,
-          [this](const QString& text) { statusBar()->showMessage(text); });
+  connect(modes_, &Modes::statusMessage, this, showStatus);
   connect(&document_, &Document::sceneReset, modes_,
           [this] { modes_->setMode(document_.scene().creatures.empty() ? Mode::Model : Mode::Animate); });
 
   connect(viewport_, &Viewport::strokeDrawn, this, &MainWindow::applyStroke);
-  properties_ = new PropertiesPanel(&document_, this);
-  auto* propertiesScroll = new QScrollArea(this);
-  propertiesScroll->setWidget(properties_);
-  propertiesScroll->setWidgetResizable(true);
-  propertiesScroll->setHorizontalScrollBarPolicy(Qt::ScrollBarAlwaysOff);
-  auto* dock = new QDockWidget(tr("Properties"), this);
-  dock->setObjectName("propertiesDock");
-  dock->setWidget(propertiesScroll);
-  addDockWidget(Qt::RightDockWidgetArea, dock);
-  resizeDocks({dock}, {300}, Qt::Horizontal);
-  connect(properties_, &PropertiesPanel::statusMessage, this,
-          [this](const QString& text) { statusBar()->showMessage(text); });
-  groups_->setViewport(viewport_);
-  outliner_ = new Outliner(&document_, viewport_, this);
-  auto* outlinerDock = new QDockWidget(tr("Outliner"), this);
-  outlinerDock->setObjectName("outlinerDock");
-  outlinerDock->setWidget(outliner_);
-  addDockWidget(Qt::LeftDockWidgetArea, outlinerDock);
-  auto* groupsDock = new QDockWidget(tr("Groups"), this);
-  groupsDock->setObjectName("groupsDock");
-  groupsDock->setWidget(groups_);
-  addDockWidget(Qt::LeftDockWidgetArea, groupsDock);
-  resizeDocks({outlinerDock, groupsDock}, {230, 230}, Qt::Horizontal);
-  timeline_ = new Timeline(&document_, this);
-  auto* timelineScroll = new QScrollArea(this);
-  timelineScroll->setWidget(timeline_);
-  timelineScroll->setWidgetResizable(true);
-  auto* timelineDock = new QDockWidget(tr("Timeline"), this);
-  timelineDock->setObjectName("timelineDock");
-  timelineDock->setWidget(timelineScroll);
-  addDockWidget(Qt::BottomDockWidgetArea, timelineDock);
-  resizeDocks({timelineDock}, {130}, Qt::Vertical);
-  const auto showStatus = [this](const QString& text) { statusBar()->showMessage(text); };
+  buildDocks();
+  connect(properties_, &PropertiesPanel::statusMessage, this, showStatus);
   connect(outliner_, &Outliner::statusMessage, this, showStatus);
   connect(tools_, &GroupTools::statusMessage, this, showStatus);
   connect(groups_, &GroupsPanel::statusMessage, this, showStatus);
   connect(&document_, &Document::secondaryChanged, viewport_, [this] { viewport_->refresh(); });
-  connect(viewport_, &Viewport::statusMessage, this,
-          [this](const QString& text) { statusBar()->showMessage(text); });
+  connect(viewport_, &Viewport::statusMessage, this, showStatus);
   connect(document_.undoStack(), &QUndoStack::cleanChanged, this, &MainWindow::updateTitle);
   connect(&document_, &Document::sceneReset, this, [this] {
     updateTitle();
@@ -478,151 +436,6 @@ void MainWindow::rigFinished(const anim::Scene& scene, const QString& path, cons
 void MainWindow::rigFailed(const QString& reason, bool cancelled) {
   if (!cancelled && importInteractive_) QMessageBox::warning(this, tr("Cannot rig the mesh"), reason);
   statusBar()->showMessage(reason);
-}
-
-QStringList MainWindow::recentFiles() const {
-  return QSettings().value("files/recent").toStringList();
-}
-
-void MainWindow::rememberRecent(const QString& path) {
-  QStringList recent = recentFiles();
-  const QString absolute = QFileInfo(path).absoluteFilePath();
-  recent.removeAll(absolute);
-  recent.prepend(absolute);
-  while (recent.size() > 10) recent.removeLast();
-  QSettings().setValue("files/recent", recent);
-}
-
-void MainWindow::fillRecentMenu() {
-  recentMenu_->clear();
-  const QStringList recent = recentFiles();
-  for (const QString& path : recent) {
-    QAction* a = recentMenu_->addAction(QFileInfo(path).fileName(), this, [this, path] {
-      if (maybeSave()) openProject(path);
-    });
-    a->setToolTip(path);
-    a->setEnabled(QFileInfo::exists(path));
-  }
-  if (recent.isEmpty()) recentMenu_->addAction(tr("(none yet)"))->setEnabled(false);
-  recentMenu_->addSeparator();
-  recentMenu_->addAction(tr("&Clear the List"), this, [] { QSettings().remove("files/recent"); });
-}
-
-void MainWindow::dragEnterEvent(QDragEnterEvent* event) {
-  if (event->mimeData()->hasUrls() && event->mimeData()->urls().size() == 1 &&
-      event->mimeData()->urls().first().isLocalFile())
-    event->acceptProposedAction();
-}
-
-void MainWindow::dropEvent(QDropEvent* event) {
-  const QString path = event->mimeData()->urls().first().toLocalFile();
-  event->acceptProposedAction();
-  openDropped(path);
-}
-
-bool MainWindow::openDropped(const QString& path) {
-  if (!maybeSave()) return false;
-  if (path.endsWith(".polyp", Qt::CaseInsensitive)) return openProject(path);
-  if (!plugin::Registry::instance().importerFor(path.toStdString())) {
-    statusBar()->showMessage(tr("Cannot open %1: drop a .polyp project, a mesh or a skinned glTF").arg(path));
-    return false;
-  }
-  return importMesh(path);
-}
-
-bool MainWindow::openProject(const QString& path, bool interactive) {
-  try {
-    anim::Scene scene = model::loadProject(path.toStdString());
-    document_.reset(std::move(scene), path);
-    rememberRecent(path);
-    return true;
-  } catch (const anim::Error& e) {
-    if (interactive)
-      QMessageBox::warning(this, tr("Cannot open project"), QString::fromStdString(e.what()));
-    else
-      statusBar()->showMessage(QString::fromStdString(e.what()));
-    return false;
-  }
-}
-
-std::string MainWindow::projectBytes() const {
-  anim::Scene scene = document_.scene();
-  scene.camera = viewport_->camera();  // the view and the tools are saved with the project
-  scene.tools.brushWidth = viewport_->brushWidth();
-  scene.tools.paintOutline = viewport_->paintOutline();
-  return model::serializeProject(scene);
-}
-
-bool MainWindow::recover(const QString& autosave, const QString& original) {
-  try {
-    anim::Scene scene = model::loadProject(autosave.toStdString());
-    document_.reset(std::move(scene), original);
-    document_.undoStack()->resetClean();  // recovered work is not saved yet
-    QFile::remove(autosave);
-    updateTitle();
-    statusBar()->showMessage(tr("Recovered the autosaved work: save it to keep it"));
-    return true;
-  } catch (const anim::Error& e) {
-    statusBar()->showMessage(
-        tr("The autosave could not be recovered: %1").arg(QString::fromStdString(e.what())));
-    return false;
-  }
-}
-
-bool MainWindow::save(const QString& path) {
-  QSaveFile file(path);
-  const std::string bytes = projectBytes();
-  if (!file.open(QIODevice::WriteOnly) || file.write(bytes.data(), static_cast<qint64>(bytes.size())) < 0 ||
-      !file.commit()) {
-    QMessageBox::warning(this, tr("Cannot save project"), tr("%1: %2").arg(path, file.errorString()));
-    return false;
-  }
-  document_.setPath(path);
-  document_.undoStack()->setClean();
-  autosave_->discard();
-  rememberRecent(path);
-  updateTitle();
-  statusBar()->showMessage(tr("Saved %1").arg(path), 4000);
-  return true;
-}
-
-bool MainWindow::saveAs() {
-  QString path = QFileDialog::getSaveFileName(this, tr("Save Project"), document_.path(),
-                                              tr("Polyp projects (*.polyp)"));
-  if (path.isEmpty()) return false;
-  if (!path.endsWith(".polyp")) path += ".polyp";
-  return save(path);
-}
-
-bool MainWindow::maybeSave() {
-  if (document_.undoStack()->isClean()) return true;
-  const auto answer =
-      QMessageBox::question(this, tr("Unsaved changes"), tr("Save the changes to this scene?"),
-                            QMessageBox::Save | QMessageBox::Discard | QMessageBox::Cancel);
-  if (answer == QMessageBox::Cancel) return false;
-  if (answer == QMessageBox::Save) return document_.path().isEmpty() ? saveAs() : save(document_.path());
-  return true;
-}
-
-void MainWindow::closeEvent(QCloseEvent* event) {
-  if (maybeSave()) {
-    autosave_->finish();  // a clean exit: nothing to recover next time
-    QSettings settings;   // the layout comes back next time
-    settings.setValue("window/geometry", saveGeometry());
-    settings.setValue("window/state", saveState());
-    event->accept();
-  } else {
-    event->ignore();
-  }
-}
-
-void MainWindow::updateTitle() {
-  const auto& creatures = document_.scene().creatures;
-  const QString demo =
-      tr("Demo %1").arg(creatures.empty() ? QString() : QString::fromStdString(creatures[0].name));
-  const QString name = document_.path().isEmpty() ? demo : QFileInfo(document_.path()).fileName();
-  setWindowTitle(tr("%1[*] — Polyp").arg(name));
-  setWindowModified(!document_.undoStack()->isClean());
 }
 
 }  // namespace polyp::app

@@ -83,6 +83,7 @@ class MainWindow : public QMainWindow {
   /// status bar; the scene is unchanged.
   void strokeRefused(const QString& reason);
   QToolBar* buildModelBar();
+  void buildDocks();
   void buildViewMenu();
   void buildHelpMenu();
   void buildPlaybackBar();

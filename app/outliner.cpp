@@ -38,12 +38,14 @@ Outliner::Outliner(Document* document, Viewport* viewport, QWidget* parent)
   connect(document_, &Document::selectionChanged, this, &Outliner::showSelection);
   connect(tree_, &QTreeWidget::itemSelectionChanged, this, &Outliner::onPicked);
   connect(tree_, &QTreeWidget::itemChanged, this, &Outliner::onChanged);
-  connect(viewport_, &Viewport::partHiddenChanged, this, [this](int creature, int part, bool hidden) {
-    if (QTreeWidgetItem* item = itemOf(creature, part)) {  // hidden elsewhere (a group): follow
-      updating_ = true;
-      item->setCheckState(1, hidden ? Qt::Unchecked : Qt::Checked);
-      updating_ = false;
+  connect(viewport_, &Viewport::partsHiddenChanged, this, [this](int creature) {
+    updating_ = true;  // hidden here or elsewhere (a group): every box follows
+    for (QTreeWidgetItemIterator it(tree_); *it; ++it) {
+      const int part = (*it)->data(0, kPartRole).toInt();
+      if (part >= 0 && (*it)->data(0, kCreatureRole).toInt() == creature)
+        (*it)->setCheckState(1, viewport_->partHidden(creature, part) ? Qt::Unchecked : Qt::Checked);
     }
+    updating_ = false;
   });
   rebuild();
 }

@@ -158,11 +158,10 @@ void PropertiesPanel::refresh() {
   if (animated) {
     const anim::Motion& m = *part->motion;
     start_->setValue(m.startTime);
-    const double rate = m.loopRate > 0.0 ? m.loopRate : 1.0;
-    cycle_->setText(rate == 1.0 ? tr("%1 s").arg(m.played().period(), 0, 'f', 2)
-                                : tr("%1 s (drawn %2 s, retimed to the loop)")
-                                      .arg(m.played().period() / rate, 0, 'f', 2)
-                                      .arg(m.played().period(), 0, 'f', 2));
+    cycle_->setText(m.playedLength() == m.played().period() ? tr("%1 s").arg(m.played().period(), 0, 'f', 2)
+                                                            : tr("%1 s (drawn %2 s, retimed to the loop)")
+                                                                  .arg(m.playedLength(), 0, 'f', 2)
+                                                                  .arg(m.played().period(), 0, 'f', 2));
     angle_->setValue(m.orientation * 180.0 / std::numbers::pi);
     mirror_->setText(m.mirror ? tr("Mirrored (Animate → Orientation → Local to undo)") : tr("Not mirrored"));
   } else {

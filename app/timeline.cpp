@@ -11,7 +11,9 @@ namespace polyp::app {
 
 Timeline::Timeline(Document* document, QWidget* parent) : QWidget(parent), document_(document) {
   setObjectName("timeline");
-  setToolTip(tr("Each animated part's cycles on its own timeline: click the ruler to seek, a row to select"));
+  setToolTip(
+      tr("Each animated part's cycles on its own timeline: click the ruler to seek, a row to select, drag a "
+         "row's bars to shift its cycles"));
   setSizePolicy(QSizePolicy::Expanding, QSizePolicy::Minimum);
   for (const auto signal : {&Document::sceneReset, &Document::loopChanged, &Document::creatureChanged})
     connect(document_, signal, this, &Timeline::rebuildRows);
@@ -30,7 +32,7 @@ void Timeline::rebuildRows() {
       Row row{static_cast<int>(c), static_cast<int>(p), QString::fromStdString(parts[p].name)};
       if (const auto& m = parts[p].motion) {
         row.start = m->synced ? m->syncedStart : m->startTime;
-        row.cycle = m->played().period() / (m->loopRate > 0.0 ? m->loopRate : 1.0);
+        row.cycle = m->playedLength();
       } else if (parts[p].keyframes && parts[p].keyframes->duration() > 0.0) {
         row.cycle = parts[p].keyframes->duration();
         row.keyframed = true;

@@ -63,7 +63,9 @@ Viewport::Viewport(Document* document, QWidget* parent)
     else
       frameAll();
   });
-  connect(document_, &Document::timeChanged, this, [this] { updatePose(); });
+  connect(document_, &Document::timeChanged, this, [this] {
+    if (!aids_.restPose || d_->drawing) updatePose();  // the rest pose does not move with time
+  });
   connect(document_, &Document::creatureChanged, this, [this] { rebuildScene(); });
   connect(document_, &Document::motionChanged, this, [this] { updatePose(); });
   connect(document_, &Document::selectionChanged, this, [this] {
@@ -128,17 +130,22 @@ void Viewport::paintGL() {
   f->glColorMask(GL_TRUE, GL_TRUE, GL_TRUE, GL_TRUE);
 }
 
-void Viewport::setPartHidden(int creature, int part, bool hidden) {
-  if (creature < 0 || part < 0) return;
+void Viewport::setPartsHidden(int creature, const std::vector<int>& parts, bool hidden) {
+  if (creature < 0) return;
   if (hidden_.size() <= static_cast<std::size_t>(creature))
     hidden_.resize(static_cast<std::size_t>(creature) + 1);
   auto& h = hidden_[static_cast<std::size_t>(creature)];
-  if (h.size() <= static_cast<std::size_t>(part)) h.resize(static_cast<std::size_t>(part) + 1, false);
-  if (h[static_cast<std::size_t>(part)] == hidden) return;
-  h[static_cast<std::size_t>(part)] = hidden;
+  bool changed = false;
+  for (const int part : parts) {
+    if (part < 0) continue;
+    if (h.size() <= static_cast<std::size_t>(part)) h.resize(static_cast<std::size_t>(part) + 1, false);
+    changed = changed || h[static_cast<std::size_t>(part)] != hidden;
+    h[static_cast<std::size_t>(part)] = hidden;
+  }
+  if (!changed) return;
   d_->actors->setHiddenParts(creature, h);
   update();
-  emit partHiddenChanged(creature, part, hidden);
+  emit partsHiddenChanged(creature);
 }
 
 bool Viewport::partHidden(int creature, int part) const {

@@ -28,7 +28,9 @@ class Viewport : public QOpenGLWidget {
   anim::ViewCamera camera() const;
   void setCamera(const anim::ViewCamera& camera);
   /// Shows or hides a part's surface (the outliner's eye; a view setting, not an edit).
-  void setPartHidden(int creature, int part, bool hidden);
+  void setPartHidden(int creature, int part, bool hidden) { setPartsHidden(creature, {part}, hidden); }
+  /// The same for several parts at once (a group): one redraw, one partsHiddenChanged.
+  void setPartsHidden(int creature, const std::vector<int>& parts, bool hidden);
   bool partHidden(int creature, int part) const;
   /// What the view shows besides the surfaces (View menu): joint dots, each animated part's
   /// trajectory in its moving frame, its effector and current target, part colours (else one
@@ -84,8 +86,8 @@ class Viewport : public QOpenGLWidget {
   /// A joint was picked (a press on it or on its part).
   void pickChanged(const Viewport::Pick& pick);
   void toolChanged(Viewport::Tool tool);
-  /// A part's surface was shown or hidden (setPartHidden).
-  void partHiddenChanged(int creature, int part, bool hidden);
+  /// Parts of a creature were shown or hidden (setPartsHidden).
+  void partsHiddenChanged(int creature);
   /// A brush stroke was painted (Tool::Paint).
   void painted(const anim::PaintStroke& stroke);
   /// The gradient stroke of the timing tool was drawn (world, seconds from the press).

@@ -130,8 +130,7 @@ void Viewport::beginDrawing(const Pick& best, bool shift, bool ctrl) {
         scene.creatures[best.creature].jointOffsets()[drawnPart.parent] + parent.motion->effector;
     std::vector<Vec3> ghost;
     anim::CreaturePose pose;
-    // One cycle of the parent as it plays: retimed by the scene loop.
-    const double period = parent.motion->played().period() / std::max(1e-9, parent.motion->loopRate);
+    const double period = parent.motion->playedLength();  // as it plays, retimed by the scene loop
     for (int k = 0; k <= 48; ++k) {
       anim::evaluateCreature(scene.creatures[best.creature], dr.startTime + period * k / 48.0, pose,
                              scene.secondary);

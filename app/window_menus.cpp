@@ -1,22 +1,59 @@
 #include <QAction>
 #include <QApplication>
+#include <QDockWidget>
 #include <QDoubleSpinBox>
 #include <QMenuBar>
 #include <QMessageBox>
+#include <QScrollArea>
 #include <QSettings>
 #include <QStatusBar>
 #include <vector>
 
 #include "autosave.h"
+#include "groups_panel.h"
 #include "main_window.h"
 #include "modes.h"
+#include "outliner.h"
 #include "preferences.h"
+#include "properties_panel.h"
 #include "quick_tour.h"
+#include "timeline.h"
 #include "viewport.h"
 
-// The View menu (viewport aids), Edit → Preferences and the Help menu (the quick tour).
+// The docks, the View menu (viewport aids), Edit → Preferences and the Help menu (the quick tour).
 
 namespace polyp::app {
+
+void MainWindow::buildDocks() {
+  // A dock around a panel; panels taller than the dock scroll (without a horizontal bar).
+  const auto dock = [this](const QString& title, const char* name, QWidget* panel, Qt::DockWidgetArea area,
+                           bool scrolls) {
+    auto* d = new QDockWidget(title, this);
+    d->setObjectName(name);
+    if (scrolls) {
+      auto* scroll = new QScrollArea(this);
+      scroll->setWidget(panel);
+      scroll->setWidgetResizable(true);
+      scroll->setHorizontalScrollBarPolicy(Qt::ScrollBarAlwaysOff);
+      d->setWidget(scroll);
+    } else {
+      d->setWidget(panel);
+    }
+    addDockWidget(area, d);
+    return d;
+  };
+  properties_ = new PropertiesPanel(&document_, this);
+  resizeDocks({dock(tr("Properties"), "propertiesDock", properties_, Qt::RightDockWidgetArea, true)}, {300},
+              Qt::Horizontal);
+  groups_->setViewport(viewport_);
+  outliner_ = new Outliner(&document_, viewport_, this);
+  auto* outlinerDock = dock(tr("Outliner"), "outlinerDock", outliner_, Qt::LeftDockWidgetArea, false);
+  auto* groupsDock = dock(tr("Groups"), "groupsDock", groups_, Qt::LeftDockWidgetArea, false);
+  resizeDocks({outlinerDock, groupsDock}, {230, 230}, Qt::Horizontal);
+  timeline_ = new Timeline(&document_, this);
+  resizeDocks({dock(tr("Timeline"), "timelineDock", timeline_, Qt::BottomDockWidgetArea, true)}, {130},
+              Qt::Vertical);
+}
 
 void MainWindow::buildViewMenu() {
   QMenu* view = menuBar()->addMenu(tr("&View"));
@@ -99,7 +136,7 @@ void MainWindow::buildHelpMenu() {
 void MainWindow::applyPreferences(const Preferences& preferences) {
   preferences.save();
   autosave_->setIntervalSeconds(preferences.autosaveSeconds);
-  if (auto* speed = findChild<QDoubleSpinBox*>("playbackSpeed")) speed->setValue(preferences.playbackSpeed);
+  playbackSpeed_->setValue(preferences.playbackSpeed);
   statusBar()->showMessage(tr("Preferences saved"), 3000);
 }
 

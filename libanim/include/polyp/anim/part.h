@@ -46,6 +46,8 @@ struct Motion {
 
   /// The cycle that plays: the synchronized one when there is one, else the drawn one.
   const Trajectory& played() const { return synced ? *synced : trajectory; }
+  /// Scene seconds one played cycle lasts (its period at the loop rate).
+  double playedLength() const { return played().period() / (loopRate > 0.0 ? loopRate : 1.0); }
   /// Cycle time at scene time t, in [0, period of the played cycle), at the loop rate.
   double cycleTime(double t) const;
   /// The target at scene time t.

@@ -1,0 +1,170 @@
+// The main window's project files: open, save (atomically), Save As, the save prompt, Open
+// Recent, drag-and-drop, recovery of an autosave, the title with its modified marker, and the
+// layout saved on close.
+
+#include <QCloseEvent>
+#include <QDragEnterEvent>
+#include <QDropEvent>
+#include <QFileDialog>
+#include <QFileInfo>
+#include <QMenu>
+#include <QMessageBox>
+#include <QMimeData>
+#include <QSaveFile>
+#include <QSettings>
+#include <QStatusBar>
+
+#include "autosave.h"
+#include "main_window.h"
+#include "polyp/model/project_file.h"
+#include "polyp/plugin/registry.h"
+#include "viewport.h"
+
+namespace polyp::app {
+
+QStringList MainWindow::recentFiles() const {
+  return QSettings().value("files/recent").toStringList();
+}
+
+void MainWindow::rememberRecent(const QString& path) {
+  QStringList recent = recentFiles();
+  const QString absolute = QFileInfo(path).absoluteFilePath();
+  recent.removeAll(absolute);
+  recent.prepend(absolute);
+  while (recent.size() > 10) recent.removeLast();
+  QSettings().setValue("files/recent", recent);
+}
+
+void MainWindow::fillRecentMenu() {
+  recentMenu_->clear();
+  const QStringList recent = recentFiles();
+  for (const QString& path : recent) {
+    QAction* a = recentMenu_->addAction(QFileInfo(path).fileName(), this, [this, path] {
+      if (maybeSave()) openProject(path);
+    });
+    a->setToolTip(path);
+    a->setEnabled(QFileInfo::exists(path));
+  }
+  if (recent.isEmpty()) recentMenu_->addAction(tr("(none yet)"))->setEnabled(false);
+  recentMenu_->addSeparator();
+  recentMenu_->addAction(tr("&Clear the List"), this, [] { QSettings().remove("files/recent"); });
+}
+
+void MainWindow::dragEnterEvent(QDragEnterEvent* event) {
+  if (event->mimeData()->hasUrls() && event->mimeData()->urls().size() == 1 &&
+      event->mimeData()->urls().first().isLocalFile())
+    event->acceptProposedAction();
+}
+
+void MainWindow::dropEvent(QDropEvent* event) {
+  const QString path = event->mimeData()->urls().first().toLocalFile();
+  event->acceptProposedAction();
+  openDropped(path);
+}
+
+bool MainWindow::openDropped(const QString& path) {
+  if (!maybeSave()) return false;
+  if (path.endsWith(".polyp", Qt::CaseInsensitive)) return openProject(path);
+  if (!plugin::Registry::instance().importerFor(path.toStdString())) {
+    statusBar()->showMessage(tr("Cannot open %1: drop a .polyp project, a mesh or a skinned glTF").arg(path));
+    return false;
+  }
+  return importMesh(path);
+}
+
+bool MainWindow::openProject(const QString& path, bool interactive) {
+  try {
+    anim::Scene scene = model::loadProject(path.toStdString());
+    document_.reset(std::move(scene), path);
+    rememberRecent(path);
+    return true;
+  } catch (const anim::Error& e) {
+    if (interactive)
+      QMessageBox::warning(this, tr("Cannot open project"), QString::fromStdString(e.what()));
+    else
+      statusBar()->showMessage(QString::fromStdString(e.what()));
+    return false;
+  }
+}
+
+std::string MainWindow::projectBytes() const {
+  anim::Scene scene = document_.scene();
+  scene.camera = viewport_->camera();  // the view and the tools are saved with the project
+  scene.tools.brushWidth = viewport_->brushWidth();
+  scene.tools.paintOutline = viewport_->paintOutline();
+  return model::serializeProject(scene);
+}
+
+bool MainWindow::recover(const QString& autosave, const QString& original) {
+  try {
+    anim::Scene scene = model::loadProject(autosave.toStdString());
+    document_.reset(std::move(scene), original);
+    document_.undoStack()->resetClean();  // recovered work is not saved yet
+    QFile::remove(autosave);
+    updateTitle();
+    statusBar()->showMessage(tr("Recovered the autosaved work: save it to keep it"));
+    return true;
+  } catch (const anim::Error& e) {
+    statusBar()->showMessage(
+        tr("The autosave could not be recovered: %1").arg(QString::fromStdString(e.what())));
+    return false;
+  }
+}
+
+bool MainWindow::save(const QString& path) {
+  QSaveFile file(path);
+  const std::string bytes = projectBytes();
+  if (!file.open(QIODevice::WriteOnly) || file.write(bytes.data(), static_cast<qint64>(bytes.size())) < 0 ||
+      !file.commit()) {
+    QMessageBox::warning(this, tr("Cannot save project"), tr("%1: %2").arg(path, file.errorString()));
+    return false;
+  }
+  document_.setPath(path);
+  document_.undoStack()->setClean();
+  autosave_->discard();
+  rememberRecent(path);
+  updateTitle();
+  statusBar()->showMessage(tr("Saved %1").arg(path), 4000);
+  return true;
+}
+
+bool MainWindow::saveAs() {
+  QString path = QFileDialog::getSaveFileName(this, tr("Save Project"), document_.path(),
+                                              tr("Polyp projects (*.polyp)"));
+  if (path.isEmpty()) return false;
+  if (!path.endsWith(".polyp")) path += ".polyp";
+  return save(path);
+}
+
+bool MainWindow::maybeSave() {
+  if (document_.undoStack()->isClean()) return true;
+  const auto answer =
+      QMessageBox::question(this, tr("Unsaved changes"), tr("Save the changes to this scene?"),
+                            QMessageBox::Save | QMessageBox::Discard | QMessageBox::Cancel);
+  if (answer == QMessageBox::Cancel) return false;
+  if (answer == QMessageBox::Save) return document_.path().isEmpty() ? saveAs() : save(document_.path());
+  return true;
+}
+
+void MainWindow::closeEvent(QCloseEvent* event) {
+  if (maybeSave()) {
+    autosave_->finish();  // a clean exit: nothing to recover next time
+    QSettings settings;   // the layout comes back next time
+    settings.setValue("window/geometry", saveGeometry());
+    settings.setValue("window/state", saveState());
+    event->accept();
+  } else {
+    event->ignore();
+  }
+}
+
+void MainWindow::updateTitle() {
+  const auto& creatures = document_.scene().creatures;
+  const QString demo =
+      tr("Demo %1").arg(creatures.empty() ? QString() : QString::fromStdString(creatures[0].name));
+  const QString name = document_.path().isEmpty() ? demo : QFileInfo(document_.path()).fileName();
+  setWindowTitle(tr("%1[*] — Polyp").arg(name));
+  setWindowModified(!document_.undoStack()->isClean());
+}
+
+}  // namespace polyp::app
