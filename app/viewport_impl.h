@@ -62,7 +62,11 @@ struct Viewport::Impl {
   anim::Stroke gradient;    ///< world
   std::vector<Vec3> trail;  ///< world points of the gradient or brush stroke being drawn
 
+  /// Whether the pointer has left the 4-pixel disc round where it was pressed since the press.
+  bool wandered = false;
   bool moved(const QPointF& p) const { return std::hypot(p.x() - pressed.x(), p.y() - pressed.y()) > 4.0; }
+  /// A press is a click only if the pointer never left the disc (a loop that comes home is a stroke).
+  bool click(const QPointF& p) const { return !wandered && !moved(p); }
   Vec3 viewDirection() {
     double d[3];
     renderer->GetActiveCamera()->GetDirectionOfProjection(d);

@@ -151,6 +151,7 @@ void Viewport::beginDrawing(const Pick& best, bool shift, bool ctrl) {
 
 void Viewport::mousePressEvent(QMouseEvent* event) {
   d_->last = d_->pressed = event->position();
+  d_->wandered = false;
   d_->pending = {};
   const auto modifiers = event->modifiers();
   const bool shift = modifiers & Qt::ShiftModifier, ctrl = modifiers & Qt::ControlModifier;
@@ -212,6 +213,7 @@ void Viewport::mousePressEvent(QMouseEvent* event) {
 void Viewport::mouseMoveEvent(QMouseEvent* event) {
   const QPointF delta = event->position() - d_->last;
   d_->last = event->position();
+  d_->wandered = d_->wandered || d_->moved(event->position());
   vtkCamera* camera = d_->renderer->GetActiveCamera();
   if (d_->drawing) {
     Impl::Drawing& dr = *d_->drawing;
@@ -232,7 +234,7 @@ void Viewport::mouseMoveEvent(QMouseEvent* event) {
       camera->OrthogonalizeViewUp();
       break;
     case Impl::Drag::Pan: {
-      if (d_->pending.part >= 0 && !d_->moved(event->position())) return;  // may still be a click
+      if (d_->pending.part >= 0 && d_->click(event->position())) return;  // may still be a click
       d_->pending = {};
       double focal[3], position[3], up[3];
       camera->GetFocalPoint(focal);
@@ -298,7 +300,7 @@ void Viewport::mouseMoveEvent(QMouseEvent* event) {
 void Viewport::mouseReleaseEvent(QMouseEvent* event) {
   const Impl::Drag drag = d_->drag;
   d_->drag = Impl::Drag::None;
-  const bool click = !d_->moved(event->position());
+  const bool click = d_->click(event->position());
   if (drag == Impl::Drag::Lasso) {
     finishLasso(event->modifiers() & Qt::ShiftModifier);
     return;

@@ -41,8 +41,9 @@ Commands:
   paste FILE.polyp --from NAME (--to NAME[,NAME...] | --to-siblings | --to-similar)
         [--with-secondary] -o OUT.polyp
       Copy a part's motion onto others (report §3.4.1): the stroke scaled by the ratio of chain
-      lengths, the effector chosen at the closest rest distance from the root; similar parts are
-      those within 20% of the reference's chain length and joint count.
+      lengths, the effector at the same scaled rest distance from the root (the same fraction of
+      the chain); similar parts are those within 20% of the reference's chain length and joint
+      count.
   orient FILE.polyp (--parts NAME[,NAME...] | --group NAME) --mode local|random|target|global|mirror
          [--seed S] [--target x,y,z] [--reference NAME] [--normal x,y,z] [--point x,y,z] -o OUT.polyp
       Turn motions about each part's rest axis (report §3.4.2): local (the reference's, else
@@ -62,8 +63,10 @@ Commands:
       then a group of the flowers). --name creates or replaces a group; --remove deletes one
       (groups containing it lose it). Without --name or --remove, lists the groups.
   loop FILE.polyp --length SECONDS -o OUT.polyp
-      Set the scene loop: every cycle is retimed by the least change that repeats it a whole
-      number of times within it, so pose(0) = pose(loop) for the whole scene (0 turns it off).
+      Set the scene loop: every cycle (drawn, synced, an imported clip, a mass-spring bake) is
+      retimed by the least change that repeats it a whole number of times within it — a parent
+      as many times as its synced details' cycles need — so pose(t) = pose(t + loop) for the
+      whole scene (0 turns it off).
   model REGIONS.json -o MESH.obj|.off|.ply|.stl
       Paint a shape from strokes (Matisse style): each brush stroke or closed outline, drawn in
       its view plane, becomes a round 3D part around the region's skeleton, blending locally with

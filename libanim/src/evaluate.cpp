@@ -16,14 +16,19 @@ struct Workspace {
   std::vector<Quat> rotations, induced;
 };
 
+/// A detail's root frame, carried by its parent's posed attachment joint (report §3.1).
+RigidTransform attachedFrame(const Part& part, const Quat& jointRotation, const Vec3& jointPosition) {
+  return RigidTransform{jointRotation, jointPosition} * part.attachment.offset;
+}
+
 /// The frame of part i's root at this pose: its rest frame for the root, else carried by the
-/// already posed attachment joint of its parent (report §3.1).
+/// already posed attachment joint of its parent.
 RigidTransform rootFrame(const Creature& creature, std::size_t i, const std::vector<int>& offsets,
                          const CreaturePose& pose) {
   const Part& part = creature.parts[i];
   if (part.parent < 0) return creature.placement * part.restFrame;
   const auto j = static_cast<std::size_t>(offsets[part.parent] + part.attachment.parentJoint);
-  return RigidTransform{pose.rotations[j], pose.positions[j]} * part.attachment.offset;
+  return attachedFrame(part, pose.rotations[j], pose.positions[j]);
 }
 
 /// Part-frame bending toward the motion's target at t, or the rest pose.
@@ -42,7 +47,7 @@ void bendPart(const Part& part, double t, std::span<Vec3> positions, std::span<Q
     const Motion& m = *part.motion;
     bendChain(part.restJoints, m.effector, m.target(t), positions, rotations);
   } else if (part.keyframes) {
-    part.keyframes->sample(t, part.restJoints, positions, rotations);
+    part.keyframes->sample(t * part.clipRate, part.restJoints, positions, rotations);
   } else {
     std::copy(part.restJoints.begin(), part.restJoints.end(), positions.begin());
     std::fill(rotations.begin(), rotations.end(), Quat::Identity());
@@ -61,15 +66,6 @@ void resize(CreaturePose& pose, std::size_t joints, std::size_t parts) {
   pose.positions.resize(joints);
   pose.rotations.resize(joints);
   pose.partFrames.resize(parts);
-}
-
-/// Normalized lerp from a to b (the short way), exact at both ends.
-Quat blendRotations(const Quat& a, const Quat& b, double alpha) {
-  if (alpha >= 1.0) return b;
-  const double sign = a.coeffs().dot(b.coeffs()) < 0.0 ? -1.0 : 1.0;
-  Quat q;
-  q.coeffs() = (1.0 - alpha) * a.coeffs() + (alpha * sign) * b.coeffs();
-  return q.normalized();
 }
 
 /// Index of the first ancestor of part i with a drawn motion (report Figure 38's fix), or -1.
@@ -97,6 +93,26 @@ void evaluateBending(const Creature& creature, double t, CreaturePose& out) {
     bendPart(part, t, positions, rotations);
     toWorld(root, positions, rotations, &out.positions[offsets[i]], &out.rotations[offsets[i]]);
   }
+}
+
+void bendingPoseOfPart(const Creature& creature, int i, double t, RigidTransform& root,
+                       std::span<Vec3> joints, std::span<Quat> rotations) {
+  thread_local std::vector<int> line;  // part i and its ancestors, i first
+  thread_local std::vector<Vec3> scratch;
+  thread_local std::vector<Quat> turns;
+  line.clear();
+  for (int k = i; k >= 0; k = creature.parts[static_cast<std::size_t>(k)].parent) line.push_back(k);
+  root = creature.placement * creature.parts[static_cast<std::size_t>(line.back())].restFrame;
+  for (std::size_t k = line.size() - 1; k > 0; --k) {  // down from the creature's root to i's parent
+    const Part& parent = creature.parts[static_cast<std::size_t>(line[k])];
+    const Part& child = creature.parts[static_cast<std::size_t>(line[k - 1])];
+    scratch.resize(parent.restJoints.size());
+    turns.resize(parent.restJoints.size());
+    bendPart(parent, t, scratch, turns);
+    const auto j = static_cast<std::size_t>(child.attachment.parentJoint);
+    root = attachedFrame(child, root.rotation * turns[j], root * scratch[j]);
+  }
+  bendPart(creature.parts[static_cast<std::size_t>(i)], t, joints, rotations);
 }
 
 namespace {
@@ -171,13 +187,16 @@ void posePart(const Context& x, double t, std::size_t i, CreaturePose& out) {
 
   if (flexible && s.enabled && part.motion && s.ownGain > 0.0 &&
       part.motion->effector + 1 < part.jointCount()) {
-    // Joint k of a bend turns by (k+1)α about the bend axis: its angular velocity is the central
-    // difference of (k+1)α·axis (first order in the axis' own turn, which is small over 2h).
+    // Joint k of a bend turns by base + (k+1)α about the bend axis: its angular velocity is the
+    // central difference of that turn times the axis (first order in the axis' own turn, small
+    // over 2h).
     const BendAngle& a = x.bendsBefore[i];
     const BendAngle& b = x.bendsAfter[i];
-    const Vec3 rate = (b.alpha * b.axis - a.alpha * a.axis) / (2.0 * h);
     w.omega.resize(count);
-    for (std::size_t k = 0; k < count; ++k) w.omega[k] = static_cast<double>(k + 1) * rate;
+    for (std::size_t k = 0; k < count; ++k) {
+      const int joint = static_cast<int>(k);
+      w.omega[k] = (b.turn(joint) * b.axis - a.turn(joint) * a.axis) / (2.0 * h);
+    }
     ownVelocitySkinning(part.restJoints, part.motion->effector, w.omega,
                         kOwnStiffness * x.secondary.magnitude * s.ownGain, w.rotations, w.positions);
   }
@@ -205,16 +224,10 @@ void posePart(const Context& x, double t, std::size_t i, CreaturePose& out) {
                           kInducedStiffness * x.secondary.magnitude * s.inducedGain, w.displaced);
       const RigidTransform toPart = root.inverse();
       for (std::size_t k = 0; k < count; ++k) w.targets[k] = toPart * w.displaced[k];
+      rescaleChain(part.restJoints, w.targets);  // report §3.3.2: rescale, then bend
       rebendChain(part.restJoints, w.targets, w.displaced, w.induced);
-      if (alpha >= 1.0) {
-        std::copy(w.induced.begin(), w.induced.end(), w.rotations.begin());
-      } else {
-        // report eq. 6: q = q_own (q_own⁻¹ q_induced)^α, joint by joint, as a normalized lerp:
-        // exact at α = 0 and 1, and within 0.5° of the slerp for the small angles between own
-        // and induced joint turns, at a fraction of its cost.
-        for (std::size_t k = 0; k < count; ++k)
-          w.rotations[k] = blendRotations(w.rotations[k], w.induced[k], alpha);
-      }
+      for (std::size_t k = 0; k < count; ++k)
+        w.rotations[k] = blendOwnInduced(w.rotations[k], w.induced[k], alpha);
       chainFromRotations(part.restJoints, w.rotations, w.positions);
     }
   }

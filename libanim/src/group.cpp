@@ -7,8 +7,8 @@
 
 namespace polyp::anim {
 
-int retargetedEffector(const Part& reference, int effector, const Part& target) {
-  const double wanted = (reference.restJoints[effector] - reference.restJoints[0]).norm();
+int retargetedEffector(const Part& reference, int effector, const Part& target, double scale) {
+  const double wanted = scale * (reference.restJoints[effector] - reference.restJoints[0]).norm();
   int best = 1;
   double bestGap = INFINITY;
   for (int j = 1; j < target.jointCount(); ++j) {
@@ -24,7 +24,8 @@ int retargetedEffector(const Part& reference, int effector, const Part& target) 
 Motion pasteMotion(const Part& reference, const Part& target) {
   if (!reference.motion) throw Error(message("part '", reference.name, "' has no motion to copy"));
   const Motion& m = *reference.motion;
-  // report §3.4.1: trajectories are local to their part, so copying is scaling by the size ratio.
+  // report §3.4.1: trajectories are local to their part, so copying is scaling by the size ratio;
+  // the effector goes to the same scaled distance, so the stroke drives the same place.
   const double scale = target.chainLength() / reference.chainLength();
   auto scaled = [scale](Stroke s) {
     for (auto& sample : s.samples) sample.p *= scale;
@@ -32,8 +33,8 @@ Motion pasteMotion(const Part& reference, const Part& target) {
   };
   std::vector<StrokeEdit> edits = m.edits;
   for (auto& e : edits) e.stroke = scaled(std::move(e.stroke));
-  Motion pasted = makeMotion(target, retargetedEffector(reference, m.effector, target), scaled(m.stroke),
-                             m.processing, m.startTime, std::move(edits));
+  Motion pasted = makeMotion(target, retargetedEffector(reference, m.effector, target, scale),
+                             scaled(m.stroke), m.processing, m.startTime, std::move(edits));
   pasted.syncToParent = m.syncToParent;
   pasted.orientation = m.orientation;  // local space: the same orientation in the target's frame
   return pasted;

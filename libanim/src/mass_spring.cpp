@@ -4,44 +4,11 @@
 #include <mutex>
 
 #include "polyp/anim/bend.h"
+#include "polyp/anim/evaluate.h"
 #include "polyp/anim/message.h"
 #include "polyp/anim/secondary_model.h"
 
 namespace polyp::anim {
-
-namespace {
-
-/// Part i's root frame at time t with every ancestor bent toward its own trajectory (report §3.1).
-RigidTransform rootAt(const Creature& creature, int i, double t, std::vector<Vec3>& joints,
-                      std::vector<Quat>& turns) {
-  const Part& part = creature.parts[i];
-  if (part.parent < 0) return creature.placement * part.restFrame;
-  const RigidTransform parentRoot = rootAt(creature, part.parent, t, joints, turns);
-  const Part& parent = creature.parts[part.parent];
-  const auto j = static_cast<std::size_t>(part.attachment.parentJoint);
-  if (!parent.motion) {
-    return parentRoot * RigidTransform{Quat::Identity(), parent.restJoints[j]} * part.attachment.offset;
-  }
-  joints.resize(parent.restJoints.size());
-  turns.resize(parent.restJoints.size());
-  const Motion& m = *parent.motion;
-  bendChain(parent.restJoints, m.effector, m.target(t), joints, turns);
-  return parentRoot * RigidTransform{turns[j], joints[j]} * part.attachment.offset;
-}
-
-/// The part's drawn shape at t in its own frame (its bend, or its rest chain).
-void shapeAt(const Part& part, double t, std::vector<Vec3>& joints, std::vector<Quat>& turns) {
-  joints.resize(part.restJoints.size());
-  turns.resize(part.restJoints.size());
-  if (!part.motion) {
-    joints = part.restJoints;
-    return;
-  }
-  const Motion& m = *part.motion;
-  bendChain(part.restJoints, m.effector, m.target(t), joints, turns);
-}
-
-}  // namespace
 
 void BakedMotion::sample(double t, std::span<Quat> out) const {
   const int n = frames();
@@ -53,105 +20,116 @@ void BakedMotion::sample(double t, std::span<Quat> out) const {
   const int i1 = (i0 + 1) % n;
   const double f = u - i0;
   for (int k = 0; k < joints; ++k) {
-    const Quat& a = rotations[static_cast<std::size_t>(i0 * joints + k)];
-    const Quat& b = rotations[static_cast<std::size_t>(i1 * joints + k)];
-    Quat q;
-    q.coeffs() = (1.0 - f) * a.coeffs() + (a.coeffs().dot(b.coeffs()) < 0.0 ? -f : f) * b.coeffs();
-    out[static_cast<std::size_t>(k)] = q.normalized();
+    out[static_cast<std::size_t>(k)] = nlerp(rotations[static_cast<std::size_t>(i0 * joints + k)],
+                                             rotations[static_cast<std::size_t>(i1 * joints + k)], f);
   }
 }
 
-BakedMotion MassSpringModel::bake(const Creature& creature, int index, double loop) const {
-  const Part& part = creature.parts.at(static_cast<std::size_t>(index));
-  if (!(loop > 0.0) || !std::isfinite(loop)) {
-    throw Error(message("part '", part.name, "': a mass-spring bake needs a positive loop length"));
+namespace {
+
+/// The particles of one part's chain (report §3.3.1), driven by its ancestors' and its own drawn
+/// motion as evaluation poses them.
+class ChainSimulation {
+ public:
+  ChainSimulation(const Creature& creature, int index, const MassSpringModel::Parameters& p, double dt)
+      : creature_(creature),
+        index_(index),
+        part_(creature.parts.at(static_cast<std::size_t>(index))),
+        p_(p),
+        dt_(dt),
+        count_(part_.restJoints.size()),
+        shapeStiffness_(p.shapeStiffness / floppiness(part_)),
+        bones_(count_),
+        shape_(count_),
+        shapeTurns_(count_),
+        x_(count_),
+        v_(count_, Vec3::Zero()),
+        next_(count_),
+        force_(count_) {
+    for (std::size_t k = 1; k < count_; ++k) bones_[k] = part_.restJoints[k] - part_.restJoints[k - 1];
+    follow(0.0);  // particles at the joints (world), on the drawn shape at t = 0
+    for (std::size_t k = 0; k < count_; ++k) x_[k] = root_ * shape_[k];
   }
-  const Parameters& p = parameters_;
-  const auto count = part.restJoints.size();
-  const double length = part.chainLength();
-  const double floppiness = std::max(0.05, part.secondary.inducedGain);
-  const double shapeStiffness = p.shapeStiffness / floppiness;
-  const int frames = std::max(1, static_cast<int>(std::lround(loop / Trajectory::kStep)));
-  const double frameStep = loop / frames;
-  // Explicit springs stay stable while ω·dt is small: ω² ≈ 4 k (J−1) for the stiffest link.
-  const double links = static_cast<double>(count);
-  const double stable =
-      std::min(0.25 / std::sqrt(4.0 * shapeStiffness * links), 0.25 / (p.springDamping * links + 1e-12));
-  const int substeps = std::max(1, static_cast<int>(std::ceil(frameStep / std::min(p.substep, stable))));
-  const double dt = frameStep / substeps;
 
-  std::vector<Vec3> bones(count), scratch, shape;
-  std::vector<Quat> turns, shapeTurns;
-  for (std::size_t k = 1; k < count; ++k) bones[k] = part.restJoints[k] - part.restJoints[k - 1];
+  static double floppiness(const Part& part) { return std::max(0.05, part.secondary.inducedGain); }
 
-  // Particles at the joints (world), initialised on the drawn shape at t = 0.
-  RigidTransform root = rootAt(creature, index, 0.0, scratch, turns);
-  shapeAt(part, 0.0, shape, shapeTurns);
-  std::vector<Vec3> x(count), v(count, Vec3::Zero()), next(count), force(count);
-  for (std::size_t k = 0; k < count; ++k) x[k] = root * shape[k];
+  /// One semi-implicit step from t to t + dt.
+  void step(double t) {
+    follow(t + dt_);
+    next_[0] = root_.translation;  // the root rides its parent: kinematic
+    springForces();
+    for (std::size_t k = 1; k < count_; ++k) {
+      v_[k] += dt_ * force_[k];  // semi-implicit Euler: velocity first, then position
+      next_[k] = x_[k] + dt_ * v_[k];
+    }
+    for (std::size_t k = 1; k < count_; ++k) {
+      // Length constraint, root outward; velocities follow the corrected positions.
+      const Vec3 d = next_[k] - next_[k - 1];
+      const double n = d.norm();
+      if (n > 0.0) next_[k] = next_[k - 1] + d * (bones_[k].norm() / n);
+      v_[k] = (next_[k] - x_[k]) / dt_;
+    }
+    std::swap(x_, next_);
+  }
 
-  auto step = [&](double t) {
-    root = rootAt(creature, index, t + dt, scratch, turns);
-    shapeAt(part, t + dt, shape, shapeTurns);
-    next[0] = root.translation;  // the root rides its parent: kinematic
-    std::fill(force.begin(), force.end(), Vec3::Zero());
-    for (std::size_t k = 1; k < count; ++k) {
+  /// The particles in the part's current root frame.
+  void local(std::vector<Vec3>& out) const {
+    const RigidTransform toPart = root_.inverse();
+    out.resize(count_);
+    for (std::size_t k = 0; k < count_; ++k) out[k] = toPart * x_[k];
+  }
+
+ private:
+  /// The root frame and the drawn shape at t, from the one pose function.
+  void follow(double t) { bendingPoseOfPart(creature_, index_, t, root_, shape_, shapeTurns_); }
+
+  void springForces() {
+    std::fill(force_.begin(), force_.end(), Vec3::Zero());
+    for (std::size_t k = 1; k < count_; ++k) {
       // Angle spring between neighbours toward the drawn shape; equal and opposite, so it adds no
       // energy (a one-sided pull would make the chain flutter like a loose hose).
       // Each link carries every particle beyond it: scale its spring by their number, so the
       // chain bends as a whole instead of sagging at the root.
-      const double carried = static_cast<double>(count - k);
+      const double carried = static_cast<double>(count_ - k);
       const Vec3 f =
-          carried * (shapeStiffness * (x[k - 1] + root.rotation * (shape[k] - shape[k - 1]) - x[k]) +
-                     p.springDamping * (v[k - 1] - v[k]));
-      force[k] += f - p.drag * v[k];
-      force[k - 1] -= f;
-      if (part.motion && static_cast<int>(k) == part.motion->effector) {
-        force[k] += p.effectorStiffness * (root * shape[k] - x[k]);  // zero-length spring to the target
+          carried * (shapeStiffness_ * (x_[k - 1] + root_.rotation * (shape_[k] - shape_[k - 1]) - x_[k]) +
+                     p_.springDamping * (v_[k - 1] - v_[k]));
+      force_[k] += f - p_.drag * v_[k];
+      force_[k - 1] -= f;
+      if (part_.motion && static_cast<int>(k) == part_.motion->effector) {
+        force_[k] += p_.effectorStiffness * (root_ * shape_[k] - x_[k]);  // zero-length spring to the target
       }
     }
-    for (std::size_t k = 1; k < count; ++k) {
-      v[k] += dt * force[k];  // semi-implicit Euler: velocity first, then position
-      next[k] = x[k] + dt * v[k];
-    }
-    for (std::size_t k = 1; k < count; ++k) {
-      // Length constraint, root outward; velocities follow the corrected positions.
-      const Vec3 d = next[k] - next[k - 1];
-      const double n = d.norm();
-      if (n > 0.0) next[k] = next[k - 1] + d * (bones[k].norm() / n);
-      v[k] = (next[k] - x[k]) / dt;
-    }
-    std::swap(x, next);
-  };
-  auto local = [&](std::vector<Vec3>& out) {
-    const RigidTransform toPart = root.inverse();
-    out.resize(count);
-    for (std::size_t k = 0; k < count; ++k) out[k] = toPart * x[k];
-  };
-
-  std::vector<std::vector<Vec3>> recorded(static_cast<std::size_t>(frames));
-  std::vector<Vec3> start, end;
-  local(start);
-  BakedMotion baked;
-  baked.loop = loop;
-  baked.joints = static_cast<int>(count);
-  for (int pass = 0;; ++pass) {
-    for (int f = 0; f < frames; ++f) {
-      local(recorded[static_cast<std::size_t>(f)]);
-      for (int s = 0; s < substeps; ++s) step(f * frameStep + s * dt);
-    }
-    local(end);
-    double change = 0.0;
-    for (std::size_t k = 0; k < count; ++k) {
-      if (!end[k].allFinite())
-        throw Error(message("part '", part.name, "': the mass-spring simulation diverged"));
-      change = std::max(change, (end[k] - start[k]).norm());
-    }
-    baked.warmupLoops = pass;
-    if (change <= p.repeatTolerance * length || pass >= p.maxWarmupLoops) break;
-    start = end;
   }
-  // Spread what is left of the seam over the loop, so the last frame leads into the first.
+
+  const Creature& creature_;
+  const int index_;
+  const Part& part_;
+  const MassSpringModel::Parameters& p_;
+  const double dt_;
+  const std::size_t count_;
+  const double shapeStiffness_;
+  std::vector<Vec3> bones_, shape_;
+  std::vector<Quat> shapeTurns_;
+  RigidTransform root_;
+  std::vector<Vec3> x_, v_, next_, force_;
+};
+
+/// Substeps per frame that keep explicit springs stable: ω·dt small, ω² ≈ 4 k (J−1) for the
+/// stiffest link.
+int stableSubsteps(const Part& part, const MassSpringModel::Parameters& p, double frameStep) {
+  const double links = static_cast<double>(part.restJoints.size());
+  const double k = p.shapeStiffness / ChainSimulation::floppiness(part);
+  const double stable = std::min(0.25 / std::sqrt(4.0 * k * links), 0.25 / (p.springDamping * links + 1e-12));
+  return std::max(1, static_cast<int>(std::ceil(frameStep / std::min(p.substep, stable))));
+}
+
+/// Turns the recorded particles into joint rotations, the seam left between the loop's end and
+/// its start spread over the loop so the last frame leads into the first.
+void bakeFrames(const Part& part, const std::vector<std::vector<Vec3>>& recorded,
+                const std::vector<Vec3>& end, BakedMotion& baked) {
+  const auto count = part.restJoints.size();
+  const auto frames = static_cast<int>(recorded.size());
   baked.rotations.resize(static_cast<std::size_t>(frames) * count);
   std::vector<Vec3> targets(count), joints(count);
   for (int f = 0; f < frames; ++f) {
@@ -163,6 +141,46 @@ BakedMotion MassSpringModel::bake(const Creature& creature, int index, double lo
     rebendChain(part.restJoints, targets, joints,
                 std::span<Quat>(baked.rotations.data() + static_cast<std::size_t>(f) * count, count));
   }
+}
+
+}  // namespace
+
+BakedMotion MassSpringModel::bake(const Creature& creature, int index, double loop) const {
+  const Part& part = creature.parts.at(static_cast<std::size_t>(index));
+  if (!(loop > 0.0) || !std::isfinite(loop)) {
+    throw Error(message("part '", part.name, "': a mass-spring bake needs a positive loop length"));
+  }
+  const int frames = std::max(1, static_cast<int>(std::lround(loop / Trajectory::kStep)));
+  const double frameStep = loop / frames;
+  const int substeps = stableSubsteps(part, parameters_, frameStep);
+  const double dt = frameStep / substeps;
+  ChainSimulation simulation(creature, index, parameters_, dt);
+
+  // Loops are simulated until one starts where the one before started (the motion repeats).
+  std::vector<std::vector<Vec3>> recorded(static_cast<std::size_t>(frames));
+  std::vector<Vec3> start, end;
+  simulation.local(start);
+  BakedMotion baked;
+  baked.loop = loop;
+  baked.joints = part.jointCount();
+  for (int pass = 0;; ++pass) {
+    for (int f = 0; f < frames; ++f) {
+      simulation.local(recorded[static_cast<std::size_t>(f)]);
+      for (int s = 0; s < substeps; ++s) simulation.step(f * frameStep + s * dt);
+    }
+    simulation.local(end);
+    double change = 0.0;
+    for (std::size_t k = 0; k < end.size(); ++k) {
+      if (!end[k].allFinite())
+        throw Error(message("part '", part.name, "': the mass-spring simulation diverged"));
+      change = std::max(change, (end[k] - start[k]).norm());
+    }
+    baked.warmupLoops = pass;
+    if (change <= parameters_.repeatTolerance * part.chainLength() || pass >= parameters_.maxWarmupLoops)
+      break;
+    start = end;
+  }
+  bakeFrames(part, recorded, end, baked);
   return baked;
 }
 

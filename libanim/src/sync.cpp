@@ -1,5 +1,6 @@
 #include "polyp/anim/sync.h"
 
+#include <algorithm>
 #include <cmath>
 #include <numeric>
 
@@ -55,6 +56,7 @@ SyncedCycle syncToParent(const Motion& child, const Motion& parent) {
   if (std::abs(parentTurn(k0 + 1) - firstTurn) < std::abs(parentTurn(k0) - firstTurn)) ++k0;
 
   SyncedCycle out;
+  out.parentCycles = static_cast<int>(turns / q);
   out.startTime = parentTurn(k0);
   const double span = parentTurn(k0 + turns) - out.startTime;  // (turns / q) parent cycles
   const auto samples = static_cast<std::size_t>(std::lround(span / Trajectory::kStep));
@@ -81,36 +83,74 @@ int repetitionsInLoop(double period, double loop) {
   return std::abs(loop / below - period) <= std::abs(loop / above - period) ? below : above;
 }
 
-void refreshDerived(Scene& scene) {
-  for (auto& creature : scene.creatures) {
-    for (auto& part : creature.parts) {  // parents come first: a parent is done before its details
-      if (!part.motion) continue;
-      Motion& m = *part.motion;
-      m.synced.reset();
-      const double period = m.trajectory.period();
-      m.loopRate = scene.loopLength > 0.0 && period > 0.0
-                       ? repetitionsInLoop(period, scene.loopLength) * period / scene.loopLength
-                       : 1.0;
-      const Part* parent =
-          part.parent >= 0 ? &creature.parts[static_cast<std::size_t>(part.parent)] : nullptr;
-      if (!m.syncToParent || !parent || !parent->motion) continue;
-      const Motion& lead = *parent->motion;
-      try {
-        // Warp on the parent's own clock, then share its loop rate, scaling about its start so
-        // the turns still meet in scene time.
-        Motion unscaled = lead;
-        unscaled.loopRate = 1.0;
-        const double leadStart = lead.synced ? lead.syncedStart : lead.startTime;
-        SyncedCycle synced = syncToParent(m, unscaled);
-        m.synced = std::make_shared<const Trajectory>(std::move(synced.trajectory));
-        m.loopRate = lead.loopRate;
-        m.syncedStart = leadStart + (synced.startTime - leadStart) / lead.loopRate;
-      } catch (const Error&) {
-        // The parent's motion changed so that no sync exists (no turns): play as drawn; the
-        // choice is kept and applies again once it can.
-      }
+namespace {
+
+/// The rate that plays a cycle of `period` s a whole number of times, a multiple of `unit`,
+/// within the loop (1 when there is no loop).
+double loopRate(double period, long unit, double loop) {
+  if (!(loop > 0.0) || !(period > 0.0)) return 1.0;
+  const double whole = static_cast<double>(unit) * period;
+  return static_cast<double>(repetitionsInLoop(whole, loop)) * whole / loop;
+}
+
+/// Syncs, then loop rates, for one creature. A synced cycle spans several of its parent's cycles
+/// (lcm of their turn counts), so the parent must repeat a multiple of that within the loop: the
+/// units are gathered from the details up, then the rates given from the root down.
+void refreshCreature(Creature& creature, double loop) {
+  const std::size_t n = creature.parts.size();
+  std::vector<long> unit(n, 1);          // own (played) cycles the loop must hold a multiple of
+  std::vector<int> spans(n, 0);          // parent cycles one synced cycle spans; 0: not synced
+  std::vector<double> rawStart(n, 0);    // when each played cycle starts at rate 1
+  for (std::size_t i = 0; i < n; ++i) {  // parents first: a parent is synced before its details
+    Part& part = creature.parts[i];
+    if (!part.motion) continue;
+    Motion& m = *part.motion;
+    m.synced.reset();
+    rawStart[i] = m.startTime;
+    const Part* parent = part.parent >= 0 ? &creature.parts[static_cast<std::size_t>(part.parent)] : nullptr;
+    if (!m.syncToParent || !parent || !parent->motion) continue;
+    try {
+      // Warp on the parent's own clock (rate 1); the loop rates come after.
+      Motion lead = *parent->motion;
+      lead.loopRate = 1.0;
+      lead.syncedStart = rawStart[static_cast<std::size_t>(part.parent)];
+      SyncedCycle synced = syncToParent(m, lead);
+      m.synced = std::make_shared<const Trajectory>(std::move(synced.trajectory));
+      rawStart[i] = synced.startTime;
+      spans[i] = synced.parentCycles;
+    } catch (const Error&) {
+      // The parent's motion changed so that no sync exists (no turns): play as drawn; the
+      // choice is kept and applies again once it can.
     }
   }
+  for (std::size_t i = n; i-- > 0;) {  // details first: a synced cycle's span joins its parent's unit
+    if (spans[i] == 0) continue;
+    const auto p = static_cast<std::size_t>(creature.parts[i].parent);
+    unit[p] = std::min<long>(std::lcm(unit[p], spans[i] * unit[i]), 1L << 20);
+  }
+  for (std::size_t i = 0; i < n; ++i) {
+    Part& part = creature.parts[i];
+    part.clipRate = part.keyframes ? loopRate(part.keyframes->duration(), 1, loop) : 1.0;
+    if (!part.motion) continue;
+    Motion& m = *part.motion;
+    if (spans[i] == 0) {
+      m.loopRate = loopRate(m.trajectory.period(), unit[i], loop);
+      continue;
+    }
+    // A synced cycle shares its parent's rate, scaled about the parent's start so the turns
+    // still meet in scene time.
+    const auto p = static_cast<std::size_t>(part.parent);
+    const Motion& lead = *creature.parts[p].motion;
+    const double leadStart = lead.synced ? lead.syncedStart : lead.startTime;
+    m.loopRate = lead.loopRate;
+    m.syncedStart = leadStart + (rawStart[i] - rawStart[p]) / lead.loopRate;
+  }
+}
+
+}  // namespace
+
+void refreshDerived(Scene& scene) {
+  for (auto& creature : scene.creatures) refreshCreature(creature, scene.loopLength);
   refreshBakes(scene);
 }
 

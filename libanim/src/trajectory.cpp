@@ -72,6 +72,30 @@ bool isClosedStroke(std::span<const Vec3> points, double closeFraction) {
   return extent > 0.0 && (points.back() - points.front()).norm() < closeFraction * extent;
 }
 
+void closeSeam(std::vector<Vec3>& points) {
+  const std::size_t n = points.size();
+  if (n < 4) return;
+  std::vector<double> steps(n - 1);
+  for (std::size_t k = 0; k + 1 < n; ++k) steps[k] = (points[k + 1] - points[k]).norm();
+  std::nth_element(steps.begin(), steps.begin() + static_cast<std::ptrdiff_t>(steps.size() / 2), steps.end());
+  const double median = steps[steps.size() / 2];
+  // The wrap should step like its neighbours do; what it steps beyond that is spread over both
+  // sides of the seam, few enough samples that each step grows by at most 0.3 of the median.
+  const Vec3 wrap = points.front() - points.back();
+  const Vec3 expected = 0.5 * ((points[1] - points[0]) + (points[n - 1] - points[n - 2]));
+  const Vec3 excess = wrap - expected;
+  if (excess.norm() == 0.0) return;
+  const double needed = median > 0.0 ? std::ceil(excess.norm() / (0.6 * median)) : 1.0;
+  const auto width = static_cast<std::size_t>(
+      std::clamp(needed, static_cast<double>(std::min<std::size_t>(kEditSeamSamples, n / 4)),
+                 std::max(1.0, std::floor(static_cast<double>(n) / 4.0))));
+  for (std::size_t j = 0; j < width; ++j) {
+    const double weight = 1.0 - static_cast<double>(j) / static_cast<double>(width);
+    points[j] -= 0.5 * weight * excess;
+    points[n - 1 - j] += 0.5 * weight * excess;
+  }
+}
+
 void applyEdit(std::vector<Vec3>& points, const StrokeEdit& edit, double step) {
   validateStroke(edit.stroke);
   std::vector<Vec3> added = resampleStroke(smoothStroke(edit.stroke, 1), step);
@@ -129,7 +153,9 @@ Trajectory makeTrajectory(const Stroke& stroke, const StrokeProcessing& processi
   }
   trajectory.closed = processing.loop == LoopMode::Closed ||
                       (processing.loop == LoopMode::Auto && isClosedStroke(points, processing.closeFraction));
-  if (!trajectory.closed) {
+  if (trajectory.closed) {
+    closeSeam(points);  // a loop drawn by hand never ends exactly where it began
+  } else {
     // report §3.2.1: duplicate and mirror, so the cycle has no jump when it starts again.
     for (std::size_t i = points.size() - 1; i-- > 1;) points.push_back(points[i]);
   }

@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 #include <cstring>
+#include <functional>
 #include <map>
 #include <numeric>
 #include <regex>
@@ -244,8 +245,9 @@ std::pair<std::string, int> polypName(const std::string& name) {
 
 }  // namespace
 
-anim::Scene importGltfBytes(std::string_view bytes, const std::string& name,
-                            std::vector<std::string>* notes) {
+namespace {
+
+tinygltf::Model parseGltf(std::string_view bytes) {
   tinygltf::Model m;
   tinygltf::TinyGLTF loader;
   loader.SetStoreOriginalJSONForExtrasAndExtensions(false);
@@ -258,7 +260,11 @@ anim::Scene importGltfBytes(std::string_view bytes, const std::string& name,
                                                       static_cast<unsigned int>(bytes.size()), "");
   if (!ok)
     throw Error(message("not a readable glTF file: ", err.empty() ? std::string("unknown error") : err));
-  // The first node that carries a skinned mesh.
+  return m;
+}
+
+/// The first node that carries a skinned mesh, checked.
+const tinygltf::Node& skinnedNode(const tinygltf::Model& m) {
   int meshNode = -1;
   for (std::size_t n = 0; n < m.nodes.size() && meshNode < 0; ++n) {
     if (m.nodes[n].mesh >= 0 && m.nodes[n].skin >= 0) meshNode = static_cast<int>(n);
@@ -272,108 +278,141 @@ anim::Scene importGltfBytes(std::string_view bytes, const std::string& name,
   if (static_cast<std::size_t>(node.skin) >= m.skins.size() || node.mesh < 0 ||
       static_cast<std::size_t>(node.mesh) >= m.meshes.size())
     throw Error("the skinned node points at a skin or mesh that does not exist");
-  const tinygltf::Skin& skin = m.skins[static_cast<std::size_t>(node.skin)];
-  const std::size_t J = skin.joints.size();
-  if (J == 0) throw Error("the skin has no joints");
-  // Node parents and a parents-first order.
+  if (m.skins[static_cast<std::size_t>(node.skin)].joints.empty()) throw Error("the skin has no joints");
+  return node;
+}
+
+/// Node parents and a parents-first order, checked (no cycle, one parent each).
+struct NodeTree {
+  std::vector<int> parent;
+  std::vector<int> order;
+};
+
+NodeTree nodeTree(const tinygltf::Model& m) {
   const std::size_t N = m.nodes.size();
-  std::vector<int> nodeParent(N, -1);
+  NodeTree tree{std::vector<int>(N, -1), {}};
   for (std::size_t n = 0; n < N; ++n) {
     for (const int c : m.nodes[n].children) {
-      if (c < 0 || static_cast<std::size_t>(c) >= N || nodeParent[static_cast<std::size_t>(c)] >= 0)
+      if (c < 0 || static_cast<std::size_t>(c) >= N || tree.parent[static_cast<std::size_t>(c)] >= 0)
         throw Error(message("node ", n, " has a child that does not exist or has two parents"));
-      nodeParent[static_cast<std::size_t>(c)] = static_cast<int>(n);
+      tree.parent[static_cast<std::size_t>(c)] = static_cast<int>(n);
     }
   }
-  std::vector<int> order;
   for (std::size_t n = 0; n < N; ++n) {
-    if (nodeParent[n] < 0) order.push_back(static_cast<int>(n));
+    if (tree.parent[n] < 0) tree.order.push_back(static_cast<int>(n));
   }
-  for (std::size_t head = 0; head < order.size(); ++head) {
-    for (const int c : m.nodes[static_cast<std::size_t>(order[head])].children) order.push_back(c);
+  for (std::size_t head = 0; head < tree.order.size(); ++head) {
+    for (const int c : m.nodes[static_cast<std::size_t>(tree.order[head])].children) tree.order.push_back(c);
   }
-  if (order.size() != N) throw Error("the node hierarchy has a cycle");
-  // Skin joints: bind frames (inverse bind matrices inverted), their tree.
-  std::vector<int> jointOf(N, -1);
+  if (tree.order.size() != N) throw Error("the node hierarchy has a cycle");
+  return tree;
+}
+
+/// The skin's joints: their nodes, bind frames (inverse bind matrices inverted), rest locals of
+/// every node, and the joints' own tree (through any nodes between them).
+struct Skeleton {
+  std::vector<int> jointOf;  ///< per node, its skin joint or −1
+  std::vector<RigidTransform> bind;
+  std::vector<Trs> rest;  ///< per node
+  std::vector<int> jointParent;
+  std::vector<std::vector<int>> jointChildren;
+  std::vector<int> roots;
+  std::vector<int> depth;  ///< the deepest chain below each joint
+};
+
+std::vector<RigidTransform> bindFrames(const tinygltf::Model& m, const tinygltf::Skin& skin,
+                                       const std::vector<Eigen::Affine3d>& restWorld) {
+  const std::size_t J = skin.joints.size();
+  std::vector<RigidTransform> bind(J);
+  if (skin.inverseBindMatrices < 0) {
+    for (std::size_t j = 0; j < J; ++j) bind[j] = rigid(restWorld[static_cast<std::size_t>(skin.joints[j])]);
+    return bind;
+  }
+  const AccessorReader ibm(m, skin.inverseBindMatrices, "inverse bind matrices");
+  if (ibm.count() != J || ibm.components() != 16)
+    throw Error("the inverse bind matrices do not match the joints");
+  for (std::size_t j = 0; j < J; ++j) {
+    Eigen::Matrix4d a;
+    for (int i = 0; i < 16; ++i) a(i % 4, i / 4) = ibm.at(j, i);
+    if (std::abs(a.determinant()) < 1e-12) throw Error(message("inverse bind matrix ", j, " is singular"));
+    bind[j] = rigid(Eigen::Affine3d(Eigen::Matrix4d(a.inverse())));
+  }
+  return bind;
+}
+
+Skeleton readSkeleton(const tinygltf::Model& m, const tinygltf::Skin& skin, const NodeTree& tree) {
+  const std::size_t N = m.nodes.size(), J = skin.joints.size();
+  Skeleton k;
+  k.jointOf.assign(N, -1);
   for (std::size_t j = 0; j < J; ++j) {
     const int n = skin.joints[j];
-    if (n < 0 || static_cast<std::size_t>(n) >= N || jointOf[static_cast<std::size_t>(n)] >= 0)
+    if (n < 0 || static_cast<std::size_t>(n) >= N || k.jointOf[static_cast<std::size_t>(n)] >= 0)
       throw Error(message("skin joint ", j, " is not a node, or is listed twice"));
-    jointOf[static_cast<std::size_t>(n)] = static_cast<int>(j);
+    k.jointOf[static_cast<std::size_t>(n)] = static_cast<int>(j);
   }
-  std::vector<RigidTransform> bind(J);
-  std::vector<Trs> rest(N);
-  for (std::size_t n = 0; n < N; ++n) rest[n] = restTrs(m.nodes[n]);
-  const auto restWorld = worldOf(rest, nodeParent, order);
-  if (skin.inverseBindMatrices >= 0) {
-    const AccessorReader ibm(m, skin.inverseBindMatrices, "inverse bind matrices");
-    if (ibm.count() != J || ibm.components() != 16)
-      throw Error("the inverse bind matrices do not match the joints");
-    for (std::size_t j = 0; j < J; ++j) {
-      Eigen::Matrix4d a;
-      for (int i = 0; i < 16; ++i) a(i % 4, i / 4) = ibm.at(j, i);
-      if (std::abs(a.determinant()) < 1e-12) throw Error(message("inverse bind matrix ", j, " is singular"));
-      bind[j] = rigid(Eigen::Affine3d(Eigen::Matrix4d(a.inverse())));
-    }
-  } else {
-    for (std::size_t j = 0; j < J; ++j) bind[j] = rigid(restWorld[static_cast<std::size_t>(skin.joints[j])]);
-  }
-  std::vector<int> jointParent(J, -1);
-  std::vector<std::vector<int>> jointChildren(J);
-  std::vector<int> roots;
-  for (const int n : order) {
-    const int j = jointOf[static_cast<std::size_t>(n)];
+  k.rest.resize(N);
+  for (std::size_t n = 0; n < N; ++n) k.rest[n] = restTrs(m.nodes[n]);
+  k.bind = bindFrames(m, skin, worldOf(k.rest, tree.parent, tree.order));
+  k.jointParent.assign(J, -1);
+  k.jointChildren.resize(J);
+  for (const int n : tree.order) {
+    const int j = k.jointOf[static_cast<std::size_t>(n)];
     if (j < 0) continue;
-    int a = nodeParent[static_cast<std::size_t>(n)];
-    while (a >= 0 && jointOf[static_cast<std::size_t>(a)] < 0) a = nodeParent[static_cast<std::size_t>(a)];
-    jointParent[static_cast<std::size_t>(j)] = a < 0 ? -1 : jointOf[static_cast<std::size_t>(a)];
+    int a = tree.parent[static_cast<std::size_t>(n)];
+    while (a >= 0 && k.jointOf[static_cast<std::size_t>(a)] < 0) a = tree.parent[static_cast<std::size_t>(a)];
+    k.jointParent[static_cast<std::size_t>(j)] = a < 0 ? -1 : k.jointOf[static_cast<std::size_t>(a)];
     if (a < 0)
-      roots.push_back(j);
+      k.roots.push_back(j);
     else
-      jointChildren[static_cast<std::size_t>(jointOf[static_cast<std::size_t>(a)])].push_back(j);
+      k.jointChildren[static_cast<std::size_t>(k.jointOf[static_cast<std::size_t>(a)])].push_back(j);
   }
-  const auto nameOf = [&](int j) {
-    return m.nodes[static_cast<std::size_t>(skin.joints[static_cast<std::size_t>(j)])].name;
-  };
-  std::vector<int> depth(J, 0);  // the deepest chain below each joint
-  for (auto it = order.rbegin(); it != order.rend(); ++it) {
-    const int j = jointOf[static_cast<std::size_t>(*it)];
+  k.depth.assign(J, 0);
+  for (auto it = tree.order.rbegin(); it != tree.order.rend(); ++it) {
+    const int j = k.jointOf[static_cast<std::size_t>(*it)];
     if (j < 0) continue;
-    for (const int c : jointChildren[static_cast<std::size_t>(j)])
-      depth[static_cast<std::size_t>(j)] =
-          std::max(depth[static_cast<std::size_t>(j)], depth[static_cast<std::size_t>(c)] + 1);
+    for (const int c : k.jointChildren[static_cast<std::size_t>(j)])
+      k.depth[static_cast<std::size_t>(j)] =
+          std::max(k.depth[static_cast<std::size_t>(j)], k.depth[static_cast<std::size_t>(c)] + 1);
   }
-  // Linear chains (depth first, so parents come first): a chain goes on through a joint with one child (or,
-  // for Polyp's own names, into the child of the same part) and ends at a branch; each other child starts a
-  // detail there.
+  return k;
+}
+
+int realJoint(int j) {
+  return j >= 0 ? j : -1 - j;
+}
+
+/// Linear chains (depth first, so parents come first): a chain goes on through a joint with one
+/// child (or, for Polyp's own names, into the child of the same part) and ends at a branch; each
+/// other child starts a detail there.
+std::vector<Chain> linearChains(const Skeleton& k, const std::function<std::string(int)>& nameOf) {
   std::vector<Chain> chains;
   struct Start {
     int joint, parent, parentJoint;
   };
   std::vector<Start> starts;
-  for (std::size_t r = 0; r < roots.size(); ++r) starts.push_back({roots[r], r == 0 ? -1 : 0, 0});
+  for (std::size_t r = 0; r < k.roots.size(); ++r) starts.push_back({k.roots[r], r == 0 ? -1 : 0, 0});
   for (std::size_t head = 0; head < starts.size(); ++head) {
     const Start s = starts[head];
     Chain chain{.joints = {s.joint}, .parent = s.parent, .parentJoint = s.parentJoint, .name = {}};
     const int index = static_cast<int>(chains.size());
     std::vector<Start> details;
     for (int cur = s.joint;;) {
-      const auto& kids = jointChildren[static_cast<std::size_t>(cur)];
+      const auto& kids = k.jointChildren[static_cast<std::size_t>(cur)];
       int next = -1;
       const auto [stem, number] = polypName(nameOf(cur));
       if (!stem.empty()) {
-        for (const int k : kids) {
-          if (polypName(nameOf(k)) == std::pair{stem, number + 1}) next = k;
+        for (const int kid : kids) {
+          if (polypName(nameOf(kid)) == std::pair{stem, number + 1}) next = kid;
         }
       } else if (kids.size() == 1) {
         next = kids[0];
       } else if (chain.joints.size() == 1 && !kids.empty()) {
         next = *std::max_element(kids.begin(), kids.end(), [&](int a, int b) {
-          return depth[static_cast<std::size_t>(a)] < depth[static_cast<std::size_t>(b)];
+          return k.depth[static_cast<std::size_t>(a)] < k.depth[static_cast<std::size_t>(b)];
         });
       }
-      for (const int k : kids) {
-        if (k != next) details.push_back({k, index, static_cast<int>(chain.joints.size()) - 1});
+      for (const int kid : kids) {
+        if (kid != next) details.push_back({kid, index, static_cast<int>(chain.joints.size()) - 1});
       }
       if (next < 0) break;
       chain.joints.push_back(next);
@@ -391,10 +430,11 @@ anim::Scene importGltfBytes(std::string_view bytes, const std::string& name,
     chain.name = !stem.empty() && number == 0 ? stem : nameOf(s.joint);
     chains.push_back(std::move(chain));
   }
-  const auto realJoint = [](int j) { return j >= 0 ? j : -1 - j; };
-  // Parts: rest joints at the bind positions, frames along each chain.
-  anim::Creature c;
-  c.name = node.name.empty() ? name : node.name;
+  return chains;
+}
+
+/// Parts from the chains: rest joints at the bind positions, frames along each chain.
+void addParts(const std::vector<Chain>& chains, const std::vector<RigidTransform>& bind, anim::Creature& c) {
   std::map<std::string, int> used;
   for (const auto& chain : chains) {
     anim::Part p;
@@ -421,20 +461,85 @@ anim::Scene importGltfBytes(std::string_view bytes, const std::string& name,
     p.attachment.parentJoint = chains[i].parentJoint;
     p.attachment.offset = c.restJointFrame(p.parent, p.attachment.parentJoint).inverse() * p.restFrame;
   }
-  // The mesh: every triangle primitive, weights mapped onto the creature's joints (the copies of
-  // a parent's joint drive nothing).
+}
+
+/// How the skin's joints map onto the creature's: each skin joint's creature joint, and each
+/// creature joint's part.
+struct JointMap {
+  std::vector<int> creatureJoint;  ///< per skin joint (the copies of a parent's joint drive nothing)
+  std::vector<int> jointPart;      ///< per creature joint
+};
+
+JointMap jointMap(const anim::Creature& c, const std::vector<Chain>& chains, std::size_t skinJoints) {
+  JointMap map{std::vector<int>(skinJoints, -1), {}};
   const std::vector<int> offsets = c.jointOffsets();
-  std::vector<int> creatureJoint(J, -1);
   for (std::size_t i = 0; i < chains.size(); ++i) {
     for (std::size_t k = 0; k < chains[i].joints.size(); ++k) {
       if (chains[i].joints[k] >= 0)
-        creatureJoint[static_cast<std::size_t>(chains[i].joints[k])] = offsets[i] + static_cast<int>(k);
+        map.creatureJoint[static_cast<std::size_t>(chains[i].joints[k])] = offsets[i] + static_cast<int>(k);
     }
   }
-  std::vector<int> jointPart;
   for (std::size_t i = 0; i < c.parts.size(); ++i)
-    jointPart.insert(jointPart.end(), static_cast<std::size_t>(c.parts[i].jointCount()), static_cast<int>(i));
-  for (const auto& prim : m.meshes[static_cast<std::size_t>(node.mesh)].primitives) {
+    map.jointPart.insert(map.jointPart.end(), static_cast<std::size_t>(c.parts[i].jointCount()),
+                         static_cast<int>(i));
+  return map;
+}
+
+/// One vertex's four influences, mapped onto the creature's joints and normalized.
+void appendInfluences(const AccessorReader& joints, const AccessorReader& weights, std::size_t v,
+                      const JointMap& map, anim::SkinBinding& skin) {
+  const std::size_t J = map.creatureJoint.size();
+  std::array<std::uint32_t, 4> js{};
+  std::array<float, 4> ws{};
+  float sum = 0.0f;
+  for (int k = 0; k < 4; ++k) {
+    const double w = weights.at(v, k);
+    const auto j = static_cast<std::size_t>(joints.at(v, k));
+    if (w < 0.0) throw Error(message("vertex ", v, " has a negative weight"));
+    if (w > 0.0 && j >= J) throw Error(message("vertex ", v, " names joint ", j, " of a skin of ", J));
+    js[static_cast<std::size_t>(k)] = w > 0.0 ? static_cast<std::uint32_t>(map.creatureJoint[j]) : 0;
+    ws[static_cast<std::size_t>(k)] = static_cast<float>(w);
+    sum += ws[static_cast<std::size_t>(k)];
+  }
+  if (!(sum > 0.0f)) {
+    ws = {1.0f, 0.0f, 0.0f, 0.0f};
+    js = {0, 0, 0, 0};
+    sum = 1.0f;
+  }
+  int heaviest = 0;
+  for (int k = 0; k < 4; ++k) {
+    ws[static_cast<std::size_t>(k)] /= sum;
+    if (ws[static_cast<std::size_t>(k)] > ws[static_cast<std::size_t>(heaviest)]) heaviest = k;
+  }
+  skin.joints.push_back(js);
+  skin.weights.push_back(ws);
+  skin.vertexPart.push_back(map.jointPart[js[static_cast<std::size_t>(heaviest)]]);
+}
+
+void appendTriangles(const tinygltf::Model& m, const tinygltf::Primitive& prim, std::uint32_t base,
+                     std::size_t n, anim::SkinBinding& skin) {
+  if (prim.indices < 0) {
+    if (n % 3 != 0) throw Error("the vertex count of an unindexed primitive is not a multiple of 3");
+    for (std::uint32_t i = 0; i < n; i += 3) skin.triangles.push_back({base + i, base + i + 1, base + i + 2});
+    return;
+  }
+  const AccessorReader idx(m, prim.indices, "indices");
+  if (idx.count() % 3 != 0) throw Error("the index count is not a multiple of 3");
+  for (std::size_t i = 0; i < idx.count(); i += 3) {
+    std::array<std::uint32_t, 3> t{};
+    for (int k = 0; k < 3; ++k) {
+      const double at = idx.at(i + static_cast<std::size_t>(k), 0);
+      if (at >= static_cast<double>(n)) throw Error(message("index ", i + k, " is past the last vertex"));
+      t[static_cast<std::size_t>(k)] = base + static_cast<std::uint32_t>(at);
+    }
+    skin.triangles.push_back(t);
+  }
+}
+
+/// The mesh: every triangle primitive, its weights mapped onto the creature's joints.
+void readSkinnedMesh(const tinygltf::Model& m, const tinygltf::Mesh& mesh, const JointMap& map,
+                     anim::SkinBinding& skin, std::vector<std::string>* notes) {
+  for (const auto& prim : mesh.primitives) {
     if (prim.mode != TINYGLTF_MODE_TRIANGLES && prim.mode != -1) {
       if (notes) notes->push_back("skipped a primitive that is not made of triangles");
       continue;
@@ -451,55 +556,71 @@ anim::Scene importGltfBytes(std::string_view bytes, const std::string& name,
     if (pos.components() != 3 || joints.count() != n || weights.count() != n || joints.components() != 4 ||
         weights.components() != 4)
       throw Error("POSITION, JOINTS_0 and WEIGHTS_0 do not match");
-    const auto base = static_cast<std::uint32_t>(c.skin.restVertices.size());
+    const auto base = static_cast<std::uint32_t>(skin.restVertices.size());
     for (std::size_t v = 0; v < n; ++v) {
-      c.skin.restVertices.emplace_back(pos.at(v, 0), pos.at(v, 1), pos.at(v, 2));
-      std::array<std::uint32_t, 4> js{};
-      std::array<float, 4> ws{};
-      float sum = 0.0f;
-      for (int k = 0; k < 4; ++k) {
-        const double w = weights.at(v, k);
-        const auto j = static_cast<std::size_t>(joints.at(v, k));
-        if (w < 0.0) throw Error(message("vertex ", v, " has a negative weight"));
-        if (w > 0.0 && j >= J) throw Error(message("vertex ", v, " names joint ", j, " of a skin of ", J));
-        js[static_cast<std::size_t>(k)] = w > 0.0 ? static_cast<std::uint32_t>(creatureJoint[j]) : 0;
-        ws[static_cast<std::size_t>(k)] = static_cast<float>(w);
-        sum += ws[static_cast<std::size_t>(k)];
-      }
-      if (!(sum > 0.0f)) {
-        ws = {1.0f, 0.0f, 0.0f, 0.0f};
-        js = {0, 0, 0, 0};
-        sum = 1.0f;
-      }
-      int heaviest = 0;
-      for (int k = 0; k < 4; ++k) {
-        ws[static_cast<std::size_t>(k)] /= sum;
-        if (ws[static_cast<std::size_t>(k)] > ws[static_cast<std::size_t>(heaviest)]) heaviest = k;
-      }
-      c.skin.joints.push_back(js);
-      c.skin.weights.push_back(ws);
-      c.skin.vertexPart.push_back(jointPart[js[static_cast<std::size_t>(heaviest)]]);
+      skin.restVertices.emplace_back(pos.at(v, 0), pos.at(v, 1), pos.at(v, 2));
+      appendInfluences(joints, weights, v, map, skin);
     }
-    if (prim.indices >= 0) {
-      const AccessorReader idx(m, prim.indices, "indices");
-      if (idx.count() % 3 != 0) throw Error("the index count is not a multiple of 3");
-      for (std::size_t i = 0; i < idx.count(); i += 3) {
-        std::array<std::uint32_t, 3> t{};
-        for (int k = 0; k < 3; ++k) {
-          const double at = idx.at(i + static_cast<std::size_t>(k), 0);
-          if (at >= static_cast<double>(n)) throw Error(message("index ", i + k, " is past the last vertex"));
-          t[static_cast<std::size_t>(k)] = base + static_cast<std::uint32_t>(at);
-        }
-        c.skin.triangles.push_back(t);
-      }
-    } else {
-      if (n % 3 != 0) throw Error("the vertex count of an unindexed primitive is not a multiple of 3");
-      for (std::uint32_t i = 0; i < n; i += 3)
-        c.skin.triangles.push_back({base + i, base + i + 1, base + i + 2});
-    }
+    appendTriangles(m, prim, base, n, skin);
   }
-  if (c.skin.triangles.empty()) throw Error("the skinned mesh has no triangles");
-  // The first clip that moves the skin's joints, as keyframes (the poses Polyp would compute).
+  if (skin.triangles.empty()) throw Error("the skinned mesh has no triangles");
+}
+
+/// Everything the clip's poses are read against.
+struct ClipContext {
+  const tinygltf::Skin& skin;
+  const NodeTree& tree;
+  const Skeleton& skeleton;
+  const std::vector<Chain>& chains;
+};
+
+/// Each part's joint turns and root shift at one clip time (the poses Polyp would compute), read
+/// from the posed glTF joints, parents first.
+void poseAt(const ClipContext& x, const Clip& clip, double t, const anim::Creature& c,
+            std::vector<std::vector<Quat>>& rotations, std::vector<std::vector<Vec3>>& shifts) {
+  const std::vector<int> offsets = c.jointOffsets();
+  std::vector<Trs> local = x.skeleton.rest;
+  clip.apply(t, local);
+  const auto world = worldOf(local, x.tree.parent, x.tree.order);
+  std::vector<RigidTransform> posed(static_cast<std::size_t>(c.jointCount()));
+  std::vector<Vec3> positions;
+  std::vector<Quat> turns;
+  for (std::size_t i = 0; i < c.parts.size(); ++i) {
+    const anim::Part& p = c.parts[i];
+    const RigidTransform root =
+        p.parent < 0 ? p.restFrame
+                     : posed[static_cast<std::size_t>(offsets[static_cast<std::size_t>(p.parent)] +
+                                                      p.attachment.parentJoint)] *
+                           p.attachment.offset;
+    const auto count = static_cast<std::size_t>(p.jointCount());
+    const auto& chain = x.chains[i].joints;
+    turns.resize(count);
+    for (std::size_t k = 0; k < count; ++k) {
+      const int j = realJoint(chain[std::min(k, chain.size() - 1)]);
+      // Polyp's joint frame: the glTF joint's turn from its bind frame, applied to the part's.
+      const RigidTransform g =
+          rigid(world[static_cast<std::size_t>(x.skin.joints[static_cast<std::size_t>(j)])]);
+      turns[k] = root.rotation.conjugate() *
+                 (g.rotation * x.skeleton.bind[static_cast<std::size_t>(j)].rotation.conjugate() *
+                  p.restFrame.rotation);
+      turns[k].normalize();
+    }
+    const int first = realJoint(chain[0]);
+    const Vec3 at =
+        rigid(world[static_cast<std::size_t>(x.skin.joints[static_cast<std::size_t>(first)])]).translation;
+    const Vec3 shift = root.inverse() * at;
+    positions.resize(count);
+    anim::chainFromRotations(p.restJoints, turns, positions);
+    for (std::size_t k = 0; k < count; ++k)
+      posed[static_cast<std::size_t>(offsets[i]) + k] = root * RigidTransform{turns[k], positions[k] + shift};
+    rotations[i].insert(rotations[i].end(), turns.begin(), turns.end());
+    shifts[i].push_back(shift);
+  }
+}
+
+/// The first clip that moves the skin's joints, as keyframes on every part.
+void readClip(const tinygltf::Model& m, const ClipContext& x, anim::Creature& c,
+              std::vector<std::string>* notes) {
   for (const auto& animation : m.animations) {
     const Clip clip(m, animation);
     if (clip.empty()) continue;
@@ -509,46 +630,7 @@ anim::Scene importGltfBytes(std::string_view bytes, const std::string& name,
     const double t0 = times.front();
     std::vector<std::vector<Quat>> rotations(c.parts.size());
     std::vector<std::vector<Vec3>> shifts(c.parts.size());
-    std::vector<Vec3> positions;
-    std::vector<Quat> turns;
-    std::vector<RigidTransform> posed(static_cast<std::size_t>(c.jointCount()));
-    for (const double t : times) {
-      std::vector<Trs> local = rest;
-      clip.apply(t, local);
-      const auto world = worldOf(local, nodeParent, order);
-      for (std::size_t i = 0; i < c.parts.size(); ++i) {
-        const anim::Part& p = c.parts[i];
-        const RigidTransform root =
-            p.parent < 0 ? p.restFrame
-                         : posed[static_cast<std::size_t>(offsets[static_cast<std::size_t>(p.parent)] +
-                                                          p.attachment.parentJoint)] *
-                               p.attachment.offset;
-        const auto count = static_cast<std::size_t>(p.jointCount());
-        turns.resize(count);
-        for (std::size_t k = 0; k < count; ++k) {
-          const int j = realJoint(chains[i].joints[std::min(k, chains[i].joints.size() - 1)]);
-          // Polyp's joint frame: the glTF joint's turn from its bind frame, applied to the part's.
-          const RigidTransform g =
-              rigid(world[static_cast<std::size_t>(skin.joints[static_cast<std::size_t>(j)])]);
-          turns[k] =
-              root.rotation.conjugate() *
-              (g.rotation * bind[static_cast<std::size_t>(j)].rotation.conjugate() * p.restFrame.rotation);
-          turns[k].normalize();
-        }
-        const int first = realJoint(chains[i].joints[0]);
-        const Vec3 at =
-            rigid(world[static_cast<std::size_t>(skin.joints[static_cast<std::size_t>(first)])]).translation;
-        const Vec3 shift = root.inverse() * at;
-        positions.resize(count);
-        anim::chainFromRotations(p.restJoints, turns, positions);
-        for (std::size_t k = 0; k < count; ++k) {
-          posed[static_cast<std::size_t>(offsets[i]) + k] =
-              root * RigidTransform{turns[k], positions[k] + shift};
-        }
-        rotations[i].insert(rotations[i].end(), turns.begin(), turns.end());
-        shifts[i].push_back(shift);
-      }
-    }
+    for (const double t : times) poseAt(x, clip, t, c, rotations, shifts);
     for (std::size_t i = 0; i < c.parts.size(); ++i) {
       auto k = std::make_shared<anim::Keyframes>();
       k->joints = c.parts[i].jointCount();
@@ -565,9 +647,30 @@ anim::Scene importGltfBytes(std::string_view bytes, const std::string& name,
     if (notes)
       notes->push_back(
           message("clip '", animation.name, "': ", times.size(), " keys over ", times.back() - t0, " s"));
-    break;
+    return;
   }
-  if (notes) notes->push_back(message(J, " joints in ", c.parts.size(), " linear parts"));
+}
+
+}  // namespace
+
+anim::Scene importGltfBytes(std::string_view bytes, const std::string& name,
+                            std::vector<std::string>* notes) {
+  const tinygltf::Model m = parseGltf(bytes);
+  const tinygltf::Node& node = skinnedNode(m);
+  const tinygltf::Skin& skin = m.skins[static_cast<std::size_t>(node.skin)];
+  const NodeTree tree = nodeTree(m);
+  const Skeleton skeleton = readSkeleton(m, skin, tree);
+  const auto nameOf = [&](int j) {
+    return m.nodes[static_cast<std::size_t>(skin.joints[static_cast<std::size_t>(j)])].name;
+  };
+  const std::vector<Chain> chains = linearChains(skeleton, nameOf);
+  anim::Creature c;
+  c.name = node.name.empty() ? name : node.name;
+  addParts(chains, skeleton.bind, c);
+  readSkinnedMesh(m, m.meshes[static_cast<std::size_t>(node.mesh)], jointMap(c, chains, skin.joints.size()),
+                  c.skin, notes);
+  readClip(m, ClipContext{skin, tree, skeleton, chains}, c, notes);
+  if (notes) notes->push_back(message(skin.joints.size(), " joints in ", c.parts.size(), " linear parts"));
   c.validate();
   anim::Scene scene;
   scene.creatures.push_back(std::move(c));

@@ -49,13 +49,13 @@ class FileActionsTest : public QObject {
     app::MainWindow window;
     QVERIFY(shown(window));
     animate(window);
-    window.document()->setTime(1.5);
+    window.document()->setTime(1.0);  // the body at the end of its swing
     const QString glb = dir_.filePath("demo.glb");
     QVERIFY(window.fileActions()->exportTo(glb, false));
     const anim::Scene back = model::importGltf(glb.toStdString());
     QCOMPARE(back.creatures.at(0).parts.size(), window.document()->scene().creatures[0].parts.size());
     QVERIFY(back.creatures[0].parts[0].keyframes);
-    // The current frame as OBJ: the skinned shape at t = 1.5 s, not the rest shape.
+    // The current frame as OBJ: the skinned shape at t = 1 s, not the rest shape.
     const QString obj = dir_.filePath("frame.obj");
     QVERIFY(window.fileActions()->exportTo(obj, false));
     const auto soup = model::readMesh(obj.toStdString());

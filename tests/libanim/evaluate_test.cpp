@@ -2,7 +2,9 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
+#include <vector>
 
 #include "polyp/model/anemone.h"
 
@@ -91,16 +93,35 @@ TEST(Evaluate, IsAPureFunctionOfTime) {
   }
 }
 
-TEST(Evaluate, PoseRepeatsEveryPeriod) {
+// issue 14: what a user sees at the wrap of a cycle — the effector moving on as it moved just
+// before — not pose(t) == pose(t + period), which holds by construction.
+TEST(Evaluate, TheEffectorDoesNotJumpWhereItsCycleWraps) {
   Creature c = anemone();
-  c.parts[1].motion = makeMotion(c.parts[1], 12, swing(Vec3(0, 18, 0), Vec3(8, 14, 3), 0.9), {}, 0.4);
-  const double period = c.parts[1].motion->trajectory.period();
-  CreaturePose a, b;
-  for (double t = 0.0; t < 2.0; t += 0.111) {
-    evaluateCreature(c, t, a);
-    evaluateCreature(c, t + period, b);
-    for (std::size_t j = 0; j < a.positions.size(); ++j)
-      EXPECT_LT((a.positions[j] - b.positions[j]).norm(), 1e-9);
+  Stroke circle;  // a circle drawn beside tentacle 1's tip in 1 s, 4% of a turn short of closing
+  for (int k = 0; k <= 60; ++k) {
+    const double a = 2.0 * M_PI * 0.96 * k / 60.0;
+    circle.samples.push_back({k / 60.0, Vec3(6.0 * std::sin(a), 28.0, 6.0 * (1.0 - std::cos(a)))});
+  }
+  StrokeProcessing closed;
+  closed.loop = LoopMode::Closed;
+  c.parts[1].motion = makeMotion(c.parts[1], 20, circle, closed, 0.4);
+  c.parts[2].motion = makeMotion(c.parts[2], 12, swing(Vec3(0, 18, 0), Vec3(8, 14, 3), 0.9), {}, 0.1);
+  for (const bool secondary : {false, true}) {
+    for (const int part : {1, 2}) {
+      const Motion& m = *c.parts[part].motion;
+      const int effector = c.jointOffsets()[part] + m.effector;
+      std::vector<double> steps;
+      CreaturePose a, b;
+      for (double t = m.startTime; t < m.startTime + 2.0 * m.playedLength(); t += 0.004) {
+        evaluateCreature(c, t, a, {.enabled = secondary});
+        evaluateCreature(c, t + 0.004, b, {.enabled = secondary});
+        steps.push_back((b.positions[effector] - a.positions[effector]).norm());
+      }
+      const double largest = *std::max_element(steps.begin(), steps.end());
+      std::nth_element(steps.begin(), steps.begin() + static_cast<std::ptrdiff_t>(steps.size() / 2),
+                       steps.end());
+      EXPECT_LT(largest / steps[steps.size() / 2], 1.6) << "part " << part << ", secondary " << secondary;
+    }
   }
 }
 

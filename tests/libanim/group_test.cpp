@@ -4,7 +4,9 @@
 
 #include <gtest/gtest.h>
 
+#include "polyp/anim/bend.h"
 #include "polyp/model/anemone.h"
+#include "polyp/model/coral.h"
 #include "polyp/model/tube.h"
 
 using namespace polyp::anim;
@@ -24,22 +26,62 @@ Stroke sweep(double radius) {
 }
 }  // namespace
 
-TEST(Paste, TrajectoryScalesByTheLengthRatioAndTheEffectorByDistance) {
+TEST(Paste, TrajectoryScalesByTheLengthRatioAndTheEffectorToTheSameFraction) {
   Part reference = chain("reference", 21, 30.0);
   reference.motion = makeMotion(reference, 15, sweep(22.0), {}, 0.4);
-  const Part bigger = chain("bigger", 11, 45.0);  // other joint count and size
+  const Part bigger = chain("bigger", 13, 45.0);  // other joint count and size
   const Motion pasted = pasteMotion(reference, bigger);
   ASSERT_EQ(pasted.trajectory.points.size(), reference.motion->trajectory.points.size());
   for (std::size_t i = 0; i < pasted.trajectory.points.size(); ++i) {
     EXPECT_LT((pasted.trajectory.points[i] - 1.5 * reference.motion->trajectory.points[i]).norm(), 1e-9);
   }
-  // The reference's effector sits 22.5 from its root; the bigger part's joints are 4.5 apart:
-  // joint 5 (22.5) is the closest.
-  EXPECT_EQ(pasted.effector, 5);
+  // The reference's effector sits 22.5 from its root, 3/4 of its 30; the stroke is scaled 1.5×,
+  // so the effector goes to 33.75 of the bigger part's 45: its joint 9 (joints 3.75 apart).
+  EXPECT_EQ(pasted.effector, 9);
   EXPECT_EQ(pasted.startTime, 0.4);
   EXPECT_EQ(pasted.processing, reference.motion->processing);
-  EXPECT_EQ(retargetedEffector(reference, 15, chain("small", 6, 10.0)), 5);  // beyond its reach: its tip
-  EXPECT_THROW(pasteMotion(bigger, reference), Error);                       // nothing to copy
+  // report §3.4.1 at one size: the joint at the same distance; beyond the target's reach, its tip.
+  EXPECT_EQ(retargetedEffector(reference, 15, chain("same", 16, 30.0)), 11);  // 22.5 of 30, 2 apart: 22
+  EXPECT_EQ(retargetedEffector(reference, 15, chain("small", 6, 10.0)), 5);
+  EXPECT_THROW(pasteMotion(bigger, reference), Error);  // nothing to copy
+}
+
+// issue 14: a motion pasted onto a part of another size bends it the same way: the tip turns
+// from rest by the same angle (it turned 61.1° on a polyp and 46.3° on a 3.8× longer branch).
+TEST(Paste, APartOfAnotherSizeBendsTheSameWay) {
+  const Creature coral = polyp::model::buildCoral({});
+  int polyp = -1, branch = -1;
+  for (int i = 0; i < static_cast<int>(coral.parts.size()); ++i) {
+    if (polyp < 0 && coral.parts[i].name.rfind("polyp", 0) == 0) polyp = i;
+    if (branch < 0 && coral.parts[i].name.rfind("branch", 0) == 0) branch = i;
+  }
+  ASSERT_GE(polyp, 0);
+  ASSERT_GE(branch, 0);
+  Part reference = coral.parts[polyp];
+  const Part& target = coral.parts[branch];
+  const double length = reference.chainLength();
+  ASSERT_GT(target.chainLength() / length, 2.0);
+  Stroke s;  // a sweep beside the polyp's tip, 40° to one side
+  for (int k = 0; k <= 30; ++k) {
+    const double a = 0.7 * k / 30.0;
+    s.samples.push_back({k * 0.02, length * Vec3(std::sin(a), std::cos(a), 0.0)});
+  }
+  for (const int effector : {reference.jointCount() - 1, reference.jointCount() - 2}) {
+    reference.motion = makeMotion(reference, effector, s, {}, 0.0);
+    Part pasted = target;
+    pasted.motion = pasteMotion(reference, target);
+    auto tipTurn = [](const Part& p, double t) {
+      std::vector<Vec3> joints(p.restJoints.size());
+      std::vector<Quat> rotations(p.restJoints.size());
+      bendChain(p.restJoints, p.motion->effector, p.motion->target(t), joints, rotations);
+      const Vec3 rest = p.restJoints.back() - p.restJoints.front(), posed = joints.back() - joints.front();
+      return std::atan2(rest.cross(posed).norm(), rest.dot(posed));
+    };
+    for (const double t : {0.15, 0.3, 0.6}) {
+      EXPECT_NEAR(tipTurn(pasted, t), tipTurn(reference, t), M_PI / 180.0)
+          << "effector " << effector << ", t = " << t;
+    }
+  }
 }
 
 TEST(Paste, SiblingsAndSimilarParts) {

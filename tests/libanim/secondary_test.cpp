@@ -229,3 +229,118 @@ TEST(Secondary, ScrubbingForwardBackwardOrRandomGivesTheSamePoses) {
     EXPECT_EQ(pose.positions, forward[i]);
   }
 }
+
+// report eqs. 9 and 10, against values worked out by hand. A detail rises from (0,1,0) to (0,3,0)
+// (L = 2) on an ancestor of length L_a = 4 pivoting at the origin, turning at ω = 2 rad/s about z;
+// c = 0.5, k = 0.03 s.
+//   joint 1 at (0,2,0): ‖p−p0‖/L = 0.5, ω × p = (−4,0,0), v = 0.5·0.5·(−4,0,0), ‖v‖ = 1;
+//     θ = k‖v‖/L_a = 0.0075, soft-clamped at min(π/3, 0.6·L/‖p‖ = 0.6): 0.0075·0.6/0.6075 = 0.0074074;
+//     p turned by −θ about z: (2 sin θ, 2 cos θ, 0) = (0.0148147, 1.9999451, 0).
+//   joint 2 at (0,3,0): ‖p−p0‖/L = 1, ‖v‖ = 0.5·1·6 = 3, θ = 0.0225, clamp 0.4: 0.0225·0.4/0.4225 =
+//     0.0213018; (3 sin θ, 3 cos θ, 0) = (0.0639005, 2.9993194, 0).
+TEST(Secondary, InducedDisplacementMatchesEquations9And10ByHand) {
+  const std::vector<Vec3> carried = {Vec3(0, 1, 0), Vec3(0, 2, 0), Vec3(0, 3, 0)};
+  std::vector<Vec3> targets(3);
+  inducedDisplacement(carried, Vec3(0, 0, 2), Vec3::Zero(), 0.5, 2.0, 4.0, 0.03, targets);
+  EXPECT_EQ(targets[0], carried[0]);  // the detail's root does not move
+  EXPECT_NEAR(targets[1].x(), 0.0148147, 1e-7);
+  EXPECT_NEAR(targets[1].y(), 1.9999451, 1e-7);
+  EXPECT_NEAR(targets[2].x(), 0.0639005, 1e-7);
+  EXPECT_NEAR(targets[2].y(), 2.9993194, 1e-7);
+  EXPECT_NEAR(targets[1].z(), 0.0, 1e-15);
+  // Turning the other way displaces the other way (the lag is against the motion).
+  inducedDisplacement(carried, Vec3(0, 0, -2), Vec3::Zero(), 0.5, 2.0, 4.0, 0.03, targets);
+  EXPECT_NEAR(targets[2].x(), -0.0639005, 1e-7);
+}
+
+// report eq. 6 strictly between its ends: q = q_own (q_own⁻¹ q_induced)^α.
+TEST(Secondary, BlendOfOwnAndInducedFollowsEquation6BetweenItsEnds) {
+  const Quat own(Eigen::AngleAxisd(0.4, Vec3(0, 0, 1)));
+  const Quat induced(Eigen::AngleAxisd(0.9, Vec3(1, 0, 1).normalized()));
+  for (const double alpha : {0.1, 0.25, 0.5, 0.75, 0.9}) {
+    const Quat slerp = own * Quat::Identity().slerp(alpha, own.conjugate() * induced);
+    const Quat blended = blendOwnInduced(own, induced, alpha);
+    EXPECT_LT(blended.angularDistance(slerp), 0.5 * M_PI / 180.0) << "alpha " << alpha;
+    // Strictly between: nearer the induced turn as α grows.
+    EXPECT_NEAR(blended.angularDistance(own) / own.angularDistance(induced), alpha, 0.02) << alpha;
+  }
+  EXPECT_EQ(blendOwnInduced(own, induced, 0.0).coeffs(), own.coeffs());
+  EXPECT_EQ(blendOwnInduced(own, induced, 1.0).coeffs(), induced.coeffs());
+
+  // In evaluation: a blend window around the attachment's speed gives a tentacle between its
+  // own and its induced pose, joint by joint as eq. 6 says.
+  Creature c = anemoneWithSwingingBody(0.8);
+  c.parts[2].motion = makeMotion(c.parts[2], 20, sweep(Vec3(0, 30, 0), Vec3(8, 25, 6), 0.6), {}, 0.0);
+  Creature ownOnly = c, inducedOnly = c;
+  ownOnly.parts[2].secondary.inducedGain = 0.0;
+  ownOnly.parts[2].secondary.ownGain = 0.0;
+  inducedOnly.parts[2].motion.reset();
+  c.parts[2].secondary.ownGain = 0.0;
+  const double t = 0.4;
+  CreaturePose before, after;
+  evaluateBending(c, t - kVelocityStep, before);
+  evaluateBending(c, t + kVelocityStep, after);
+  const double speed = (after.partFrames[2].translation - before.partFrames[2].translation).norm() /
+                       (2.0 * kVelocityStep) / c.parts[2].chainLength();
+  ASSERT_GT(speed, 0.1);
+  c.parts[2].secondary.blendLow = 0.0;  // speed sits at the middle of the window: α = 0.5
+  c.parts[2].secondary.blendHigh = 2.0 * speed;
+  CreaturePose pose, own2, induced2;
+  evaluateCreature(c, t, pose);
+  evaluateCreature(ownOnly, t, own2);
+  evaluateCreature(inducedOnly, t, induced2);
+  const int first = c.jointOffsets()[2];
+  double moved = 0.0;
+  for (int j = 0; j < c.parts[2].jointCount(); ++j) {
+    const Quat& q = pose.rotations[first + j];
+    const Quat expected = blendOwnInduced(own2.rotations[first + j], induced2.rotations[first + j], 0.5);
+    EXPECT_LT(q.angularDistance(expected), 1e-9) << "joint " << j;
+    moved = std::max(moved, own2.rotations[first + j].angularDistance(induced2.rotations[first + j]));
+  }
+  EXPECT_GT(moved, 0.05);  // own and induced differ, so the blend is seen
+}
+
+namespace {
+/// The largest turn between two consecutive bones of any part but the root.
+double largestBoneTurn(const Creature& c, const CreaturePose& pose) {
+  const auto offsets = c.jointOffsets();
+  double largest = 0.0;
+  for (std::size_t i = 1; i < c.parts.size(); ++i) {
+    for (int j = 2; j < c.parts[i].jointCount(); ++j) {
+      const Vec3 a = pose.positions[offsets[i] + j - 1] - pose.positions[offsets[i] + j - 2];
+      const Vec3 b = pose.positions[offsets[i] + j] - pose.positions[offsets[i] + j - 1];
+      largest = std::max(largest, std::atan2(a.cross(b).norm(), a.dot(b)));
+    }
+  }
+  return largest;
+}
+}  // namespace
+
+// issue 14: however fast the parent swings, the induced motion saturates smoothly and no detail
+// folds back on itself (it did: 180° at one bone with the demo body swept 0.6 of its length in 0.4 s).
+TEST(Secondary, FastSwingsNeverFoldADetail) {
+  const std::vector<std::pair<std::string, Creature>> demos = {{"anemone", polyp::model::buildAnemone({})},
+                                                               {"coral", polyp::model::buildCoral({})}};
+  for (const auto& [name, rest] : demos) {
+    const Part& body = rest.parts[0];
+    const int effector = body.jointCount() - 1;
+    const Vec3 tip = body.restJoints[static_cast<std::size_t>(effector)];
+    const Vec3 across = 0.3 * body.chainLength() * tip.unitOrthogonal();
+    for (const double seconds : {4.0, 1.0, 0.4, 0.1, 0.03}) {  // 0.15 to 20 body lengths a second
+      Creature c = rest;
+      c.parts[0].motion =
+          makeMotion(c.parts[0], effector, sweep(tip - across, tip + across, seconds), {}, 0.0);
+      for (const double gain : {1.0, 3.0}) {
+        for (auto& p : c.parts) p.secondary.inducedGain = gain;
+        CreaturePose pose;
+        double largest = 0.0;
+        for (double t = 0.0; t < 2.0 * seconds; t += seconds / 40.0) {
+          evaluateCreature(c, t, pose);
+          largest = std::max(largest, largestBoneTurn(c, pose));
+          expectBoneLengthsKept(c, pose);
+        }
+        EXPECT_LT(largest, 45.0 * M_PI / 180.0) << name << ", a swing of " << seconds << " s, gain " << gain;
+      }
+    }
+  }
+}

@@ -2,7 +2,9 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
+#include <vector>
 
 using namespace polyp::anim;
 
@@ -63,15 +65,50 @@ TEST(Trajectory, OneWayStrokeIsMirroredIntoAContinuousCycle) {
   }
 }
 
-TEST(Trajectory, SamplingIsPeriodic) {
-  const Trajectory traj = makeTrajectory(sweep(0.7, 0.017), {});
-  const double period = traj.period();
-  for (double t = -1.0; t < 3.0; t += 0.0137) {
-    EXPECT_LT((traj.sample(t) - traj.sample(t + period)).norm(), 1e-9) << t;
-    EXPECT_LT((traj.sample(t) - traj.sample(t + 5 * period)).norm(), 1e-9) << t;
+/// The largest step of a trajectory sampled every 4 ms over two whole cycles (both wraps
+/// included), over the median step: 1 for an even pace, large for a jump.
+double jumpRatio(const Trajectory& traj) {
+  std::vector<double> steps;
+  for (double t = 0.0; t < 2.0 * traj.period(); t += 0.004)
+    steps.push_back((traj.sample(t + 0.004) - traj.sample(t)).norm());
+  const double largest = *std::max_element(steps.begin(), steps.end());
+  std::nth_element(steps.begin(), steps.begin() + static_cast<std::ptrdiff_t>(steps.size() / 2), steps.end());
+  return largest / steps[steps.size() / 2];
+}
+
+/// A circle drawn at an even pace that stops `short` of a whole turn (a fraction of it).
+Stroke almostCircle(double seconds, double shortOf, double radius) {
+  Stroke s;
+  const int n = 90;
+  for (int k = 0; k <= n; ++k) {
+    const double a = 2.0 * M_PI * (1.0 - shortOf) * k / n;
+    s.samples.push_back({seconds * k / n, Vec3(radius * std::sin(a), 20.0, radius * (1.0 - std::cos(a)))});
   }
-  // Between two samples the position is the linear interpolation.
-  EXPECT_LT((traj.sample(0.008) - 0.5 * (traj.points[0] + traj.points[1])).norm(), 1e-12);
+  return s;
+}
+
+// issue 14: the cycle has no jump where it wraps (not sample(t) == sample(t + period), which
+// holds by construction), between samples it is the linear interpolation.
+TEST(Trajectory, NoJumpAtTheWrap) {
+  const Trajectory mirrored = makeTrajectory(sweep(0.7, 0.017), {});
+  EXPECT_LT(jumpRatio(mirrored), 1.6);
+  EXPECT_LT((mirrored.sample(0.008) - 0.5 * (mirrored.points[0] + mirrored.points[1])).norm(), 1e-12);
+  StrokeProcessing closed;
+  closed.loop = LoopMode::Closed;
+  for (const double shortOf : {0.0, 0.01, 0.04, 0.08, 0.15}) {
+    const Trajectory loop = makeTrajectory(almostCircle(1.0, shortOf, 5.0), closed);
+    EXPECT_TRUE(loop.closed);
+    EXPECT_LT(jumpRatio(loop), 1.6) << "a circle " << shortOf << " of a turn short";
+    // Away from the seam the path is the one drawn.
+    const auto drawn = resampleStroke(smoothStroke(almostCircle(1.0, shortOf, 5.0), 1), Trajectory::kStep);
+    ASSERT_EQ(loop.points.size(), drawn.size());
+    const std::size_t mid = drawn.size() / 2;
+    EXPECT_LT((loop.points[mid] - drawn[mid]).norm(), 1e-12);
+  }
+  // Auto detects the 4%-short circle as closed and blends it the same way.
+  const Trajectory automatic = makeTrajectory(almostCircle(1.0, 0.04, 5.0), {});
+  EXPECT_TRUE(automatic.closed);
+  EXPECT_LT(jumpRatio(automatic), 1.6);
 }
 
 TEST(Trajectory, StrokeReturningToItsStartIsAClosedLoop) {

@@ -32,6 +32,15 @@ void evaluateCreature(const Creature& creature, double t, CreaturePose& out,
 /// Bending only (no secondary motion): the pose the report's §3.2.3 alone gives.
 void evaluateBending(const Creature& creature, double t, CreaturePose& out);
 
+/// Part i alone as evaluateBending poses it at t (ancestors bent, rigid parts and clips
+/// included, by the same code): its root frame (world) and its chain in that frame. What a
+/// stateful secondary model follows.
+/// @param[out] root       world frame of the part's root
+/// @param[out] joints     #J positions in the part frame
+/// @param[out] rotations  #J joint frames in the part frame
+void bendingPoseOfPart(const Creature& creature, int part, double t, RigidTransform& root,
+                       std::span<Vec3> joints, std::span<Quat> rotations);
+
 /// The pose of every creature at scene time t.
 ScenePose evaluate(const Scene& scene, double t);
 

@@ -10,12 +10,14 @@
 namespace polyp::anim {
 
 /// The target's joint whose rest distance to its root is closest to that of the reference's
-/// effector (report §3.4.1), never the root itself.
-int retargetedEffector(const Part& reference, int effector, const Part& target);
+/// effector times `scale` (report §3.4.1 at scale 1, for parts of one size; pasting passes the
+/// ratio of chain lengths, so the effector sits at the same fraction of the chain as the
+/// stroke it is scaled with), never the root itself.
+int retargetedEffector(const Part& reference, int effector, const Part& target, double scale = 1.0);
 
 /// report §3.4.1: the reference's motion put in the target's local frame — its raw stroke (and
 /// edits) scaled by the ratio of chain lengths, its processing, timing and sync choice kept —
-/// with the effector chosen by distance along the chain. Works across joint counts and sizes.
+/// with the effector at the same scaled distance along the chain. Works across joint counts and sizes.
 /// Throws Error when the reference has no motion.
 Motion pasteMotion(const Part& reference, const Part& target);
 

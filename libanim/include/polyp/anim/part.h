@@ -74,6 +74,9 @@ struct Part {
   SecondarySettings secondary;
   /// Derived: the loop a stateful model baked (refreshBakes); never saved, rebuilt on load.
   std::shared_ptr<const BakedMotion> baked;
+  /// Derived from the scene loop by refreshDerived: the rate the clip plays at, so it repeats a
+  /// whole number of times within the loop (1 when there is no loop).
+  double clipRate = 1.0;
 
   int jointCount() const { return static_cast<int>(restJoints.size()); }
   /// Sum of rest bone lengths.

@@ -80,6 +80,12 @@ void inducedDisplacement(std::span<const Vec3> carried, const Vec3& omega, const
                          double closeness, double detail, double ancestorLength, double stiffness,
                          std::span<Vec3> targets);
 
+/// report eq. 6: q = q_own (q_own⁻¹ q_induced)^α, one joint, as a normalized lerp (exact at α = 0
+/// and 1, within 0.5° of the slerp for own and induced turns under 60° apart).
+inline Quat blendOwnInduced(const Quat& own, const Quat& induced, double alpha) {
+  return alpha <= 0.0 ? own : alpha >= 1.0 ? induced : nlerp(own, induced, alpha);
+}
+
 /// Blend weight α of induced motion (report eq. 6) for an attachment speed: 0 up to `low`,
 /// 1 from `high`, smoothstep in between.
 double inducedBlend(double speed, double low, double high);

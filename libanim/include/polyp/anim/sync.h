@@ -12,6 +12,7 @@ namespace polyp::anim {
 struct SyncedCycle {
   Trajectory trajectory;     ///< the warped cycle (closed), sampled every kStep
   double startTime = 0.0;    ///< scene time of its first point (a turn, on a parent turn)
+  int parentCycles = 1;      ///< parent cycles it spans (lcm of the turn counts / the parent's)
   std::vector<double> warp;  ///< per sample, the drawn cycle's time it shows (increasing)
 };
 
@@ -30,9 +31,10 @@ SyncedCycle syncToParent(const Motion& child, const Motion& parent);
 int repetitionsInLoop(double period, double loop);
 
 /// Re-derives what is derived from the scene: synchronized cycles (parents first), the rate that
-/// fits each cycle to the scene loop (pose(0) = pose(loop) for the whole scene), then the
-/// bakes of stateful secondary-motion models. Call after any edit. A part whose sync cannot be
-/// made (its parent no longer turns) plays as drawn until it can.
+/// fits each cycle to the scene loop — drawn and synced cycles, imported clips — so that
+/// pose(t) = pose(t + loop) for the whole scene (a parent repeats a multiple of the cycles its
+/// synced details span), then the bakes of stateful secondary-motion models. Call after any edit. A part
+/// whose sync cannot be made (its parent no longer turns) plays as drawn until it can.
 void refreshDerived(Scene& scene);
 
 }  // namespace polyp::anim

@@ -12,7 +12,7 @@ namespace polyp::anim {
 /// How a drawn stroke becomes a cycle.
 enum class LoopMode {
   Auto,      ///< closed when the stroke ends near its start, otherwise ping-pong
-  Closed,    ///< play as drawn, then jump back to the start (one step)
+  Closed,    ///< play as drawn, the end blended into the start (closeSeam)
   PingPong,  ///< play forward, then mirrored backward (report §3.2.1)
 };
 
@@ -74,6 +74,11 @@ bool isClosedStroke(std::span<const Vec3> points, double closeFraction);
 /// every kStep), drop the approach, extract a cycle or close/mirror the stroke. Throws Error.
 Trajectory makeTrajectory(const Stroke& stroke, const StrokeProcessing& processing,
                           std::span<const StrokeEdit> edits = {});
+
+/// Blends the end of a closed cycle into its start: the wrap from the last sample to the first
+/// steps like the samples around it, the excess spread over a few samples on both sides of the
+/// seam (at least kEditSeamSamples, more for a wide gap, at most a quarter of the cycle each).
+void closeSeam(std::vector<Vec3>& points);
 
 /// The drawn sequence with one edit applied, seams blended over kEditSeamSamples on each side.
 /// Throws Error on a degenerate edit stroke or a window outside the sequence.

@@ -29,6 +29,14 @@ struct RigidTransform {
   }
 };
 
+/// Normalized lerp from a to b the short way: exact at f = 0 and 1, within 0.5° of the slerp for
+/// turns under 60° apart, at a fraction of its cost.
+inline Quat nlerp(const Quat& a, const Quat& b, double f) {
+  Quat q;
+  q.coeffs() = (1.0 - f) * a.coeffs() + (a.coeffs().dot(b.coeffs()) < 0.0 ? -f : f) * b.coeffs();
+  return q.normalized();
+}
+
 /// Every library error: a message a user can act on, naming what is wrong and where.
 class Error : public std::runtime_error {
  public:
