@@ -121,6 +121,12 @@ void Viewport::beginDrawing(const Pick& best, bool shift, bool ctrl) {
   dr.partFrame = d_->pose.creatures[best.creature].partFrames[best.part];
   dr.startTime = document_->time();
   dr.clock.start();
+  // The stroke starts where the pointer went down: a loop drawn back to that point is closed,
+  // however few moves a busy window was handed on the way.
+  if (const auto w = d_->onViewPlane(d_->pressed, this, dr.planePoint, dr.planeNormal)) {
+    dr.stroke.samples.push_back({0.0, dr.partFrame.inverse() * *w});
+    dr.world.push_back(*w);
+  }
   // The parent's ghost: its effector's path over its cycle, so the new motion can be drawn in
   // step with it (the scene runs on while drawing).
   const anim::Part& drawnPart = scene.creatures[best.creature].parts[best.part];
@@ -333,6 +339,13 @@ void Viewport::mouseReleaseEvent(QMouseEvent* event) {
   if (!d_->drawing) return;
   Impl::Drawing dr = std::move(*d_->drawing);
   d_->drawing.reset();
+  // ...and ends where it went up.
+  const double end = static_cast<double>(dr.clock.nsecsElapsed()) * 1e-9;
+  const auto w = d_->onViewPlane(event->position(), this, dr.planePoint, dr.planeNormal);
+  if (w && !click && (dr.stroke.samples.empty() || end > dr.stroke.samples.back().t) &&
+      (dr.world.empty() || (*w - dr.world.back()).norm() > 0.0)) {
+    dr.stroke.samples.push_back({end, dr.partFrame.inverse() * *w});
+  }
   d_->actors->setStroke({});
   d_->actors->setGhost({});
   updatePose();

@@ -6,7 +6,8 @@ Prints one JSON object. Each figure is measured the way the issue describes it:
   rigged_chains_deg     worst angle, over every part of the rigged elephant (and the cactus and
                         mushroom), between root→effector and root→target at a straight stroke's
                         midpoint, secondary motion off
-  closed_stroke_jump    a circle drawn on a demo tentacle 4% of a turn short, --loop closed:
+  closed_stroke_jump    a circle drawn round a demo tentacle's axis near its tip, 4% of a turn
+                        short, --loop closed:
                         largest effector step over 4 ms ÷ the median step
   synced_loop_gap       body swinging once per 2 s, a tentacle drawn with 3 back-and-forths and
                         synced, loop 4 s: max |pose(t) − pose(t + 4)| ÷ the creature's size
@@ -78,9 +79,9 @@ def unit_orthogonal(a):
     return mul(c, 1.0 / norm(c))
 
 
-def write_stroke(name, samples):
+def write_stroke(name, samples, frame="world"):
     with open(path(name), "w") as f:
-        json.dump({"polyp_stroke": 1, "frame": "world", "samples": [[t * 1e3, *p] for t, p in samples]}, f)
+        json.dump({"polyp_stroke": 1, "frame": frame, "samples": [[t * 1e3, *p] for t, p in samples]}, f)
     return path(name)
 
 
@@ -143,14 +144,14 @@ def effector_jump(project, part, effector, t0, period):
 def closed_stroke():
     demo = path("demo.polyp")
     cli("demo", "anemone", "-o", demo)
-    tip = pose(demo, 0.0)["tentacle_0"][-1]
+    # Round the tentacle's axis (its part frame's +y, 30 long) near the tip, 4% of a turn short.
     samples = []
     for k in range(61):
         a = 2.0 * math.pi * 0.96 * k / 60
-        samples.append((k / 60, add(tip, [6.0 * math.sin(a), 0.0, 6.0 * (1.0 - math.cos(a))])))
+        samples.append((k / 60, [6.0 * math.sin(a), 28.0, 6.0 * (1.0 - math.cos(a))]))
     out = path("circle.polyp")
-    cli("stroke", demo, "--part", "tentacle_0", "--effector", 20, "--input", write_stroke("circle.json", samples),
-        "--loop", "closed", "-o", out)
+    cli("stroke", demo, "--part", "tentacle_0", "--effector", 20, "--input",
+        write_stroke("circle.json", samples, "part"), "--loop", "closed", "-o", out)
     return effector_jump(out, "tentacle_0", 20, 0.0, 1.0)
 
 
@@ -215,7 +216,9 @@ def paste_tip():
     rest = pose(coral, 0.0)
     length = lambda j: sum(norm(sub(b, a)) for a, b in zip(j, j[1:]))
     polyp = "polyp_0_0"
-    branch = max((n for n in parts if n.startswith("branch")), key=lambda n: length(rest[n]) / length(rest[polyp]))
+    # a branch that does not carry the polyp, so each part's turn is its own
+    branch = max((n for n in parts if n.startswith("branch") and n != parts[polyp]["parent"]),
+                 key=lambda n: length(rest[n]) / length(rest[polyp]))
     joints = rest[polyp]
     root, tip = joints[0], joints[-1]
     reach = sub(tip, root)
@@ -228,7 +231,7 @@ def paste_tip():
     cli("paste", drawn, "--from", polyp, "--to", branch, "-o", pasted)
     still = path("pasted_still.polyp")
     cli("set", pasted, "--scene", "secondary=off", "-o", still)
-    posed = pose(still, 0.5)  # the far end of the stroke
+    posed = pose(still, 0.48)  # the far end of the stroke
 
     def turn(name):
         r, p = rest[name], posed[name]

@@ -13,6 +13,8 @@ packages=(
   libgtest-dev libgmock-dev libbenchmark-dev libtinygltf-dev nlohmann-json3-dev
   # headless GUI tests: X server and Mesa's software OpenGL
   xvfb xauth libgl1-mesa-dri
+  # real X input for the GUI tests that draw as a person does (press, move, release)
+  xdotool
   # Node.js runs the Khronos glTF validator in the export tests (npm below)
   nodejs
 )

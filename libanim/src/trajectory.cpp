@@ -80,12 +80,12 @@ void closeSeam(std::vector<Vec3>& points) {
   std::nth_element(steps.begin(), steps.begin() + static_cast<std::ptrdiff_t>(steps.size() / 2), steps.end());
   const double median = steps[steps.size() / 2];
   // The wrap should step like its neighbours do; what it steps beyond that is spread over both
-  // sides of the seam, few enough samples that each step grows by at most 0.3 of the median.
+  // sides of the seam, over enough samples that each step grows by at most 0.2 of the median.
   const Vec3 wrap = points.front() - points.back();
   const Vec3 expected = 0.5 * ((points[1] - points[0]) + (points[n - 1] - points[n - 2]));
   const Vec3 excess = wrap - expected;
   if (excess.norm() == 0.0) return;
-  const double needed = median > 0.0 ? std::ceil(excess.norm() / (0.6 * median)) : 1.0;
+  const double needed = median > 0.0 ? std::ceil(excess.norm() / (0.4 * median)) : 1.0;
   const auto width = static_cast<std::size_t>(
       std::clamp(needed, static_cast<double>(std::min<std::size_t>(kEditSeamSamples, n / 4)),
                  std::max(1.0, std::floor(static_cast<double>(n) / 4.0))));

@@ -3,13 +3,16 @@
 
 #include <QAction>
 #include <QDoubleSpinBox>
+#include <QElapsedTimer>
 #include <QMimeData>
+#include <QProcess>
 #include <QSignalSpy>
 #include <QStatusBar>
 #include <QTemporaryDir>
 #include <QTreeWidget>
 #include <QUndoStack>
 #include <QtTest>
+#include <cmath>
 #include <nlohmann/json.hpp>
 
 #include "file_actions.h"
@@ -44,6 +47,66 @@ class WorkflowTest : public QObject {
   void initTestCase() {
     useVtkSurfaceFormat();
     QVERIFY(dir_.isValid());
+  }
+
+  /// Runs xdotool (real X input through the XTEST extension, with real timing) while the event
+  /// loop runs, so the window receives the events as from a person's mouse.
+  static bool xdotool(const QStringList& arguments) {
+    QProcess x;
+    x.start("xdotool", arguments);
+    if (!x.waitForStarted(5000)) return false;
+    QElapsedTimer clock;
+    clock.start();
+    while (x.state() != QProcess::NotRunning && clock.elapsed() < 20000) QTest::qWait(20);
+    QTest::qWait(200);  // the last events delivered
+    return x.exitStatus() == QProcess::NormalExit && x.exitCode() == 0;
+  }
+
+  // issue 14: a stroke that comes back to where it began (a circle drawn carefully) is a stroke,
+  // not a click — under real X input, where the release lands within 4 pixels of the press.
+  void aStrokeThatComesHomeIsAStrokeUnderRealInput() {
+    app::MainWindow window;
+    window.move(0, 0);
+    QVERIFY(shown(window));
+    window.newDemo();
+    window.findChild<QAction*>("modeAnimate")->trigger();
+    QTest::qWait(200);
+    app::Document* document = window.document();
+    document->setPlaying(false);
+    app::Viewport* viewport = window.viewport();
+    const auto& c = [&]() -> const anim::Creature& { return document->scene().creatures.at(0); };
+    const int tentacle = 1, tip = c().parts[tentacle].jointCount() - 1;
+    const QPoint grab =
+        viewport->mapToGlobal(viewport->jointScreenPosition(0, c().jointOffsets()[tentacle] + tip).toPoint());
+    // A real click (press and release on the spot) selects and draws nothing.
+    QVERIFY(xdotool({"mousemove", QString::number(grab.x()), QString::number(grab.y()), "sleep", "0.1",
+                     "mousedown", "1", "sleep", "0.1", "mouseup", "1"}));
+    QVERIFY(!c().parts[tentacle].motion);
+    // A circle of 40 pixels from the tip joint and back to it, drawn over about a second.
+    QStringList circle = {"mousemove", QString::number(grab.x()), QString::number(grab.y()), "mousedown",
+                          "1"};
+    for (int k = 1; k <= 40; ++k) {
+      const double a = 2.0 * M_PI * k / 40.0;
+      const QPoint at = grab + QPoint(static_cast<int>(std::lround(20.0 * (1.0 - std::cos(a)))),
+                                      static_cast<int>(std::lround(-20.0 * std::sin(a))));
+      circle << "sleep"
+             << "0.025"
+             << "mousemove" << QString::number(at.x()) << QString::number(at.y());
+    }
+    circle << "sleep"
+           << "0.05"
+           << "mouseup"
+           << "1";
+    QVERIFY(xdotool(circle));
+    QVERIFY2(c().parts[tentacle].motion.has_value(), "the circle that came home was dropped as a click");
+    const anim::Motion& m = *c().parts[tentacle].motion;
+    const auto& first = m.stroke.samples.front().p;
+    const auto& last = m.stroke.samples.back().p;
+    QVERIFY2(m.trajectory.closed, qPrintable(QString("%1 samples, %2 s, end %3 from start")
+                                                 .arg(m.stroke.samples.size())
+                                                 .arg(m.stroke.samples.back().t)
+                                                 .arg((last - first).norm())));  // a loop, played as drawn
+    QVERIFY2(m.stroke.samples.back().t > 0.7, qPrintable(QString::number(m.stroke.samples.back().t)));
   }
 
   // A first-time user's whole path: paint a body and two tentacles, rig, draw a motion on one
