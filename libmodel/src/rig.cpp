@@ -331,45 +331,90 @@ std::vector<int> partDepths(const anim::Creature& creature) {
   return depth;
 }
 
-anim::Creature rigMesh(const TriangleMesh& mesh, const std::string& name, const RigOptions& options,
-                       RigReport* report, const Progress& progress) {
-  const CurveSkeleton s = curveSkeleton(
-      mesh, [&](double f, const char* stage) { return !progress || progress(0.6 * f, stage); },
-      options.maxSkeletonFaces);
-  Tree tree = spanningTree(s, report);
-  prune(s, tree, options, report);
-  contractShortInnerChains(s, tree, options.contractRatio, report);
-  std::vector<std::vector<int>> all = chains(tree);
-  if (all.empty()) throw Error("the skeleton has no branch to make a part of");
-  // A chain whose thickness jumps (a thin tentacle straight out of a thick body) is two parts.
-  std::set<int> jumps;
-  all = splitAtRadiusJumps(s, all, options.radiusJump, jumps, report);
-  auto branching = [&](int node) { return tree.degree(node) >= 3 || jumps.count(node) > 0; };
+namespace {
 
-  // Parts: chains joined through junctions where one continues another (thick enough, straight).
-  std::vector<bool> used(all.size(), false);
-  std::map<int, std::vector<int>> chainsAt;  // node → chains ending there
-  for (std::size_t c = 0; c < all.size(); ++c) {
-    chainsAt[all[c].front()].push_back(static_cast<int>(c));
-    chainsAt[all[c].back()].push_back(static_cast<int>(c));
+/// Joins chains into parts through junctions where one continues another (thick enough,
+/// straight), and hands out each chain once.
+class ChainJoiner {
+ public:
+  ChainJoiner(const CurveSkeleton& s, const Tree& tree, const std::vector<std::vector<int>>& all,
+              const RigOptions& options)
+      : s_(s),
+        tree_(tree),
+        all_(all),
+        options_(options),
+        used_(all.size(), false),
+        cosLimit_(std::cos(options.continuationDegrees * M_PI / 180.0)) {
+    for (std::size_t c = 0; c < all.size(); ++c) {
+      chainsAt_[all[c].front()].push_back(static_cast<int>(c));
+      chainsAt_[all[c].back()].push_back(static_cast<int>(c));
+    }
   }
-  const double cosLimit = std::cos(options.continuationDegrees * M_PI / 180.0);
-  // Extends `nodes` (which ends at a junction) forward through continuations.
-  // A chain shorter than `reach` that ends at a junction, followed on into the straightest chain
-  // there: a short piece between two close junctions is judged by where it leads.
-  auto reachingPath = [&](const std::vector<int>& chain, double reach) {
-    if (length(s, chain) >= 4.0 * s.radius[static_cast<std::size_t>(chain.front())] ||
-        tree.degree(chain.back()) < 3) {
+
+  /// Takes chain c (false when it was already taken).
+  bool take(std::size_t c) {
+    if (used_[c]) return false;
+    used_[c] = true;
+    return true;
+  }
+  /// Chains ending at a node.
+  const std::vector<int>& at(int node) { return chainsAt_[node]; }
+
+  /// Extends `nodes` (which ends at a junction) forward through continuations.
+  void extend(std::vector<int>& nodes) {
+    while (true) {
+      const int end = nodes.back();
+      if (tree_.degree(end) < 3) return;  // a tip, or a radius jump: no continuation
+      const std::vector<int> tail(
+          nodes.end() - std::min<std::ptrdiff_t>(static_cast<std::ptrdiff_t>(nodes.size()), 8), nodes.end());
+      const double radius = meanRadius(s_, tail);
+      // Directions over whole parts (the part so far; the candidate followed through a close
+      // junction), not near the junction, where the skeleton bends toward every branch.
+      const double reach = INFINITY;
+      const Vec3 arriving = -leaving(s_, reversed(nodes), reach);
+      // The straightest chain leaving the junction that is thick enough near it.
+      int best = -1;
+      double bestCos = cosLimit_;
+      for (const int c : chainsAt_[end]) {
+        if (used_[static_cast<std::size_t>(c)]) continue;
+        const auto chain = from(end, c);
+        const std::vector<int> head(
+            chain.begin(),
+            chain.begin() + std::min<std::ptrdiff_t>(static_cast<std::ptrdiff_t>(chain.size()), 8));
+        const double cos = leaving(s_, reachingPath(chain, reach), reach).dot(arriving);
+        if (meanRadius(s_, head) >= options_.continuationRadius * radius && cos >= bestCos) {
+          best = c;
+          bestCos = cos;
+        }
+      }
+      if (best < 0) return;
+      used_[static_cast<std::size_t>(best)] = true;
+      const auto ahead = from(end, best);
+      nodes.insert(nodes.end(), ahead.begin() + 1, ahead.end());
+    }
+  }
+
+  /// Chain c, starting at `node` (one of its ends).
+  std::vector<int> from(int node, int c) const {
+    const auto& chain = all_[static_cast<std::size_t>(c)];
+    return chain.front() == node ? chain : reversed(chain);
+  }
+
+ private:
+  /// A chain shorter than `reach` that ends at a junction, followed on into the straightest
+  /// chain there: a short piece between two close junctions is judged by where it leads.
+  std::vector<int> reachingPath(const std::vector<int>& chain, double reach) {
+    if (length(s_, chain) >= 4.0 * s_.radius[static_cast<std::size_t>(chain.front())] ||
+        tree_.degree(chain.back()) < 3) {
       return chain;
     }
-    const Vec3 direction = leaving(s, chain, reach);
+    const Vec3 direction = leaving(s_, chain, reach);
     std::vector<int> best = chain;
     double bestCos = -2.0;
-    for (const int c : chainsAt[chain.back()]) {
-      const auto& next = all[static_cast<std::size_t>(c)];
-      const auto ahead = next.front() == chain.back() ? next : reversed(next);
+    for (const int c : chainsAt_[chain.back()]) {
+      const auto ahead = from(chain.back(), c);
       if (ahead.size() < 2 || ahead[1] == chain[chain.size() - 2]) continue;  // the chain itself
-      const double cos = leaving(s, ahead, reach).dot(direction);
+      const double cos = leaving(s_, ahead, reach).dot(direction);
       if (cos > bestCos) {
         bestCos = cos;
         best = chain;
@@ -377,88 +422,81 @@ anim::Creature rigMesh(const TriangleMesh& mesh, const std::string& name, const 
       }
     }
     return best;
-  };
-  auto extend = [&](std::vector<int>& nodes) {
-    while (true) {
-      const int end = nodes.back();
-      if (tree.degree(end) < 3) return;  // a tip, or a radius jump: no continuation
-      const std::vector<int> tail(
-          nodes.end() - std::min<std::ptrdiff_t>(static_cast<std::ptrdiff_t>(nodes.size()), 8), nodes.end());
-      const double radius = meanRadius(s, tail);
-      // Directions over whole parts (the part so far; the candidate followed through a close
-      // junction), not near the junction, where the skeleton bends toward every branch.
-      const double reach = INFINITY;
-      const Vec3 arriving = -leaving(s, reversed(nodes), reach);
-      // The straightest chain leaving the junction that is thick enough near it.
-      int best = -1;
-      double bestCos = cosLimit;
-      for (const int c : chainsAt[end]) {
-        if (used[static_cast<std::size_t>(c)]) continue;
-        const auto chain = all[static_cast<std::size_t>(c)].front() == end
-                               ? all[static_cast<std::size_t>(c)]
-                               : reversed(all[static_cast<std::size_t>(c)]);
-        const std::vector<int> head(
-            chain.begin(),
-            chain.begin() + std::min<std::ptrdiff_t>(static_cast<std::ptrdiff_t>(chain.size()), 8));
-        const double cos = leaving(s, reachingPath(chain, reach), reach).dot(arriving);
-        if (meanRadius(s, head) >= options.continuationRadius * radius && cos >= bestCos) {
-          best = c;
-          bestCos = cos;
-        }
-      }
-      if (best < 0) return;
-      used[static_cast<std::size_t>(best)] = true;
-      const auto& chain = all[static_cast<std::size_t>(best)];
-      const auto ahead = chain.front() == end ? chain : reversed(chain);
-      nodes.insert(nodes.end(), ahead.begin() + 1, ahead.end());
-    }
-  };
-
-  struct Draft {
-    std::vector<int> nodes;
-    int parent = -1;
-  };
-  std::vector<Draft> drafts;
-  {
-    std::size_t root = 0;
-    for (std::size_t c = 1; c < all.size(); ++c) root = volume(s, all[c]) > volume(s, all[root]) ? c : root;
-    used[root] = true;
-    std::vector<int> nodes = all[root];
-    extend(nodes);
-    nodes = reversed(nodes);
-    extend(nodes);
-    // The root joint at the free end (a tip rather than a junction), else the thicker, else the lower.
-    const int a = nodes.front(), b = nodes.back();
-    const auto score = [&](int n) {
-      return std::tuple(tree.degree(n) == 1 ? 1 : 0, s.radius[static_cast<std::size_t>(n)],
-                        -s.nodes[static_cast<std::size_t>(n)].y());
-    };
-    if (score(b) > score(a)) nodes = reversed(nodes);
-    drafts.push_back({nodes, -1});
   }
+
+  const CurveSkeleton& s_;
+  const Tree& tree_;
+  const std::vector<std::vector<int>>& all_;
+  const RigOptions& options_;
+  std::vector<bool> used_;
+  std::map<int, std::vector<int>> chainsAt_;  // node → chains ending there
+  const double cosLimit_;
+};
+
+/// A part as skeleton nodes, before it has joints.
+struct Draft {
+  std::vector<int> nodes;
+  int parent = -1;
+};
+
+/// The parts as node paths: the root from the most voluminous chain, extended both ways, its
+/// joint at the free end; then breadth-first over junctions, each chain leaving one a detail.
+std::vector<Draft> draftParts(const CurveSkeleton& s, const Tree& tree,
+                              const std::vector<std::vector<int>>& all, const std::set<int>& jumps,
+                              const RigOptions& options) {
+  ChainJoiner joiner(s, tree, all, options);
+  std::vector<Draft> drafts;
+  std::size_t root = 0;
+  for (std::size_t c = 1; c < all.size(); ++c) root = volume(s, all[c]) > volume(s, all[root]) ? c : root;
+  joiner.take(root);
+  std::vector<int> nodes = all[root];
+  joiner.extend(nodes);
+  nodes = reversed(nodes);
+  joiner.extend(nodes);
+  // The root joint at the free end (a tip rather than a junction), else the thicker, else the lower.
+  const auto score = [&](int n) {
+    return std::tuple(tree.degree(n) == 1 ? 1 : 0, s.radius[static_cast<std::size_t>(n)],
+                      -s.nodes[static_cast<std::size_t>(n)].y());
+  };
+  if (score(nodes.back()) > score(nodes.front())) nodes = reversed(nodes);
+  drafts.push_back({nodes, -1});
+  const auto branching = [&](int node) { return tree.degree(node) >= 3 || jumps.count(node) > 0; };
   for (std::size_t p = 0; p < drafts.size(); ++p) {  // breadth-first over junctions
-    const std::vector<int> nodes = drafts[p].nodes;
-    for (const int junction : nodes) {
+    const std::vector<int> along = drafts[p].nodes;
+    for (const int junction : along) {
       if (!branching(junction)) continue;
-      for (const int c : chainsAt[junction]) {
-        if (used[static_cast<std::size_t>(c)]) continue;
-        used[static_cast<std::size_t>(c)] = true;
-        auto child = all[static_cast<std::size_t>(c)].front() == junction
-                         ? all[static_cast<std::size_t>(c)]
-                         : reversed(all[static_cast<std::size_t>(c)]);
-        extend(child);
+      for (const int c : joiner.at(junction)) {
+        if (!joiner.take(static_cast<std::size_t>(c))) continue;
+        auto child = joiner.from(junction, c);
+        joiner.extend(child);
         drafts.push_back({child, static_cast<int>(p)});
       }
     }
   }
-  reportProgress(progress, 0.6, 0.65, 0.0, "parts");
+  return drafts;
+}
 
-  // Parts with joints, frames and attachments.
-  anim::Creature creature;
-  creature.name = name;
+/// The joint of `parent` nearest to a world point.
+int nearestJoint(const anim::Part& parent, const Vec3& at) {
+  int nearest = 0;
+  double best = INFINITY;
+  for (int j = 0; j < parent.jointCount(); ++j) {
+    const double dist = (parent.restFrame * parent.restJoints[static_cast<std::size_t>(j)] - at).norm();
+    if (dist < best) {
+      best = dist;
+      nearest = j;
+    }
+  }
+  return nearest;
+}
+
+/// Parts with joints, frames and attachments, named body, limb_k, limb_k_m…; `nodePart` gets
+/// each skeleton node's part.
+void addParts(const CurveSkeleton& s, const std::vector<Draft>& drafts, const RigOptions& options,
+              anim::Creature& creature, std::vector<int>& nodePart) {
   std::vector<int> childCount(drafts.size(), 0);
   std::vector<std::string> names(drafts.size());
-  std::vector<int> nodePart(s.nodes.size(), -1);
+  nodePart.assign(s.nodes.size(), -1);
   for (std::size_t p = 0; p < drafts.size(); ++p) {
     const Draft& d = drafts[p];
     if (d.parent < 0) {
@@ -492,28 +530,19 @@ anim::Creature rigMesh(const TriangleMesh& mesh, const std::string& name, const 
     for (const auto& j : joints) part.restJoints.push_back(part.restFrame.inverse() * j);
     part.restJoints.front() = Vec3::Zero();
     if (d.parent >= 0) {
-      const anim::Part& parent = creature.parts[static_cast<std::size_t>(d.parent)];
-      int nearest = 0;
-      double best = INFINITY;
-      for (int j = 0; j < parent.jointCount(); ++j) {
-        const double dist =
-            (parent.restFrame * parent.restJoints[static_cast<std::size_t>(j)] - joints.front()).norm();
-        if (dist < best) {
-          best = dist;
-          nearest = j;
-        }
-      }
+      const int nearest = nearestJoint(creature.parts[static_cast<std::size_t>(d.parent)], joints.front());
       part.attachment.parentJoint = nearest;
       part.attachment.offset = creature.restJointFrame(d.parent, nearest).inverse() * part.restFrame;
     }
     creature.parts.push_back(std::move(part));
   }
-  const auto depths = partDepths(creature);
-  note(report, message(creature.parts.size(), " parts, ", *std::max_element(depths.begin(), depths.end()) + 1,
-                       " levels"));
-  reportProgress(progress, 0.6, 0.65, 1.0, "parts");
+}
 
-  // The skin: every vertex labelled by its skeleton node's part, weights by bone heat.
+/// The skin: every vertex labelled by its skeleton node's part (pruned nodes count for what
+/// absorbed them; a vertex whose node belongs to no part takes the part of its heaviest joint),
+/// weights by bone heat.
+void bindSkin(const TriangleMesh& mesh, const CurveSkeleton& s, const Tree& tree,
+              const std::vector<int>& nodePart, anim::Creature& creature, const Progress& progress) {
   anim::SkinBinding& skin = creature.skin;
   for (const auto& v : mesh.vertices) skin.restVertices.push_back(v.cast<float>());
   for (const auto& t : mesh.triangles) {
@@ -533,8 +562,6 @@ anim::Creature rigMesh(const TriangleMesh& mesh, const std::string& name, const 
   const SurfaceQueries surface(mesh);
   boneHeatWeights(mesh, bones, &surface, skin,
                   [&](double f, const char* stage) { return !progress || progress(0.65 + 0.35 * f, stage); });
-  // Part labels from the skeleton correspondence (pruned nodes count for what absorbed them);
-  // a vertex whose node belongs to no part takes the part of its heaviest joint.
   std::vector<int> jointPart;
   for (std::size_t p = 0; p < creature.parts.size(); ++p)
     jointPart.insert(jointPart.end(), creature.parts[p].jointCount(), static_cast<int>(p));
@@ -545,6 +572,35 @@ anim::Creature rigMesh(const TriangleMesh& mesh, const std::string& name, const 
     const int part = node >= 0 ? nodePart[static_cast<std::size_t>(node)] : -1;
     skin.vertexPart.push_back(part >= 0 ? part : jointPart[skin.joints[v][0]]);
   }
+}
+
+}  // namespace
+
+anim::Creature rigMesh(const TriangleMesh& mesh, const std::string& name, const RigOptions& options,
+                       RigReport* report, const Progress& progress) {
+  const CurveSkeleton s = curveSkeleton(
+      mesh, [&](double f, const char* stage) { return !progress || progress(0.6 * f, stage); },
+      options.maxSkeletonFaces);
+  Tree tree = spanningTree(s, report);
+  prune(s, tree, options, report);
+  contractShortInnerChains(s, tree, options.contractRatio, report);
+  std::vector<std::vector<int>> all = chains(tree);
+  if (all.empty()) throw Error("the skeleton has no branch to make a part of");
+  // A chain whose thickness jumps (a thin tentacle straight out of a thick body) is two parts.
+  std::set<int> jumps;
+  all = splitAtRadiusJumps(s, all, options.radiusJump, jumps, report);
+  const std::vector<Draft> drafts = draftParts(s, tree, all, jumps, options);
+  reportProgress(progress, 0.6, 0.65, 0.0, "parts");
+
+  anim::Creature creature;
+  creature.name = name;
+  std::vector<int> nodePart;
+  addParts(s, drafts, options, creature, nodePart);
+  const auto depths = partDepths(creature);
+  note(report, message(creature.parts.size(), " parts, ", *std::max_element(depths.begin(), depths.end()) + 1,
+                       " levels"));
+  reportProgress(progress, 0.6, 0.65, 1.0, "parts");
+  bindSkin(mesh, s, tree, nodePart, creature, progress);
   creature.validate();
   reportProgress(progress, 0.0, 1.0, 1.0, "done");
   return creature;
