@@ -188,8 +188,9 @@ double bakeLoop(const Scene& scene, const Creature& creature, int part) {
   if (scene.loopLength > 0.0) return scene.loopLength;
   double loop = 0.0;
   for (int i = part; i >= 0; i = creature.parts[static_cast<std::size_t>(i)].parent) {
-    const auto& m = creature.parts[static_cast<std::size_t>(i)].motion;
-    if (m) loop = std::max(loop, m->played().period());
+    const Part& p = creature.parts[static_cast<std::size_t>(i)];
+    if (p.motion) loop = std::max(loop, p.motion->playedLength());
+    if (p.keyframes && !p.motion) loop = std::max(loop, p.keyframes->duration() / p.clipRate);
   }
   return loop;
 }

@@ -2,7 +2,10 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
+#include <memory>
+#include <vector>
 
 #include "polyp/anim/evaluate.h"
 #include "polyp/anim/secondary_model.h"
@@ -114,4 +117,38 @@ TEST(MassSpring, ComparesWithVelocitySkinningOnTheSameMotion) {
       mean, 100.0 * mean / tentacle, largestSway);
   EXPECT_GT(largestSway, 0.05 * tentacle);  // the springs do swing the tentacles
   EXPECT_LT(mean, 0.5 * tentacle);          // and stay in the same family of motion
+}
+
+// issue 14, one pose function: the bake follows its parent as evaluation poses it — here a
+// parent that plays an imported clip (the bake's own copy of the root frame once ignored clips
+// and saw a still body).
+TEST(MassSpring, FollowsAParentPlayingAClip) {
+  Scene scene;
+  Creature c = polyp::model::buildAnemone({.tentacles = 2});
+  auto clip = std::make_shared<Keyframes>();
+  clip->joints = c.parts[0].jointCount();
+  for (int f = 0; f <= 40; ++f) {  // the body swings ±20° about z once in 1.6 s
+    const double t = 1.6 * f / 40.0;
+    clip->times.push_back(t);
+    clip->shifts.push_back(Vec3::Zero());
+    for (int j = 0; j < clip->joints; ++j)
+      clip->rotations.emplace_back(
+          Eigen::AngleAxisd(0.35 * std::sin(2.0 * M_PI * t / 1.6) * (j + 1) / clip->joints, Vec3::UnitZ()));
+  }
+  clip->validate();
+  c.parts[0].keyframes = clip;
+  c.parts[1].secondary.model = SecondaryModel::MassSpring;
+  scene.creatures.push_back(std::move(c));
+  refreshBakes(scene);
+  const Part& tentacle = scene.creatures[0].parts[1];
+  ASSERT_TRUE(tentacle.baked) << "a clip parent gives the bake its loop";
+  EXPECT_NEAR(tentacle.baked->loop, 1.6, 1e-12);
+  // The swing shakes the tentacle: its tip turns in its own root frame during the loop.
+  double largest = 0.0;
+  std::vector<Quat> turns(static_cast<std::size_t>(tentacle.jointCount()));
+  for (double t = 0.0; t < 1.6; t += 0.05) {
+    tentacle.baked->sample(t, turns);
+    largest = std::max(largest, Eigen::AngleAxisd(turns.back()).angle());
+  }
+  EXPECT_GT(largest, 2.0 * M_PI / 180.0);
 }

@@ -6,9 +6,11 @@
 #include <gtest/gtest.h>
 
 #include <chrono>
+#include <cmath>
 #include <iostream>
 #include <set>
 
+#include "polyp/anim/bend.h"
 #include "polyp/model/mesh_io.h"
 #include "polyp/model/mesh_repair.h"
 #include "polyp/model/skeleton.h"
@@ -53,6 +55,29 @@ void print(const anim::Creature& c, const model::RigReport& report) {
               << " tip=" << (p.restFrame * p.restJoints.back()).transpose() << "\n";
   }
 }
+
+/// issue 14: a straight stroke from the tip of every rigged chain (curved, as the rigger makes
+/// them) bends it so the tip lands on the root→target ray, at every point of the stroke.
+void expectBendingLandsOnEveryPart(const anim::Creature& c) {
+  for (const auto& part : c.parts) {
+    if (part.jointCount() < 3) continue;
+    const int tip = part.jointCount() - 1;
+    const anim::Vec3 reach = part.restJoints.back() - part.restJoints.front();
+    double worst = 0.0;
+    for (const anim::Vec3& side :
+         {reach.unitOrthogonal(), reach.cross(reach.unitOrthogonal()).normalized()}) {
+      for (int k = 1; k <= 20; ++k) {
+        const anim::Vec3 target = part.restJoints.back() + (0.06 * k * reach.norm()) * side;
+        std::vector<anim::Vec3> joints(part.restJoints.size());
+        std::vector<anim::Quat> rotations(part.restJoints.size());
+        anim::bendChain(part.restJoints, tip, target, joints, rotations);
+        const anim::Vec3 a = joints.back() - joints.front(), b = target - joints.front();
+        worst = std::max(worst, std::atan2(a.cross(b).norm(), a.dot(b)));
+      }
+    }
+    EXPECT_LT(worst * 180.0 / M_PI, 1e-6) << part.name << " of " << c.name;
+  }
+}
 }  // namespace
 
 /// The part of the mesh vertex nearest to a point.
@@ -70,6 +95,7 @@ TEST(Rig, CactusIsATrunkWithTwoArms) {
   const auto mesh = sample("cactus.off");
   model::RigReport report;
   const anim::Creature c = model::rigMesh(mesh, "cactus", {}, &report);
+  expectBendingLandsOnEveryPart(c);
   print(c, report);
   expectValidRig(c, mesh);
   // A trunk with two arms: the base (y −0.73) in the root; the two arm tips (x ≈ ±0.34,
@@ -91,6 +117,7 @@ TEST(Rig, ElephantLoopsAreCutIntoATree) {
   const auto mesh = sample("elephant.off");
   model::RigReport report;
   const anim::Creature c = model::rigMesh(mesh, "elephant", {}, &report);
+  expectBendingLandsOnEveryPart(c);
   print(c, report);
   expectValidRig(c, mesh);
   // Genus 3: three handles, so three loops cut, each reported with where it was cut.

@@ -56,8 +56,8 @@ class MassSpringModel : public SecondaryMotionModel {
   Parameters parameters_;
 };
 
-/// The loop a part's bake covers: the scene loop when set, else the longest cycle among the part
-/// and its ancestors (0 when none of them moves).
+/// The loop a part's bake covers: the scene loop when set, else the longest cycle (drawn or an
+/// imported clip, as it plays) among the part and its ancestors (0 when none of them moves).
 double bakeLoop(const Scene& scene, const Creature& creature, int part);
 
 /// Stateful models from plugins, by name (SecondaryModel::Plugin): registered once at start (a
