@@ -10,6 +10,7 @@ add_library(polyp_app_lib STATIC
   commands.cpp
   document.cpp
   file_actions.cpp
+  frame_benchmark.cpp
   group_tools.cpp
   groups_panel.cpp
   main_window.cpp

@@ -1,4 +1,5 @@
-// polyp: the desktop app. `polyp [FILE.polyp] [--screenshot OUT.png --time T [--whole-window]]`.
+// polyp: the desktop app. `polyp [FILE.polyp] [--screenshot OUT.png --time T [--whole-window]]
+// [--benchmark-frames N]`.
 
 #include <QApplication>
 #include <QCommandLineParser>
@@ -12,6 +13,7 @@
 #include <QMessageBox>
 
 #include "autosave.h"
+#include "frame_benchmark.h"
 #include "main_window.h"
 #include "viewport.h"
 
@@ -44,15 +46,21 @@ int main(int argc, char** argv) {
   parser.addOption(whole);
   parser.addOption(screenshot);
   parser.addOption(time);
+  QCommandLineOption benchmark(
+      "benchmark-frames",
+      "Play <n> frames as fast as the window shows them, print frames per second and "
+      "the median milliseconds of each stage as JSON, and quit.",
+      "n");
+  parser.addOption(benchmark);
   parser.process(app);
 
   // Before the window takes the session lock: did the last session end without closing?
-  const auto recovery =
-      parser.isSet(screenshot) ? polyp::app::Autosave::Recovery{} : polyp::app::Autosave::recoverable();
+  const bool batch = parser.isSet(screenshot) || parser.isSet(benchmark);
+  const auto recovery = batch ? polyp::app::Autosave::Recovery{} : polyp::app::Autosave::recoverable();
   polyp::app::MainWindow window;
   if (!parser.positionalArguments().isEmpty() &&
-      !window.openProject(parser.positionalArguments().first(), !parser.isSet(screenshot))) {
-    if (parser.isSet(screenshot)) {
+      !window.openProject(parser.positionalArguments().first(), !batch)) {
+    if (batch) {
       std::cerr << "polyp: cannot open " << parser.positionalArguments().first().toStdString() << "\n";
       return 1;
     }
@@ -71,6 +79,7 @@ int main(int argc, char** argv) {
       QFile::remove(recovery.autosave);
   }
   if (parser.isSet(screenshot)) {
+    window.document()->setPlaying(false);  // the still picture at that time
     window.document()->setTime(parser.value(time).toDouble());
     if (parser.isSet(view)) {
       const QStringList xyz = parser.value(view).split(',');
@@ -84,6 +93,19 @@ int main(int argc, char** argv) {
       if (!ok) std::cerr << "polyp: cannot write " << parser.value(screenshot).toStdString() << "\n";
       QApplication::exit(ok ? 0 : 1);
     });
+  }
+  if (parser.isSet(benchmark)) {
+    bool ok = false;
+    const int frames = parser.value(benchmark).toInt(&ok);
+    if (!ok || frames < 1 || frames > 1000000) {
+      std::cerr << "polyp: --benchmark-frames expects a number of frames from 1 to 1000000\n";
+      return 1;
+    }
+    auto* run = new polyp::app::FrameBenchmark(&window, frames, [](const polyp::app::FrameReport& report) {
+      std::cout << report.json().toStdString() << std::endl;
+      QApplication::exit(0);
+    });
+    QTimer::singleShot(500, &window, [run] { run->start(); });  // once the window has shown itself
   }
   return QApplication::exec();
 }

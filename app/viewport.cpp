@@ -9,6 +9,7 @@
 
 #include <QOpenGLContext>
 #include <QOpenGLExtraFunctions>
+#include <chrono>
 #include <cmath>
 #include <optional>
 
@@ -21,6 +22,14 @@ namespace polyp::app {
 
 using anim::Vec3;
 
+namespace {
+constexpr int kStillMultiSamples = 8;
+using Clock = std::chrono::steady_clock;
+double millisecondsSince(Clock::time_point start) {
+  return std::chrono::duration<double, std::milli>(Clock::now() - start).count();
+}
+}  // namespace
+
 Viewport::Viewport(Document* document, QWidget* parent)
     : QOpenGLWidget(parent), d_(std::make_unique<Impl>()), document_(document) {
   setObjectName("viewport");
@@ -30,7 +39,12 @@ Viewport::Viewport(Document* document, QWidget* parent)
 
   d_->window->SetOwnContext(false);
   d_->window->SetForceMaximumHardwareLineWidth(1);
-  d_->window->SetFrameBlitModeToNoBlit();  // paintGL blits into Qt's framebuffer itself
+  d_->window->SetFrameBlitModeToNoBlit();
+  if (qEnvironmentVariableIsSet("POLYP_MSAA"))
+    d_->window->SetMultiSamples(qEnvironmentVariableIntValue("POLYP_MSAA"));
+  if (qEnvironmentVariableIsSet("POLYP_FXAA")) d_->renderer->UseFXAAOn();
+  if (qEnvironmentVariableIsSet("POLYP_FLAT"))
+    d_->renderer->GradientBackgroundOff();  // paintGL blits into Qt's framebuffer itself
   d_->window->SetReadyForRendering(false);
   d_->window->AddRenderer(d_->renderer);
   styleRenderer(d_->renderer);
@@ -66,6 +80,7 @@ Viewport::Viewport(Document* document, QWidget* parent)
   connect(document_, &Document::timeChanged, this, [this] {
     if (!aids_.restPose || d_->drawing) updatePose();  // the rest pose does not move with time
   });
+  connect(document_, &Document::playingChanged, this, [this] { update(); });  // the still picture
   connect(document_, &Document::creatureChanged, this, [this] { rebuildScene(); });
   connect(document_, &Document::motionChanged, this, [this] { updatePose(); });
   connect(document_, &Document::selectionChanged, this, [this] {
@@ -104,6 +119,15 @@ void Viewport::resizeGL(int w, int h) {
 }
 
 void Viewport::paintGL() {
+  const Clock::time_point start = Clock::now();
+  // Software GL spends most of a frame on 8× multisampling: frames in motion (playing, drawing,
+  // dragging the view) go without it, the still picture keeps it.
+  const bool moving = document_->playing() || d_->drawing || d_->drag != Impl::Drag::None;
+  const int samples = moving ? 0 : kStillMultiSamples;
+  if (requestedSamples_ != samples) {  // VTK may grant fewer (4 on Mesa's llvmpipe): ask once
+    requestedSamples_ = samples;
+    d_->window->SetMultiSamples(samples);
+  }
   // Qt may have changed any GL state since the last frame: make VTK re-read it, then restore it.
   vtkOpenGLState* state = d_->window->GetState();
   state->Reset();
@@ -128,6 +152,12 @@ void Viewport::paintGL() {
   f->glViewport(0, 0, w, h);
   f->glClear(GL_COLOR_BUFFER_BIT);
   f->glColorMask(GL_TRUE, GL_TRUE, GL_TRUE, GL_TRUE);
+  if (finishEachPaint_) f->glFinish();
+  stages_.render = millisecondsSince(start);
+}
+
+int Viewport::multiSamples() const {
+  return d_->window->GetMultiSamples();
 }
 
 void Viewport::setPartsHidden(int creature, const std::vector<int>& parts, bool hidden) {
@@ -209,7 +239,9 @@ void Viewport::updatePose() {
     }
     d_->pose = *d_->rest;
   } else {
+    const Clock::time_point start = Clock::now();
     d_->pose = anim::evaluate(scene, document_->time());
+    stages_.evaluate = millisecondsSince(start);
   }
   if (d_->drawing && !d_->drawing->world.empty()) {
     // While drawing, the part follows the pointer: bend it toward the latest stroke point.
@@ -223,8 +255,12 @@ void Viewport::updatePose() {
     preview.parts[dr.on.part].motion = follow;
     anim::evaluateCreature(preview, document_->time(), d_->pose.creatures[dr.on.creature]);
   }
+  Clock::time_point start = Clock::now();
   d_->actors->update(scene, d_->pose);
+  stages_.skin = millisecondsSince(start);
+  start = Clock::now();
   updateAids();
+  stages_.aids = millisecondsSince(start);
   if (d_->pick.part >= 0) {
     const int j = scene.creatures[d_->pick.creature].jointOffsets()[d_->pick.part] + d_->pick.joint;
     d_->actors->setHighlight(&d_->pose.creatures[d_->pick.creature].positions[j]);

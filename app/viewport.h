@@ -45,6 +45,21 @@ class Viewport : public QOpenGLWidget {
   long effectorsShown() const;
   /// Re-evaluates and redraws the pose at the document's time (after an edit).
   void refresh() { updatePose(); }
+
+  /// Milliseconds the last pose update and the last paint spent in each stage of a frame.
+  struct FrameStages {
+    double evaluate = 0.0;  ///< anim::evaluate at the document's time
+    double skin = 0.0;      ///< skinning, normals, copies into the VTK arrays
+    double aids = 0.0;      ///< the aids' geometry (trajectories, effectors, targets)
+    double render = 0.0;    ///< VTK's render (uploads included) and the copy into Qt's framebuffer
+  };
+  const FrameStages& frameStages() const { return stages_; }
+  /// Waits for the GL to finish each paint, so `render` holds the rasterizer's time too (the
+  /// frame benchmark; otherwise the GL works on while Qt composes the window).
+  void setFinishEachPaint(bool finish) { finishEachPaint_ = finish; }
+  /// The multisampling of the last frame: none while the scene plays or a drag is under way
+  /// (software GL spends most of a frame on it), up to 8 for the still picture (what the GL grants).
+  int multiSamples() const;
   /// The joint picked for drawing, as (creature, part, joint), or part = -1.
   struct Pick {
     int creature = -1, part = -1, joint = -1;
@@ -126,6 +141,9 @@ class Viewport : public QOpenGLWidget {
   bool paintOutline_ = false;
   Aids aids_;
   std::vector<std::vector<bool>> hidden_;  ///< per creature, per part
+  FrameStages stages_;
+  bool finishEachPaint_ = false;
+  int requestedSamples_ = -1;
 };
 
 }  // namespace polyp::app

@@ -306,6 +306,7 @@ void Viewport::mouseMoveEvent(QMouseEvent* event) {
 void Viewport::mouseReleaseEvent(QMouseEvent* event) {
   const Impl::Drag drag = d_->drag;
   d_->drag = Impl::Drag::None;
+  update();  // the still picture, once the drag is over
   const bool click = d_->click(event->position());
   if (drag == Impl::Drag::Lasso) {
     finishLasso(event->modifiers() & Qt::ShiftModifier);

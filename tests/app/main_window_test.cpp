@@ -9,9 +9,14 @@
 #include <QUndoStack>
 #include <QtTest>
 
+#include <nlohmann/json.hpp>
+#include <optional>
+
 #include "commands.h"
+#include "frame_benchmark.h"
 #include "gui_helpers.h"
 #include "main_window.h"
+#include "polyp/model/demo_motion.h"
 #include "viewport.h"
 
 using namespace polyp;
@@ -245,6 +250,48 @@ class MainWindowTest : public QObject {
     window.document()->undoStack()->undo();
     QCOMPARE(window.document()->scene().loopLength, 0.0);
     QCOMPARE(loop->value(), 0.0);
+  }
+
+  // issue 15: `polyp --benchmark-frames N` plays the scene in the normal window and reports the
+  // frame rate at the swap and where each frame's time goes.
+  void frameBenchmarkReportsTheRateAndEveryStage() {
+    app::MainWindow window;
+    QVERIFY(shown(window));
+    anim::Scene scene = window.document()->scene();
+    model::addDemoMotions(scene);
+    window.document()->reset(std::move(scene), {});
+    std::optional<app::FrameReport> report;
+    auto* run = new app::FrameBenchmark(
+        &window, 12, [&](const app::FrameReport& r) { report = r; }, 3);
+    run->start();
+    QTRY_VERIFY_WITH_TIMEOUT(report.has_value(), 60000);
+    QCOMPARE(report->frames, 12);
+    QVERIFY(report->fps > 0.0);
+    QVERIFY(report->evaluate > 0.0 && report->skin > 0.0 && report->render > 0.0);
+    // The stages fit in the frame, which lasts at least one tick of the window's 16 ms clock.
+    QVERIFY(report->evaluate + report->skin + report->aids + report->render <= report->frame + 1e-6);
+    QVERIFY(report->frame >= 10.0);
+    QCOMPARE(report->parts, 9);
+    const auto json = nlohmann::json::parse(report->json().toStdString());
+    QCOMPARE(json["frames"].get<int>(), 12);
+    for (const char* stage : {"frame", "evaluate", "skin", "aids", "render", "widgets"})
+      QVERIFY2(json["median_ms"].contains(stage), stage);
+    QVERIFY(!window.document()->playing());  // it stops where it was
+  }
+
+  // issue 15: frames in motion skip the multisampling that software GL spends most of its time
+  // on; the still picture keeps it.
+  void framesInMotionSkipMultisamplingTheStillPictureKeepsIt() {
+    app::MainWindow window;
+    QVERIFY(shown(window));
+    app::Viewport* viewport = window.viewport();
+    window.document()->setPlaying(true);
+    viewport->grabFramebuffer();
+    QCOMPARE(viewport->multiSamples(), 0);
+    window.document()->setPlaying(false);
+    const QImage still = viewport->grabFramebuffer();
+    QVERIFY(viewport->multiSamples() >= 4);  // 8 asked; Mesa's llvmpipe grants 4
+    QVERIFY(differingFraction(still, QImage(still.size(), still.format())) > 0.05);
   }
 
   void aCorruptProjectIsRefusedAndTheSceneKept() {
