@@ -1,6 +1,7 @@
 #include "timeline.h"
 
 #include <QMouseEvent>
+#include <QPaintEvent>
 #include <QPainter>
 #include <QUndoStack>
 #include <cmath>
@@ -18,9 +19,21 @@ Timeline::Timeline(Document* document, QWidget* parent) : QWidget(parent), docum
   for (const auto signal : {&Document::sceneReset, &Document::loopChanged, &Document::creatureChanged})
     connect(document_, signal, this, &Timeline::rebuildRows);
   connect(document_, &Document::motionChanged, this, &Timeline::rebuildRows);
-  connect(document_, &Document::timeChanged, this, [this] { update(); });
+  connect(document_, &Document::timeChanged, this, &Timeline::moveCursor);
   connect(document_, &Document::selectionChanged, this, [this] { update(); });
   rebuildRows();
+}
+
+QRect Timeline::cursorStrip(double x) const {
+  return {static_cast<int>(std::floor(x)) - 3, 0, 7, height()};
+}
+
+void Timeline::moveCursor() {
+  const double x = xOf(std::min(document_->time(), document_->timelineLength()));
+  if (x == cursorX_) return;
+  if (cursorX_ >= 0.0) update(cursorStrip(cursorX_));
+  update(cursorStrip(x));
+  cursorX_ = x;
 }
 
 void Timeline::rebuildRows() {
@@ -64,8 +77,9 @@ int Timeline::rowY(std::size_t i) const {
   return kRuler + kRow * static_cast<int>(i) + kRow / 2;
 }
 
-void Timeline::paintEvent(QPaintEvent*) {
-  QPainter g(this);
+void Timeline::paintEvent(QPaintEvent* event) {
+  lastPainted_ = event->rect();
+  QPainter g(this);  // clipped to what needs painting
   g.fillRect(rect(), palette().base());
   const double length = document_->timelineLength();
   const double loop = document_->scene().loopLength;
@@ -111,6 +125,7 @@ void Timeline::paintEvent(QPaintEvent*) {
   g.setPen(QPen(QColor(220, 40, 40), 2));
   const double x = xOf(std::min(document_->time(), length));
   g.drawLine(QPointF(x, 0), QPointF(x, height()));
+  cursorX_ = x;
 }
 
 void Timeline::seek(double x) {

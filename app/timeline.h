@@ -36,6 +36,8 @@ class Timeline : public QWidget {
   QSize minimumSizeHint() const override { return {200, kRuler + kRow}; }
 
   static constexpr int kRuler = 22, kRow = 16, kLabel = 120;
+  /// The area the last paint covered (a time tick repaints the cursor's strips only).
+  QRect lastPainted() const { return lastPainted_; }
 
  protected:
   void paintEvent(QPaintEvent* event) override;
@@ -46,10 +48,16 @@ class Timeline : public QWidget {
  private:
   void rebuildRows();
   void seek(double x);
+  /// The strip the time cursor covers at x.
+  QRect cursorStrip(double x) const;
+  /// A time tick: the old and the new cursor strips repainted, nothing else.
+  void moveCursor();
 
   Document* document_;
   std::vector<Row> rows_;
   bool scrubbing_ = false;
+  double cursorX_ = -1.0;
+  QRect lastPainted_;
   /// A drag of a row's bars: the parts it shifts, their start times at the press, where it began.
   struct Shift {
     int creature = 0;

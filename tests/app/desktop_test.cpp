@@ -155,6 +155,14 @@ class DesktopTest : public QObject {
     document->undoStack()->undo();
     QVERIFY(std::abs(timeline->rows()[0].cycle - before) < 1e-9);
 
+    // issue 15: a time tick repaints the cursor's strips, not the whole timeline.
+    document->setTime(1.0);
+    QTest::qWait(50);
+    document->setTime(1.02);
+    QTest::qWait(50);
+    QVERIFY2(timeline->lastPainted().width() <= 20 && timeline->lastPainted().width() > 0,
+             qPrintable(QString::number(timeline->lastPainted().width())));
+
     // Click the ruler at 2 s: the time is 2 s (within a pixel) and playback pauses.
     document->setPlaying(true);
     QTest::mouseClick(timeline, Qt::LeftButton, {}, QPoint(qRound(timeline->xOf(2.0)), 8));
