@@ -247,19 +247,39 @@ std::pair<std::string, int> polypName(const std::string& name) {
 
 namespace {
 
-tinygltf::Model parseGltf(std::string_view bytes) {
+/// Images are not decoded (textures are not shown yet): each is kept as its URI.
+bool ignoreImage(tinygltf::Image*, const int, std::string*, std::string*, int, int, const unsigned char*, int,
+                 void*) {
+  return true;
+}
+
+/// Without a folder (bytes from memory), no file is ever looked up: relative URIs are not found.
+bool noFile(const std::string&, void*) {
+  return false;
+}
+
+tinygltf::Model parseGltf(std::string_view bytes, const std::filesystem::path& folder,
+                          std::vector<std::string>* notes) {
   tinygltf::Model m;
   tinygltf::TinyGLTF loader;
   loader.SetStoreOriginalJSONForExtrasAndExtensions(false);
+  loader.SetImageLoader(&ignoreImage, nullptr);
+  if (folder.empty())
+    loader.SetFsCallbacks(
+        {&noFile, &tinygltf::ExpandFilePath, &tinygltf::ReadWholeFile, &tinygltf::WriteWholeFile, nullptr});
   std::string err, warn;
   const bool binary = bytes.size() >= 4 && bytes.substr(0, 4) == "glTF";
+  // Buffers referred to by relative URIs are read from beside the file (none when from bytes).
+  const std::string base = folder.string();
   const bool ok = binary ? loader.LoadBinaryFromMemory(&m, &err, &warn,
                                                        reinterpret_cast<const unsigned char*>(bytes.data()),
-                                                       static_cast<unsigned int>(bytes.size()))
+                                                       static_cast<unsigned int>(bytes.size()), base)
                          : loader.LoadASCIIFromString(&m, &err, &warn, bytes.data(),
-                                                      static_cast<unsigned int>(bytes.size()), "");
+                                                      static_cast<unsigned int>(bytes.size()), base);
   if (!ok)
     throw Error(message("not a readable glTF file: ", err.empty() ? std::string("unknown error") : err));
+  if (notes && !m.images.empty())
+    notes->push_back(message(m.images.size(), " image(s) not shown: textures are ignored for now"));
   return m;
 }
 
@@ -653,9 +673,9 @@ void readClip(const tinygltf::Model& m, const ClipContext& x, anim::Creature& c,
 
 }  // namespace
 
-anim::Scene importGltfBytes(std::string_view bytes, const std::string& name,
-                            std::vector<std::string>* notes) {
-  const tinygltf::Model m = parseGltf(bytes);
+anim::Scene importGltfBytes(std::string_view bytes, const std::string& name, std::vector<std::string>* notes,
+                            const std::filesystem::path& folder) {
+  const tinygltf::Model m = parseGltf(bytes, folder, notes);
   const tinygltf::Node& node = skinnedNode(m);
   const tinygltf::Skin& skin = m.skins[static_cast<std::size_t>(node.skin)];
   const NodeTree tree = nodeTree(m);
@@ -680,7 +700,7 @@ anim::Scene importGltfBytes(std::string_view bytes, const std::string& name,
 anim::Scene importGltf(const std::filesystem::path& path, std::vector<std::string>* notes) {
   const std::string bytes = readFile(path);
   try {
-    return importGltfBytes(bytes, path.stem().string(), notes);
+    return importGltfBytes(bytes, path.stem().string(), notes, path.parent_path());
   } catch (const Error& e) {
     throw Error(path.string() + ": " + e.what());
   }

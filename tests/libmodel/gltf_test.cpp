@@ -6,6 +6,10 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
+#include <cstring>
+#include <filesystem>
+#include <fstream>
 #include <nlohmann/json.hpp>
 #include <random>
 
@@ -110,6 +114,89 @@ TEST(Gltf, AForeignSkeletonIsSplitAtItsBranches) {
   EXPECT_EQ(b.jointCount(), original.creatures[0].jointCount());  // no joint lost, none made up
   EXPECT_EQ(b.parts[0].name, "Bone.0");
   expectSamePoses(original, back);
+}
+
+namespace {
+
+/// A .glb's JSON and binary chunks.
+std::pair<Json, std::string> splitGlb(const std::string& glb) {
+  auto u32 = [&](std::size_t at) {
+    std::uint32_t v;
+    std::memcpy(&v, glb.data() + at, 4);
+    return static_cast<std::size_t>(v);
+  };
+  const std::size_t jsonLength = u32(12);
+  const Json doc = Json::parse(glb.substr(20, jsonLength));
+  const std::size_t bin = 20 + jsonLength;
+  return {doc, glb.substr(bin + 8, u32(bin))};
+}
+
+/// A .glb of a JSON document and a binary chunk (both padded to 4 bytes).
+std::string packGlb(const Json& doc, std::string bin) {
+  std::string json = doc.dump();
+  while (json.size() % 4) json += ' ';
+  while (bin.size() % 4) bin += '\0';
+  auto u32 = [](std::size_t v) {
+    const auto x = static_cast<std::uint32_t>(v);
+    return std::string(reinterpret_cast<const char*>(&x), 4);
+  };
+  return "glTF" + u32(2) + u32(12 + 8 + json.size() + 8 + bin.size()) + u32(json.size()) + "JSON" + json +
+         u32(bin.size()) + std::string("BIN\0", 4) + bin;
+}
+
+/// A base-colour texture on the mesh, its image as the given glTF image object.
+void addTexture(Json& doc, const Json& image) {
+  doc["images"] = Json::array({image});
+  doc["textures"] = Json::array({{{"source", 0}}});
+  doc["materials"] = Json::array({{{"pbrMetallicRoughness", {{"baseColorTexture", {{"index", 0}}}}}}});
+  for (auto& mesh : doc["meshes"])
+    for (auto& primitive : mesh["primitives"]) primitive["material"] = 0;
+}
+
+const char* kOnePixelPng =
+    "iVBORw0KGgoAAAANSUhEUgAAAAEAAAABCAYAAAAfFcSJAAAADUlEQVR42mP8z8BQDwAEhQGAhKmMIQAAAABJRU5ErkJggg==";
+
+}  // namespace
+
+// issue 16: what Blender and engines write — a textured mesh (the image embedded, in a buffer
+// view, or beside the file) and the buffer in a .bin beside the .gltf — imports whole.
+TEST(Gltf, TexturesAreIgnoredAndBuffersBesideTheFileAreRead) {
+  const anim::Scene original = animatedCoral();
+  auto [doc, bin] = splitGlb(model::gltfBytes(original, true));
+  const std::filesystem::path folder = std::filesystem::temp_directory_path() / "polyp_gltf_separate";
+  std::filesystem::create_directories(folder);
+  // Blender's "separate" flavour: .gltf + .bin, the texture a file beside them.
+  Json separate = doc;
+  separate["buffers"][0]["uri"] = "creature.bin";
+  addTexture(separate, {{"uri", "skin.png"}});
+  std::ofstream(folder / "creature.gltf") << separate.dump();
+  std::ofstream(folder / "creature.bin", std::ios::binary) << bin;
+  std::vector<std::string> notes;
+  const anim::Scene fromFiles = model::importGltf(folder / "creature.gltf", &notes);
+  EXPECT_EQ(fromFiles.creatures[0].parts.size(), original.creatures[0].parts.size());
+  expectSamePoses(original, fromFiles);
+  EXPECT_TRUE(std::any_of(notes.begin(), notes.end(), [](const std::string& n) {
+    return n.find("textures are ignored") != std::string::npos;
+  }));
+  // From bytes alone there is no folder: the buffer beside is not found, and the error names it.
+  try {
+    (void)model::importGltfBytes(separate.dump());
+    ADD_FAILURE() << "a buffer in another file was read without a folder";
+  } catch (const anim::Error& e) {
+    EXPECT_NE(std::string(e.what()).find("creature.bin"), std::string::npos) << e.what();
+  }
+  // The embedded flavour: the image as a data URI.
+  Json embedded = doc;
+  embedded["buffers"][0].erase("uri");
+  addTexture(embedded,
+             {{"uri", std::string("data:image/png;base64,") + kOnePixelPng}, {"mimeType", "image/png"}});
+  expectSamePoses(original, model::importGltfBytes(packGlb(embedded, bin)));
+  // The .glb flavour: the image in a buffer view (here over the first 64 bytes of the buffer).
+  Json packed = doc;
+  packed["bufferViews"].push_back({{"buffer", 0}, {"byteOffset", 0}, {"byteLength", 64}});
+  addTexture(packed, {{"bufferView", packed["bufferViews"].size() - 1}, {"mimeType", "image/png"}});
+  expectSamePoses(original, model::importGltfBytes(packGlb(packed, bin)));
+  std::filesystem::remove_all(folder);
 }
 
 TEST(Gltf, BadFilesAreRefusedWithTheReason) {

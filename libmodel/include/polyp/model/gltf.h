@@ -45,10 +45,14 @@ void exportGltf(const anim::Scene& scene, const std::filesystem::path& path, con
 /// keeps its weights (top 4, renormalized), and the first clip that moves the joints becomes
 /// keyframes on every part, which reproduce its joint poses at the keys. Throws Error naming what
 /// is wrong (not glTF, no skin, an accessor past its buffer, a bad index…); `notes` gets what was
-/// done.
+/// done. Buffers in files beside it (relative URIs, as Blender's "separate" flavour writes them)
+/// are read; images (embedded, in a buffer view or beside it) are not decoded: the textures are
+/// ignored, with a note.
 anim::Scene importGltf(const std::filesystem::path& path, std::vector<std::string>* notes = nullptr);
-/// Same, from the file's bytes (binary when they start with "glTF", else JSON).
+/// Same, from the file's bytes (binary when they start with "glTF", else JSON); relative URIs are
+/// looked up in `folder` (none when empty: a buffer in another file is then refused).
 anim::Scene importGltfBytes(std::string_view bytes, const std::string& name = "imported",
-                            std::vector<std::string>* notes = nullptr);
+                            std::vector<std::string>* notes = nullptr,
+                            const std::filesystem::path& folder = {});
 
 }  // namespace polyp::model
