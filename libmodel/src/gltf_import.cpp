@@ -283,23 +283,27 @@ tinygltf::Model parseGltf(std::string_view bytes, const std::filesystem::path& f
   return m;
 }
 
-/// The first node that carries a skinned mesh, checked.
-const tinygltf::Node& skinnedNode(const tinygltf::Model& m) {
-  int meshNode = -1;
-  for (std::size_t n = 0; n < m.nodes.size() && meshNode < 0; ++n) {
-    if (m.nodes[n].mesh >= 0 && m.nodes[n].skin >= 0) meshNode = static_cast<int>(n);
+/// Every node that carries a skinned mesh, checked, grouped by skin (skins in order of first use):
+/// one creature per skeleton, all the meshes skinned to it.
+std::vector<std::pair<int, std::vector<int>>> skinnedNodes(const tinygltf::Model& m) {
+  std::vector<std::pair<int, std::vector<int>>> bySkin;
+  for (std::size_t n = 0; n < m.nodes.size(); ++n) {
+    const auto& node = m.nodes[n];
+    if (node.mesh < 0 || node.skin < 0) continue;
+    if (static_cast<std::size_t>(node.skin) >= m.skins.size() ||
+        static_cast<std::size_t>(node.mesh) >= m.meshes.size())
+      throw Error(message("node ", n, " points at a skin or mesh that does not exist"));
+    if (m.skins[static_cast<std::size_t>(node.skin)].joints.empty()) throw Error("the skin has no joints");
+    auto it = std::find_if(bySkin.begin(), bySkin.end(), [&](const auto& s) { return s.first == node.skin; });
+    if (it == bySkin.end()) it = bySkin.insert(bySkin.end(), {node.skin, {}});
+    it->second.push_back(static_cast<int>(n));
   }
-  if (meshNode < 0) {
+  if (bySkin.empty()) {
     throw Error(m.meshes.empty() ? "the glTF file holds no mesh"
                                  : "the glTF mesh has no skin (no skeleton): save it as OBJ, PLY or STL and "
                                    "use Import Mesh and Rig to rig it");
   }
-  const auto& node = m.nodes[static_cast<std::size_t>(meshNode)];
-  if (static_cast<std::size_t>(node.skin) >= m.skins.size() || node.mesh < 0 ||
-      static_cast<std::size_t>(node.mesh) >= m.meshes.size())
-    throw Error("the skinned node points at a skin or mesh that does not exist");
-  if (m.skins[static_cast<std::size_t>(node.skin)].joints.empty()) throw Error("the skin has no joints");
-  return node;
+  return bySkin;
 }
 
 /// Node parents and a parents-first order, checked (no cycle, one parent each).
@@ -583,7 +587,6 @@ void readSkinnedMesh(const tinygltf::Model& m, const tinygltf::Mesh& mesh, const
     }
     appendTriangles(m, prim, base, n, skin);
   }
-  if (skin.triangles.empty()) throw Error("the skinned mesh has no triangles");
 }
 
 /// Everything the clip's poses are read against.
@@ -673,27 +676,48 @@ void readClip(const tinygltf::Model& m, const ClipContext& x, anim::Creature& c,
 
 }  // namespace
 
-anim::Scene importGltfBytes(std::string_view bytes, const std::string& name, std::vector<std::string>* notes,
-                            const std::filesystem::path& folder) {
-  const tinygltf::Model m = parseGltf(bytes, folder, notes);
-  const tinygltf::Node& node = skinnedNode(m);
-  const tinygltf::Skin& skin = m.skins[static_cast<std::size_t>(node.skin)];
-  const NodeTree tree = nodeTree(m);
+namespace {
+
+/// One creature: the skin's joint tree as linear parts, every mesh skinned to it, the clip.
+anim::Creature creatureOfSkin(const tinygltf::Model& m, const NodeTree& tree, int skinIndex,
+                              const std::vector<int>& meshNodes, const std::string& name,
+                              std::vector<std::string>* notes) {
+  const tinygltf::Skin& skin = m.skins[static_cast<std::size_t>(skinIndex)];
   const Skeleton skeleton = readSkeleton(m, skin, tree);
   const auto nameOf = [&](int j) {
     return m.nodes[static_cast<std::size_t>(skin.joints[static_cast<std::size_t>(j)])].name;
   };
   const std::vector<Chain> chains = linearChains(skeleton, nameOf);
   anim::Creature c;
-  c.name = node.name.empty() ? name : node.name;
+  const std::string& first = m.nodes[static_cast<std::size_t>(meshNodes.front())].name;
+  c.name = first.empty() || meshNodes.size() > 1 ? name : first;
   addParts(chains, skeleton.bind, c);
-  readSkinnedMesh(m, m.meshes[static_cast<std::size_t>(node.mesh)], jointMap(c, chains, skin.joints.size()),
-                  c.skin, notes);
+  const JointMap map = jointMap(c, chains, skin.joints.size());
+  for (const int n : meshNodes)
+    readSkinnedMesh(m, m.meshes[static_cast<std::size_t>(m.nodes[static_cast<std::size_t>(n)].mesh)], map,
+                    c.skin, notes);
+  if (c.skin.triangles.empty()) throw Error("the skinned mesh has no triangles");
   readClip(m, ClipContext{skin, tree, skeleton, chains}, c, notes);
-  if (notes) notes->push_back(message(skin.joints.size(), " joints in ", c.parts.size(), " linear parts"));
+  if (notes)
+    notes->push_back(message(skin.joints.size(), " joints in ", c.parts.size(), " linear parts, ",
+                             meshNodes.size(), " mesh(es), ", c.skin.vertexCount(), " vertices"));
   c.validate();
+  return c;
+}
+
+}  // namespace
+
+anim::Scene importGltfBytes(std::string_view bytes, const std::string& name, std::vector<std::string>* notes,
+                            const std::filesystem::path& folder) {
+  const tinygltf::Model m = parseGltf(bytes, folder, notes);
+  const auto bySkin = skinnedNodes(m);
+  const NodeTree tree = nodeTree(m);
   anim::Scene scene;
-  scene.creatures.push_back(std::move(c));
+  for (std::size_t k = 0; k < bySkin.size(); ++k) {
+    const std::string creatureName = bySkin.size() > 1 ? message(name, "_", k) : name;
+    scene.creatures.push_back(
+        creatureOfSkin(m, tree, bySkin[k].first, bySkin[k].second, creatureName, notes));
+  }
   return scene;
 }
 

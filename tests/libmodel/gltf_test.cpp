@@ -199,6 +199,39 @@ TEST(Gltf, TexturesAreIgnoredAndBuffersBesideTheFileAreRead) {
   std::filesystem::remove_all(folder);
 }
 
+// issue 16: every skinned mesh of the file is kept — several meshes on one skeleton make one
+// creature (a scene of 59 meshes sharing a skeleton imported its first mesh only), each skeleton
+// a creature of its own.
+TEST(Gltf, EverySkinnedMeshIsKeptOneCreaturePerSkeleton) {
+  anim::Scene two = animatedCoral();
+  two.creatures.push_back(two.creatures[0]);
+  two.creatures[1].name = "second";
+  two.creatures[1].placement.translation = anim::Vec3(80, 0, 0);
+  const anim::Scene back = model::importGltfBytes(model::gltfBytes(two, true), "pair");
+  ASSERT_EQ(back.creatures.size(), 2u);
+  for (std::size_t c = 0; c < 2; ++c) {
+    EXPECT_EQ(back.creatures[c].parts.size(), two.creatures[c].parts.size());
+    EXPECT_EQ(back.creatures[c].skin.vertexCount(), two.creatures[c].skin.vertexCount());
+  }
+  // The same mesh skinned twice to one skeleton (as a body split into several meshes is): one
+  // creature with every vertex of both.
+  auto [doc, bin] = splitGlb(model::gltfBytes(animatedCoral(), true));
+  std::size_t meshNode = 0;
+  while (!doc["nodes"][meshNode].contains("skin")) ++meshNode;
+  Json copy = doc["nodes"][meshNode];
+  copy["name"] = "second piece";
+  doc["nodes"].push_back(copy);
+  doc["scenes"][0]["nodes"].push_back(doc["nodes"].size() - 1);
+  std::vector<std::string> notes;
+  const anim::Scene joined = model::importGltfBytes(packGlb(doc, bin), "joined", &notes);
+  ASSERT_EQ(joined.creatures.size(), 1u);
+  const std::size_t one = animatedCoral().creatures[0].skin.vertexCount();
+  EXPECT_EQ(joined.creatures[0].skin.vertexCount(), 2 * one);
+  EXPECT_EQ(joined.creatures[0].skin.triangles.size(),
+            2 * animatedCoral().creatures[0].skin.triangles.size());
+  EXPECT_NO_THROW(joined.creatures[0].validate());
+}
+
 TEST(Gltf, BadFilesAreRefusedWithTheReason) {
   const anim::Scene original = animatedCoral();
   const std::string text = model::gltfBytes(original, false);

@@ -37,7 +37,7 @@ std::string gltfBytes(const anim::Scene& scene, bool binary, const GltfOptions& 
 /// Writes `path` (.glb binary, .gltf JSON) atomically; throws Error naming the cause.
 void exportGltf(const anim::Scene& scene, const std::filesystem::path& path, const GltfOptions& options = {});
 
-/// glTF import: the first skinned mesh and its skin become one creature. The joint tree is split
+/// glTF import: each skin becomes a creature, with every mesh skinned to it. The joint tree is split
 /// into linear parts: a part runs on through joints with one child and ends at a branch, where
 /// each child starts a detail attached there (a lone leaf joint becomes a part from its parent
 /// joint to it); Polyp's own `<part>_j<joint>` names are followed instead, so its exports come
