@@ -20,16 +20,36 @@ struct OutlineEdge {
 std::vector<OutlineEdge> outlineSkeleton(const std::vector<Eigen::Vector2d>& polygon);
 
 namespace {
+/// Painted coordinates, widths and view origins beyond this (scene units; a creature is about 100)
+/// are a damaged file, not a drawing: at 1e19 a step of the path resampling no longer moves.
+constexpr double kMaxCoordinate = 1e6;
+/// The most samples the resampled path of one brush stroke may have (a quarter width apart).
+constexpr double kMaxPathSamples = 1e5;
+
 void check(const PaintStroke& s) {
   if (s.points.empty()) throw Error("a painted stroke needs at least one point");
   for (const auto& p : s.points) {
     if (!p.allFinite()) throw Error("a painted stroke has a NaN or infinite coordinate");
+    if (p.cwiseAbs().maxCoeff() > kMaxCoordinate)
+      throw Error(anim::message("a painted stroke has a point at (", p.x(), ", ", p.y(), "), beyond ±",
+                                kMaxCoordinate, " (the file is damaged?)"));
   }
-  if (!s.outline && !(s.width > 0.0 && std::isfinite(s.width)))
-    throw Error("the brush width must be positive");
+  if (!s.outline && !(s.width > 0.0 && s.width <= kMaxCoordinate))
+    throw Error(anim::message("the brush width must be positive and at most ", kMaxCoordinate, " (it is ",
+                              s.width, ")"));
   if (!s.origin.allFinite() || !s.right.allFinite() || !s.up.allFinite() || s.right.norm() < 1e-12 ||
       s.up.norm() < 1e-12 || std::abs(s.right.normalized().dot(s.up.normalized())) > 1e-6) {
     throw Error("the view plane of a painted stroke is not valid (right and up must be perpendicular)");
+  }
+  if (s.origin.cwiseAbs().maxCoeff() > kMaxCoordinate)
+    throw Error(
+        anim::message("a painted stroke's view plane is beyond ±", kMaxCoordinate, " from the origin"));
+  if (!s.outline) {
+    double length = 0.0;
+    for (std::size_t k = 1; k < s.points.size(); ++k) length += (s.points[k] - s.points[k - 1]).norm();
+    if (length / (0.25 * s.width) > kMaxPathSamples)
+      throw Error(anim::message("a painted stroke is ", length / s.width, " brush widths long; at most ",
+                                0.25 * kMaxPathSamples));
   }
 }
 
@@ -62,8 +82,12 @@ std::vector<SkeletonCurve> strokeSkeleton(const PaintStroke& stroke) {
   const double r = 0.5 * stroke.width, step = 0.25 * stroke.width;
   std::vector<Eigen::Vector2d> path{stroke.points.front()};
   for (const auto& p : stroke.points) {
-    while ((p - path.back()).norm() >= step)
-      path.push_back(path.back() + step * (p - path.back()).normalized());
+    // As many steps as fit (counted, so the loop ends whatever the rounding).
+    const Eigen::Vector2d from = path.back();
+    const double gap = (p - from).norm();
+    const auto steps = static_cast<long>(std::floor(gap / step));
+    for (long k = 1; k <= steps; ++k)
+      path.push_back(from + (step * static_cast<double>(k) / gap) * (p - from));
   }
   for (int pass = 0; pass < 2; ++pass) {
     std::vector<Eigen::Vector2d> q = path;

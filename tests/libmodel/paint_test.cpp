@@ -125,8 +125,34 @@ TEST(RegionsFile, ParsesPlacesAndNamesErrors) {
     (void)model::parseRegionsFile(R"({"polyp_regions": 1, "strokes": [{"points": [[0, 0]], "width": -2}]})");
     FAIL();
   } catch (const anim::Error& e) {
-    EXPECT_STREQ(e.what(), "strokes[0]: the brush width must be positive");
+    EXPECT_STREQ(e.what(), "strokes[0]: the brush width must be positive and at most 1e+06 (it is -2)");
   }
   EXPECT_THROW((void)model::parseRegionsFile(R"({"strokes": []})"), anim::Error);
   EXPECT_THROW((void)model::parseRegionsFile(R"({"polyp_regions": 1, "strokes": []})"), anim::Error);
+}
+
+// issue 17: inputs the fuzzer found that made `polyp-cli model` run forever (a point at 1.1e19,
+// which a quarter-width step no longer moves) are refused at once, with what is wrong and where.
+TEST(RegionsFile, AbsurdCoordinatesAndFramesAreRefusedNotWalked) {
+  const std::vector<std::pair<const char*, const char*>> cases = {
+      {R"({"polyp_regions": 1, "strokes": [{"points": [[11111111111111111115, 0], [0, 30]], "width": 16}]})",
+       "beyond"},
+      {R"({"polyp_regions": 1, "strokes": [{"points": [[0, 0], [0, 30]], "width": 1e-9}]})",
+       "brush widths long"},
+      {R"({"polyp_regions": 1, "strokes": [{"points": [[0, 0], [0, 30]], "width": 1e300}]})", "at most"},
+      {R"({"polyp_regions": 1, "strokes": [{"points": [[0, 0], [0, 30]], "width": 8,
+          "view": {"origin": [0, 0, 0], "right": [0, 0, 0], "up": [0, 1, 0]}}]})",
+       "view plane"},
+      {R"({"polyp_regions": 1, "strokes": [{"points": [[0, 0], [0, 30]], "width": 8,
+          "view": {"origin": [1e12, 0, 0], "right": [1, 0, 0], "up": [0, 1, 0]}}]})",
+       "view plane"}};
+  for (const auto& [text, what] : cases) {
+    try {
+      (void)model::parseRegionsFile(text);
+      ADD_FAILURE() << "accepted: " << text;
+    } catch (const anim::Error& e) {
+      EXPECT_NE(std::string(e.what()).find("strokes[0]"), std::string::npos) << e.what();
+      EXPECT_NE(std::string(e.what()).find(what), std::string::npos) << e.what();
+    }
+  }
 }

@@ -306,7 +306,8 @@ TEST(ProjectFile, PaintedStrokesRoundTripAndBadOnesAreRefused) {
     (void)model::parseProject(doc.dump());
     FAIL();
   } catch (const anim::Error& e) {
-    EXPECT_STREQ(e.what(), "scene.painting[0]: the brush width must be positive");
+    EXPECT_STREQ(e.what(),
+                 "scene.painting[0]: the brush width must be positive and at most 1e+06 (it is -3)");
   }
 }
 
