@@ -1,14 +1,16 @@
 // One viewport frame's CPU work for the 56-tentacle demo with every aid on (issue 8: display
 // rate with aids on): evaluate with secondary motion, skin into the VTK arrays, and the aids'
-// geometry (trajectories, effectors, targets) into theirs. The GL draw itself is not included.
+// geometry (trajectories, effectors, targets) into theirs; and the render stage offscreen.
 
 #include <benchmark/benchmark.h>
 #include <vtkNew.h>
+#include <vtkRenderWindow.h>
 #include <vtkRenderer.h>
 
 #include "aids.h"
 #include "polyp/model/anemone.h"
 #include "scene_actors.h"
+#include "scene_style.h"
 
 using namespace polyp;
 
@@ -52,7 +54,44 @@ void frameWithAids(benchmark::State& state) {
   state.counters["trajectory_points"] = static_cast<double>(actors.trajectoryPoints());
 }
 
+/// The render stage alone (issue 15): VTK drawing the skinned scene, the aids on, into an offscreen
+/// window of the default viewport's size, the GL finished each frame. Needs an X display (xvfb-run).
+void renderFrame(benchmark::State& state) {
+  const anim::Scene scene = animatedScene(static_cast<int>(state.range(0)));
+  vtkNew<vtkRenderer> renderer;
+  app::styleRenderer(renderer);
+  vtkNew<vtkRenderWindow> window;
+  window->SetOffScreenRendering(1);
+  window->SetSize(738, 555);
+  window->SetMultiSamples(static_cast<int>(state.range(1)));
+  window->AddRenderer(renderer);
+  app::SceneActors actors(renderer);
+  actors.rebuild(scene);
+  app::AidGeometry geometry;
+  actors.update(scene, anim::evaluate(scene, 0.0));
+  app::frameCamera(renderer, anim::Vec3(0.0, 0.6, 1.0));
+  double t = 0.0;
+  for (auto _ : state) {
+    const anim::ScenePose pose = anim::evaluate(scene, t);
+    actors.update(scene, pose);
+    app::aidGeometry(scene, pose, t, true, true, geometry);
+    actors.setTrajectories(geometry.trajectories);
+    actors.setEffectors(geometry.effectors, geometry.targets);
+    window->Render();
+    window->WaitForCompletion();
+    t += 1.0 / 60.0;
+  }
+  state.counters["multisamples"] = window->GetMultiSamples();
+}
+
 }  // namespace
+
+// Args: tentacles, multisamples (0: frames in motion; 8: the still picture, as the GL grants it).
+BENCHMARK(renderFrame)
+    ->ArgNames({"tentacles", "msaa"})
+    ->ArgsProduct({{8, 56}, {0, 8}})
+    ->Unit(benchmark::kMillisecond)
+    ->UseRealTime();
 
 // Args: tentacles, aids (0 = off, 1 = trajectories + effectors + targets).
 BENCHMARK(frameWithAids)
