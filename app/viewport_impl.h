@@ -50,6 +50,9 @@ struct Viewport::Impl {
   enum class Drag { None, Orbit, Pan, Zoom, Lasso, Gradient, Handle, Paint };
   Drag drag = Drag::None;
   QPointF last, pressed;
+  /// The press's event time (ms, from the window system): strokes are timed by their events, not
+  /// by when a busy window got round to them.
+  quint64 pressedAt = 0;
   Tool tool = Tool::Draw;
   /// A press on a part that becomes a selection click when the pointer hardly moves.
   Pick pending;

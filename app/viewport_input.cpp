@@ -10,6 +10,17 @@
 
 namespace polyp::app {
 
+namespace {
+/// Seconds from the press to an event at `timestamp` (ms, the window system's time): a stroke keeps
+/// the hand's timing however late a busy window handles its events. Events without a time (0)
+/// fall back to when they are handled.
+double strokeTime(quint64 timestamp, quint64 pressedAt, const QElapsedTimer& clock) {
+  if (timestamp != 0 && pressedAt != 0 && timestamp >= pressedAt)
+    return static_cast<double>(timestamp - pressedAt) * 1e-3;
+  return static_cast<double>(clock.nsecsElapsed()) * 1e-9;
+}
+}  // namespace
+
 Viewport::Pick Viewport::pickAt(const QPointF& position) {
   // A joint under the pointer, else the nearest joint of the part under it.
   const anim::Scene& scene = document_->scene();
@@ -157,6 +168,7 @@ void Viewport::beginDrawing(const Pick& best, bool shift, bool ctrl) {
 
 void Viewport::mousePressEvent(QMouseEvent* event) {
   d_->last = d_->pressed = event->position();
+  d_->pressedAt = event->timestamp();
   d_->wandered = false;
   d_->pending = {};
   const auto modifiers = event->modifiers();
@@ -225,7 +237,7 @@ void Viewport::mouseMoveEvent(QMouseEvent* event) {
     Impl::Drawing& dr = *d_->drawing;
     const auto world = d_->onViewPlane(event->position(), this, dr.planePoint, dr.planeNormal);
     if (!world) return;
-    const double t = static_cast<double>(dr.clock.nsecsElapsed()) * 1e-9;
+    const double t = strokeTime(event->timestamp(), d_->pressedAt, dr.clock);
     if (!dr.stroke.samples.empty() && t <= dr.stroke.samples.back().t) return;
     dr.stroke.samples.push_back({t, dr.partFrame.inverse() * *world});
     dr.world.push_back(*world);
@@ -272,7 +284,7 @@ void Viewport::mouseMoveEvent(QMouseEvent* event) {
     }
     case Impl::Drag::Gradient: {
       const auto w = d_->onViewPlane(event->position(), this, d_->planePoint, d_->planeNormal);
-      const double t = static_cast<double>(d_->gradientClock.nsecsElapsed()) * 1e-9;
+      const double t = strokeTime(event->timestamp(), d_->pressedAt, d_->gradientClock);
       if (!w || (!d_->gradient.samples.empty() && t <= d_->gradient.samples.back().t)) return;
       d_->gradient.samples.push_back({t, *w});
       d_->trail.push_back(*w);
@@ -341,7 +353,7 @@ void Viewport::mouseReleaseEvent(QMouseEvent* event) {
   Impl::Drawing dr = std::move(*d_->drawing);
   d_->drawing.reset();
   // ...and ends where it went up.
-  const double end = static_cast<double>(dr.clock.nsecsElapsed()) * 1e-9;
+  const double end = strokeTime(event->timestamp(), d_->pressedAt, dr.clock);
   const auto w = d_->onViewPlane(event->position(), this, dr.planePoint, dr.planeNormal);
   if (w && !click && (dr.stroke.samples.empty() || end > dr.stroke.samples.back().t) &&
       (dr.world.empty() || (*w - dr.world.back()).norm() > 0.0)) {

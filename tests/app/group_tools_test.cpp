@@ -283,7 +283,9 @@ class GroupToolsTest : public QObject {
     action(window, "timingStroke")->trigger();
     QCOMPARE(viewport->tool(), app::Viewport::Tool::Gradient);
     const QSize size = viewport->size();
-    drag(viewport, QPointF(20, size.height() * 0.45), QPointF((size.width() - 40) / 20.0, 0.0), 20);
+    // Drawn in a second (50 ms a move): the wave's offsets spread over the part of it the
+    // tentacles span.
+    drag(viewport, QPointF(20, size.height() * 0.45), QPointF((size.width() - 40) / 20.0, 0.0), 20, {}, 50);
     QCOMPARE(viewport->tool(), app::Viewport::Tool::Draw);
     const anim::Creature& c = document->scene().creatures[0];
     // The stroke runs left to right on screen, in the view plane: along world +x for the demo's

@@ -70,13 +70,15 @@ inline bool shown(polyp::app::MainWindow& window) {
   return true;
 }
 
-/// A mouse stroke on the viewport: press at `from`, `steps` moves of `step` 20 ms apart, release.
+/// A mouse stroke on the viewport: press at `from`, `steps` moves of `step` `ms` apart, release.
 inline void drag(polyp::app::Viewport* viewport, QPointF from, QPointF step, int steps,
-                 Qt::KeyboardModifiers modifiers = {}) {
+                 Qt::KeyboardModifiers modifiers = {}, int ms = 20) {
   QTest::mousePress(viewport, Qt::LeftButton, modifiers, from.toPoint());
+  // Stamped `ms` apart (strokes are timed by their events' times), and waited for, so the scene
+  // plays on as a hand would see it.
   for (int k = 1; k <= steps; ++k) {
-    QTest::qWait(20);
-    QTest::mouseMove(viewport, (from + k * step).toPoint());
+    QTest::qWait(ms);
+    QTest::mouseMove(viewport, (from + k * step).toPoint(), ms);
   }
   QTest::mouseRelease(viewport, Qt::LeftButton, modifiers, (from + steps * step).toPoint());
 }

@@ -252,6 +252,26 @@ class MainWindowTest : public QObject {
     QCOMPARE(loop->value(), 0.0);
   }
 
+  // issue 15: a stroke is timed by its events' times, not by when the window handled them: ten
+  // moves stamped 100 ms apart but delivered at once make a stroke of one second.
+  void strokeTimingComesFromTheEventsTimes() {
+    app::MainWindow window;
+    QVERIFY(shown(window));
+    app::Viewport* viewport = window.viewport();
+    const anim::Creature& anemone = window.document()->scene().creatures.at(0);
+    const int part = anemone.findPart("tentacle_2");
+    const QPointF grab = viewport->jointScreenPosition(0, anemone.jointOffsets()[part] + 15);
+    QTest::mousePress(viewport, Qt::LeftButton, {}, grab.toPoint());
+    for (int k = 1; k <= 10; ++k)
+      QTest::mouseMove(viewport, (grab + QPointF(6.0 * k, -2.0 * k)).toPoint(), 100);
+    QTest::mouseRelease(viewport, Qt::LeftButton, {}, (grab + QPointF(60.0, -20.0)).toPoint());
+    const auto& motion = window.document()->scene().creatures[0].parts[part].motion;
+    QVERIFY(motion.has_value());
+    QCOMPARE(motion->stroke.samples.front().t, 0.0);  // the press
+    QVERIFY2(std::abs(motion->stroke.samples.back().t - 1.0) < 1e-9,
+             qPrintable(QString::number(motion->stroke.samples.back().t)));
+  }
+
   // issue 15: `polyp --benchmark-frames N` plays the scene in the normal window and reports the
   // frame rate at the swap and where each frame's time goes.
   void frameBenchmarkReportsTheRateAndEveryStage() {
