@@ -25,21 +25,16 @@ qint64 nowNs() {
 }  // namespace
 
 QString FrameReport::json() const {
-  return QString(
-             "{\"frames\": %1, \"fps\": %2, \"window\": [%3, %4], \"parts\": %5, \"median_ms\": {\"frame\": "
-             "%6, "
-             "\"evaluate\": %7, \"skin\": %8, \"aids\": %9, \"render\": %10, \"widgets\": %11}}")
-      .arg(frames)
-      .arg(fps, 0, 'f', 2)
-      .arg(width)
-      .arg(height)
-      .arg(parts)
-      .arg(frame, 0, 'f', 3)
-      .arg(evaluate, 0, 'f', 3)
-      .arg(skin, 0, 'f', 3)
-      .arg(aids, 0, 'f', 3)
-      .arg(render, 0, 'f', 3)
-      .arg(widgets, 0, 'f', 3);
+  const auto ms = [](double v) { return QString::number(v, 'f', 3); };
+  return QString("{\"frames\": %1, \"fps\": %2, \"window\": [%3, %4], \"parts\": %5, ")
+             .arg(frames)
+             .arg(fps, 0, 'f', 2)
+             .arg(width)
+             .arg(height)
+             .arg(parts) +
+         "\"median_ms\": {\"frame\": " + ms(frame) + ", \"frame_gl_finished\": " + ms(frameFinished) +
+         ", \"evaluate\": " + ms(evaluate) + ", \"skin\": " + ms(skin) + ", \"aids\": " + ms(aids) +
+         ", \"render\": " + ms(render) + ", \"widgets\": " + ms(widgets) + "}}";
 }
 
 FrameBenchmark::FrameBenchmark(MainWindow* window, int frames, std::function<void(const FrameReport&)> done,
@@ -47,12 +42,10 @@ FrameBenchmark::FrameBenchmark(MainWindow* window, int frames, std::function<voi
     : QObject(window), window_(window), frames_(frames), warmup_(warmup), done_(std::move(done)) {}
 
 void FrameBenchmark::start() {
-  Viewport* viewport = window_->viewport();
-  viewport->setFinishEachPaint(true);
-  connect(viewport, &QOpenGLWidget::frameSwapped, this, &FrameBenchmark::onSwap);
+  connect(window_->viewport(), &QOpenGLWidget::frameSwapped, this, &FrameBenchmark::onSwap);
   lastSwap_ = nowNs();
   window_->document()->setPlaying(true);  // played as the user plays it: the window's own clock
-  viewport->update();
+  window_->viewport()->update();
 }
 
 void FrameBenchmark::onSwap() {
@@ -70,24 +63,33 @@ void FrameBenchmark::onSwap() {
     render_.push_back(s.render);
     widgets_.push_back(std::max(0.0, frame - s.evaluate - s.skin - s.aids - s.render));
   }
-  if (static_cast<int>(frame_.size()) >= frames_) {
-    disconnect(window_->viewport(), &QOpenGLWidget::frameSwapped, this, &FrameBenchmark::onSwap);
-    window_->viewport()->setFinishEachPaint(false);
-    window_->document()->setPlaying(false);
-    FrameReport r;
-    r.frames = static_cast<int>(frame_.size());
-    r.fps = r.frames / (static_cast<double>(now - firstMeasured_) * 1e-9);
-    r.frame = median(frame_);
-    r.evaluate = median(evaluate_);
-    r.skin = median(skin_);
-    r.aids = median(aids_);
-    r.render = median(render_);
-    r.widgets = median(widgets_);
-    r.width = window_->viewport()->width();
-    r.height = window_->viewport()->height();
-    r.parts = window_->document()->scene().partCount();
-    done_(r);
+  if (static_cast<int>(frame_.size()) < frames_) return;
+  if (!finishing_) {
+    // The rate as the user gets it (the GL rasterizing while Qt goes on); then the same frames
+    // again with the GL finished in each paint, so each stage's time is its own.
+    report_.frames = static_cast<int>(frame_.size());
+    report_.fps = report_.frames / (static_cast<double>(now - firstMeasured_) * 1e-9);
+    report_.frame = median(frame_);
+    finishing_ = true;
+    seen_ = 0;
+    for (auto* v : {&frame_, &evaluate_, &skin_, &aids_, &render_, &widgets_}) v->clear();
+    window_->viewport()->setFinishEachPaint(true);
+    return;
   }
+  disconnect(window_->viewport(), &QOpenGLWidget::frameSwapped, this, &FrameBenchmark::onSwap);
+  window_->viewport()->setFinishEachPaint(false);
+  window_->document()->setPlaying(false);
+  FrameReport& r = report_;
+  r.frameFinished = median(frame_);
+  r.evaluate = median(evaluate_);
+  r.skin = median(skin_);
+  r.aids = median(aids_);
+  r.render = median(render_);
+  r.widgets = median(widgets_);
+  r.width = window_->viewport()->width();
+  r.height = window_->viewport()->height();
+  r.parts = window_->document()->scene().partCount();
+  done_(r);
 }
 
 }  // namespace polyp::app

@@ -15,7 +15,10 @@ class MainWindow;
 struct FrameReport {
   int frames = 0;
   double fps = 0.0;
-  double frame = 0.0;     ///< swap to swap
+  double frame = 0.0;  ///< swap to swap, as the user gets it (the fps pass)
+  /// The stages come from a second pass of as many frames with the GL finished in each paint, so
+  /// each stage's time is its own: that pass's frame, and the stages.
+  double frameFinished = 0.0;
   double evaluate = 0.0;  ///< anim::evaluate
   double skin = 0.0;      ///< skinning and normals into the VTK arrays
   double aids = 0.0;      ///< the aids' geometry
@@ -27,8 +30,8 @@ struct FrameReport {
 };
 
 /// Plays the scene as the window plays it (its 16 ms clock, so at most about 60 frames a second)
-/// and measures `frames` swaps of the viewport after `warmup` unmeasured ones, then calls `done`
-/// with the report.
+/// and measures `frames` swaps of the viewport after `warmup` unmeasured ones (the rate), then as
+/// many with the GL finished in each paint (the stages), then calls `done` with the report.
 class FrameBenchmark : public QObject {
   Q_OBJECT
  public:
@@ -42,6 +45,8 @@ class FrameBenchmark : public QObject {
   MainWindow* window_;
   int frames_, warmup_, seen_ = 0;
   std::function<void(const FrameReport&)> done_;
+  bool finishing_ = false;
+  FrameReport report_;
   qint64 lastSwap_ = 0, firstMeasured_ = 0;
   std::vector<double> frame_, evaluate_, skin_, aids_, render_, widgets_;
 };
