@@ -14,6 +14,7 @@ add_library(polyp_model STATIC
   src/frames.cpp
   src/gltf_export.cpp
   src/gltf_import.cpp
+  src/gltf_read.cpp
   src/implicit.cpp
   src/mesh.cpp
   src/mesh_io.cpp

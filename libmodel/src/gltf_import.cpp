@@ -1,15 +1,14 @@
-// glTF import: a skinned mesh and its first clip become a creature of linear parts.
+// glTF import: each skin, with the meshes skinned to it and the first clip, becomes a creature of
+// linear parts (the document's pieces are read by gltf_read.h).
 
 #include <algorithm>
 #include <cmath>
-#include <cstring>
 #include <functional>
 #include <map>
 #include <numeric>
 #include <regex>
 
-#include "gltf_tiny.h"
-#include "polyp/anim/bend.h"
+#include "gltf_read.h"
 #include "polyp/anim/message.h"
 #include "polyp/model/atomic_file.h"
 #include "polyp/model/gltf.h"
@@ -22,217 +21,20 @@ using anim::message;
 using anim::Quat;
 using anim::RigidTransform;
 using anim::Vec3;
+using gltf_read::AccessorReader;
+using gltf_read::Chain;
+using gltf_read::ClipContext;
+using gltf_read::nodeTree;
+using gltf_read::NodeTree;
+using gltf_read::readClip;
+using gltf_read::realJoint;
+using gltf_read::restTrs;
+using gltf_read::rigid;
+using gltf_read::Skeleton;
+using gltf_read::Trs;
+using gltf_read::worldOf;
 
 namespace {
-
-/// Reads an accessor's elements as doubles (normalized integers scaled to [0, 1]), checking that
-/// it lies inside its buffer. Sparse accessors are refused.
-class AccessorReader {
- public:
-  AccessorReader(const tinygltf::Model& m, int index, const char* what) : what_(what) {
-    if (index < 0 || static_cast<std::size_t>(index) >= m.accessors.size())
-      throw Error(message(what, ": accessor ", index, " does not exist"));
-    a_ = &m.accessors[static_cast<std::size_t>(index)];
-    if (a_->sparse.isSparse) throw Error(message(what, ": sparse accessors are not supported"));
-    components_ = tinygltf::GetNumComponentsInType(static_cast<std::uint32_t>(a_->type));
-    size_ = tinygltf::GetComponentSizeInBytes(static_cast<std::uint32_t>(a_->componentType));
-    if (components_ <= 0 || size_ <= 0) throw Error(message(what, ": unknown accessor type"));
-    if (a_->bufferView < 0 || static_cast<std::size_t>(a_->bufferView) >= m.bufferViews.size())
-      throw Error(message(what, ": the accessor has no buffer view"));
-    const auto& view = m.bufferViews[static_cast<std::size_t>(a_->bufferView)];
-    if (view.buffer < 0 || static_cast<std::size_t>(view.buffer) >= m.buffers.size())
-      throw Error(message(what, ": the buffer view has no buffer"));
-    const auto& buffer = m.buffers[static_cast<std::size_t>(view.buffer)].data;
-    const std::size_t element = static_cast<std::size_t>(components_ * size_);
-    stride_ = view.byteStride > 0 ? view.byteStride : element;
-    base_ = view.byteOffset + a_->byteOffset;
-    const std::size_t end = a_->count == 0 ? base_ : base_ + (a_->count - 1) * stride_ + element;
-    if (stride_ < element || a_->byteOffset > view.byteLength || end > view.byteOffset + view.byteLength ||
-        view.byteOffset + view.byteLength > buffer.size()) {
-      throw Error(message(what, ": the accessor reaches past the end of its buffer"));
-    }
-    data_ = buffer.data();
-  }
-  std::size_t count() const { return a_->count; }
-  int components() const { return components_; }
-  int componentType() const { return a_->componentType; }
-  double at(std::size_t i, int c) const {
-    const unsigned char* p = data_ + base_ + i * stride_ + static_cast<std::size_t>(c * size_);
-    const auto read = [&]<class T>(T) {
-      T v;
-      std::memcpy(&v, p, sizeof v);
-      return v;
-    };
-    double v = 0.0;
-    switch (a_->componentType) {
-      case TINYGLTF_COMPONENT_TYPE_FLOAT:
-        v = read(float{});
-        break;
-      case TINYGLTF_COMPONENT_TYPE_UNSIGNED_BYTE:
-        v = read(std::uint8_t{});
-        break;
-      case TINYGLTF_COMPONENT_TYPE_UNSIGNED_SHORT:
-        v = read(std::uint16_t{});
-        break;
-      case TINYGLTF_COMPONENT_TYPE_UNSIGNED_INT:
-        v = read(std::uint32_t{});
-        break;
-      case TINYGLTF_COMPONENT_TYPE_BYTE:
-        v = read(std::int8_t{});
-        break;
-      case TINYGLTF_COMPONENT_TYPE_SHORT:
-        v = read(std::int16_t{});
-        break;
-      default:
-        throw Error(message(what_, ": unsupported component type"));
-    }
-    if (a_->normalized) {
-      if (a_->componentType == TINYGLTF_COMPONENT_TYPE_UNSIGNED_BYTE) v /= 255.0;
-      if (a_->componentType == TINYGLTF_COMPONENT_TYPE_UNSIGNED_SHORT) v /= 65535.0;
-    }
-    if (!std::isfinite(v)) throw Error(message(what_, ": a value is NaN or infinite"));
-    return v;
-  }
-
- private:
-  const char* what_;
-  const tinygltf::Accessor* a_ = nullptr;
-  const unsigned char* data_ = nullptr;
-  int components_ = 0, size_ = 0;
-  std::size_t stride_ = 0, base_ = 0;
-};
-
-/// A node's local transform: translation, rotation, scale (or its matrix).
-struct Trs {
-  Vec3 t = Vec3::Zero();
-  Quat r = Quat::Identity();
-  Vec3 s = Vec3::Ones();
-  Eigen::Affine3d matrix() const { return Eigen::Translation3d(t) * r * Eigen::Scaling(s); }
-};
-
-Trs restTrs(const tinygltf::Node& n) {
-  Trs x;
-  if (n.matrix.size() == 16) {
-    Eigen::Matrix4d m;
-    for (int i = 0; i < 16; ++i) m(i % 4, i / 4) = n.matrix[static_cast<std::size_t>(i)];
-    const Eigen::Affine3d a(m);
-    Eigen::Matrix3d rotation, scaling;
-    a.computeRotationScaling(&rotation, &scaling);
-    x.t = a.translation();
-    x.r = Quat(rotation);
-    x.s = scaling.diagonal();
-    return x;
-  }
-  if (n.translation.size() == 3) x.t = {n.translation[0], n.translation[1], n.translation[2]};
-  if (n.rotation.size() == 4)
-    x.r = Quat(n.rotation[3], n.rotation[0], n.rotation[1], n.rotation[2]).normalized();
-  if (n.scale.size() == 3) x.s = {n.scale[0], n.scale[1], n.scale[2]};
-  return x;
-}
-
-/// The rigid part of an affine map (rotation from its polar decomposition, translation).
-RigidTransform rigid(const Eigen::Affine3d& a) {
-  Eigen::Matrix3d rotation, scaling;
-  a.computeRotationScaling(&rotation, &scaling);
-  return {Quat(rotation).normalized(), a.translation()};
-}
-
-/// A clip's channels on the nodes, sampled at any time (LINEAR, STEP; CUBICSPLINE by its values).
-class Clip {
- public:
-  Clip(const tinygltf::Model& m, const tinygltf::Animation& a) {
-    for (const auto& ch : a.channels) {
-      if (ch.sampler < 0 || static_cast<std::size_t>(ch.sampler) >= a.samplers.size() || ch.target_node < 0 ||
-          static_cast<std::size_t>(ch.target_node) >= m.nodes.size())
-        throw Error(message("animation '", a.name, "': a channel points at nothing"));
-      const auto& s = a.samplers[static_cast<std::size_t>(ch.sampler)];
-      const int width = ch.target_path == "rotation"                                   ? 4
-                        : ch.target_path == "translation" || ch.target_path == "scale" ? 3
-                                                                                       : 0;
-      if (width == 0) continue;  // morph weights: not a joint's motion
-      Track track;
-      track.node = ch.target_node;
-      track.path = ch.target_path;
-      track.step = s.interpolation == "STEP";
-      const AccessorReader in(m, s.input, "animation input");
-      const AccessorReader out(m, s.output, "animation output");
-      const bool cubic = s.interpolation == "CUBICSPLINE";
-      if (out.components() != width || out.count() != in.count() * (cubic ? 3 : 1) || in.count() == 0)
-        throw Error(message("animation '", a.name, "': a sampler's input and output do not match"));
-      for (std::size_t i = 0; i < in.count(); ++i) {
-        track.times.push_back(in.at(i, 0));
-        Eigen::Vector4d v = Eigen::Vector4d::Zero();
-        for (int c = 0; c < width; ++c) v[c] = out.at(cubic ? 3 * i + 1 : i, c);
-        track.values.push_back(v);
-        if (i > 0 && track.times[i] < track.times[i - 1])
-          throw Error(message("animation '", a.name, "': key times go backwards"));
-      }
-      tracks_.push_back(std::move(track));
-    }
-  }
-  bool empty() const { return tracks_.empty(); }
-  /// Every key time of every track, sorted, without repeats (within 1 µs).
-  std::vector<double> keyTimes() const {
-    std::vector<double> t;
-    for (const auto& k : tracks_) t.insert(t.end(), k.times.begin(), k.times.end());
-    std::sort(t.begin(), t.end());
-    t.erase(std::unique(t.begin(), t.end(), [](double a, double b) { return b - a < 1e-6; }), t.end());
-    return t;
-  }
-  /// Overrides the animated properties of `local` at time t.
-  void apply(double t, std::vector<Trs>& local) const {
-    for (const auto& k : tracks_) {
-      const auto it = std::upper_bound(k.times.begin(), k.times.end(), t);
-      const std::size_t b =
-          std::min<std::size_t>(static_cast<std::size_t>(it - k.times.begin()), k.times.size() - 1);
-      const std::size_t a = b == 0 ? 0 : b - 1;
-      double f =
-          k.times[b] > k.times[a] ? std::clamp((t - k.times[a]) / (k.times[b] - k.times[a]), 0.0, 1.0) : 1.0;
-      if (t <= k.times.front()) f = 0.0;
-      if (k.step) f = t >= k.times[b] ? 1.0 : 0.0;
-      Trs& x = local[static_cast<std::size_t>(k.node)];
-      const Eigen::Vector4d& va = k.values[a];
-      const Eigen::Vector4d& vb = k.values[b];
-      if (k.path == "rotation") {
-        const Quat qa(va[3], va[0], va[1], va[2]), qb(vb[3], vb[0], vb[1], vb[2]);
-        x.r = qa.normalized().slerp(f, qb.normalized());
-      } else {
-        const Vec3 v = ((1.0 - f) * va + f * vb).head<3>();
-        (k.path == "translation" ? x.t : x.s) = v;
-      }
-    }
-  }
-
- private:
-  struct Track {
-    int node = 0;
-    std::string path;
-    bool step = false;
-    std::vector<double> times;
-    std::vector<Eigen::Vector4d> values;
-  };
-  std::vector<Track> tracks_;
-};
-
-/// World transforms of every node from their locals (parents from the children lists).
-std::vector<Eigen::Affine3d> worldOf(const std::vector<Trs>& local, const std::vector<int>& parent,
-                                     const std::vector<int>& order) {
-  std::vector<Eigen::Affine3d> world(local.size());
-  for (const int n : order) {
-    const auto k = static_cast<std::size_t>(n);
-    world[k] =
-        parent[k] < 0 ? local[k].matrix() : world[static_cast<std::size_t>(parent[k])] * local[k].matrix();
-  }
-  return world;
-}
-
-/// One linear part being built: skin joint indices (−1 for a copy of the parent's joint).
-struct Chain {
-  std::vector<int> joints;
-  int parent = -1;      ///< chain index
-  int parentJoint = 0;  ///< joint number in the parent chain
-  std::string name;
-};
 
 const std::regex kPolypJoint(R"((.+)_j(\d+))");
 
@@ -306,44 +108,6 @@ std::vector<std::pair<int, std::vector<int>>> skinnedNodes(const tinygltf::Model
   return bySkin;
 }
 
-/// Node parents and a parents-first order, checked (no cycle, one parent each).
-struct NodeTree {
-  std::vector<int> parent;
-  std::vector<int> order;
-};
-
-NodeTree nodeTree(const tinygltf::Model& m) {
-  const std::size_t N = m.nodes.size();
-  NodeTree tree{std::vector<int>(N, -1), {}};
-  for (std::size_t n = 0; n < N; ++n) {
-    for (const int c : m.nodes[n].children) {
-      if (c < 0 || static_cast<std::size_t>(c) >= N || tree.parent[static_cast<std::size_t>(c)] >= 0)
-        throw Error(message("node ", n, " has a child that does not exist or has two parents"));
-      tree.parent[static_cast<std::size_t>(c)] = static_cast<int>(n);
-    }
-  }
-  for (std::size_t n = 0; n < N; ++n) {
-    if (tree.parent[n] < 0) tree.order.push_back(static_cast<int>(n));
-  }
-  for (std::size_t head = 0; head < tree.order.size(); ++head) {
-    for (const int c : m.nodes[static_cast<std::size_t>(tree.order[head])].children) tree.order.push_back(c);
-  }
-  if (tree.order.size() != N) throw Error("the node hierarchy has a cycle");
-  return tree;
-}
-
-/// The skin's joints: their nodes, bind frames (inverse bind matrices inverted), rest locals of
-/// every node, and the joints' own tree (through any nodes between them).
-struct Skeleton {
-  std::vector<int> jointOf;  ///< per node, its skin joint or −1
-  std::vector<RigidTransform> bind;
-  std::vector<Trs> rest;  ///< per node
-  std::vector<int> jointParent;
-  std::vector<std::vector<int>> jointChildren;
-  std::vector<int> roots;
-  std::vector<int> depth;  ///< the deepest chain below each joint
-};
-
 std::vector<RigidTransform> bindFrames(const tinygltf::Model& m, const tinygltf::Skin& skin,
                                        const std::vector<Eigen::Affine3d>& restWorld) {
   const std::size_t J = skin.joints.size();
@@ -399,10 +163,6 @@ Skeleton readSkeleton(const tinygltf::Model& m, const tinygltf::Skin& skin, cons
           std::max(k.depth[static_cast<std::size_t>(j)], k.depth[static_cast<std::size_t>(c)] + 1);
   }
   return k;
-}
-
-int realJoint(int j) {
-  return j >= 0 ? j : -1 - j;
 }
 
 /// Linear chains (depth first, so parents come first): a chain goes on through a joint with one
@@ -586,91 +346,6 @@ void readSkinnedMesh(const tinygltf::Model& m, const tinygltf::Mesh& mesh, const
       appendInfluences(joints, weights, v, map, skin);
     }
     appendTriangles(m, prim, base, n, skin);
-  }
-}
-
-/// Everything the clip's poses are read against.
-struct ClipContext {
-  const tinygltf::Skin& skin;
-  const NodeTree& tree;
-  const Skeleton& skeleton;
-  const std::vector<Chain>& chains;
-};
-
-/// Each part's joint turns and root shift at one clip time (the poses Polyp would compute), read
-/// from the posed glTF joints, parents first.
-void poseAt(const ClipContext& x, const Clip& clip, double t, const anim::Creature& c,
-            std::vector<std::vector<Quat>>& rotations, std::vector<std::vector<Vec3>>& shifts) {
-  const std::vector<int> offsets = c.jointOffsets();
-  std::vector<Trs> local = x.skeleton.rest;
-  clip.apply(t, local);
-  const auto world = worldOf(local, x.tree.parent, x.tree.order);
-  std::vector<RigidTransform> posed(static_cast<std::size_t>(c.jointCount()));
-  std::vector<Vec3> positions;
-  std::vector<Quat> turns;
-  for (std::size_t i = 0; i < c.parts.size(); ++i) {
-    const anim::Part& p = c.parts[i];
-    const RigidTransform root =
-        p.parent < 0 ? p.restFrame
-                     : posed[static_cast<std::size_t>(offsets[static_cast<std::size_t>(p.parent)] +
-                                                      p.attachment.parentJoint)] *
-                           p.attachment.offset;
-    const auto count = static_cast<std::size_t>(p.jointCount());
-    const auto& chain = x.chains[i].joints;
-    turns.resize(count);
-    for (std::size_t k = 0; k < count; ++k) {
-      const int j = realJoint(chain[std::min(k, chain.size() - 1)]);
-      // Polyp's joint frame: the glTF joint's turn from its bind frame, applied to the part's.
-      const RigidTransform g =
-          rigid(world[static_cast<std::size_t>(x.skin.joints[static_cast<std::size_t>(j)])]);
-      turns[k] = root.rotation.conjugate() *
-                 (g.rotation * x.skeleton.bind[static_cast<std::size_t>(j)].rotation.conjugate() *
-                  p.restFrame.rotation);
-      turns[k].normalize();
-    }
-    const int first = realJoint(chain[0]);
-    const Vec3 at =
-        rigid(world[static_cast<std::size_t>(x.skin.joints[static_cast<std::size_t>(first)])]).translation;
-    const Vec3 shift = root.inverse() * at;
-    positions.resize(count);
-    anim::chainFromRotations(p.restJoints, turns, positions);
-    for (std::size_t k = 0; k < count; ++k)
-      posed[static_cast<std::size_t>(offsets[i]) + k] = root * RigidTransform{turns[k], positions[k] + shift};
-    rotations[i].insert(rotations[i].end(), turns.begin(), turns.end());
-    shifts[i].push_back(shift);
-  }
-}
-
-/// The first clip that moves the skin's joints, as keyframes on every part.
-void readClip(const tinygltf::Model& m, const ClipContext& x, anim::Creature& c,
-              std::vector<std::string>* notes) {
-  for (const auto& animation : m.animations) {
-    const Clip clip(m, animation);
-    if (clip.empty()) continue;
-    std::vector<double> times = clip.keyTimes();
-    if (times.size() > 20000)
-      throw Error(message("the clip has ", times.size(), " key times; at most 20,000"));
-    const double t0 = times.front();
-    std::vector<std::vector<Quat>> rotations(c.parts.size());
-    std::vector<std::vector<Vec3>> shifts(c.parts.size());
-    for (const double t : times) poseAt(x, clip, t, c, rotations, shifts);
-    for (std::size_t i = 0; i < c.parts.size(); ++i) {
-      auto k = std::make_shared<anim::Keyframes>();
-      k->joints = c.parts[i].jointCount();
-      for (const double t : times) k->times.push_back(t - t0);
-      k->rotations = std::move(rotations[i]);
-      k->shifts = std::move(shifts[i]);
-      if (k->times.size() == 1) {  // one key: a still pose, held
-        k->times.push_back(1.0);
-        k->rotations.insert(k->rotations.end(), k->rotations.begin(), k->rotations.end());
-        k->shifts.push_back(k->shifts[0]);
-      }
-      c.parts[i].keyframes = std::move(k);
-    }
-    if (notes)
-      notes->push_back(
-          message("clip '", animation.name, "': ", times.size(), " keys over ", times.back() - t0, " s"));
-    return;
   }
 }
 
