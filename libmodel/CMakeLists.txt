@@ -25,6 +25,7 @@ add_library(polyp_model STATIC
   src/project_file.cpp
   src/regions_file.cpp
   src/rig.cpp
+  src/rig_graph.cpp
   src/rig_edit.cpp
   src/stroke_file.cpp
   src/tinygltf_impl.cpp
