@@ -58,7 +58,7 @@ add_subdirectory(plugins)
 add_subdirectory(app/render)
 
 if(POLYP_BUILD_APP)
-  find_package(Qt6 6.2 REQUIRED COMPONENTS Core Gui Widgets OpenGLWidgets Test)
+  find_package(Qt6 6.2 REQUIRED COMPONENTS Core Gui Widgets OpenGL Test)
   add_subdirectory(app)
 endif()
 add_subdirectory(app/cli)

@@ -1,4 +1,5 @@
-# polyp: the Qt6 Widgets app. VTK is hosted in a Qt6 QOpenGLWidget by hand: Debian's VTK Qt module
+# polyp: the Qt6 Widgets app. VTK renders in the view's own offscreen Qt6 GL context, by hand (not a
+# QOpenGLWidget, whose window Qt composes through GL each frame): Debian's VTK Qt module
 # is built against Qt5 and must never be linked here (ARCHITECTURE.md, build facts).
 find_package(MPI COMPONENTS C)
 find_package(VTK 9.1 REQUIRED COMPONENTS
@@ -31,7 +32,7 @@ add_library(polyp_app_lib STATIC
   window_menus.cpp
 )
 target_include_directories(polyp_app_lib PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
-target_link_libraries(polyp_app_lib PUBLIC polyp::model polyp::plugin polyp_render Qt6::Widgets Qt6::OpenGLWidgets ${VTK_LIBRARIES})
+target_link_libraries(polyp_app_lib PUBLIC polyp::model polyp::plugin polyp_render Qt6::Widgets Qt6::OpenGL ${VTK_LIBRARIES})
 target_compile_definitions(polyp_app_lib PUBLIC POLYP_VERSION="${PROJECT_VERSION}")
 polyp_target_warnings(polyp_app_lib)
 vtk_module_autoinit(TARGETS polyp_app_lib MODULES ${VTK_LIBRARIES})

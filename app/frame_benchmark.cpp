@@ -32,9 +32,9 @@ QString FrameReport::json() const {
              .arg(width)
              .arg(height)
              .arg(parts) +
-         "\"median_ms\": {\"frame\": " + ms(frame) + ", \"frame_gl_finished\": " + ms(frameFinished) +
-         ", \"evaluate\": " + ms(evaluate) + ", \"skin\": " + ms(skin) + ", \"aids\": " + ms(aids) +
-         ", \"render\": " + ms(render) + ", \"widgets\": " + ms(widgets) + "}}";
+         "\"median_ms\": {\"frame\": " + ms(frame) + ", \"evaluate\": " + ms(evaluate) +
+         ", \"skin\": " + ms(skin) + ", \"aids\": " + ms(aids) + ", \"render\": " + ms(render) +
+         ", \"widgets\": " + ms(widgets) + "}}";
 }
 
 FrameBenchmark::FrameBenchmark(MainWindow* window, int frames, std::function<void(const FrameReport&)> done,
@@ -42,16 +42,16 @@ FrameBenchmark::FrameBenchmark(MainWindow* window, int frames, std::function<voi
     : QObject(window), window_(window), frames_(frames), warmup_(warmup), done_(std::move(done)) {}
 
 void FrameBenchmark::start() {
-  connect(window_->viewport(), &QOpenGLWidget::frameSwapped, this, &FrameBenchmark::onSwap);
-  lastSwap_ = nowNs();
+  connect(window_->viewport(), &Viewport::frameDrawn, this, &FrameBenchmark::onFrame);
+  lastFrame_ = nowNs();
   window_->document()->setPlaying(true);  // played as the user plays it: the window's own clock
   window_->viewport()->update();
 }
 
-void FrameBenchmark::onSwap() {
+void FrameBenchmark::onFrame() {
   const qint64 now = nowNs();
-  const double frame = static_cast<double>(now - lastSwap_) * 1e-6;
-  lastSwap_ = now;
+  const double frame = static_cast<double>(now - lastFrame_) * 1e-6;
+  lastFrame_ = now;
   ++seen_;
   if (seen_ == warmup_) firstMeasured_ = now;
   if (seen_ > warmup_) {
@@ -64,23 +64,12 @@ void FrameBenchmark::onSwap() {
     widgets_.push_back(std::max(0.0, frame - s.evaluate - s.skin - s.aids - s.render));
   }
   if (static_cast<int>(frame_.size()) < frames_) return;
-  if (!finishing_) {
-    // The rate as the user gets it (the GL rasterizing while Qt goes on); then the same frames
-    // again with the GL finished in each paint, so each stage's time is its own.
-    report_.frames = static_cast<int>(frame_.size());
-    report_.fps = report_.frames / (static_cast<double>(now - firstMeasured_) * 1e-9);
-    report_.frame = median(frame_);
-    finishing_ = true;
-    seen_ = 0;
-    for (auto* v : {&frame_, &evaluate_, &skin_, &aids_, &render_, &widgets_}) v->clear();
-    window_->viewport()->setFinishEachPaint(true);
-    return;
-  }
-  disconnect(window_->viewport(), &QOpenGLWidget::frameSwapped, this, &FrameBenchmark::onSwap);
-  window_->viewport()->setFinishEachPaint(false);
+  disconnect(window_->viewport(), &Viewport::frameDrawn, this, &FrameBenchmark::onFrame);
   window_->document()->setPlaying(false);
   FrameReport& r = report_;
-  r.frameFinished = median(frame_);
+  r.frames = static_cast<int>(frame_.size());
+  r.fps = r.frames / (static_cast<double>(now - firstMeasured_) * 1e-9);
+  r.frame = median(frame_);
   r.evaluate = median(evaluate_);
   r.skin = median(skin_);
   r.aids = median(aids_);

@@ -7,8 +7,10 @@
 #include <vtkOpenGLState.h>
 #include <vtkRenderer.h>
 
+#include <QOffscreenSurface>
 #include <QOpenGLContext>
-#include <QOpenGLExtraFunctions>
+#include <QOpenGLFunctions>
+#include <QPainter>
 #include <chrono>
 #include <cmath>
 #include <optional>
@@ -31,40 +33,37 @@ double millisecondsSince(Clock::time_point start) {
 }  // namespace
 
 Viewport::Viewport(Document* document, QWidget* parent)
-    : QOpenGLWidget(parent), d_(std::make_unique<Impl>()), document_(document) {
+    : QWidget(parent), d_(std::make_unique<Impl>()), document_(document) {
   setObjectName("viewport");
   setFocusPolicy(Qt::StrongFocus);
   setMouseTracking(false);
   setMinimumSize(320, 240);
+  setAttribute(Qt::WA_OpaquePaintEvent);  // every paint covers the whole view
+  setAttribute(Qt::WA_NoSystemBackground);
 
   d_->window->SetOwnContext(false);
   d_->window->SetForceMaximumHardwareLineWidth(1);
-  d_->window->SetFrameBlitModeToNoBlit();
+  d_->window->SetFrameBlitModeToNoBlit();  // the picture is read from VTK's framebuffer
   if (qEnvironmentVariableIsSet("POLYP_MSAA"))
     d_->window->SetMultiSamples(qEnvironmentVariableIntValue("POLYP_MSAA"));
   if (qEnvironmentVariableIsSet("POLYP_FXAA")) d_->renderer->UseFXAAOn();
-  if (qEnvironmentVariableIsSet("POLYP_FLAT"))
-    d_->renderer->GradientBackgroundOff();  // paintGL blits into Qt's framebuffer itself
   d_->window->SetReadyForRendering(false);
   d_->window->AddRenderer(d_->renderer);
   styleRenderer(d_->renderer);
   d_->picker->SetTolerance(0.0005);
   d_->actors = std::make_unique<SceneActors>(d_->renderer);
 
-  // VTK asks to make the context current or whether it is; Qt owns the context.
+  // VTK asks to make the context current or whether it is; the view owns the context.
   auto onMakeCurrent = vtkSmartPointer<vtkCallbackCommand>::New();
   onMakeCurrent->SetClientData(this);
-  onMakeCurrent->SetCallback([](vtkObject*, unsigned long, void* self, void*) {
-    // Not QOpenGLWidget::makeCurrent: that would also rebind Qt's framebuffer under VTK's feet.
-    QOpenGLContext* context = static_cast<Viewport*>(self)->context();
-    if (context && QOpenGLContext::currentContext() != context) context->makeCurrent(context->surface());
-  });
+  onMakeCurrent->SetCallback(
+      [](vtkObject*, unsigned long, void* self, void*) { static_cast<Viewport*>(self)->makeCurrent(); });
   d_->window->AddObserver(vtkCommand::WindowMakeCurrentEvent, onMakeCurrent);
   auto onIsCurrent = vtkSmartPointer<vtkCallbackCommand>::New();
   onIsCurrent->SetClientData(this);
   onIsCurrent->SetCallback([](vtkObject* caller, unsigned long, void* self, void* result) {
     auto* w = static_cast<Viewport*>(self);
-    const bool current = w->context() != nullptr && QOpenGLContext::currentContext() == w->context();
+    const bool current = w->context_ != nullptr && QOpenGLContext::currentContext() == w->context_;
     static_cast<vtkGenericOpenGLRenderWindow*>(caller)->SetIsCurrent(current);
     if (result) *static_cast<bool*>(result) = current;
   });
@@ -102,24 +101,42 @@ Viewport::Viewport(Document* document, QWidget* parent)
 }
 
 Viewport::~Viewport() {
-  makeCurrent();
-  d_->actors.reset();
-  d_->window->Finalize();
-  doneCurrent();
+  if (makeCurrent()) {
+    d_->actors.reset();
+    d_->window->Finalize();
+    context_->doneCurrent();
+  }
 }
 
-void Viewport::initializeGL() {
-  d_->window->SetReadyForRendering(true);
-  d_->window->OpenGLInitContext();
+bool Viewport::makeCurrent() {
+  if (glFailed_) return false;
+  if (!context_) {
+    surface_ = new QOffscreenSurface(nullptr, this);
+    surface_->setFormat(QSurfaceFormat::defaultFormat());
+    surface_->create();
+    context_ = new QOpenGLContext(this);
+    context_->setFormat(QSurfaceFormat::defaultFormat());
+    if (!surface_->isValid() || !context_->create() || !context_->makeCurrent(surface_)) {
+      glFailed_ = true;
+      emit statusMessage(tr("OpenGL 3.2 is not available: the 3D view cannot draw."));
+      return false;
+    }
+    d_->window->SetReadyForRendering(true);
+    d_->window->OpenGLInitContext();
+    resizeEvent(nullptr);
+  }
+  return QOpenGLContext::currentContext() == context_ || context_->makeCurrent(surface_);
 }
 
-void Viewport::resizeGL(int w, int h) {
+void Viewport::resizeEvent(QResizeEvent*) {
   const double dpr = devicePixelRatioF();
-  d_->window->SetSize(static_cast<int>(w * dpr), static_cast<int>(h * dpr));
+  d_->window->SetSize(std::max(1, static_cast<int>(width() * dpr)),
+                      std::max(1, static_cast<int>(height() * dpr)));
 }
 
-void Viewport::paintGL() {
+void Viewport::renderFrame() {
   const Clock::time_point start = Clock::now();
+  if (!makeCurrent()) return;
   // Software GL spends most of a frame on 8× multisampling: frames in motion (playing, drawing,
   // dragging the view) go without it, the still picture keeps it.
   const bool moving = document_->playing() || d_->drawing || d_->drag != Impl::Drag::None;
@@ -128,32 +145,48 @@ void Viewport::paintGL() {
     requestedSamples_ = samples;
     d_->window->SetMultiSamples(samples);
   }
-  // Qt may have changed any GL state since the last frame: make VTK re-read it, then restore it.
   vtkOpenGLState* state = d_->window->GetState();
-  state->Reset();
-  state->Push();
-  state->vtkglDepthFunc(GL_LEQUAL);  // Qt leaves GL_LESS; VTK expects GL_LEQUAL
+  state->vtkglDepthFunc(GL_LEQUAL);
   d_->window->Render();
-  state->Pop();
 
-  // VTK rendered into its own framebuffer: copy it into the widget's, then make it opaque
-  // (Mesa would otherwise blend the frame with what lies behind the window).
-  QOpenGLExtraFunctions* f = context()->extraFunctions();
-  f->glBindFramebuffer(GL_DRAW_FRAMEBUFFER, defaultFramebufferObject());
-  const GLenum colour = GL_COLOR_ATTACHMENT0;
-  f->glDrawBuffers(1, &colour);
-  f->glDisable(GL_SCISSOR_TEST);
-  const int* size = d_->window->GetRenderFramebuffer()->GetLastSize();
-  const double dpr = devicePixelRatioF();
-  const int w = static_cast<int>(width() * dpr), h = static_cast<int>(height() * dpr);
-  d_->window->BlitDisplayFramebuffer(0, 0, 0, size[0], size[1], 0, 0, w, h, GL_COLOR_BUFFER_BIT, GL_LINEAR);
-  f->glColorMask(GL_FALSE, GL_FALSE, GL_FALSE, GL_TRUE);
-  f->glClearColor(0.0f, 0.0f, 0.0f, 1.0f);
-  f->glViewport(0, 0, w, h);
-  f->glClear(GL_COLOR_BUFFER_BIT);
-  f->glColorMask(GL_TRUE, GL_TRUE, GL_TRUE, GL_TRUE);
-  if (finishEachPaint_) f->glFinish();
+  // The resolved picture is in VTK's display framebuffer: read it (rows bottom-up), opaque.
+  const int* size = d_->window->GetSize();
+  if (frame_.width() != size[0] || frame_.height() != size[1])
+    frame_ = QImage(size[0], size[1], QImage::Format_RGB32);
+  vtkOpenGLFramebufferObject* display = d_->window->GetDisplayFramebuffer();
+  state->PushReadFramebufferBinding();
+  display->Bind(GL_READ_FRAMEBUFFER);
+  display->ActivateReadBuffer(0);
+  QOpenGLFunctions* f = context_->functions();
+  f->glPixelStorei(GL_PACK_ALIGNMENT, 4);
+  f->glReadPixels(0, 0, size[0], size[1], GL_BGRA, GL_UNSIGNED_BYTE, frame_.bits());
+  state->PopReadFramebufferBinding();
+  frame_ = std::move(frame_).mirrored();
+  auto* pixel = reinterpret_cast<quint32*>(frame_.bits());
+  for (qsizetype i = 0, n = frame_.sizeInBytes() / 4; i < n; ++i) pixel[i] |= 0xff000000u;
+  frame_.setDevicePixelRatio(devicePixelRatioF());
   stages_.render = millisecondsSince(start);
+}
+
+void Viewport::paintEvent(QPaintEvent*) {
+  renderFrame();
+  QPainter painter(this);
+  if (frame_.isNull()) {
+    painter.fillRect(rect(), QColor(5, 26, 51));
+    painter.setPen(Qt::white);
+    painter.drawText(rect(), Qt::AlignCenter, tr("The 3D view needs OpenGL 3.2."));
+    return;
+  }
+  painter.drawImage(QPointF(0.0, 0.0), frame_);
+  painter.end();
+  emit frameDrawn();
+}
+
+QImage Viewport::grabFramebuffer() {
+  renderFrame();
+  QImage copy = frame_;
+  copy.setDevicePixelRatio(1.0);
+  return copy;
 }
 
 int Viewport::multiSamples() const {

@@ -1,16 +1,22 @@
 #pragma once
-// The 3D view: a VTK render window hosted in a Qt6 QOpenGLWidget (ARCHITECTURE.md, build facts),
-// showing the skinned creatures at the document's time; mouse camera and stroke drawing.
+// The 3D view: a VTK render window drawn in an offscreen GL context and shown by a plain widget
+// (its picture read back into an image), showing the skinned creatures at the document's time;
+// mouse camera and stroke drawing. Not a QOpenGLWidget: one of those makes Qt compose the whole
+// window through GL each frame, which on software GL cost more than the 3D view itself.
 
-#include <QOpenGLWidget>
+#include <QImage>
+#include <QWidget>
 #include <memory>
 
 #include "document.h"
 #include "polyp/anim/evaluate.h"
 
+class QOffscreenSurface;
+class QOpenGLContext;
+
 namespace polyp::app {
 
-class Viewport : public QOpenGLWidget {
+class Viewport : public QWidget {
   Q_OBJECT
  public:
   explicit Viewport(Document* document, QWidget* parent = nullptr);
@@ -51,12 +57,9 @@ class Viewport : public QOpenGLWidget {
     double evaluate = 0.0;  ///< anim::evaluate at the document's time
     double skin = 0.0;      ///< skinning, normals, copies into the VTK arrays
     double aids = 0.0;      ///< the aids' geometry (trajectories, effectors, targets)
-    double render = 0.0;    ///< VTK's render (uploads included) and the copy into Qt's framebuffer
+    double render = 0.0;    ///< VTK's render (uploads included) and reading the picture back
   };
   const FrameStages& frameStages() const { return stages_; }
-  /// Waits for the GL to finish each paint, so `render` holds the rasterizer's time too (the
-  /// frame benchmark; otherwise the GL works on while Qt composes the window).
-  void setFinishEachPaint(bool finish) { finishEachPaint_ = finish; }
   /// The multisampling of the last frame: none while the scene plays or a drag is under way
   /// (software GL spends most of a frame on it), up to 8 for the still picture (what the GL grants).
   int multiSamples() const;
@@ -65,6 +68,8 @@ class Viewport : public QOpenGLWidget {
     int creature = -1, part = -1, joint = -1;
   };
   Pick picked() const;
+  /// Renders the view now and returns its picture (device pixels), as shown.
+  QImage grabFramebuffer();
   /// Points of the parent's ghost shown while drawing (0 when none).
   long ghostPoints() const;
   /// The ghost's points (world): the parent's effector over one cycle as it plays.
@@ -110,11 +115,12 @@ class Viewport : public QOpenGLWidget {
   /// The target handle is being dragged to a new world position (many per drag), then released.
   void handleDragged(const anim::Vec3& position);
   void handleReleased();
+  /// A frame of the view was drawn (the end of each paint; the window shows it right after).
+  void frameDrawn();
 
  protected:
-  void initializeGL() override;
-  void resizeGL(int w, int h) override;
-  void paintGL() override;
+  void paintEvent(QPaintEvent* event) override;
+  void resizeEvent(QResizeEvent* event) override;
   void mousePressEvent(QMouseEvent* event) override;
   void mouseMoveEvent(QMouseEvent* event) override;
   void mouseReleaseEvent(QMouseEvent* event) override;
@@ -123,6 +129,10 @@ class Viewport : public QOpenGLWidget {
 
  private:
   void rebuildScene();
+  /// Makes the view's GL context current (created at the first call); false if GL is unavailable.
+  bool makeCurrent();
+  /// Renders the scene with VTK and reads the picture into frame_.
+  void renderFrame();
   void showPaintedShape();
   Pick pickAt(const QPointF& position);
   void finishLasso(bool add);
@@ -142,8 +152,11 @@ class Viewport : public QOpenGLWidget {
   Aids aids_;
   std::vector<std::vector<bool>> hidden_;  ///< per creature, per part
   FrameStages stages_;
-  bool finishEachPaint_ = false;
   int requestedSamples_ = -1;
+  QOffscreenSurface* surface_ = nullptr;
+  QOpenGLContext* context_ = nullptr;
+  bool glFailed_ = false;
+  QImage frame_;  ///< the last picture rendered (device pixels)
 };
 
 }  // namespace polyp::app

@@ -432,7 +432,7 @@ void Viewport::keyPressEvent(QKeyEvent* event) {
     update();
     return;
   }
-  QOpenGLWidget::keyPressEvent(event);
+  QWidget::keyPressEvent(event);
 }
 
 }  // namespace polyp::app

@@ -124,13 +124,14 @@ SceneActors::SceneActors(vtkRenderer* renderer) : renderer_(renderer) {
   handleActor_->GetProperty()->SetPointSize(18.0f);
   handleActor_->GetProperty()->RenderPointsAsSpheresOn();
   ghostActor_->SetMapper(mapperFor(ghost_));
-  ghostActor_->GetProperty()->SetColor(1.0, 0.9, 0.6);
-  ghostActor_->GetProperty()->SetOpacity(0.45);
+  // The aids are opaque, in colours mixed with the background's middle as if seen through: VTK
+  // draws any translucent geometry in an order-independent pass that costs software GL more than
+  // the aids themselves.
+  ghostActor_->GetProperty()->SetColor(0.48, 0.52, 0.45);
   ghostActor_->GetProperty()->SetLineWidth(2.0f);
   ghostActor_->GetProperty()->LightingOff();
   trajectoriesActor_->SetMapper(mapperFor(trajectories_));
-  trajectoriesActor_->GetProperty()->SetColor(0.55, 0.9, 1.0);
-  trajectoriesActor_->GetProperty()->SetOpacity(0.7);
+  trajectoriesActor_->GetProperty()->SetColor(0.40, 0.69, 0.80);
   trajectoriesActor_->GetProperty()->SetLineWidth(1.5f);
   trajectoriesActor_->GetProperty()->LightingOff();
   effectorsActor_->SetMapper(mapperFor(effectors_));

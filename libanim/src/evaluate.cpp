@@ -268,7 +268,9 @@ void evaluateCreature(const Creature& creature, double t, CreaturePose& out,
   for (std::size_t i = 0; i < creature.parts.size(); ++i) levels[depth[i]].push_back(static_cast<int>(i));
   for (const auto& level : levels) {
     const auto n = static_cast<std::ptrdiff_t>(level.size());
-#pragma omp parallel for schedule(static) if (n >= 32)
+    // Only for big levels: OpenMP's threads spin a few ms after each region, taking the cores that
+    // the window's software GL rasterizes on, for a level that would have taken a fraction of that.
+#pragma omp parallel for schedule(static) if (n >= 256)
     for (std::ptrdiff_t k = 0; k < n; ++k) posePart(context, t, static_cast<std::size_t>(level[k]), out);
   }
 }

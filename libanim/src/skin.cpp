@@ -25,7 +25,8 @@ void skin(const SkinBinding& binding, const SkinMatrices& matrices, std::span<Ei
   assert(vertices.size() == binding.vertexCount());
   const auto n = static_cast<std::ptrdiff_t>(binding.vertexCount());
   const auto* m = matrices.transforms.data();
-#pragma omp parallel for schedule(static) if (n > 20000)
+  // Parallel only when it is milliseconds of work (see evaluate.cpp: OpenMP's threads spin after).
+#pragma omp parallel for schedule(static) if (n > 200000)
   for (std::ptrdiff_t v = 0; v < n; ++v) {
     const Eigen::Vector4f x = binding.restVertices[v].homogeneous();
     const auto& joints = binding.joints[v];

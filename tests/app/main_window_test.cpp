@@ -289,12 +289,12 @@ class MainWindowTest : public QObject {
     QVERIFY(report->fps > 0.0);
     QVERIFY(report->evaluate > 0.0 && report->skin > 0.0 && report->render > 0.0);
     // The stages fit in the frame, which lasts at least one tick of the window's 16 ms clock.
-    QVERIFY(report->evaluate + report->skin + report->aids + report->render <= report->frameFinished + 1e-6);
-    QVERIFY(report->frame >= 10.0 && report->frameFinished >= 10.0);
+    QVERIFY(report->evaluate + report->skin + report->aids + report->render <= report->frame + 1e-6);
+    QVERIFY(report->frame >= 10.0);
     QCOMPARE(report->parts, 9);
     const auto json = nlohmann::json::parse(report->json().toStdString());
     QCOMPARE(json["frames"].get<int>(), 12);
-    for (const char* stage : {"frame", "frame_gl_finished", "evaluate", "skin", "aids", "render", "widgets"})
+    for (const char* stage : {"frame", "evaluate", "skin", "aids", "render", "widgets"})
       QVERIFY2(json["median_ms"].contains(stage), stage);
     QVERIFY(!window.document()->playing());  // it stops where it was
   }
