@@ -1,6 +1,7 @@
 #include "frame_benchmark.h"
 
 #include <QElapsedTimer>
+#include <QTimer>
 #include <algorithm>
 
 #include "main_window.h"
@@ -42,6 +43,10 @@ FrameBenchmark::FrameBenchmark(MainWindow* window, int frames, std::function<voi
     : QObject(window), window_(window), frames_(frames), warmup_(warmup), done_(std::move(done)) {}
 
 void FrameBenchmark::start() {
+  if (!window_->viewport()->levelOfDetailReady()) {  // frames as they are once the window is ready
+    QTimer::singleShot(50, this, &FrameBenchmark::start);
+    return;
+  }
   connect(window_->viewport(), &Viewport::frameDrawn, this, &FrameBenchmark::onFrame);
   lastFrame_ = nowNs();
   window_->document()->setPlaying(true);  // played as the user plays it: the window's own clock

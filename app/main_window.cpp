@@ -97,8 +97,11 @@ MainWindow::MainWindow(QWidget* parent) : QMainWindow(parent) {
     lastTick_ = wallClock_.elapsed();
   });
 
-  // Frames come from a timer on the GUI thread; evaluation takes well under a frame.
+  // Frames come from a timer on the GUI thread, at most 60 a second; each tick sets the next
+  // (a periodic timer skips a whole period when a frame runs a little late: 17 ms became 33).
   wallClock_.start();
+  timer_.setSingleShot(true);
+  timer_.setTimerType(Qt::PreciseTimer);
   connect(&timer_, &QTimer::timeout, this, &MainWindow::tick);
   timer_.start(16);
   resize(1280, 800);
@@ -347,6 +350,10 @@ void MainWindow::buildPlaybackBar() {
 }
 
 void MainWindow::tick() {
+  constexpr double kFramePeriodMs = 1000.0 / 60.0;
+  const double nowMs = static_cast<double>(wallClock_.nsecsElapsed()) * 1e-6;
+  nextTickMs_ = std::max(nextTickMs_ + kFramePeriodMs, nowMs);  // late: the next frame at once
+  timer_.start(static_cast<int>(std::ceil(nextTickMs_ - nowMs)));
   const qint64 now = wallClock_.elapsed();
   const qint64 elapsed = now - lastTick_;
   lastTick_ = now;

@@ -120,6 +120,7 @@ class MainWindow : public QMainWindow {
   QTimer timer_;
   QElapsedTimer wallClock_;
   qint64 lastTick_ = 0;
+  double nextTickMs_ = 0.0;  ///< when the next frame is due (wallClock_, ms)
 };
 
 }  // namespace polyp::app

@@ -5,6 +5,8 @@
 #include <vtkGenericOpenGLRenderWindow.h>
 #include <vtkOpenGLFramebufferObject.h>
 #include <vtkOpenGLState.h>
+#include <vtkPolyData.h>
+#include <vtkPolyDataMapper.h>
 #include <vtkRenderer.h>
 
 #include <QOffscreenSurface>
@@ -52,6 +54,7 @@ Viewport::Viewport(Document* document, QWidget* parent)
   styleRenderer(d_->renderer);
   d_->picker->SetTolerance(0.0005);
   d_->actors = std::make_unique<SceneActors>(d_->renderer);
+  d_->actors->setLevelOfDetail(true);
 
   // VTK asks to make the context current or whether it is; the view owns the context.
   auto onMakeCurrent = vtkSmartPointer<vtkCallbackCommand>::New();
@@ -137,9 +140,11 @@ void Viewport::resizeEvent(QResizeEvent*) {
 void Viewport::renderFrame() {
   const Clock::time_point start = Clock::now();
   if (!makeCurrent()) return;
-  // Software GL spends most of a frame on 8× multisampling: frames in motion (playing, drawing,
-  // dragging the view) go without it, the still picture keeps it.
+  // Software GL spends most of a frame on 8× multisampling and on triangles: frames in motion
+  // (playing, drawing, dragging the view) go without it and with a quarter of the triangles, the
+  // still picture has both.
   const bool moving = document_->playing() || d_->drawing || d_->drag != Impl::Drag::None;
+  d_->actors->setMoving(moving);
   const int samples = moving ? 0 : kStillMultiSamples;
   if (requestedSamples_ != samples) {  // VTK may grant fewer (4 on Mesa's llvmpipe): ask once
     requestedSamples_ = samples;
@@ -187,6 +192,18 @@ QImage Viewport::grabFramebuffer() {
   QImage copy = frame_;
   copy.setDevicePixelRatio(1.0);
   return copy;
+}
+
+bool Viewport::levelOfDetailReady() const {
+  return d_->actors->levelOfDetailReady();
+}
+
+long Viewport::trianglesDrawn() const {
+  long n = 0;
+  for (vtkActor* actor : d_->actors->meshActors())
+    if (actor->GetVisibility())
+      n += static_cast<long>(vtkPolyData::SafeDownCast(actor->GetMapper()->GetInput())->GetNumberOfPolys());
+  return n;
 }
 
 int Viewport::multiSamples() const {

@@ -63,6 +63,11 @@ class Viewport : public QWidget {
   /// The multisampling of the last frame: none while the scene plays or a drag is under way
   /// (software GL spends most of a frame on it), up to 8 for the still picture (what the GL grants).
   int multiSamples() const;
+  /// Whether the level of detail drawn in motion is made for every creature (SceneActors: it is
+  /// made beside the window after each rebuild; until then frames in motion draw every triangle).
+  bool levelOfDetailReady() const;
+  /// Triangles of the creatures drawn in the last frame.
+  long trianglesDrawn() const;
   /// The joint picked for drawing, as (creature, part, joint), or part = -1.
   struct Pick {
     int creature = -1, part = -1, joint = -1;

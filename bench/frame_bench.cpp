@@ -3,9 +3,14 @@
 // geometry (trajectories, effectors, targets) into theirs; and the render stage offscreen.
 
 #include <benchmark/benchmark.h>
+
 #include <vtkNew.h>
+#include <vtkPolyData.h>
+#include <vtkPolyDataMapper.h>
 #include <vtkRenderWindow.h>
 #include <vtkRenderer.h>
+#include <chrono>
+#include <thread>
 
 #include "aids.h"
 #include "polyp/model/anemone.h"
@@ -66,7 +71,10 @@ void renderFrame(benchmark::State& state) {
   window->SetMultiSamples(static_cast<int>(state.range(1)));
   window->AddRenderer(renderer);
   app::SceneActors actors(renderer);
+  actors.setLevelOfDetail(state.range(2) != 0);
   actors.rebuild(scene);
+  while (!actors.levelOfDetailReady()) std::this_thread::sleep_for(std::chrono::milliseconds(10));
+  actors.setMoving(state.range(2) != 0);
   app::AidGeometry geometry;
   actors.update(scene, anim::evaluate(scene, 0.0));
   app::frameCamera(renderer, anim::Vec3(0.0, 0.6, 1.0));
@@ -82,14 +90,25 @@ void renderFrame(benchmark::State& state) {
     t += 1.0 / 60.0;
   }
   state.counters["multisamples"] = window->GetMultiSamples();
+  double triangles = 0;
+  for (vtkActor* actor : actors.meshActors())
+    triangles +=
+        static_cast<double>(vtkPolyData::SafeDownCast(actor->GetMapper()->GetInput())->GetNumberOfPolys());
+  state.counters["triangles"] = triangles;
 }
 
 }  // namespace
 
-// Args: tentacles, multisamples (0: frames in motion; 8: the still picture, as the GL grants it).
+// Args: tentacles, multisamples (0: frames in motion; 8: the still picture, as the GL grants it),
+// coarse (1: the level of detail drawn in motion).
 BENCHMARK(renderFrame)
-    ->ArgNames({"tentacles", "msaa"})
-    ->ArgsProduct({{8, 56}, {0, 8}})
+    ->ArgNames({"tentacles", "msaa", "coarse"})
+    ->Args({8, 8, 0})
+    ->Args({8, 0, 0})
+    ->Args({8, 0, 1})
+    ->Args({56, 8, 0})
+    ->Args({56, 0, 0})
+    ->Args({56, 0, 1})
     ->Unit(benchmark::kMillisecond)
     ->UseRealTime();
 

@@ -5,6 +5,8 @@
 
 #include <cmath>
 
+#include "polyp/model/anemone.h"
+#include "polyp/model/level_of_detail.h"
 #include "polyp/model/paint.h"
 #include "polyp/model/rig.h"
 
@@ -71,3 +73,13 @@ BENCHMARK(rigPaintedAnemone)
     ->Iterations(3);
 
 }  // namespace
+
+// The level of detail a viewer draws in motion, made when a scene is loaded or rebuilt.
+void coarserTriangles(benchmark::State& state) {
+  const auto creature = polyp::model::buildAnemone({.tentacles = static_cast<int>(state.range(0))});
+  std::size_t kept = 0;
+  for (auto _ : state) kept = polyp::model::coarserTriangles(creature.skin, 0.25).size();
+  state.counters["faces"] = static_cast<double>(creature.skin.triangles.size());
+  state.counters["kept"] = static_cast<double>(kept);
+}
+BENCHMARK(coarserTriangles)->ArgName("tentacles")->Arg(8)->Arg(56)->Arg(1000)->Unit(benchmark::kMillisecond);

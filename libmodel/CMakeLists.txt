@@ -16,6 +16,7 @@ add_library(polyp_model STATIC
   src/gltf_import.cpp
   src/gltf_read.cpp
   src/implicit.cpp
+  src/level_of_detail.cpp
   src/mesh.cpp
   src/mesh_io.cpp
   src/mesh_repair.cpp
@@ -34,7 +35,7 @@ add_library(polyp_model STATIC
 add_library(polyp::model ALIAS polyp_model)
 target_include_directories(polyp_model PUBLIC include)
 target_link_libraries(polyp_model PUBLIC polyp::anim
-  PRIVATE nlohmann_json::nlohmann_json OpenMeshCore CGAL::CGAL OpenMP::OpenMP_CXX
+  PRIVATE nlohmann_json::nlohmann_json OpenMeshCore OpenMeshTools CGAL::CGAL OpenMP::OpenMP_CXX
   VTK::CommonCore VTK::CommonDataModel VTK::FiltersCore)
 polyp_target_warnings(polyp_model)
 # tinygltf's implementation is third-party code: compiled once, without the project's warnings.

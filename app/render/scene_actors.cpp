@@ -8,31 +8,87 @@
 #include <vtkProperty.h>
 #include <vtkUnsignedCharArray.h>
 
+#include <algorithm>
 #include <array>
+#include <atomic>
 #include <cstring>
+#include <memory>
+#include <thread>
+
+#include "polyp/model/level_of_detail.h"
 
 namespace polyp::app {
+
+namespace {
+/// The share of a creature's triangles asked for in motion: software GL's time goes on triangles
+/// about as much as on pixels (what the seams, outlines and bending allow is kept: about 40%).
+constexpr double kCoarseShare = 0.25;
+}  // namespace
 
 struct SceneActors::Creature {
   vtkNew<vtkPolyData> mesh;
   vtkNew<vtkActor> actor;
   std::vector<Eigen::Vector3f> vertices;
   std::vector<Eigen::Vector3f> normals;
-  std::vector<int> cellPart;                            ///< part of each drawn triangle
-  std::vector<std::array<std::uint32_t, 3>> triangles;  ///< every triangle of the skin
-  std::vector<int> trianglePart;
+  std::vector<int> cellPart;  ///< part of each drawn triangle
+  struct Triangles {
+    std::vector<std::array<std::uint32_t, 3>> triangles;
+    std::vector<int> part;
+  };
+  Triangles full;    ///< every triangle of the skin
+  Triangles coarse;  ///< the level of detail drawn in motion (over the same vertices), once made
+  bool moving = false;
+  /// The level of detail, made beside the window (model::coarserTriangles takes seconds for a
+  /// big creature); until it is done, frames in motion draw every triangle.
+  struct CoarseJob {
+    std::atomic<bool> cancel{false}, done{false};
+    std::vector<std::array<std::uint32_t, 3>> triangles;
+  };
+  std::shared_ptr<CoarseJob> job;
+  std::thread worker;
+  std::vector<std::int32_t> vertexPart;
+  Creature() = default;
+  Creature(const Creature&) = delete;
+  Creature& operator=(const Creature&) = delete;
+  ~Creature() {
+    if (job) job->cancel = true;  // the decimation refuses every further collapse: it ends soon
+    if (worker.joinable()) worker.join();
+  }
+  void startCoarse(const anim::SkinBinding& skin) {
+    job = std::make_shared<CoarseJob>();
+    worker = std::thread([job = job, skin] {
+      job->triangles = model::coarserTriangles(skin, kCoarseShare, &job->cancel);
+      job->done = true;
+    });
+  }
+  /// Takes the level of detail once it is made; true if drawing it changes what is drawn.
+  bool adoptCoarse() {
+    if (!job || !job->done.load()) return false;
+    worker.join();
+    coarse.triangles = std::move(job->triangles);
+    coarse.part.clear();
+    for (const auto& f : coarse.triangles) coarse.part.push_back(vertexPart[f[0]]);
+    job.reset();
+    return true;
+  }
+  bool coarseReady() const { return !job; }
+  std::vector<bool> hidden;
   anim::SkinMatrices matrices;
   std::vector<std::array<unsigned char, 3>> colours;  ///< per part
-  /// Draws the triangles of the parts not marked hidden (only drawn cells can be picked).
-  void showParts(const std::vector<bool>& hidden) {
+  /// Draws the triangles (all, or the coarse ones in motion) of the parts not marked hidden (only
+  /// drawn cells can be picked).
+  void showParts() {
+    const Triangles& drawn = moving && !coarse.triangles.empty() ? coarse : full;
     vtkNew<vtkCellArray> cells;
+    cells->AllocateExact(static_cast<vtkIdType>(drawn.triangles.size()),
+                         static_cast<vtkIdType>(3 * drawn.triangles.size()));
     cellPart.clear();
-    for (std::size_t f = 0; f < triangles.size(); ++f) {
-      const auto p = static_cast<std::size_t>(trianglePart[f]);
+    for (std::size_t f = 0; f < drawn.triangles.size(); ++f) {
+      const auto p = static_cast<std::size_t>(drawn.part[f]);
       if (p < hidden.size() && hidden[p]) continue;
-      const vtkIdType ids[3] = {triangles[f][0], triangles[f][1], triangles[f][2]};
+      const vtkIdType ids[3] = {drawn.triangles[f][0], drawn.triangles[f][1], drawn.triangles[f][2]};
       cells->InsertNextCell(3, ids);
-      cellPart.push_back(trianglePart[f]);
+      cellPart.push_back(drawn.part[f]);
     }
     mesh->SetPolys(cells);
     mesh->Modified();
@@ -180,7 +236,10 @@ void SceneActors::setEffectors(const std::vector<anim::Vec3>& effectors,
 }
 
 void SceneActors::rebuild(const anim::Scene& scene) {
-  for (auto& c : creatures_) renderer_->RemoveActor(c.actor);
+  for (auto& c : creatures_) {
+    renderer_->RemoveActor(c.actor);
+    if (c.job) c.job->cancel = true;  // all old jobs stop together
+  }
   creatures_ = std::vector<Creature>(scene.creatures.size());
   for (std::size_t i = 0; i < scene.creatures.size(); ++i) {
     const anim::SkinBinding& skin = scene.creatures[i].skin;
@@ -191,9 +250,10 @@ void SceneActors::rebuild(const anim::Scene& scene) {
     vtkNew<vtkPoints> points;
     points->SetDataTypeToFloat();
     points->SetNumberOfPoints(static_cast<vtkIdType>(skin.vertexCount()));
-    c.triangles = skin.triangles;
-    c.trianglePart.clear();
-    for (const auto& t : skin.triangles) c.trianglePart.push_back(skin.vertexPart[t[0]]);
+    c.vertexPart = skin.vertexPart;
+    c.full.triangles = skin.triangles;
+    for (const auto& f : c.full.triangles) c.full.part.push_back(skin.vertexPart[f[0]]);
+    if (levelOfDetail_) c.startCoarse(skin);
     vtkNew<vtkFloatArray> normals;
     normals->SetNumberOfComponents(3);
     normals->SetNumberOfTuples(static_cast<vtkIdType>(skin.vertexCount()));
@@ -207,7 +267,7 @@ void SceneActors::rebuild(const anim::Scene& scene) {
       colours->SetTypedTuple(static_cast<vtkIdType>(v), rgb.data());
     }
     c.mesh->SetPoints(points);
-    c.showParts({});
+    c.showParts();
     c.mesh->GetPointData()->SetNormals(normals);
     c.mesh->GetPointData()->SetScalars(colours);
     c.actor->SetMapper(mapperFor(c.mesh));
@@ -239,7 +299,23 @@ void SceneActors::update(const anim::Scene& scene, const anim::ScenePose& pose) 
 
 void SceneActors::setHiddenParts(int creature, const std::vector<bool>& hidden) {
   if (creature < 0 || static_cast<std::size_t>(creature) >= creatures_.size()) return;
-  creatures_[static_cast<std::size_t>(creature)].showParts(hidden);
+  Creature& c = creatures_[static_cast<std::size_t>(creature)];
+  c.hidden = hidden;
+  c.showParts();
+}
+
+void SceneActors::setMoving(bool moving) {
+  for (Creature& c : creatures_) {
+    const bool adopted = c.adoptCoarse();
+    if (c.moving == moving && !(adopted && moving)) continue;
+    c.moving = moving;
+    c.showParts();
+  }
+}
+
+bool SceneActors::levelOfDetailReady() const {
+  return std::all_of(creatures_.begin(), creatures_.end(),
+                     [](const Creature& c) { return c.coarseReady() || c.job->done.load(); });
 }
 
 void SceneActors::setHighlight(const anim::Vec3* position) {

@@ -23,6 +23,15 @@ class SceneActors {
   void rebuild(const anim::Scene& scene);
   /// Moves every vertex and joint to `pose` (same scene as the last rebuild).
   void update(const anim::Scene& scene, const anim::ScenePose& pose);
+  /// Makes each creature's level of detail (model::coarserTriangles, over the same vertices) beside
+  /// the caller from the next rebuild on: a window's frames in motion draw it (off by default:
+  /// offscreen renders draw stills only).
+  void setLevelOfDetail(bool on) { levelOfDetail_ = on; }
+  /// Frames in motion (playing, drawing, dragging the view) draw each creature's level of detail
+  /// once it is made; still frames draw every triangle.
+  void setMoving(bool moving);
+  /// Whether every creature's level of detail is made (or none is being made).
+  bool levelOfDetailReady() const;
   /// Shows or hides the joint dots (hidden in rendered frames).
   void setJointsVisible(bool visible) { jointsActor_->SetVisibility(visible); }
   /// The highlighted joint (world position), or none.
@@ -84,6 +93,7 @@ class SceneActors {
   vtkNew<vtkPolyData> targets_;
   vtkNew<vtkActor> targetsActor_;
   bool partColours_ = true;
+  bool levelOfDetail_ = false;
 };
 
 }  // namespace polyp::app

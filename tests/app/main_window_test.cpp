@@ -314,6 +314,28 @@ class MainWindowTest : public QObject {
     QVERIFY(differingFraction(still, QImage(still.size(), still.format())) > 0.05);
   }
 
+  // issue 15: frames in motion draw the level of detail (made beside the window after a rebuild),
+  // a fraction of the triangles that looks the same; the still picture draws every one.
+  void framesInMotionDrawTheLevelOfDetailTheStillPictureEveryTriangle() {
+    app::MainWindow window;
+    QVERIFY(shown(window));
+    app::Viewport* viewport = window.viewport();
+    const long all = static_cast<long>(window.document()->scene().creatures[0].skin.triangles.size());
+    QTRY_VERIFY_WITH_TIMEOUT(viewport->levelOfDetailReady(), 30000);
+    const QImage still = viewport->grabFramebuffer();
+    QCOMPARE(viewport->trianglesDrawn(), all);
+    window.document()->setPlaying(true);
+    const QImage moving = viewport->grabFramebuffer();
+    QVERIFY2(viewport->trianglesDrawn() < all / 2, qPrintable(QString::number(viewport->trianglesDrawn())));
+    QVERIFY(viewport->trianglesDrawn() > all / 10);
+    // The same picture but for the outlines' facets (and the multisampling).
+    QVERIFY2(differingFraction(still, moving) < 0.05,
+             qPrintable(QString::number(differingFraction(still, moving))));
+    window.document()->setPlaying(false);
+    viewport->grabFramebuffer();
+    QCOMPARE(viewport->trianglesDrawn(), all);
+  }
+
   void aCorruptProjectIsRefusedAndTheSceneKept() {
     app::MainWindow window;
     const QString path = QDir::temp().filePath("polyp_corrupt_test.polyp");
