@@ -4,7 +4,9 @@
 #include <OpenMesh/Core/Mesh/PolyMesh_ArrayKernelT.hh>
 #include <algorithm>
 #include <cctype>
+#include <charconv>
 #include <cstdint>
+#include <cstdlib>
 #include <cstring>
 #include <fstream>
 #include <sstream>
@@ -28,52 +30,111 @@ std::string extension(const std::filesystem::path& path) {
                  [](unsigned char c) { return static_cast<char>(std::tolower(c)); });
   return e;
 }
-/// OpenMesh's OFF reader believes a face's vertex count and reserves that much: a count of a
-/// billion exhausts memory (found by the fuzz_mesh target). Checks an ASCII OFF's counts first.
-void checkOff(const std::filesystem::path& path) {
-  std::ifstream in(path);
-  std::string line;
-  const auto next = [&](std::string& out) {
-    while (std::getline(in, line)) {
-      const auto hash = line.find('#');
-      if (hash != std::string::npos) line.resize(hash);
-      if (line.find_first_not_of(" \t\r") != std::string::npos) {
-        out = line;
-        return true;
+/// The words of an OFF file, across lines as the format allows, '#' comments skipped; line
+/// numbers kept for messages.
+class OffWords {
+ public:
+  explicit OffWords(std::string text) : text_(std::move(text)) {}
+  /// The next word, or empty at the end of the file.
+  std::string_view next() {
+    while (pos_ < text_.size()) {
+      const char c = text_[pos_];
+      if (c == '#') {
+        while (pos_ < text_.size() && text_[pos_] != '\n') ++pos_;
+      } else if (std::isspace(static_cast<unsigned char>(c))) {
+        if (c == '\n') ++line_;
+        ++pos_;
+      } else {
+        break;
       }
     }
-    return false;
-  };
-  std::string header;
-  if (!next(header)) return;  // OpenMesh says what is wrong
-  std::istringstream words(header);
-  std::string keyword;
-  words >> keyword;
-  if (keyword.find("OFF") == std::string::npos) return;
-  if (header.find("BINARY") != std::string::npos)
-    throw Error(message(path.string(), ": binary OFF is not read; save it as ASCII OFF, OBJ, PLY or STL"));
-  long long vertices = -1, faces = -1;
-  if (!(words >> vertices >> faces)) {
-    std::string counts;
-    if (!next(counts)) return;
-    std::istringstream(counts) >> vertices >> faces;
+    const std::size_t start = pos_;
+    while (pos_ < text_.size() && !std::isspace(static_cast<unsigned char>(text_[pos_])) &&
+           text_[pos_] != '#')
+      ++pos_;
+    return std::string_view(text_).substr(start, pos_ - start);
   }
-  if (vertices < 0 || faces < 0 || vertices > 100'000'000 || faces > 100'000'000)
-    throw Error(message(path.string(), ": the OFF header's counts (", vertices, " vertices, ", faces,
-                        " faces) are not valid"));
-  std::string row;
+  /// Skips what is left of the current line (a vertex's colour or normal, a face's colour).
+  void skipLine() {
+    while (pos_ < text_.size() && text_[pos_] != '\n') ++pos_;
+  }
+  long long line() const { return line_; }
+  std::size_t size() const { return text_.size(); }
+
+ private:
+  std::string text_;
+  std::size_t pos_ = 0;
+  long long line_ = 1;
+};
+
+/// ASCII OFF read by Polyp itself ([ST][C][N][4]OFF, counts and numbers across lines, comments,
+/// per-vertex and per-face extras ignored): OpenMesh's reader believes the counts it reads and
+/// reserves that much (a 110-byte file grew it to 6.9 GB, found by the fuzz_mesh target). Every
+/// count is checked against what the file's size can hold before anything is kept.
+PolygonSoup readOff(const std::filesystem::path& path) {
+  std::ifstream in(path, std::ios::binary);
+  if (!in) throw Error(message(path.string(), ": cannot be opened"));
+  std::ostringstream content;
+  content << in.rdbuf();
+  OffWords words(std::move(content).str());
+  const auto fail = [&](const auto&... what) {
+    return Error(message(path.string(), ": line ", words.line(), ": ", what...));
+  };
+  const std::string keyword(words.next());
+  if (keyword.size() < 3 || keyword.compare(keyword.size() - 3, 3, "OFF") != 0)
+    throw fail("an OFF file starts with OFF (it starts with '", keyword.substr(0, 20), "')");
+  const std::string prefix = keyword.substr(0, keyword.size() - 3);
+  if (prefix.find_first_not_of("STCN4") != std::string::npos)
+    throw fail("'", keyword, "' is not an OFF flavour Polyp reads ([ST][C][N][4]OFF)");
+  const bool extras = prefix.find_first_of("STCN") != std::string::npos;
+  const int coordinates = prefix.find('4') != std::string::npos ? 4 : 3;
+  const auto toInteger = [&](std::string_view w, const char* what) {
+    long long value = 0;
+    const auto [end, ec] = std::from_chars(w.data(), w.data() + w.size(), value);
+    if (w.empty() || ec != std::errc() || end != w.data() + w.size())
+      throw fail(what, " is not a whole number ('", std::string(w.substr(0, 20)), "')");
+    return value;
+  };
+  const auto integer = [&](const char* what) { return toInteger(words.next(), what); };
+  const std::string_view first = words.next();
+  if (first == "BINARY")
+    throw Error(message(path.string(), ": binary OFF is not read; save it as ASCII OFF, OBJ, PLY or STL"));
+  const long long vertices = toInteger(first, "the vertex count"), faces = integer("the face count");
+  integer("the edge count");
+  // A vertex takes at least 2 bytes a coordinate, a face at least 2 a corner and 2 for its count.
+  const auto room = static_cast<long long>(words.size());
+  if (vertices < 0 || faces < 0 || vertices > room / (2 * coordinates) || faces > room / 8)
+    throw fail("the header's counts (", vertices, " vertices, ", faces, " faces) are more than the file's ",
+               room, " bytes can hold");
+  PolygonSoup soup;
   for (long long v = 0; v < vertices; ++v) {
-    if (!next(row)) throw Error(message(path.string(), ": the file ends before vertex ", v));
+    double x[4] = {0.0, 0.0, 0.0, 1.0};
+    for (int k = 0; k < coordinates; ++k) {
+      const std::string w(words.next());
+      if (w.empty()) throw fail("the file ends before vertex ", v, " of ", vertices);
+      char* end = nullptr;
+      x[k] = std::strtod(w.c_str(), &end);
+      if (end != w.c_str() + w.size()) throw fail("vertex ", v, ": '", w.substr(0, 20), "' is not a number");
+    }
+    if (extras) words.skipLine();
+    const double w = coordinates == 4 && x[3] != 0.0 ? x[3] : 1.0;
+    soup.points.emplace_back(x[0] / w, x[1] / w, x[2] / w);
   }
   for (long long f = 0; f < faces; ++f) {
-    if (!next(row)) throw Error(message(path.string(), ": the file ends before face ", f));
-    long long n = -1;
-    if (!(std::istringstream(row) >> n))
-      throw Error(message(path.string(), ": face ", f, " does not start with its vertex count"));
-    if (n < 1 || n > vertices)
-      throw Error(message(path.string(), ": face ", f, " says it has ", n, " vertices (the file has ",
-                          vertices, ")"));
+    const long long n = integer("a face's vertex count");
+    if (n < 3 || n > vertices || n > room / 2)
+      throw fail("face ", f, " says it has ", n, " vertices (the file has ", vertices, ")");
+    std::vector<std::size_t> polygon;
+    for (long long k = 0; k < n; ++k) {
+      const long long i = integer("a face's vertex");
+      if (i < 0 || i >= vertices) throw fail("face ", f, " uses vertex ", i, " of ", vertices);
+      polygon.push_back(static_cast<std::size_t>(i));
+    }
+    words.skipLine();  // a face's colour, if any
+    soup.polygons.push_back(std::move(polygon));
   }
+  if (soup.polygons.empty()) throw Error(message(path.string(), ": the file has no faces"));
+  return soup;
 }
 /// Binary STL and PLY headers give element counts OpenMesh reserves memory for: a count larger
 /// than the file could hold is refused before reading.
@@ -158,7 +219,7 @@ PolygonSoup readMesh(const std::filesystem::path& path) {
   std::error_code ec;
   if (!std::filesystem::is_regular_file(path, ec)) throw Error(message(path.string(), ": no such file"));
   if (extension(path) == ".obj") return readObj(path);
-  if (extension(path) == ".off") checkOff(path);
+  if (extension(path) == ".off") return readOff(path);
   if (extension(path) == ".stl" || extension(path) == ".ply") checkCounts(path, extension(path));
   OmMesh mesh;
   OpenMesh::IO::Options options;

@@ -58,28 +58,39 @@ std::vector<std::vector<std::size_t>> triangles(const std::vector<Point>& points
   return out;
 }
 
-/// An edge used by three faces or more cannot be fixed by orientation: refuse, saying where.
-void refuseNonManifoldEdges(const std::vector<Point>& points,
-                            const std::vector<std::vector<std::size_t>>& tris) {
+/// Edges used by three faces or more: how many, and the first with its count; and border edges.
+struct NonManifoldEdges {
+  int count = 0;
+  int borders = 0;
+  std::pair<std::size_t, std::size_t> first;
+  int firstUses = 0;
+};
+NonManifoldEdges nonManifoldEdges(const std::vector<std::vector<std::size_t>>& tris) {
   std::map<std::pair<std::size_t, std::size_t>, int> uses;
   for (const auto& t : tris) {
     for (int k = 0; k < 3; ++k) ++uses[{std::min(t[k], t[(k + 1) % 3]), std::max(t[k], t[(k + 1) % 3])}];
   }
-  int bad = 0;
-  std::pair<std::size_t, std::size_t> first;
-  int firstUses = 0;
+  NonManifoldEdges found;
   for (const auto& [edge, count] : uses) {
+    if (count == 1) ++found.borders;
     if (count <= 2) continue;
-    if (bad++ == 0) {
-      first = edge;
-      firstUses = count;
+    if (found.count++ == 0) {
+      found.first = edge;
+      found.firstUses = count;
     }
   }
-  if (bad == 0) return;
-  const Point& a = points[first.first];
-  const Point& b = points[first.second];
+  return found;
+}
+
+/// An edge used by three faces or more cannot be fixed by orientation: refuse, saying where.
+void refuseNonManifoldEdges(const std::vector<Point>& points,
+                            const std::vector<std::vector<std::size_t>>& tris) {
+  const NonManifoldEdges bad = nonManifoldEdges(tris);
+  if (bad.count == 0) return;
+  const Point& a = points[bad.first.first];
+  const Point& b = points[bad.first.second];
   throw Error(message("mesh is non-manifold at edge (", a.x(), ", ", a.y(), ", ", a.z(), ") – (", b.x(), ", ",
-                      b.y(), ", ", b.z(), "): it borders ", firstUses, " faces (", bad,
+                      b.y(), ", ", b.z(), "): it borders ", bad.firstUses, " faces (", bad.count,
                       " such edges); Polyp needs a surface where every edge borders two faces"));
 }
 
@@ -118,8 +129,18 @@ TriangleMesh repairUnchecked(PolygonSoup soup, RepairReport* report, const Repai
   const std::size_t pointsBefore = points.size();
   auto polygons = triangles(points, soup.polygons, report);
   const std::size_t trianglesBefore = polygons.size();
+  const std::vector<Point> givenPoints = points;
+  const auto givenPolygons = polygons;
   PMP::repair_polygon_soup(points, polygons);
-  if (points.size() < pointsBefore) {
+  const NonManifoldEdges given = nonManifoldEdges(givenPolygons);
+  if (given.count == 0 && given.borders == 0 && nonManifoldEdges(polygons).count > 0) {
+    // Coincident vertices of a mesh that was closed and manifold as given (two sheets touching
+    // along an edge, as in libigl's cow): welding them would join four faces at an edge. Keep
+    // them apart. (An open mesh is welded: that is how its pieces join.)
+    points = givenPoints;
+    polygons = givenPolygons;
+    note(report, "kept coincident vertices apart (welding them would make edges border four faces)");
+  } else if (points.size() < pointsBefore) {
     note(report, message("merged ", pointsBefore - points.size(), " duplicate or unused vertices"));
   }
   if (polygons.size() < trianglesBefore) {

@@ -1,4 +1,4 @@
-// libFuzzer target: mesh import (OpenMesh reading OFF/OBJ, then CGAL repair) and glTF import,
+// libFuzzer target: mesh import (Polyp reading OFF/OBJ, then CGAL repair) and glTF import,
 // the format told by the content: glTF (binary magic or JSON), OFF (its header), else OBJ.
 #include <unistd.h>
 
@@ -23,7 +23,7 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
     }
     return 0;
   }
-  // OpenMesh reads files: one scratch file per process.
+  // The readers read files: one scratch file per process.
   static const std::filesystem::path dir = std::filesystem::temp_directory_path();
   const std::filesystem::path file =
       dir / ("polyp_fuzz_" + std::to_string(getpid()) + (off ? ".off" : ".obj"));

@@ -147,12 +147,12 @@ TEST(MeshRepair, AMeshThatTripsACgalAssertionIsRefused) {
   try {
     repaired = model::repairMesh(model::readMesh(file));
   } catch (const anim::Error& e) {
-    // The OFF check now refuses its mangled face line before CGAL sees it; without that check,
+    // Polyp's OFF reader refuses its mangled face line before CGAL sees it; without that check,
     // debug builds (CGAL's assertions on) say "too degenerate to repair (CGAL: …)" and release
     // builds find the missing volume. Either way a reason, not a crash.
     const std::string why = e.what();
     EXPECT_TRUE(why.find("degenerate") != std::string::npos || why.find("volume") != std::string::npos ||
-                why.find("face 5 does not start with its vertex count") != std::string::npos)
+                why.find("line 15: a face's vertex is not a whole number") != std::string::npos)
         << why;
     return;
   }
@@ -220,4 +220,82 @@ TEST(MeshRepair, AMalformedObjIsRefusedWithItsLine) {
   ASSERT_EQ(soup.points.size(), 4u);
   ASSERT_EQ(soup.polygons.size(), 1u);
   EXPECT_EQ(soup.polygons[0], (std::vector<std::size_t>{0, 1, 2, 3}));
+}
+
+// issue 16: the fuzzer found a 110-byte OFF whose counts and numbers ran across lines, which
+// OpenMesh's reader answered by growing to 6.9 GB. Polyp reads OFF itself: words across lines as
+// the format allows, every count checked against what the file's size can hold.
+TEST(MeshRepair, OffIsReadAcrossLinesAndItsCountsCheckedAgainstItsSize) {
+  const auto dir = std::filesystem::temp_directory_path();
+  const auto refused = [](const std::filesystem::path& file) {
+    try {
+      (void)model::readMesh(file);
+    } catch (const anim::Error& e) {
+      return std::string(e.what());
+    }
+    return std::string();
+  };
+  EXPECT_NE(
+      refused(std::string(POLYP_TEST_DATA) + "/../tests/fuzz/seeds/mesh/regression_counts_across_lines.off")
+          .find("line 4: the header's counts (3 vertices, 99999999 faces) are more than the file's"),
+      std::string::npos);
+  // A tetrahedron written every way the format allows: counts on their own lines, a vertex split
+  // over two lines, comments, vertex colours (COFF) and face colours.
+  std::ofstream(dir / "polyp_tetra.off")
+      << "COFF # coloured\n4\n4 6\n0 0 0 255 0 0 255\n1 0 0 0 255 0 255\n"
+         "0 1 0 0 0 255 255\n0 0 1 9 9 9 255\n3 0 2 1 0.5 0.5 0.5\n3 0\n1 3\n"
+         "3 1 2 3 # last two\n3 2 0 3 1 1 1\n";
+  const model::PolygonSoup tetra = model::readMesh(dir / "polyp_tetra.off");
+  ASSERT_EQ(tetra.points.size(), 4u);
+  ASSERT_EQ(tetra.polygons.size(), 4u);
+  EXPECT_EQ(tetra.points[3], anim::Vec3(0, 0, 1));
+  EXPECT_EQ(tetra.polygons[1], (std::vector<std::size_t>{0, 1, 3}));
+  EXPECT_TRUE(model::topology(model::repairMesh(tetra)).closedManifold());
+  // Bad words say where they are.
+  std::ofstream(dir / "polyp_bad.off") << "OFF\n3 1 0\n0 0 0\n1 zero 0\n0 1 0\n3 0 1 2\n";
+  EXPECT_NE(refused(dir / "polyp_bad.off").find("line 4: vertex 1: 'zero' is not a number"),
+            std::string::npos)
+      << refused(dir / "polyp_bad.off");
+  std::ofstream(dir / "polyp_bad.off") << "OFF\n3 1 0\n0 0 0\n1 0 0\n0 1 0\n3 0 1 7\n";
+  EXPECT_NE(refused(dir / "polyp_bad.off").find("face 0 uses vertex 7 of 3"), std::string::npos);
+  std::ofstream(dir / "polyp_bad.off") << "PLY\n";
+  EXPECT_NE(refused(dir / "polyp_bad.off").find("an OFF file starts with OFF"), std::string::npos);
+}
+
+// issue 16: a mesh that is closed and manifold as given, with coincident vertices where two sheets
+// touch (libigl's cow): welding them made an edge border four faces, and the repair then refused
+// the mesh it had broken. The weld is undone and the mesh kept.
+TEST(MeshRepair, CoincidentVerticesOfAFineMeshAreNotWeldedIntoANonManifoldEdge) {
+  // Two cubes touching along the edge x = 1, y = 1, each with its own vertices there.
+  model::PolygonSoup soup;
+  const auto cube = [&soup](const anim::Vec3& at) {
+    const std::size_t o = soup.points.size();
+    for (int k = 0; k < 8; ++k) soup.points.push_back(at + anim::Vec3(k & 1, (k >> 1) & 1, (k >> 2) & 1));
+    for (const auto& q : std::vector<std::array<std::size_t, 4>>{
+             {0, 2, 3, 1}, {4, 5, 7, 6}, {0, 1, 5, 4}, {2, 6, 7, 3}, {0, 4, 6, 2}, {1, 3, 7, 5}})
+      soup.polygons.push_back({o + q[0], o + q[1], o + q[2], o + q[3]});
+  };
+  cube(anim::Vec3(0, 0, 0));
+  cube(anim::Vec3(1, 1, 0));
+  model::RepairReport report;
+  const TriangleMesh repaired = model::repairMesh(soup, &report);
+  EXPECT_TRUE(model::topology(repaired).closedManifold());
+  EXPECT_EQ(repaired.vertices.size(), 8u);  // one whole cube (the largest piece), not refused
+  const auto fixes = ::testing::PrintToString(report.fixes);
+  EXPECT_NE(fixes.find("kept coincident vertices apart"), std::string::npos) << fixes;
+  // Where welding is what makes the mesh whole (a cube with its corners duplicated per face), it
+  // still welds.
+  model::PolygonSoup split;
+  for (const auto& polygon : soup.polygons) {
+    if (polygon[0] >= 8) break;
+    std::vector<std::size_t> corners;
+    for (const auto v : polygon) {
+      corners.push_back(split.points.size());
+      split.points.push_back(soup.points[v]);
+    }
+    split.polygons.push_back(corners);
+  }
+  const TriangleMesh welded = model::repairMesh(split);
+  EXPECT_EQ(welded.vertices.size(), 8u);
+  EXPECT_TRUE(model::topology(welded).closedManifold());
 }
