@@ -33,14 +33,21 @@ FrameRange frameRange(const Args& args) {
 }
 
 int exportScene(const Args& args) {
-  args.allow({"o", "frames", "fps"});
+  args.allow({"o", "frames", "fps", "tolerance"});
   if (args.positional().size() != 1) throw Error("expected one project file");
   const std::filesystem::path out = args.required("o");
   const plugin::Exporter& exporter = plugin::exporterFor(out);
   const anim::Scene scene = model::loadProject(args.positional()[0]);
   const FrameRange frames = frameRange(args);
+  const double tolerance = args.number("tolerance", 0.0);
+  if (!(tolerance >= 0.0 && tolerance <= 0.1))
+    throw Error("--tolerance takes a fraction of the creature's size from 0 to 0.1 (e.g. 0.001)");
   exporter.write(scene, out,
-                 {.fps = frames.fps, .frameRange = frames.range, .first = frames.first, .last = frames.last});
+                 {.fps = frames.fps,
+                  .frameRange = frames.range,
+                  .first = frames.first,
+                  .last = frames.last,
+                  .tolerance = tolerance});
   const double length = model::clipLength(scene);
   std::cerr << message(
       "exported ", out.string(), " (", exporter.description(), "): ", scene.jointCount(), " joints; ",

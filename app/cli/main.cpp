@@ -80,10 +80,11 @@ Commands:
       details breadth-first over junctions, joints along each part, bone-heat skin weights.
       What was repaired and decided is printed on stderr; a mesh that cannot be repaired is
       refused with the reason (non-manifold edge, hole too large, no volume, …).
-  export FILE.polyp -o OUT.glb|.gltf|.obj|.ply|.stl [--frames A:B] [--fps F]
+  export FILE.polyp -o OUT.glb|.gltf|.obj|.ply|.stl [--frames A:B] [--fps F] [--tolerance T]
       glTF 2.0 (binary .glb, or .gltf with the buffer embedded): the mesh, one skin whose joint
       tree mirrors the part hierarchy (joints named <part>_j<joint>), and the scene loop as one
-      clip sampled at F frames per second (default 30). Mesh formats: the skinned shape at frame
+      clip sampled at F frames per second (default 30); --tolerance keeps only the keyframes that
+      keep every joint within T × the creature's size of every sample (0.001: 0.1%). Mesh formats: the skinned shape at frame
       0, or every frame A…B as OUT_0012.obj and so on (frame f at time f / F).
   import SKINNED.glb|.gltf|MESH.obj|.ply|.stl|.off -o OUT.polyp
       A skinned glTF (from Blender, or Polyp's own export) becomes a creature: the skeleton is

@@ -1,6 +1,8 @@
 #include <algorithm>
 #include <cmath>
 #include <cstring>
+#include <functional>
+#include <map>
 #include <sstream>
 
 #include "gltf_tiny.h"
@@ -205,15 +207,80 @@ CreatureNodes addCreature(tinygltf::Model& model, BufferWriter& buffer, const an
   return out;
 }
 
-/// Samples every creature over the clip and adds the channels of the joints that turn or move.
+/// The samples a channel keeps: the first and the last, and between them as few as let linear
+/// interpolation between kept ones (what a glTF player does) come within `tolerance` of every
+/// sample; `error(a, b, i)` is sample i's distance from the interpolation between a and b. Every
+/// sample when the tolerance is 0.
+std::vector<int> keptSamples(int n, double tolerance, const std::function<double(int, int, int)>& error) {
+  std::vector<int> kept{0};
+  for (int a = 0; a < n - 1;) {
+    int b = a + 1;
+    while (tolerance > 0.0 && b + 1 < n) {
+      bool within = true;
+      for (int i = a + 1; i <= b && within; ++i) within = error(a, b + 1, i) <= tolerance;
+      if (!within) break;
+      ++b;
+    }
+    kept.push_back(b);
+    a = b;
+  }
+  return kept;
+}
+
+/// How far each joint's channels may stray so that no joint of the creature strays further than
+/// `error` (world): a joint's error is at most the sum, over it and its ancestors (at most
+/// `depth` of them), of each one's turn error times its reach (its farthest descendant) plus its
+/// move error; each gets an equal share.
+struct ChannelTolerances {
+  std::vector<double> turn;  ///< radians, per joint
+  double move = 0.0;
+};
+ChannelTolerances channelTolerances(const std::vector<RigidTransform>& world, const std::vector<int>& parent,
+                                    double error) {
+  const std::size_t J = world.size();
+  std::vector<double> reach(J, 0.0);
+  std::vector<int> depth(J, 1);
+  int deepest = 1;
+  for (std::size_t j = 0; j < J; ++j) {
+    for (int a = parent[j], steps = 0; a >= 0 && steps < static_cast<int>(J);
+         a = parent[static_cast<std::size_t>(a)], ++steps) {
+      reach[static_cast<std::size_t>(a)] =
+          std::max(reach[static_cast<std::size_t>(a)],
+                   (world[j].translation - world[static_cast<std::size_t>(a)].translation).norm());
+      ++depth[j];
+    }
+    deepest = std::max(deepest, depth[j]);
+  }
+  ChannelTolerances t;
+  t.move = error / deepest;
+  for (std::size_t j = 0; j < J; ++j) t.turn.push_back(reach[j] > 0.0 ? error / (deepest * reach[j]) : M_PI);
+  return t;
+}
+
+/// Samples every creature over the clip and adds the channels of the joints that turn or move,
+/// each with the samples it needs within options.tolerance.
 void addClip(tinygltf::Model& model, BufferWriter& buffer, const anim::Scene& scene,
-             const std::vector<CreatureNodes>& nodes, double length, double fps) {
-  const int samples = std::max(2, static_cast<int>(std::ceil(length * fps - 1e-9)) + 1);
-  std::vector<float> times;
-  for (int i = 0; i < samples; ++i) times.push_back(static_cast<float>(length * i / (samples - 1)));
+             const std::vector<CreatureNodes>& nodes, double length, const GltfOptions& options) {
+  const int samples = std::max(2, static_cast<int>(std::ceil(length * options.fps - 1e-9)) + 1);
+  std::vector<double> times;
+  for (int i = 0; i < samples; ++i) times.push_back(length * i / (samples - 1));
   tinygltf::Animation clip;
   clip.name = "loop";
-  int input = -1;
+  std::map<std::vector<int>, int> inputs;  // one time accessor per set of kept samples
+  const auto input = [&](const std::vector<int>& kept) {
+    auto [at, added] = inputs.try_emplace(kept, -1);
+    if (added) {
+      std::vector<float> t;
+      for (const int i : kept) t.push_back(static_cast<float>(times[static_cast<std::size_t>(i)]));
+      at->second = buffer.accessor(t, TINYGLTF_COMPONENT_TYPE_FLOAT, TINYGLTF_TYPE_SCALAR,
+                                   static_cast<int>(t.size()), 0, {t.front()}, {t.back()});
+    }
+    return at->second;
+  };
+  const auto u = [&times](int a, int b, int i) {
+    return (times[static_cast<std::size_t>(i)] - times[static_cast<std::size_t>(a)]) /
+           (times[static_cast<std::size_t>(b)] - times[static_cast<std::size_t>(a)]);
+  };
   for (std::size_t c = 0; c < scene.creatures.size(); ++c) {
     const anim::Creature& creature = scene.creatures[c];
     const CreatureNodes& cn = nodes[c];
@@ -221,10 +288,12 @@ void addClip(tinygltf::Model& model, BufferWriter& buffer, const anim::Scene& sc
     std::vector<std::vector<RigidTransform>> local(static_cast<std::size_t>(samples));
     anim::CreaturePose pose;
     std::vector<RigidTransform> world(J);
+    ChannelTolerances tolerances;
     for (int i = 0; i < samples; ++i) {
-      anim::evaluateCreature(creature, length * i / (samples - 1), pose, scene.secondary);
+      anim::evaluateCreature(creature, times[static_cast<std::size_t>(i)], pose, scene.secondary);
       for (std::size_t j = 0; j < J; ++j) world[j] = {pose.rotations[j], pose.positions[j]};
       local[static_cast<std::size_t>(i)] = locals(world, cn.parent);
+      if (i == 0) tolerances = channelTolerances(world, cn.parent, options.tolerance * cn.size);
     }
     for (std::size_t j = 0; j < J; ++j) {
       double turn = 0.0, move = 0.0;
@@ -232,14 +301,12 @@ void addClip(tinygltf::Model& model, BufferWriter& buffer, const anim::Scene& sc
         turn = std::max(turn, l[j].rotation.angularDistance(cn.restLocal[j].rotation));
         move = std::max(move, (l[j].translation - cn.restLocal[j].translation).norm());
       }
-      const auto channel = [&](const std::vector<float>& values, int type, const char* path) {
-        if (input < 0) {
-          input = buffer.accessor(times, TINYGLTF_COMPONENT_TYPE_FLOAT, TINYGLTF_TYPE_SCALAR, samples, 0,
-                                  {times.front()}, {times.back()});
-        }
+      const auto channel = [&](const std::vector<int>& kept, const std::vector<float>& values, int type,
+                               const char* path) {
         tinygltf::AnimationSampler sampler;
-        sampler.input = input;
-        sampler.output = buffer.accessor(values, TINYGLTF_COMPONENT_TYPE_FLOAT, type, samples);
+        sampler.input = input(kept);
+        sampler.output =
+            buffer.accessor(values, TINYGLTF_COMPONENT_TYPE_FLOAT, type, static_cast<int>(kept.size()));
         sampler.interpolation = "LINEAR";
         clip.samplers.push_back(sampler);
         tinygltf::AnimationChannel ch;
@@ -249,23 +316,37 @@ void addClip(tinygltf::Model& model, BufferWriter& buffer, const anim::Scene& sc
         clip.channels.push_back(ch);
       };
       if (turn > 1e-7) {
-        std::vector<float> q;
+        std::vector<anim::Quat> r;
         anim::Quat previous = cn.restLocal[j].rotation;
         for (const auto& l : local) {
-          anim::Quat r = l[j].rotation.normalized();
-          if (r.dot(previous) < 0.0) r.coeffs() = -r.coeffs();  // the short way between samples
-          previous = r;
-          q.insert(q.end(), {static_cast<float>(r.x()), static_cast<float>(r.y()), static_cast<float>(r.z()),
-                             static_cast<float>(r.w())});
+          r.push_back(l[j].rotation.normalized());
+          if (r.back().dot(previous) < 0.0) r.back().coeffs() = -r.back().coeffs();  // the short way
+          previous = r.back();
         }
-        channel(q, TINYGLTF_TYPE_VEC4, "rotation");
+        const auto kept = keptSamples(samples, options.tolerance > 0.0 ? tolerances.turn[j] : 0.0,
+                                      [&](int a, int b, int i) {
+                                        return r[static_cast<std::size_t>(a)]
+                                            .slerp(u(a, b, i), r[static_cast<std::size_t>(b)])
+                                            .angularDistance(r[static_cast<std::size_t>(i)]);
+                                      });
+        std::vector<float> q;
+        for (const int i : kept) {
+          const anim::Quat& k = r[static_cast<std::size_t>(i)];
+          q.insert(q.end(), {static_cast<float>(k.x()), static_cast<float>(k.y()), static_cast<float>(k.z()),
+                             static_cast<float>(k.w())});
+        }
+        channel(kept, q, TINYGLTF_TYPE_VEC4, "rotation");
       }
       if (move > 1e-7 * cn.size) {
+        const auto at = [&](int i) { return local[static_cast<std::size_t>(i)][j].translation; };
+        const auto kept = keptSamples(samples, tolerances.move, [&](int a, int b, int i) {
+          return (at(a) + u(a, b, i) * (at(b) - at(a)) - at(i)).norm();
+        });
         std::vector<float> t;
-        for (const auto& l : local) {
-          for (int a = 0; a < 3; ++a) t.push_back(static_cast<float>(l[j].translation[a]));
+        for (const int i : kept) {
+          for (int a = 0; a < 3; ++a) t.push_back(static_cast<float>(at(i)[a]));
         }
-        channel(t, TINYGLTF_TYPE_VEC3, "translation");
+        channel(kept, t, TINYGLTF_TYPE_VEC3, "translation");
       }
     }
   }
@@ -318,7 +399,7 @@ std::string gltfBytes(const anim::Scene& scene, bool binary, const GltfOptions& 
   for (const auto& c : scene.creatures)
     nodes.push_back(addCreature(model, buffer, c, scene.creatures.size() > 1));
   const double length = clipLength(scene, options);
-  if (length > 0.0) addClip(model, buffer, scene, nodes, length, options.fps);
+  if (length > 0.0) addClip(model, buffer, scene, nodes, length, options);
   std::ostringstream out;
   tinygltf::TinyGLTF writer;
   if (!writer.WriteGltfSceneToStream(&model, out, !binary, binary)) throw Error("the glTF writer failed");

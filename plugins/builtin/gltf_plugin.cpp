@@ -20,7 +20,7 @@ class GltfPlugin : public QObject, public Exporter, public Importer {
   void write(const anim::Scene& scene, const std::filesystem::path& path,
              const ExportOptions& options) const override {
     if (options.frameRange) throw anim::Error("a glTF file holds the whole loop: no frame range for it");
-    model::exportGltf(scene, path, {.fps = options.fps, .clipLength = 0.0});
+    model::exportGltf(scene, path, {.fps = options.fps, .clipLength = 0.0, .tolerance = options.tolerance});
   }
   anim::Scene read(const std::filesystem::path& path, std::vector<std::string>& notes,
                    const model::Progress&) const override {

@@ -120,6 +120,17 @@ TEST_F(Cli, TheKhronosValidatorAcceptsTheExports) {
     EXPECT_EQ(m.animations.size(), 1u) << out;  // every one of them moves
     EXPECT_EQ(m.skins.size(), 1u) << out;
   }
+  // With keyframe reduction (issue 16): channels with their own key times, still valid.
+  const Result r = run("export " + path("a.polyp").string() + " -o " + path("a_reduced.glb").string() +
+                       " --tolerance 0.001");
+  ASSERT_EQ(r.code, 0) << r.err;
+  const Json report = validate(path("a_reduced.glb"));
+  EXPECT_EQ(report["numErrors"], 0) << report["messages"].dump(1);
+  EXPECT_EQ(report["numWarnings"], 0) << report["messages"].dump(1);
+  EXPECT_LT(std::filesystem::file_size(path("a_reduced.glb")), std::filesystem::file_size(path("a.glb")));
+  EXPECT_NE(run("export " + path("a.polyp").string() + " -o " + path("x.glb").string() + " --tolerance 1")
+                .err.find("--tolerance takes a fraction"),
+            std::string::npos);
 }
 
 // Re-read with tinygltf, the joints' world positions from the clip's keyframes equal what

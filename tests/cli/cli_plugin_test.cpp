@@ -59,7 +59,7 @@ TEST_F(Cli, APluginForAnotherApiVersionIsRefusedWithTheReason) {
   const Result r = run("plugins --load " + std::string(POLYP_WRONG_API_PLUGINS));
   ASSERT_EQ(r.code, 0) << r.err;  // refused, listed, and nothing of it ran (its constructor aborts)
   EXPECT_NE(r.out.find("REFUSED  Old exporter [exporter]"), std::string::npos) << r.out;
-  EXPECT_NE(r.out.find("built for Polyp plugin API 0; this Polyp speaks API 1"), std::string::npos) << r.out;
+  EXPECT_NE(r.out.find("built for Polyp plugin API 0; this Polyp speaks API 2"), std::string::npos) << r.out;
 }
 
 // A secondary-motion model from a plugin: with its folder on POLYP_PLUGIN_PATH, a part can use it

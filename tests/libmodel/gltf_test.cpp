@@ -93,6 +93,34 @@ TEST(Gltf, PolypsExportReimportsToTheSamePartsAndPoses) {
 
 // A rig from another tool: no Polyp names (here: every joint renamed "Bone.NNN"). The tree is cut
 // into linear parts at each branch joint, each child starting a detail there.
+// issue 16: keyframe reduction keeps only the samples linear interpolation needs; every joint of
+// the re-imported clip stays within the tolerance (a fraction of the size) of the full clip's.
+TEST(Gltf, KeyframeReductionKeepsEveryJointWithinTheTolerance) {
+  const anim::Scene original = animatedCoral();
+  const auto keys = [](const std::string& glb) {
+    const Json doc = Json::parse(glb.substr(20, *reinterpret_cast<const std::uint32_t*>(glb.data() + 12)));
+    std::size_t n = 0;
+    for (const auto& sampler : doc["animations"][0]["samplers"])
+      n += doc["accessors"][sampler["output"].get<std::size_t>()]["count"].get<std::size_t>();
+    return n;
+  };
+  const std::string every = model::gltfBytes(original, true);
+  const std::string reduced = model::gltfBytes(original, true, {.tolerance = 1e-3});
+  EXPECT_LT(keys(reduced) * 10, keys(every) * 7) << keys(reduced) << " of " << keys(every);
+  EXPECT_EQ(model::gltfBytes(original, true, {.tolerance = 0.0}), every);  // 0: every sample
+  const anim::Scene a = model::importGltfBytes(every), b = model::importGltfBytes(reduced);
+  const double tolerance = 1e-3 * size(original.creatures[0]);
+  double worst = 0.0;
+  for (int k = 0; k < 60; ++k) {  // at the samples and between them
+    const double t = 0.0517 * k;
+    const anim::ScenePose pa = anim::evaluate(a, t), pb = anim::evaluate(b, t);
+    for (std::size_t j = 0; j < pa.creatures[0].positions.size(); ++j)
+      worst = std::max(worst, (pa.creatures[0].positions[j] - pb.creatures[0].positions[j]).norm());
+  }
+  EXPECT_LT(worst, tolerance);
+  EXPECT_GT(worst, 1e-3 * tolerance);  // it did drop keys that mattered a little
+}
+
 TEST(Gltf, AForeignSkeletonIsSplitAtItsBranches) {
   const anim::Scene original = animatedCoral();
   Json doc = Json::parse(model::gltfBytes(original, false));

@@ -21,6 +21,10 @@ namespace polyp::model {
 struct GltfOptions {
   double fps = 30.0;        ///< clip samples per second
   double clipLength = 0.0;  ///< seconds; 0: the scene loop, else the longest playing cycle
+  /// Keyframe reduction: each joint channel keeps only the samples that linear interpolation
+  /// between them needs for every joint of the creature to stay within this fraction of its size
+  /// (the rest mesh's diagonal) of where the full clip puts it at every sample; 0 keeps them all.
+  double tolerance = 0.0;
 };
 
 /// The clip length the export samples: options.clipLength, else the scene loop, else the longest

@@ -23,7 +23,7 @@
 namespace polyp::plugin {
 
 /// Bumped whenever an interface below changes; part of every IID.
-inline constexpr int kApiVersion = 1;
+inline constexpr int kApiVersion = 2;
 
 /// What an export covers: the loop as one clip (glTF-like formats), or frames at `fps`.
 struct ExportOptions {
@@ -31,6 +31,9 @@ struct ExportOptions {
   bool frameRange = false;  ///< a range was asked for: frames first…last
   int first = 0, last = 0;
   double time = 0.0;  ///< without a range, formats of one frame show the scene at this time
+  /// Keyframe reduction for clip formats (a fraction of the creature's size; 0: every sample), as
+  /// model::GltfOptions says.
+  double tolerance = 0.0;
 };
 
 /// Writes a scene to a file format. Throws anim::Error with a message a user can act on.
@@ -78,10 +81,10 @@ class GroupTool {
 }  // namespace polyp::plugin
 
 // The IIDs carry the API version: a plugin built against another one has another IID.
-#define POLYP_EXPORTER_IID "org.polyp.Exporter/1"
-#define POLYP_IMPORTER_IID "org.polyp.Importer/1"
-#define POLYP_SECONDARY_MODEL_IID "org.polyp.SecondaryModel/1"
-#define POLYP_GROUP_TOOL_IID "org.polyp.GroupTool/1"
+#define POLYP_EXPORTER_IID "org.polyp.Exporter/2"
+#define POLYP_IMPORTER_IID "org.polyp.Importer/2"
+#define POLYP_SECONDARY_MODEL_IID "org.polyp.SecondaryModel/2"
+#define POLYP_GROUP_TOOL_IID "org.polyp.GroupTool/2"
 Q_DECLARE_INTERFACE(polyp::plugin::Exporter, POLYP_EXPORTER_IID)
 Q_DECLARE_INTERFACE(polyp::plugin::Importer, POLYP_IMPORTER_IID)
 Q_DECLARE_INTERFACE(polyp::plugin::SecondaryModelProvider, POLYP_SECONDARY_MODEL_IID)
