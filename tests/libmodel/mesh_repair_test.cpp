@@ -26,6 +26,15 @@ std::string refusal(const model::PolygonSoup& soup) {
   }
   return "(accepted)";
 }
+/// Why reading a file was refused (empty when it was read).
+std::string refused(const std::filesystem::path& file) {
+  try {
+    (void)model::readMesh(file);
+  } catch (const anim::Error& e) {
+    return e.what();
+  }
+  return {};
+}
 bool mentions(const model::RepairReport& report, const std::string& what) {
   for (const auto& line : report.fixes) {
     if (line.find(what) != std::string::npos) return true;
@@ -175,14 +184,6 @@ TEST(MeshRepair, AnOffWithAnImpossibleFaceSizeIsRefused) {
 // binary STL / PLY counts larger than the file can hold are refused before reading.
 TEST(MeshRepair, ImpossibleCountsInBinaryHeadersAreRefused) {
   const auto dir = std::filesystem::temp_directory_path();
-  const auto refused = [](const std::filesystem::path& file) {
-    try {
-      (void)model::readMesh(file);
-    } catch (const anim::Error& e) {
-      return std::string(e.what());
-    }
-    return std::string();
-  };
   {
     std::ofstream(dir / "polyp_bin.off", std::ios::binary) << "OFF BINARY\n" << std::string(16, '\xff');
     EXPECT_NE(refused(dir / "polyp_bin.off").find("binary OFF is not read"), std::string::npos);
@@ -227,14 +228,6 @@ TEST(MeshRepair, AMalformedObjIsRefusedWithItsLine) {
 // the format allows, every count checked against what the file's size can hold.
 TEST(MeshRepair, OffIsReadAcrossLinesAndItsCountsCheckedAgainstItsSize) {
   const auto dir = std::filesystem::temp_directory_path();
-  const auto refused = [](const std::filesystem::path& file) {
-    try {
-      (void)model::readMesh(file);
-    } catch (const anim::Error& e) {
-      return std::string(e.what());
-    }
-    return std::string();
-  };
   EXPECT_NE(
       refused(std::string(POLYP_TEST_DATA) + "/../tests/fuzz/seeds/mesh/regression_counts_across_lines.off")
           .find("line 4: the header's counts (3 vertices, 99999999 faces) are more than the file's"),
