@@ -70,6 +70,8 @@ class WorkflowTest : public QObject {
     QVERIFY(shown(window));
     window.newDemo();
     window.findChild<QAction*>("modeAnimate")->trigger();
+    window.raise();  // on top: the pointer's events go to the window under it
+    window.activateWindow();
     QTest::qWait(200);
     app::Document* document = window.document();
     document->setPlaying(false);
