@@ -253,7 +253,9 @@ ChannelTolerances channelTolerances(const std::vector<RigidTransform>& world, co
   }
   ChannelTolerances t;
   t.move = error / deepest;
-  for (std::size_t j = 0; j < J; ++j) t.turn.push_back(reach[j] > 0.0 ? error / (deepest * reach[j]) : M_PI);
+  // A joint that reaches nothing (a leaf) moves no joint by turning: any turn error will do.
+  for (std::size_t j = 0; j < J; ++j)
+    t.turn.push_back(error <= 0.0 ? 0.0 : reach[j] > 0.0 ? error / (deepest * reach[j]) : M_PI);
   return t;
 }
 
@@ -323,12 +325,11 @@ void addClip(tinygltf::Model& model, BufferWriter& buffer, const anim::Scene& sc
           if (r.back().dot(previous) < 0.0) r.back().coeffs() = -r.back().coeffs();  // the short way
           previous = r.back();
         }
-        const auto kept = keptSamples(samples, options.tolerance > 0.0 ? tolerances.turn[j] : 0.0,
-                                      [&](int a, int b, int i) {
-                                        return r[static_cast<std::size_t>(a)]
-                                            .slerp(u(a, b, i), r[static_cast<std::size_t>(b)])
-                                            .angularDistance(r[static_cast<std::size_t>(i)]);
-                                      });
+        const auto kept = keptSamples(samples, tolerances.turn[j], [&](int a, int b, int i) {
+          return r[static_cast<std::size_t>(a)]
+              .slerp(u(a, b, i), r[static_cast<std::size_t>(b)])
+              .angularDistance(r[static_cast<std::size_t>(i)]);
+        });
         std::vector<float> q;
         for (const int i : kept) {
           const anim::Quat& k = r[static_cast<std::size_t>(i)];

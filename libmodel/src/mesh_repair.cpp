@@ -10,6 +10,7 @@
 #include <CGAL/Polygon_mesh_processing/repair_polygon_soup.h>
 #include <CGAL/Polygon_mesh_processing/triangulate_hole.h>
 #include <map>
+#include <optional>
 
 #include "cgal_mesh.h"
 #include "polyp/anim/message.h"
@@ -129,16 +130,17 @@ TriangleMesh repairUnchecked(PolygonSoup soup, RepairReport* report, const Repai
   const std::size_t pointsBefore = points.size();
   auto polygons = triangles(points, soup.polygons, report);
   const std::size_t trianglesBefore = polygons.size();
-  const std::vector<Point> givenPoints = points;
-  const auto givenPolygons = polygons;
+  // A mesh closed and manifold as given is kept as given if welding would break it.
+  const NonManifoldEdges given = nonManifoldEdges(polygons);
+  std::optional<std::pair<std::vector<Point>, std::vector<std::vector<std::size_t>>>> asGiven;
+  if (given.count == 0 && given.borders == 0) asGiven.emplace(points, polygons);
   PMP::repair_polygon_soup(points, polygons);
-  const NonManifoldEdges given = nonManifoldEdges(givenPolygons);
-  if (given.count == 0 && given.borders == 0 && nonManifoldEdges(polygons).count > 0) {
+  if (asGiven && nonManifoldEdges(polygons).count > 0) {
     // Coincident vertices of a mesh that was closed and manifold as given (two sheets touching
     // along an edge, as in libigl's cow): welding them would join four faces at an edge. Keep
     // them apart. (An open mesh is welded: that is how its pieces join.)
-    points = givenPoints;
-    polygons = givenPolygons;
+    points = std::move(asGiven->first);
+    polygons = std::move(asGiven->second);
     note(report, "kept coincident vertices apart (welding them would make edges border four faces)");
   } else if (points.size() < pointsBefore) {
     note(report, message("merged ", pointsBefore - points.size(), " duplicate or unused vertices"));
