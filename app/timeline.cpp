@@ -98,15 +98,23 @@ void Timeline::paintEvent(QPaintEvent* event) {
   g.drawText(QRectF(4, 0, kLabel - 8, kRuler), Qt::AlignVCenter,
              loop > 0.0 ? tr("loop %1 s").arg(loop) : tr("no loop"));
   // One row per animated part: alternating bars, one per cycle, from its start on.
+  // Only the rows in the region to paint (the cursor's strip as the time moves), and their names
+  // only where the names are: a thousand animated parts cost no more than a few.
   const Selection& selection = document_->selection();
-  for (std::size_t i = 0; i < rows_.size(); ++i) {
+  const QRect region = event->rect();
+  const auto firstRow = static_cast<std::size_t>(std::max(0, (region.top() - kRuler) / kRow));
+  const auto endRow =
+      std::min(rows_.size(), static_cast<std::size_t>(std::max(0, (region.bottom() - kRuler) / kRow + 1)));
+  const bool names = region.left() < kLabel;
+  for (std::size_t i = firstRow; i < endRow; ++i) {
     const Row& row = rows_[i];
     const int y = rowY(i) - kRow / 2;
     const bool selected = row.creature == selection.creature && selection.contains(row.part);
     if (selected) g.fillRect(QRectF(0, y, width(), kRow), palette().highlight().color().lighter(170));
     g.setPen(palette().text().color());
-    g.drawText(QRectF(4, y, kLabel - 8, kRow), Qt::AlignVCenter | Qt::AlignLeft,
-               g.fontMetrics().elidedText(row.name, Qt::ElideRight, kLabel - 8));
+    if (names)
+      g.drawText(QRectF(4, y, kLabel - 8, kRow), Qt::AlignVCenter | Qt::AlignLeft,
+                 g.fontMetrics().elidedText(row.name, Qt::ElideRight, kLabel - 8));
     const double first = row.start - std::ceil(row.start / row.cycle) * row.cycle;  // ≤ 0
     int k = 0;
     for (double t = first; t < length && k < 10000; t += row.cycle, ++k) {

@@ -13,6 +13,7 @@
 #include <QOpenGLContext>
 #include <QOpenGLFunctions>
 #include <QPainter>
+#include <QPen>
 #include <chrono>
 #include <cmath>
 #include <optional>
@@ -80,8 +81,15 @@ Viewport::Viewport(Document* document, QWidget* parent)
       frameAll();
   });
   connect(document_, &Document::timeChanged, this, [this] {
-    if (!aids_.restPose || d_->drawing) updatePose();  // the rest pose does not move with time
+    if (d_->drawing) {  // posed when the next scene frame is due: the stroke comes first
+      posePending_ = true;
+      update();
+    } else if (!aids_.restPose) {  // the rest pose does not move with time
+      updatePose();
+    }
   });
+  sceneDue_.setSingleShot(true);
+  connect(&sceneDue_, &QTimer::timeout, this, [this] { update(); });
   connect(document_, &Document::playingChanged, this, [this] { update(); });  // the still picture
   connect(document_, &Document::creatureChanged, this, [this] { rebuildScene(); });
   connect(document_, &Document::motionChanged, this, [this] { updatePose(); });
@@ -104,6 +112,7 @@ Viewport::Viewport(Document* document, QWidget* parent)
 }
 
 Viewport::~Viewport() {
+  keepEveryMove(false);
   if (makeCurrent()) {
     d_->actors.reset();
     d_->window->Finalize();
@@ -174,7 +183,21 @@ void Viewport::renderFrame() {
 }
 
 void Viewport::paintEvent(QPaintEvent*) {
-  renderFrame();
+  // While a stroke is drawn the scene is drawn at most half the time, and the stroke follows the
+  // pointer in between: a slow scene never holds the hand back (nor drops its moves).
+  const double sinceScene = sinceScene_.isValid() ? static_cast<double>(sinceScene_.elapsed()) : 1e9;
+  if (d_->drawing && sinceScene < sceneCostMs_ && !frame_.isNull()) {
+    ++overlayFrames_;
+    if (posePending_ && !sceneDue_.isActive())
+      sceneDue_.start(static_cast<int>(std::ceil(sceneCostMs_ - sinceScene)));
+  } else {
+    const Clock::time_point start = Clock::now();
+    if (posePending_) poseScene();
+    renderFrame();
+    sceneCostMs_ = millisecondsSince(start);
+    sinceScene_.restart();
+    ++sceneFrames_;
+  }
   QPainter painter(this);
   if (frame_.isNull()) {
     painter.fillRect(rect(), QColor(5, 26, 51));
@@ -183,6 +206,13 @@ void Viewport::paintEvent(QPaintEvent*) {
     return;
   }
   painter.drawImage(QPointF(0.0, 0.0), frame_);
+  if (d_->drawing && d_->drawing->screen.size() >= 2) {
+    // The stroke lies in the view plane through the joint: on screen it is the pointer's path.
+    painter.setRenderHint(QPainter::Antialiasing);
+    painter.setPen(QPen(QColor(89, 242, 255), 3.0, Qt::SolidLine, Qt::RoundCap, Qt::RoundJoin));
+    const auto& points = d_->drawing->screen;
+    painter.drawPolyline(points.data(), static_cast<int>(points.size()));
+  }
   painter.end();
   emit frameDrawn();
 }
@@ -236,6 +266,7 @@ bool Viewport::partHidden(int creature, int part) const {
 
 void Viewport::rebuildScene() {
   d_->drawing.reset();
+  keepEveryMove(false);
   d_->pick = {};
   hidden_.clear();  // a new scene or new parts: everything shown
   d_->rest.reset();
@@ -270,6 +301,12 @@ void Viewport::updateAids() {
 }
 
 void Viewport::updatePose() {
+  poseScene();
+  update();
+}
+
+void Viewport::poseScene() {
+  posePending_ = false;
   const anim::Scene& scene = document_->scene();
   if (aids_.restPose) {
     if (!d_->rest) {  // every part straight, as rigged: evaluated without motions
@@ -315,7 +352,6 @@ void Viewport::updatePose() {
     const int j = scene.creatures[d_->pick.creature].jointOffsets()[d_->pick.part] + d_->pick.joint;
     d_->actors->setHighlight(&d_->pose.creatures[d_->pick.creature].positions[j]);
   }
-  update();
 }
 
 const anim::ScenePose& Viewport::pose() const {

@@ -4,7 +4,9 @@
 // mouse camera and stroke drawing. Not a QOpenGLWidget: one of those makes Qt compose the whole
 // window through GL each frame, which on software GL cost more than the 3D view itself.
 
+#include <QElapsedTimer>
 #include <QImage>
+#include <QTimer>
 #include <QWidget>
 #include <memory>
 
@@ -68,6 +70,10 @@ class Viewport : public QWidget {
   bool levelOfDetailReady() const;
   /// Triangles of the creatures drawn in the last frame.
   long trianglesDrawn() const;
+  /// Paints that drew the scene, and paints that only moved the stroke being drawn over the last
+  /// picture (while drawing, the scene is drawn at most half the time).
+  long sceneFrames() const { return sceneFrames_; }
+  long overlayFrames() const { return overlayFrames_; }
   /// The joint picked for drawing, as (creature, part, joint), or part = -1.
   struct Pick {
     int creature = -1, part = -1, joint = -1;
@@ -147,7 +153,11 @@ class Viewport : public QWidget {
   void beginPaint(const QPointF& position);
   void beginLasso(const QPointF& position);
   void beginDrawing(const Pick& on, bool shift, bool ctrl);
+  /// While a stroke is drawn, every pointer move is delivered (none merged): see viewport_input.cpp.
+  void keepEveryMove(bool keep);
+  /// Poses the scene at the document's time and shows it (poseScene, then a paint).
   void updatePose();
+  void poseScene();
   void updateAids();
   struct Impl;
   std::unique_ptr<Impl> d_;
@@ -161,7 +171,13 @@ class Viewport : public QWidget {
   QOffscreenSurface* surface_ = nullptr;
   QOpenGLContext* context_ = nullptr;
   bool glFailed_ = false;
-  QImage frame_;  ///< the last picture rendered (device pixels)
+  QImage frame_;              ///< the last picture rendered (device pixels)
+  bool posePending_ = false;  ///< the time moved while drawing: pose at the next scene frame
+  double sceneCostMs_ = 0.0;  ///< what the last scene frame took (pose and render)
+  QElapsedTimer sinceScene_;
+  QTimer sceneDue_;  ///< the next scene frame while drawing, when the overlay went first
+  long sceneFrames_ = 0, overlayFrames_ = 0;
+  bool keepingEveryMove_ = false, compressedMoves_ = true;
 };
 
 }  // namespace polyp::app

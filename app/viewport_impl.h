@@ -44,6 +44,7 @@ struct Viewport::Impl {
     double startTime = 0.0;
     anim::Stroke stroke;
     std::vector<Vec3> world;
+    std::vector<QPointF> screen;  ///< the pointer's path (widget), drawn over the picture
   };
   std::optional<Drawing> drawing;
 

@@ -1,6 +1,7 @@
 // The viewport's pointer input: picking joints and parts, selection by click and lasso,
 // drawing motions, the gradient stroke, the target handle, painting, and the camera.
 
+#include <QCoreApplication>
 #include <QMouseEvent>
 #include <QWheelEvent>
 
@@ -137,6 +138,7 @@ void Viewport::beginDrawing(const Pick& best, bool shift, bool ctrl) {
   if (const auto w = d_->onViewPlane(d_->pressed, this, dr.planePoint, dr.planeNormal)) {
     dr.stroke.samples.push_back({0.0, dr.partFrame.inverse() * *w});
     dr.world.push_back(*w);
+    dr.screen.push_back(d_->pressed);
   }
   // The parent's ghost: its effector's path over its cycle, so the new motion can be drawn in
   // step with it (the scene runs on while drawing).
@@ -159,11 +161,24 @@ void Viewport::beginDrawing(const Pick& best, bool shift, bool ctrl) {
     dr.edit = static_cast<int>(shift ? anim::StrokeEdit::Kind::Redraw : anim::StrokeEdit::Kind::Continue);
   }
   d_->drawing = std::move(dr);
+  keepEveryMove(true);
   document_->setPlaying(false);
   emit statusMessage(tr("Drawing on %1, joint %2: drag beside it, release to play")
                          .arg(QString::fromStdString(drawnPart.name))
                          .arg(best.joint));
   updatePose();
+}
+
+void Viewport::keepEveryMove(bool keep) {
+  // X11 merges the pointer moves a busy window has not read yet (Qt's high-frequency event
+  // compression): a stroke drawn over a slow scene would lose its shape and its timing.
+  if (keep && !keepingEveryMove_) {
+    compressedMoves_ = QCoreApplication::testAttribute(Qt::AA_CompressHighFrequencyEvents);
+    QCoreApplication::setAttribute(Qt::AA_CompressHighFrequencyEvents, false);
+  } else if (!keep && keepingEveryMove_) {
+    QCoreApplication::setAttribute(Qt::AA_CompressHighFrequencyEvents, compressedMoves_);
+  }
+  keepingEveryMove_ = keep;
 }
 
 void Viewport::mousePressEvent(QMouseEvent* event) {
@@ -241,7 +256,8 @@ void Viewport::mouseMoveEvent(QMouseEvent* event) {
     if (!dr.stroke.samples.empty() && t <= dr.stroke.samples.back().t) return;
     dr.stroke.samples.push_back({t, dr.partFrame.inverse() * *world});
     dr.world.push_back(*world);
-    d_->actors->setStroke(dr.world);
+    dr.screen.push_back(event->position());
+    update();                              // the stroke now, over the last picture if need be
     document_->setTime(dr.startTime + t);  // everything else plays on as the stroke is drawn
     return;
   }
@@ -352,6 +368,7 @@ void Viewport::mouseReleaseEvent(QMouseEvent* event) {
   if (!d_->drawing) return;
   Impl::Drawing dr = std::move(*d_->drawing);
   d_->drawing.reset();
+  keepEveryMove(false);
   // ...and ends where it went up.
   const double end = strokeTime(event->timestamp(), d_->pressedAt, dr.clock);
   const auto w = d_->onViewPlane(event->position(), this, dr.planePoint, dr.planeNormal);

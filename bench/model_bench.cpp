@@ -83,3 +83,15 @@ void coarserTriangles(benchmark::State& state) {
   state.counters["kept"] = static_cast<double>(kept);
 }
 BENCHMARK(coarserTriangles)->ArgName("tentacles")->Arg(8)->Arg(56)->Arg(1000)->Unit(benchmark::kMillisecond);
+
+/// Both levels a view makes (in motion, and seen small), in one pass.
+void coarserLevels(benchmark::State& state) {
+  const auto creature = polyp::model::buildAnemone({.tentacles = static_cast<int>(state.range(0))});
+  std::vector<std::vector<std::array<std::uint32_t, 3>>> levels;
+  for (auto _ : state)
+    levels = polyp::model::coarserLevels(creature.skin, {polyp::model::kMotionDetail, polyp::model::kDistantDetail});
+  state.counters["faces"] = static_cast<double>(creature.skin.triangles.size());
+  state.counters["motion"] = static_cast<double>(levels[0].size());
+  state.counters["distant"] = static_cast<double>(levels[1].size());
+}
+BENCHMARK(coarserLevels)->ArgName("tentacles")->Arg(56)->Arg(1000)->Unit(benchmark::kMillisecond);

@@ -1,99 +1,22 @@
 #include "scene_actors.h"
 
+#include <vtkCamera.h>
 #include <vtkCellArray.h>
 #include <vtkFloatArray.h>
 #include <vtkPointData.h>
 #include <vtkPoints.h>
-#include <vtkPolyDataMapper.h>
 #include <vtkProperty.h>
 #include <vtkUnsignedCharArray.h>
 
 #include <algorithm>
 #include <array>
-#include <atomic>
 #include <cstring>
 #include <memory>
-#include <thread>
 
-#include "polyp/model/level_of_detail.h"
+#include "creature_actor.h"
+#include "steady_index_mapper.h"
 
 namespace polyp::app {
-
-namespace {
-/// The share of a creature's triangles asked for in motion: software GL's time goes on triangles
-/// about as much as on pixels (what the seams, outlines and bending allow is kept: about 40%).
-constexpr double kCoarseShare = 0.25;
-}  // namespace
-
-struct SceneActors::Creature {
-  vtkNew<vtkPolyData> mesh;
-  vtkNew<vtkActor> actor;
-  std::vector<Eigen::Vector3f> vertices;
-  std::vector<Eigen::Vector3f> normals;
-  std::vector<int> cellPart;  ///< part of each drawn triangle
-  struct Triangles {
-    std::vector<std::array<std::uint32_t, 3>> triangles;
-    std::vector<int> part;
-  };
-  Triangles full;    ///< every triangle of the skin
-  Triangles coarse;  ///< the level of detail drawn in motion (over the same vertices), once made
-  bool moving = false;
-  /// The level of detail, made beside the window (model::coarserTriangles takes seconds for a
-  /// big creature); until it is done, frames in motion draw every triangle.
-  struct CoarseJob {
-    std::atomic<bool> cancel{false}, done{false};
-    std::vector<std::array<std::uint32_t, 3>> triangles;
-  };
-  std::shared_ptr<CoarseJob> job;
-  std::thread worker;
-  std::vector<std::int32_t> vertexPart;
-  Creature() = default;
-  Creature(const Creature&) = delete;
-  Creature& operator=(const Creature&) = delete;
-  ~Creature() {
-    if (job) job->cancel = true;  // the decimation refuses every further collapse: it ends soon
-    if (worker.joinable()) worker.join();
-  }
-  void startCoarse(const anim::SkinBinding& skin) {
-    job = std::make_shared<CoarseJob>();
-    worker = std::thread([job = job, skin] {
-      job->triangles = model::coarserTriangles(skin, kCoarseShare, &job->cancel);
-      job->done = true;
-    });
-  }
-  /// Takes the level of detail once it is made; true if drawing it changes what is drawn.
-  bool adoptCoarse() {
-    if (!job || !job->done.load()) return false;
-    worker.join();
-    coarse.triangles = std::move(job->triangles);
-    coarse.part.clear();
-    for (const auto& f : coarse.triangles) coarse.part.push_back(vertexPart[f[0]]);
-    job.reset();
-    return true;
-  }
-  bool coarseReady() const { return !job; }
-  std::vector<bool> hidden;
-  anim::SkinMatrices matrices;
-  std::vector<std::array<unsigned char, 3>> colours;  ///< per part
-  /// Draws the triangles (all, or the coarse ones in motion) of the parts not marked hidden (only
-  /// drawn cells can be picked).
-  void showParts() {
-    const Triangles& drawn = moving && !coarse.triangles.empty() ? coarse : full;
-    vtkNew<vtkCellArray> cells;
-    cells->AllocateExact(static_cast<vtkIdType>(drawn.triangles.size()),
-                         static_cast<vtkIdType>(3 * drawn.triangles.size()));
-    cellPart.clear();
-    for (std::size_t f = 0; f < drawn.triangles.size(); ++f) {
-      const auto p = static_cast<std::size_t>(drawn.part[f]);
-      if (p < hidden.size() && hidden[p]) continue;
-      const vtkIdType ids[3] = {drawn.triangles[f][0], drawn.triangles[f][1], drawn.triangles[f][2]};
-      cells->InsertNextCell(3, ids);
-      cellPart.push_back(drawn.part[f]);
-    }
-    mesh->SetPolys(cells);
-    mesh->Modified();
-  }
-};
 
 namespace {
 
@@ -130,19 +53,27 @@ std::vector<std::array<unsigned char, 3>> partColours(const anim::Creature& crea
   return colours;
 }
 
-vtkNew<vtkPolyDataMapper> mapperFor(vtkPolyData* data) {
-  vtkNew<vtkPolyDataMapper> mapper;
+vtkNew<SteadyIndexMapper> mapperFor(vtkPolyData* data) {
+  vtkNew<SteadyIndexMapper> mapper;
   mapper->SetInputData(data);
   return mapper;
 }
 
 void setPoints(vtkPolyData* data, const std::vector<anim::Vec3>& points, bool asVertices) {
+  const auto n = static_cast<vtkIdType>(points.size());
+  if (vtkPoints* old = data->GetPoints(); old && old->GetNumberOfPoints() == n && n > 0) {
+    // The same number of points: they move, the cells stay (and VTK keeps their index buffer).
+    for (vtkIdType i = 0; i < n; ++i) old->SetPoint(i, points[static_cast<std::size_t>(i)].data());
+    old->Modified();
+    data->Modified();
+    return;
+  }
   vtkNew<vtkPoints> p;
-  p->SetNumberOfPoints(static_cast<vtkIdType>(points.size()));
-  for (std::size_t i = 0; i < points.size(); ++i) p->SetPoint(static_cast<vtkIdType>(i), points[i].data());
+  p->SetNumberOfPoints(n);
+  for (vtkIdType i = 0; i < n; ++i) p->SetPoint(i, points[static_cast<std::size_t>(i)].data());
   vtkNew<vtkCellArray> cells;
   if (asVertices) {
-    for (vtkIdType i = 0; i < p->GetNumberOfPoints(); ++i) cells->InsertNextCell(1, &i);
+    for (vtkIdType i = 0; i < n; ++i) cells->InsertNextCell(1, &i);
     data->SetVerts(cells);
   } else if (points.size() >= 2) {
     std::vector<vtkIdType> ids(points.size());
@@ -236,62 +167,20 @@ void SceneActors::setEffectors(const std::vector<anim::Vec3>& effectors,
 }
 
 void SceneActors::rebuild(const anim::Scene& scene) {
-  for (auto& c : creatures_) {
-    renderer_->RemoveActor(c.actor);
-    if (c.job) c.job->cancel = true;  // all old jobs stop together
+  for (auto& c : creatures_) renderer_->RemoveActor(c->actor());
+  creatures_.clear();  // each one's level-of-detail job is cancelled and joined
+  for (const anim::Creature& creature : scene.creatures) {
+    creatures_.push_back(std::make_unique<CreatureActor>(creature, partColours(creature), levelOfDetail_));
+    renderer_->AddActor(creatures_.back()->actor());
   }
-  creatures_ = std::vector<Creature>(scene.creatures.size());
-  for (std::size_t i = 0; i < scene.creatures.size(); ++i) {
-    const anim::SkinBinding& skin = scene.creatures[i].skin;
-    Creature& c = creatures_[i];
-    c.vertices = skin.restVertices;
-    c.normals.resize(skin.vertexCount());
-
-    vtkNew<vtkPoints> points;
-    points->SetDataTypeToFloat();
-    points->SetNumberOfPoints(static_cast<vtkIdType>(skin.vertexCount()));
-    c.vertexPart = skin.vertexPart;
-    c.full.triangles = skin.triangles;
-    for (const auto& f : c.full.triangles) c.full.part.push_back(skin.vertexPart[f[0]]);
-    if (levelOfDetail_) c.startCoarse(skin);
-    vtkNew<vtkFloatArray> normals;
-    normals->SetNumberOfComponents(3);
-    normals->SetNumberOfTuples(static_cast<vtkIdType>(skin.vertexCount()));
-    vtkNew<vtkUnsignedCharArray> colours;
-    colours->SetName("colours");
-    colours->SetNumberOfComponents(3);
-    colours->SetNumberOfTuples(static_cast<vtkIdType>(skin.vertexCount()));
-    c.colours = partColours(scene.creatures[i]);
-    for (std::size_t v = 0; v < skin.vertexCount(); ++v) {
-      const auto rgb = c.colours[static_cast<std::size_t>(skin.vertexPart[v])];
-      colours->SetTypedTuple(static_cast<vtkIdType>(v), rgb.data());
-    }
-    c.mesh->SetPoints(points);
-    c.showParts();
-    c.mesh->GetPointData()->SetNormals(normals);
-    c.mesh->GetPointData()->SetScalars(colours);
-    c.actor->SetMapper(mapperFor(c.mesh));
-    c.actor->GetProperty()->SetSpecular(0.25);
-    c.actor->GetProperty()->SetSpecularPower(20.0);
-    renderer_->AddActor(c.actor);
-  }
+  partColourTable_.clear();
+  for (const anim::Creature& creature : scene.creatures) partColourTable_.push_back(partColours(creature));
 }
 
 void SceneActors::update(const anim::Scene& scene, const anim::ScenePose& pose) {
   std::vector<anim::Vec3> joints;
   for (std::size_t i = 0; i < creatures_.size() && i < scene.creatures.size(); ++i) {
-    Creature& c = creatures_[i];
-    const anim::Creature& creature = scene.creatures[i];
-    anim::skinMatrices(creature, pose.creatures[i], c.matrices);
-    anim::skin(creature.skin, c.matrices, c.vertices);
-    anim::vertexNormals(c.vertices, creature.skin.triangles, c.normals);
-    auto* points = vtkFloatArray::SafeDownCast(c.mesh->GetPoints()->GetData());
-    std::memcpy(points->GetPointer(0), c.vertices.data(), c.vertices.size() * sizeof(Eigen::Vector3f));
-    points->Modified();
-    auto* normals = vtkFloatArray::SafeDownCast(c.mesh->GetPointData()->GetNormals());
-    std::memcpy(normals->GetPointer(0), c.normals.data(), c.normals.size() * sizeof(Eigen::Vector3f));
-    normals->Modified();
-    c.mesh->Modified();
+    creatures_[i]->update(scene.creatures[i], pose.creatures[i]);
     joints.insert(joints.end(), pose.creatures[i].positions.begin(), pose.creatures[i].positions.end());
   }
   setPoints(joints_, joints, true);
@@ -299,23 +188,45 @@ void SceneActors::update(const anim::Scene& scene, const anim::ScenePose& pose) 
 
 void SceneActors::setHiddenParts(int creature, const std::vector<bool>& hidden) {
   if (creature < 0 || static_cast<std::size_t>(creature) >= creatures_.size()) return;
-  Creature& c = creatures_[static_cast<std::size_t>(creature)];
-  c.hidden = hidden;
-  c.showParts();
+  creatures_[static_cast<std::size_t>(creature)]->setHidden(hidden);
 }
 
 void SceneActors::setMoving(bool moving) {
-  for (Creature& c : creatures_) {
-    const bool adopted = c.adoptCoarse();
-    if (c.moving == moving && !(adopted && moving)) continue;
-    c.moving = moving;
-    c.showParts();
+  for (auto& c : creatures_) c->show(moving, moving ? pixelsCovered(c->actor()) : 0.0);
+  // In motion the aids are drawn the cheap way: lines a pixel wide (wider ones go through a
+  // geometry shader on software GL), and a crowd of dots as plain points rather than shaded balls.
+  trajectoriesActor_->GetProperty()->SetLineWidth(moving ? 1.0f : 1.5f);
+  constexpr vtkIdType kCrowd = 2000;
+  const bool crowd = moving && joints_->GetNumberOfPoints() + effectors_->GetNumberOfPoints() > kCrowd;
+  for (vtkActor* dots : {jointsActor_.Get(), effectorsActor_.Get(), targetsActor_.Get()})
+    dots->GetProperty()->SetRenderPointsAsSpheres(!crowd);
+}
+
+double SceneActors::pixelsCovered(vtkActor* actor) const {
+  const int* size = renderer_->GetSize();
+  const double screen = static_cast<double>(size[0]) * static_cast<double>(size[1]);
+  double bounds[6];
+  actor->GetBounds(bounds);
+  if (!(bounds[0] <= bounds[1])) return 0.0;
+  const Eigen::Vector3d low(bounds[0], bounds[2], bounds[4]), high(bounds[1], bounds[3], bounds[5]);
+  const Eigen::Vector3d centre = 0.5 * (low + high);
+  const double radius = 0.5 * (high - low).norm();
+  vtkCamera* camera = renderer_->GetActiveCamera();
+  double pixelRadius = 0.0;
+  if (camera->GetParallelProjection()) {
+    pixelRadius = radius / camera->GetParallelScale() * 0.5 * size[1];
+  } else {
+    double eye[3];
+    camera->GetPosition(eye);
+    const double distance = (centre - Eigen::Map<const Eigen::Vector3d>(eye)).norm();
+    if (distance <= radius) return screen;
+    pixelRadius = radius / (distance * std::tan(camera->GetViewAngle() * M_PI / 360.0)) * 0.5 * size[1];
   }
+  return std::min(screen, M_PI * pixelRadius * pixelRadius);
 }
 
 bool SceneActors::levelOfDetailReady() const {
-  return std::all_of(creatures_.begin(), creatures_.end(),
-                     [](const Creature& c) { return c.coarseReady() || c.job->done.load(); });
+  return std::all_of(creatures_.begin(), creatures_.end(), [](const auto& c) { return c->detailReady(); });
 }
 
 void SceneActors::setHighlight(const anim::Vec3* position) {
@@ -324,24 +235,19 @@ void SceneActors::setHighlight(const anim::Vec3* position) {
 }
 
 void SceneActors::setSelection(const anim::Scene& scene, int creature, const std::vector<int>& parts) {
-  for (std::size_t i = 0; i < creatures_.size() && i < scene.creatures.size(); ++i) {
-    const anim::SkinBinding& skin = scene.creatures[i].skin;
-    std::vector<bool> selected(scene.creatures[i].parts.size(), false);
+  for (std::size_t i = 0; i < creatures_.size() && i < scene.creatures.size() && i < partColourTable_.size();
+       ++i) {
+    std::vector<CreatureActor::Rgb> colours = partColourTable_[i];
+    if (!partColours_) std::fill(colours.begin(), colours.end(), CreatureActor::Rgb{219, 204, 189});
     if (static_cast<int>(i) == creature) {
-      for (const int p : parts) selected.at(static_cast<std::size_t>(p)) = true;
-    }
-    auto* colours = vtkUnsignedCharArray::SafeDownCast(creatures_[i].mesh->GetPointData()->GetScalars());
-    for (std::size_t v = 0; v < skin.vertexCount(); ++v) {
-      auto rgb = partColours_ ? creatures_[i].colours[static_cast<std::size_t>(skin.vertexPart[v])]
-                              : std::array<unsigned char, 3>{219, 204, 189};
-      if (selected[static_cast<std::size_t>(skin.vertexPart[v])]) {
+      for (const int p : parts) {
         // Selected: toward a warm yellow, clearly apart from every part colour.
+        auto& rgb = colours.at(static_cast<std::size_t>(p));
         rgb = {static_cast<unsigned char>((rgb[0] + 255) / 2), static_cast<unsigned char>((rgb[1] + 236) / 2),
                static_cast<unsigned char>(rgb[2] / 4)};
       }
-      colours->SetTypedTuple(static_cast<vtkIdType>(v), rgb.data());
     }
-    colours->Modified();
+    creatures_[i]->setPartColours(colours);
   }
 }
 
@@ -401,17 +307,16 @@ std::vector<anim::Vec3> SceneActors::ghostPath() const {
 
 std::pair<int, int> SceneActors::partOfCell(vtkActor* actor, vtkIdType cell) const {
   for (std::size_t i = 0; i < creatures_.size(); ++i) {
-    if (creatures_[i].actor.Get() == actor && cell >= 0 &&
-        cell < static_cast<vtkIdType>(creatures_[i].cellPart.size())) {
-      return {static_cast<int>(i), creatures_[i].cellPart[static_cast<std::size_t>(cell)]};
-    }
+    if (creatures_[i]->actor() != actor) continue;
+    const int part = creatures_[i]->partOfCell(cell);
+    return part >= 0 ? std::pair<int, int>{static_cast<int>(i), part} : std::pair<int, int>{-1, -1};
   }
   return {-1, -1};
 }
 
 std::vector<vtkActor*> SceneActors::meshActors() const {
   std::vector<vtkActor*> actors;
-  for (const auto& c : creatures_) actors.push_back(c.actor.Get());
+  for (const auto& c : creatures_) actors.push_back(c->actor());
   return actors;
 }
 

@@ -7,12 +7,16 @@
 #include <vtkPolyData.h>
 #include <vtkRenderer.h>
 
+#include <array>
+#include <memory>
 #include <vector>
 
 #include "polyp/anim/evaluate.h"
 #include "polyp/model/mesh.h"
 
 namespace polyp::app {
+
+class CreatureActor;
 
 class SceneActors {
  public:
@@ -71,9 +75,11 @@ class SceneActors {
   std::vector<vtkActor*> meshActors() const;
 
  private:
-  struct Creature;
+  /// About how many pixels an actor covers in the view (its bounding sphere's disc, at most the view).
+  double pixelsCovered(vtkActor* actor) const;
   vtkRenderer* renderer_;
-  std::vector<Creature> creatures_;
+  std::vector<std::unique_ptr<CreatureActor>> creatures_;
+  std::vector<std::vector<std::array<unsigned char, 3>>> partColourTable_;  ///< per creature, per part
   vtkNew<vtkPolyData> joints_;
   vtkNew<vtkActor> jointsActor_;
   vtkNew<vtkPolyData> highlight_;

@@ -21,21 +21,39 @@ void skinMatrices(const Creature& creature, const CreaturePose& pose, SkinMatric
   }
 }
 
+namespace {
+/// Linear blend skinning of one vertex.
+inline Eigen::Vector3f skinned(const SkinBinding& binding, const Eigen::Matrix<float, 3, 4>* m,
+                               std::size_t v) {
+  const Eigen::Vector4f x = binding.restVertices[v].homogeneous();
+  const auto& joints = binding.joints[v];
+  const auto& weights = binding.weights[v];
+  Eigen::Vector3f sum = weights[0] * (m[joints[0]] * x);
+  for (int k = 1; k < SkinBinding::kMaxInfluences; ++k) {
+    if (weights[k] != 0.0f) sum += weights[k] * (m[joints[k]] * x);
+  }
+  return sum;
+}
+}  // namespace
+
 void skin(const SkinBinding& binding, const SkinMatrices& matrices, std::span<Eigen::Vector3f> vertices) {
   assert(vertices.size() == binding.vertexCount());
   const auto n = static_cast<std::ptrdiff_t>(binding.vertexCount());
   const auto* m = matrices.transforms.data();
   // Parallel only when it is milliseconds of work (see evaluate.cpp: OpenMP's threads spin after).
 #pragma omp parallel for schedule(static) if (n > 200000)
-  for (std::ptrdiff_t v = 0; v < n; ++v) {
-    const Eigen::Vector4f x = binding.restVertices[v].homogeneous();
-    const auto& joints = binding.joints[v];
-    const auto& weights = binding.weights[v];
-    Eigen::Vector3f sum = weights[0] * (m[joints[0]] * x);
-    for (int k = 1; k < SkinBinding::kMaxInfluences; ++k) {
-      if (weights[k] != 0.0f) sum += weights[k] * (m[joints[k]] * x);
-    }
-    vertices[v] = sum;
+  for (std::ptrdiff_t v = 0; v < n; ++v) vertices[v] = skinned(binding, m, static_cast<std::size_t>(v));
+}
+
+void skin(const SkinBinding& binding, const SkinMatrices& matrices, std::span<const std::uint32_t> which,
+          std::span<Eigen::Vector3f> vertices) {
+  assert(vertices.size() == which.size());
+  const auto n = static_cast<std::ptrdiff_t>(which.size());
+  const auto* m = matrices.transforms.data();
+#pragma omp parallel for schedule(static) if (n > 200000)
+  for (std::ptrdiff_t i = 0; i < n; ++i) {
+    assert(which[i] < binding.vertexCount());
+    vertices[i] = skinned(binding, m, which[i]);
   }
 }
 

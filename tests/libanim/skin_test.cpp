@@ -82,3 +82,24 @@ TEST(Skin, VertexNormalsPointOutOfEveryTube) {
   }
   EXPECT_GT(checked, 5000);
 }
+
+// A coarser drawing skins only the vertices it uses (issue 15): each one exactly as the whole mesh's.
+TEST(Skin, SomeVerticesSkinAsTheWholeMeshDoes) {
+  Creature c = polyp::model::buildAnemone({});
+  c.parts[4].motion = makeMotion(c.parts[4], 20, swing(Vec3(0, 30, 0), Vec3(20, 20, 0)), {}, 0.0);
+  CreaturePose pose;
+  evaluateCreature(c, 0.45, pose);
+  SkinMatrices matrices;
+  skinMatrices(c, pose, matrices);
+  std::vector<Eigen::Vector3f> all(c.skin.vertexCount());
+  skin(c.skin, matrices, std::span<Eigen::Vector3f>(all));
+  std::vector<std::uint32_t> which;
+  for (std::uint32_t v = 0; v < c.skin.vertexCount(); v += 7) which.push_back(v);
+  which.push_back(static_cast<std::uint32_t>(c.skin.vertexCount() - 1));
+  std::vector<Eigen::Vector3f> some(which.size());
+  skin(c.skin, matrices, which, some);
+  for (std::size_t i = 0; i < which.size(); ++i) EXPECT_EQ(some[i], all[which[i]]) << which[i];
+  EXPECT_GT((all[which.back()] - c.skin.restVertices[which.back()]).norm() +
+                (all[which[which.size() / 2]] - c.skin.restVertices[which[which.size() / 2]]).norm(),
+            0.0f);
+}

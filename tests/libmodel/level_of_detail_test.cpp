@@ -40,6 +40,21 @@ float pointTriangleDistance(const Eigen::Vector3f& p, const Eigen::Vector3f& a, 
   return (p - (a + ab * (vb * denominator) + ac * (vc * denominator))).norm();
 }
 
+/// The farthest any vertex of the full mesh, posed, lies from the coarse triangles of its part.
+float farthestFromCoarse(const anim::Creature& creature, const std::vector<Eigen::Vector3f>& posed,
+                         const std::vector<Tri>& coarse) {
+  std::vector<std::vector<Tri>> byPart(creature.parts.size());
+  for (const Tri& t : coarse) byPart[static_cast<std::size_t>(creature.skin.vertexPart[t[0]])].push_back(t);
+  float worst = 0.0f;
+  for (std::size_t v = 0; v < posed.size(); ++v) {
+    float nearest = INFINITY;
+    for (const Tri& t : byPart[static_cast<std::size_t>(creature.skin.vertexPart[v])])
+      nearest = std::min(nearest, pointTriangleDistance(posed[v], posed[t[0]], posed[t[1]], posed[t[2]]));
+    worst = std::max(worst, nearest);
+  }
+  return worst;
+}
+
 }  // namespace
 
 TEST(LevelOfDetail, FewerTrianglesOverTheSameVerticesEachInOnePart) {
@@ -72,18 +87,40 @@ TEST(LevelOfDetail, BentPoseStaysOnTheFullSurface) {
   anim::skin(creature, pose.creatures[0], posed);
   // Every vertex of the full mesh, bent, lies within 3% of a tentacle's length of the coarse
   // mesh's triangles of its part (a tube kept its rings along the bones, so it bends alike).
-  std::vector<std::vector<Tri>> byPart(creature.parts.size());
-  for (const Tri& t : coarse) byPart[static_cast<std::size_t>(creature.skin.vertexPart[t[0]])].push_back(t);
-  const double tolerance = 0.03 * creature.parts[1].chainLength();
-  float worst = 0.0f;
-  for (std::size_t v = 0; v < posed.size(); ++v) {
-    float nearest = INFINITY;
-    for (const Tri& t : byPart[static_cast<std::size_t>(creature.skin.vertexPart[v])])
-      nearest = std::min(nearest, pointTriangleDistance(posed[v], posed[t[0]], posed[t[1]], posed[t[2]]));
-    worst = std::max(worst, nearest);
-  }
-  EXPECT_LT(worst, tolerance) << "of " << creature.parts[1].chainLength();
+  const float worst = farthestFromCoarse(creature, posed, coarse);
+  EXPECT_LT(worst, 0.03 * creature.parts[1].chainLength()) << "of " << creature.parts[1].chainLength();
   EXPECT_GT(worst, 0.0f);  // it did simplify
+}
+
+// The level for a creature seen smaller than its triangles (a thousand tentacles in one view):
+// a fraction of the motion level's triangles, every part still there, and bent it keeps the
+// shape within a tenth of a tentacle (a ring kept every few joints, so it bends, not a cone).
+TEST(LevelOfDetail, DistantLevelIsCoarserAndStillBends) {
+  anim::Scene scene;
+  scene.creatures.push_back(model::buildAnemone({}));
+  model::addDemoMotions(scene);
+  const anim::Creature& creature = scene.creatures[0];
+  const auto levels = model::coarserLevels(creature.skin, {model::kMotionDetail, model::kDistantDetail});
+  ASSERT_EQ(levels.size(), 2u);
+  EXPECT_EQ(levels[0], model::coarserTriangles(creature.skin, model::kMotionDetail.keep));
+  EXPECT_LT(levels[1].size(), levels[0].size() / 2);
+  EXPECT_LT(levels[1].size(), creature.skin.triangles.size() / 6);
+  std::set<int> parts;
+  for (const Tri& t : levels[1]) parts.insert(creature.skin.vertexPart[t[0]]);
+  EXPECT_EQ(parts.size(), creature.parts.size());
+  const anim::ScenePose pose = anim::evaluate(scene, 0.9);
+  std::vector<Eigen::Vector3f> posed(creature.skin.vertexCount());
+  anim::skin(creature, pose.creatures[0], posed);
+  const double length = creature.parts[1].chainLength();
+  EXPECT_LT(farthestFromCoarse(creature, posed, levels[1]), 0.1 * length) << "of " << length;
+  // Without the joint-span and error bounds, tubes collapse toward cones and the body flattens:
+  // several times farther off.
+  model::DetailLevel loose = model::kDistantDetail;
+  loose.maxJointSpan = 1 << 20;
+  loose.maxErrorShare = 0.0;
+  const auto unbounded = model::coarserLevels(creature.skin, {model::kMotionDetail, loose});
+  EXPECT_GT(farthestFromCoarse(creature, posed, unbounded[1]),
+            4.0 * farthestFromCoarse(creature, posed, levels[1]));
 }
 
 TEST(LevelOfDetail, CancelledOrBrokenInputGivesTheTrianglesBack) {

@@ -59,6 +59,10 @@ void skin(const Creature& creature, const CreaturePose& pose, std::span<Eigen::V
 /// Same, from precomputed matrices (lets callers reuse them).
 void skin(const SkinBinding& binding, const SkinMatrices& matrices, std::span<Eigen::Vector3f> vertices);
 
+/// Some of the vertices only (what a coarser drawing uses): vertices[i] is vertex which[i] skinned.
+void skin(const SkinBinding& binding, const SkinMatrices& matrices, std::span<const std::uint32_t> which,
+          std::span<Eigen::Vector3f> vertices);
+
 /// Area-weighted vertex normals of a triangle mesh (unit length; zero for isolated vertices).
 /// @param[in]  vertices   #V positions
 /// @param[in]  triangles  #F vertex indices

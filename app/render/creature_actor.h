@@ -1,0 +1,64 @@
+#pragma once
+// One creature's skinned mesh in VTK, in up to three levels of detail: every triangle (the still
+// picture), the level drawn in motion, and the one for a creature seen so small that it has more
+// triangles than pixels. The coarser levels are made beside the window (seconds for a big
+// creature) and draw only the vertices their triangles use: only those are skinned and uploaded.
+
+#include <vtkActor.h>
+#include <vtkNew.h>
+
+#include <array>
+#include <memory>
+#include <vector>
+
+#include "polyp/anim/evaluate.h"
+
+namespace polyp::app {
+
+class CreatureActor {
+ public:
+  using Rgb = std::array<unsigned char, 3>;
+  /// The creature's mesh at rest, in the given colour for each part; with `levelOfDetail`, the
+  /// coarser levels are started beside the caller.
+  CreatureActor(const anim::Creature& creature, const std::vector<Rgb>& partColours, bool levelOfDetail);
+  ~CreatureActor();
+  CreatureActor(const CreatureActor&) = delete;
+  CreatureActor& operator=(const CreatureActor&) = delete;
+
+  vtkActor* actor() { return actor_.Get(); }
+  const vtkActor* actor() const { return actor_.Get(); }
+  /// Skins what is drawn to the creature's pose (the other levels when they are next drawn).
+  void update(const anim::Creature& creature, const anim::CreaturePose& pose);
+  /// Still (every triangle) or in motion; in motion, `pixels` is about how many the creature
+  /// covers on screen: with more triangles in motion than that, the distant level is drawn.
+  void show(bool moving, double pixels);
+  /// Whether the coarser levels are made (or none is being made).
+  bool detailReady() const;
+  /// Colours each part (vertices take their part's colour).
+  void setPartColours(const std::vector<Rgb>& colours);
+  /// Hides the surface of the parts marked true (only drawn cells can be picked).
+  void setHidden(const std::vector<bool>& hidden);
+  /// The part a drawn cell belongs to, or -1.
+  int partOfCell(vtkIdType cell) const;
+
+ private:
+  struct Level;
+  struct Job;
+  void adoptLevels();
+  void draw(int level);
+  void pose(Level& level);
+  void upload(Level& level);
+  void fillColours(Level& level);
+
+  std::shared_ptr<const anim::SkinBinding> skin_;
+  std::array<std::unique_ptr<Level>, 3> levels_;  ///< full, in motion, distant (empty until made)
+  int drawn_ = 0;
+  vtkNew<vtkActor> actor_;
+  anim::SkinMatrices matrices_;  ///< the latest pose's
+  bool posedOnce_ = false;
+  std::vector<Rgb> colours_;
+  std::vector<bool> hidden_;
+  std::shared_ptr<Job> job_;
+};
+
+}  // namespace polyp::app
