@@ -21,6 +21,7 @@
 #include "aids.h"
 #include "scene_actors.h"
 #include "scene_style.h"
+#include "steady_index_mapper.h"
 #include "viewport_impl.h"
 
 namespace polyp::app {
@@ -233,6 +234,13 @@ long Viewport::trianglesDrawn() const {
   for (vtkActor* actor : d_->actors->meshActors())
     if (actor->GetVisibility())
       n += static_cast<long>(vtkPolyData::SafeDownCast(actor->GetMapper()->GetInput())->GetNumberOfPolys());
+  return n;
+}
+
+long Viewport::triangleUploads() const {
+  long n = 0;
+  for (vtkActor* actor : d_->actors->meshActors())
+    if (auto* mapper = SteadyIndexMapper::SafeDownCast(actor->GetMapper())) n += mapper->indexBuilds();
   return n;
 }
 

@@ -70,6 +70,8 @@ class Viewport : public QWidget {
   bool levelOfDetailReady() const;
   /// Triangles of the creatures drawn in the last frame.
   long trianglesDrawn() const;
+  /// How many times the creatures' triangles were uploaded (a new pose uploads only vertices).
+  long triangleUploads() const;
   /// Paints that drew the scene, and paints that only moved the stroke being drawn over the last
   /// picture (while drawing, the scene is drawn at most half the time).
   long sceneFrames() const { return sceneFrames_; }

@@ -111,6 +111,43 @@ class WorkflowTest : public QObject {
     QVERIFY2(m.stroke.samples.back().t > 0.7, qPrintable(QString::number(m.stroke.samples.back().t)));
   }
 
+  // issue 15: a quick stroke under real X input keeps every move, however slow the scene is to
+  // draw (X merges the moves a busy window has not read; while drawing, Polyp reads them all and
+  // poses the scene once per frame).
+  void aQuickStrokeKeepsEveryMoveUnderRealInput() {
+    app::MainWindow window;
+    window.move(0, 0);
+    QVERIFY(shown(window));
+    window.newDemo();
+    window.findChild<QAction*>("modeAnimate")->trigger();
+    window.raise();
+    window.activateWindow();
+    QTest::qWait(200);
+    app::Document* document = window.document();
+    document->setPlaying(false);
+    app::Viewport* viewport = window.viewport();
+    const auto& c = [&]() -> const anim::Creature& { return document->scene().creatures.at(0); };
+    const int tentacle = 3, tip = c().parts[tentacle].jointCount() - 1;
+    const QPoint grab =
+        viewport->mapToGlobal(viewport->jointScreenPosition(0, c().jointOffsets()[tentacle] + tip).toPoint());
+    // 60 moves 3 ms apart: several to each frame of the scene.
+    constexpr int kMoves = 60;
+    QStringList line = {"mousemove", QString::number(grab.x()), QString::number(grab.y()), "mousedown", "1"};
+    for (int k = 1; k <= kMoves; ++k)
+      line << "sleep"
+           << "0.003"
+           << "mousemove" << QString::number(grab.x() + k) << QString::number(grab.y() - k / 2);
+    line << "sleep"
+         << "0.05"
+         << "mouseup"
+         << "1";
+    QVERIFY(xdotool(line));
+    QVERIFY(c().parts[tentacle].motion.has_value());
+    const auto& samples = c().parts[tentacle].motion->stroke.samples;
+    QVERIFY2(samples.size() >= kMoves - 2,
+             qPrintable(QString("%1 of %2 moves").arg(samples.size()).arg(kMoves)));
+  }
+
   // A first-time user's whole path: paint a body and two tentacles, rig, draw a motion on one
   // tentacle, paste it to its sibling, set a loop, export a .glb (validated), save, reopen: the
   // same scene.
