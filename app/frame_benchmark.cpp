@@ -27,12 +27,13 @@ qint64 nowNs() {
 
 QString FrameReport::json() const {
   const auto ms = [](double v) { return QString::number(v, 'f', 3); };
-  return QString("{\"frames\": %1, \"fps\": %2, \"window\": [%3, %4], \"parts\": %5, ")
+  return QString("{\"frames\": %1, \"fps\": %2, \"window\": [%3, %4], \"parts\": %5, \"triangles\": %6, ")
              .arg(frames)
              .arg(fps, 0, 'f', 2)
              .arg(width)
              .arg(height)
-             .arg(parts) +
+             .arg(parts)
+             .arg(triangles) +
          "\"median_ms\": {\"frame\": " + ms(frame) + ", \"evaluate\": " + ms(evaluate) +
          ", \"skin\": " + ms(skin) + ", \"aids\": " + ms(aids) + ", \"render\": " + ms(render) +
          ", \"widgets\": " + ms(widgets) + "}}";
@@ -83,6 +84,7 @@ void FrameBenchmark::onFrame() {
   r.width = window_->viewport()->width();
   r.height = window_->viewport()->height();
   r.parts = window_->document()->scene().partCount();
+  r.triangles = window_->viewport()->trianglesDrawn();  // in motion, at the level of detail it drew
   done_(r);
 }
 

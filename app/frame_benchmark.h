@@ -22,6 +22,7 @@ struct FrameReport {
   double render = 0.0;    ///< VTK's render, the GL finished, and reading the picture back
   double widgets = 0.0;   ///< the rest of the frame: Qt's widgets (docks, time label) and showing them
   int width = 0, height = 0, parts = 0;
+  long triangles = 0;  ///< the creatures' triangles drawn in the last frame (in motion)
   /// The report as one line of JSON.
   QString json() const;
 };

@@ -37,7 +37,7 @@ struct DetailLevel {
 /// so small that it has more triangles than pixels (a thousand tentacles in one view): there the
 /// rings of a tube may go down to a triangle's width and neighbouring joints' vertices merge.
 inline constexpr DetailLevel kMotionDetail{0.25, 30.0f, 0.1f, 1 << 20, 0.0};
-inline constexpr DetailLevel kDistantDetail{0.06, 45.0f, 2.0f, 2, 0.01};
+inline constexpr DetailLevel kDistantDetail{0.06, 60.0f, 2.0f, 2, 0.015};
 
 /// Successively coarser levels in one pass (each continues from the one before: asking for both
 /// costs little more than the coarsest alone); triangles as coarserTriangles gives them. Every
