@@ -252,8 +252,13 @@ void Viewport::mouseMoveEvent(QMouseEvent* event) {
     Impl::Drawing& dr = *d_->drawing;
     const auto world = d_->onViewPlane(event->position(), this, dr.planePoint, dr.planeNormal);
     if (!world) return;
-    const double t = strokeTime(event->timestamp(), d_->pressedAt, dr.clock);
-    if (!dr.stroke.samples.empty() && t <= dr.stroke.samples.back().t) return;
+    double t = strokeTime(event->timestamp(), d_->pressedAt, dr.clock);
+    // Moves stamped in the same millisecond (a burst from a busy machine) are kept, a tenth of a
+    // millisecond apart: they are where the hand went.
+    if (!dr.stroke.samples.empty() && t <= dr.stroke.samples.back().t) {
+      if (dr.screen.empty() || event->position() == dr.screen.back()) return;
+      t = dr.stroke.samples.back().t + 1e-4;
+    }
     dr.stroke.samples.push_back({t, dr.partFrame.inverse() * *world});
     dr.world.push_back(*world);
     dr.screen.push_back(event->position());

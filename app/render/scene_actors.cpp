@@ -194,12 +194,17 @@ void SceneActors::setHiddenParts(int creature, const std::vector<bool>& hidden) 
 void SceneActors::setMoving(bool moving) {
   for (auto& c : creatures_) c->show(moving, moving ? pixelsCovered(c->actor()) : 0.0);
   // In motion the aids are drawn the cheap way: lines a pixel wide (wider ones go through a
-  // geometry shader on software GL), and a crowd of dots as plain points rather than shaded balls.
+  // geometry shader on software GL), and a crowd of dots as plain points rather than shaded balls,
+  // half the size (a thousand parts' 21,000 joint dots of 4×4 pixels would cover the view again).
   trajectoriesActor_->GetProperty()->SetLineWidth(moving ? 1.0f : 1.5f);
   constexpr vtkIdType kCrowd = 2000;
   const bool crowd = moving && joints_->GetNumberOfPoints() + effectors_->GetNumberOfPoints() > kCrowd;
-  for (vtkActor* dots : {jointsActor_.Get(), effectorsActor_.Get(), targetsActor_.Get()})
-    dots->GetProperty()->SetRenderPointsAsSpheres(!crowd);
+  const std::pair<vtkActor*, float> dots[] = {
+      {jointsActor_.Get(), 4.0f}, {effectorsActor_.Get(), 8.0f}, {targetsActor_.Get(), 6.0f}};
+  for (const auto& [actor, size] : dots) {
+    actor->GetProperty()->SetRenderPointsAsSpheres(!crowd);
+    actor->GetProperty()->SetPointSize(crowd ? size / 2.0f : size);
+  }
 }
 
 double SceneActors::pixelsCovered(vtkActor* actor) const {

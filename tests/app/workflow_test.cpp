@@ -43,6 +43,22 @@ class WorkflowTest : public QObject {
     return nlohmann::json::parse(out.toStdString());
   }
 
+  /// The demo anemone in Animate mode, still, its window on top (the pointer's events go to the
+  /// window under it): the screen position of a tentacle's tip joint, or a null point.
+  static QPoint showDemoToDrawOn(app::MainWindow& window, int tentacle) {
+    window.move(0, 0);
+    if (!shown(window)) return {};
+    window.newDemo();
+    window.findChild<QAction*>("modeAnimate")->trigger();
+    window.raise();
+    window.activateWindow();
+    QTest::qWait(200);
+    window.document()->setPlaying(false);
+    const anim::Creature& c = window.document()->scene().creatures.at(0);
+    const int tip = c.jointOffsets()[tentacle] + c.parts[tentacle].jointCount() - 1;
+    return window.viewport()->mapToGlobal(window.viewport()->jointScreenPosition(0, tip).toPoint());
+  }
+
  private slots:
   void initTestCase() {
     useVtkSurfaceFormat();
@@ -66,20 +82,10 @@ class WorkflowTest : public QObject {
   // not a click — under real X input, where the release lands within 4 pixels of the press.
   void aStrokeThatComesHomeIsAStrokeUnderRealInput() {
     app::MainWindow window;
-    window.move(0, 0);
-    QVERIFY(shown(window));
-    window.newDemo();
-    window.findChild<QAction*>("modeAnimate")->trigger();
-    window.raise();  // on top: the pointer's events go to the window under it
-    window.activateWindow();
-    QTest::qWait(200);
-    app::Document* document = window.document();
-    document->setPlaying(false);
-    app::Viewport* viewport = window.viewport();
-    const auto& c = [&]() -> const anim::Creature& { return document->scene().creatures.at(0); };
-    const int tentacle = 1, tip = c().parts[tentacle].jointCount() - 1;
-    const QPoint grab =
-        viewport->mapToGlobal(viewport->jointScreenPosition(0, c().jointOffsets()[tentacle] + tip).toPoint());
+    const int tentacle = 1;
+    const QPoint grab = showDemoToDrawOn(window, tentacle);
+    QVERIFY(!grab.isNull());
+    const auto& c = [&]() -> const anim::Creature& { return window.document()->scene().creatures.at(0); };
     // A real click (press and release on the spot) selects and draws nothing.
     QVERIFY(xdotool({"mousemove", QString::number(grab.x()), QString::number(grab.y()), "sleep", "0.1",
                      "mousedown", "1", "sleep", "0.1", "mouseup", "1"}));
@@ -116,20 +122,10 @@ class WorkflowTest : public QObject {
   // poses the scene once per frame).
   void aQuickStrokeKeepsEveryMoveUnderRealInput() {
     app::MainWindow window;
-    window.move(0, 0);
-    QVERIFY(shown(window));
-    window.newDemo();
-    window.findChild<QAction*>("modeAnimate")->trigger();
-    window.raise();
-    window.activateWindow();
-    QTest::qWait(200);
-    app::Document* document = window.document();
-    document->setPlaying(false);
-    app::Viewport* viewport = window.viewport();
-    const auto& c = [&]() -> const anim::Creature& { return document->scene().creatures.at(0); };
-    const int tentacle = 3, tip = c().parts[tentacle].jointCount() - 1;
-    const QPoint grab =
-        viewport->mapToGlobal(viewport->jointScreenPosition(0, c().jointOffsets()[tentacle] + tip).toPoint());
+    const int tentacle = 3;
+    const QPoint grab = showDemoToDrawOn(window, tentacle);
+    QVERIFY(!grab.isNull());
+    const auto& c = [&]() -> const anim::Creature& { return window.document()->scene().creatures.at(0); };
     // 60 moves 3 ms apart: several to each frame of the scene.
     constexpr int kMoves = 60;
     QStringList line = {"mousemove", QString::number(grab.x()), QString::number(grab.y()), "mousedown", "1"};
