@@ -393,6 +393,19 @@ anim::Scene importGltfBytes(std::string_view bytes, const std::string& name, std
     scene.creatures.push_back(
         creatureOfSkin(m, tree, bySkin[k].first, bySkin[k].second, creatureName, notes));
   }
+  // Meshes that no skin moves (props, a rigid shell) are not creatures: said, by name.
+  std::vector<std::string> rigidMeshes;
+  for (std::size_t n = 0; n < m.nodes.size(); ++n) {
+    if (m.nodes[n].mesh >= 0 && m.nodes[n].skin < 0)
+      rigidMeshes.push_back(m.nodes[n].name.empty() ? message("node ", n) : m.nodes[n].name);
+  }
+  if (notes && !rigidMeshes.empty()) {
+    std::string names;
+    for (std::size_t i = 0; i < rigidMeshes.size() && i < 5; ++i) names += (i ? ", " : "") + rigidMeshes[i];
+    if (rigidMeshes.size() > 5) names += ", …";
+    notes->push_back(
+        message(rigidMeshes.size(), " mesh(es) without a skin left out (not imported): ", names));
+  }
   return scene;
 }
 

@@ -121,6 +121,23 @@ TEST(Gltf, KeyframeReductionKeepsEveryJointWithinTheTolerance) {
   EXPECT_GT(worst, 1e-3 * tolerance);  // it did drop keys that mattered a little
 }
 
+// A mesh no skin moves (a prop beside the creature) is not imported, and the notes say which.
+TEST(Gltf, AMeshWithoutASkinIsReportedByName) {
+  const anim::Scene original = animatedCoral();
+  Json doc = Json::parse(model::gltfBytes(original, false));
+  doc["nodes"].push_back({{"name", "rock"}, {"mesh", 0}, {"translation", {5.0, 0.0, 0.0}}});
+  doc["scenes"][0]["nodes"].push_back(doc["nodes"].size() - 1);
+  std::vector<std::string> notes;
+  const anim::Scene back = model::importGltfBytes(doc.dump(), "coral", &notes);
+  ASSERT_EQ(back.creatures.size(), 1u);
+  EXPECT_EQ(back.creatures[0].skin.vertexCount(), original.creatures[0].skin.vertexCount());
+  const bool said = std::any_of(notes.begin(), notes.end(), [](const std::string& n) {
+    return n.find("1 mesh(es) without a skin") != std::string::npos && n.find("rock") != std::string::npos;
+  });
+  EXPECT_TRUE(said);
+  expectSamePoses(original, back);
+}
+
 TEST(Gltf, AForeignSkeletonIsSplitAtItsBranches) {
   const anim::Scene original = animatedCoral();
   Json doc = Json::parse(model::gltfBytes(original, false));
