@@ -89,7 +89,8 @@ void coarserLevels(benchmark::State& state) {
   const auto creature = polyp::model::buildAnemone({.tentacles = static_cast<int>(state.range(0))});
   std::vector<std::vector<std::array<std::uint32_t, 3>>> levels;
   for (auto _ : state)
-    levels = polyp::model::coarserLevels(creature.skin, {polyp::model::kMotionDetail, polyp::model::kDistantDetail});
+    levels = polyp::model::coarserLevels(creature.skin,
+                                         {polyp::model::kMotionDetail, polyp::model::kDistantDetail});
   state.counters["faces"] = static_cast<double>(creature.skin.triangles.size());
   state.counters["motion"] = static_cast<double>(levels[0].size());
   state.counters["distant"] = static_cast<double>(levels[1].size());
