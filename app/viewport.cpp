@@ -151,8 +151,8 @@ void Viewport::renderFrame() {
   const Clock::time_point start = Clock::now();
   if (!makeCurrent()) return;
   // Software GL spends most of a frame on 8× multisampling and on triangles: frames in motion
-  // (playing, drawing, dragging the view) go without it and with the level of detail (about 40% of
-  // the triangles), the still picture has both.
+  // (playing, drawing, dragging the view) go without it and with a level of detail (SceneActors),
+  // the still picture has both.
   const bool moving = document_->playing() || d_->drawing || d_->drag != Impl::Drag::None;
   d_->actors->setMoving(moving);
   const int samples = moving ? 0 : kStillMultiSamples;

@@ -256,14 +256,15 @@ void Viewport::mouseMoveEvent(QMouseEvent* event) {
     // Moves stamped in the same millisecond (a burst from a busy machine) are kept, a tenth of a
     // millisecond apart: they are where the hand went.
     if (!dr.stroke.samples.empty() && t <= dr.stroke.samples.back().t) {
-      if (dr.screen.empty() || event->position() == dr.screen.back()) return;
+      if (event->position() == dr.screen.back()) return;  // a sample has its screen point
       t = dr.stroke.samples.back().t + 1e-4;
     }
     dr.stroke.samples.push_back({t, dr.partFrame.inverse() * *world});
     dr.world.push_back(*world);
     dr.screen.push_back(event->position());
-    update();                              // the stroke now, over the last picture if need be
-    document_->setTime(dr.startTime + t);  // everything else plays on as the stroke is drawn
+    // Everything else plays on as the stroke is drawn; the new time repaints (the stroke now, over
+    // the last picture if the scene's next frame is not due yet).
+    document_->setTime(dr.startTime + t);
     return;
   }
   switch (d_->drag) {

@@ -113,15 +113,18 @@ CreatureActor::CreatureActor(const anim::Creature& creature, const std::vector<R
     });
   }
   fillColours(*levels_[0]);
+  levels_[0]->showParts(hidden_);
   upload(*levels_[0]);  // at rest until the first pose
   draw(0);
 }
 
 CreatureActor::~CreatureActor() {
-  if (job_) {
-    job_->cancel = true;  // the decimation refuses every further collapse: it ends soon
-    if (job_->worker.joinable()) job_->worker.join();
-  }
+  cancelDetail();
+  if (job_ && job_->worker.joinable()) job_->worker.join();
+}
+
+void CreatureActor::cancelDetail() {
+  if (job_) job_->cancel = true;  // the decimation refuses every further collapse: it ends soon
 }
 
 void CreatureActor::update(const anim::Creature& creature, const anim::CreaturePose& pose) {
@@ -183,7 +186,6 @@ void CreatureActor::show(bool moving, double pixels) {
 void CreatureActor::draw(int level) {
   drawn_ = level;
   Level& l = *levels_[static_cast<std::size_t>(level)];
-  if (l.cellPart.empty()) l.showParts(hidden_);
   if (!l.posed) pose(l);
   actor_->SetMapper(l.mapper);
 }
@@ -193,7 +195,7 @@ void CreatureActor::fillColours(Level& level) {
   const vtkIdType n = colours->GetNumberOfTuples();
   for (vtkIdType i = 0; i < n; ++i) {
     const auto p = static_cast<std::size_t>(skin_->vertexPart[level.skinVertex(static_cast<std::size_t>(i))]);
-    const Rgb rgb = p < colours_.size() ? colours_[p] : Rgb{219, 204, 189};
+    const Rgb rgb = p < colours_.size() ? colours_[p] : kClay;
     const unsigned char rgba[4] = {rgb[0], rgb[1], rgb[2], 255};
     colours->SetTypedTuple(i, rgba);
   }

@@ -18,6 +18,7 @@ namespace polyp::app {
 class CreatureActor {
  public:
   using Rgb = std::array<unsigned char, 3>;
+  static constexpr Rgb kClay = {219, 204, 189};  ///< a part without a colour of its own
   /// The creature's mesh at rest, in the given colour for each part; with `levelOfDetail`, the
   /// coarser levels are started beside the caller.
   CreatureActor(const anim::Creature& creature, const std::vector<Rgb>& partColours, bool levelOfDetail);
@@ -34,6 +35,9 @@ class CreatureActor {
   void show(bool moving, double pixels);
   /// Whether the coarser levels are made (or none is being made).
   bool detailReady() const;
+  /// Stops making the coarser levels (they are not needed: the actor is about to go); the worker
+  /// ends soon, and is joined when the actor goes.
+  void cancelDetail();
   /// Colours each part (vertices take their part's colour).
   void setPartColours(const std::vector<Rgb>& colours);
   /// Hides the surface of the parts marked true (only drawn cells can be picked).

@@ -6,11 +6,9 @@
 #include <vtkPointData.h>
 #include <vtkPoints.h>
 #include <vtkProperty.h>
-#include <vtkUnsignedCharArray.h>
 
 #include <algorithm>
 #include <array>
-#include <cstring>
 #include <memory>
 
 #include "creature_actor.h"
@@ -167,14 +165,17 @@ void SceneActors::setEffectors(const std::vector<anim::Vec3>& effectors,
 }
 
 void SceneActors::rebuild(const anim::Scene& scene) {
-  for (auto& c : creatures_) renderer_->RemoveActor(c->actor());
-  creatures_.clear();  // each one's level-of-detail job is cancelled and joined
+  for (auto& c : creatures_) {
+    renderer_->RemoveActor(c->actor());
+    c->cancelDetail();  // all old jobs stop together, then each is joined
+  }
+  creatures_.clear();
+  partColourTable_.clear();
   for (const anim::Creature& creature : scene.creatures) {
-    creatures_.push_back(std::make_unique<CreatureActor>(creature, partColours(creature), levelOfDetail_));
+    partColourTable_.push_back(partColours(creature));
+    creatures_.push_back(std::make_unique<CreatureActor>(creature, partColourTable_.back(), levelOfDetail_));
     renderer_->AddActor(creatures_.back()->actor());
   }
-  partColourTable_.clear();
-  for (const anim::Creature& creature : scene.creatures) partColourTable_.push_back(partColours(creature));
 }
 
 void SceneActors::update(const anim::Scene& scene, const anim::ScenePose& pose) {
@@ -243,7 +244,7 @@ void SceneActors::setSelection(const anim::Scene& scene, int creature, const std
   for (std::size_t i = 0; i < creatures_.size() && i < scene.creatures.size() && i < partColourTable_.size();
        ++i) {
     std::vector<CreatureActor::Rgb> colours = partColourTable_[i];
-    if (!partColours_) std::fill(colours.begin(), colours.end(), CreatureActor::Rgb{219, 204, 189});
+    if (!partColours_) std::fill(colours.begin(), colours.end(), CreatureActor::kClay);
     if (static_cast<int>(i) == creature) {
       for (const int p : parts) {
         // Selected: toward a warm yellow, clearly apart from every part colour.

@@ -140,7 +140,6 @@ std::vector<std::vector<std::array<std::uint32_t, 3>>> coarserLevels(const anim:
   decimater.add(weights);
   decimater.module(weights).bind(skin);
   decimater.module(weights).cancel = cancel;
-  decimater.module(quadric).unset_max_err();
   if (!decimater.initialize()) return unchanged;
   Eigen::AlignedBox3f box;
   for (const auto& p : skin.restVertices) box.extend(p);

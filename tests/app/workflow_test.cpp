@@ -78,6 +78,20 @@ class WorkflowTest : public QObject {
     return x.exitStatus() == QProcess::NormalExit && x.exitCode() == 0;
   }
 
+  /// xdotool's arguments for a stroke: press at `from`, move through `path` a `pause` (seconds)
+  /// apart, release 50 ms after the last move.
+  static QStringList strokeThrough(QPoint from, const std::vector<QPoint>& path, const QString& pause) {
+    QStringList arguments = {"mousemove", QString::number(from.x()), QString::number(from.y()), "mousedown",
+                             "1"};
+    for (const QPoint& at : path)
+      arguments << "sleep" << pause << "mousemove" << QString::number(at.x()) << QString::number(at.y());
+    arguments << "sleep"
+              << "0.05"
+              << "mouseup"
+              << "1";
+    return arguments;
+  }
+
   // issue 14: a stroke that comes back to where it began (a circle drawn carefully) is a stroke,
   // not a click — under real X input, where the release lands within 4 pixels of the press.
   void aStrokeThatComesHomeIsAStrokeUnderRealInput() {
@@ -91,21 +105,13 @@ class WorkflowTest : public QObject {
                      "mousedown", "1", "sleep", "0.1", "mouseup", "1"}));
     QVERIFY(!c().parts[tentacle].motion);
     // A circle of 40 pixels from the tip joint and back to it, drawn over about a second.
-    QStringList circle = {"mousemove", QString::number(grab.x()), QString::number(grab.y()), "mousedown",
-                          "1"};
+    std::vector<QPoint> circle;
     for (int k = 1; k <= 40; ++k) {
       const double a = 2.0 * M_PI * k / 40.0;
-      const QPoint at = grab + QPoint(static_cast<int>(std::lround(20.0 * (1.0 - std::cos(a)))),
-                                      static_cast<int>(std::lround(-20.0 * std::sin(a))));
-      circle << "sleep"
-             << "0.025"
-             << "mousemove" << QString::number(at.x()) << QString::number(at.y());
+      circle.push_back(grab + QPoint(static_cast<int>(std::lround(20.0 * (1.0 - std::cos(a)))),
+                                     static_cast<int>(std::lround(-20.0 * std::sin(a)))));
     }
-    circle << "sleep"
-           << "0.05"
-           << "mouseup"
-           << "1";
-    QVERIFY(xdotool(circle));
+    QVERIFY(xdotool(strokeThrough(grab, circle, "0.025")));
     QVERIFY2(c().parts[tentacle].motion.has_value(), "the circle that came home was dropped as a click");
     const anim::Motion& m = *c().parts[tentacle].motion;
     const auto& first = m.stroke.samples.front().p;
@@ -128,16 +134,9 @@ class WorkflowTest : public QObject {
     const auto& c = [&]() -> const anim::Creature& { return window.document()->scene().creatures.at(0); };
     // 60 moves 3 ms apart: several to each frame of the scene.
     constexpr int kMoves = 60;
-    QStringList line = {"mousemove", QString::number(grab.x()), QString::number(grab.y()), "mousedown", "1"};
-    for (int k = 1; k <= kMoves; ++k)
-      line << "sleep"
-           << "0.003"
-           << "mousemove" << QString::number(grab.x() + k) << QString::number(grab.y() - k / 2);
-    line << "sleep"
-         << "0.05"
-         << "mouseup"
-         << "1";
-    QVERIFY(xdotool(line));
+    std::vector<QPoint> line;
+    for (int k = 1; k <= kMoves; ++k) line.push_back(grab + QPoint(k, -k / 2));
+    QVERIFY(xdotool(strokeThrough(grab, line, "0.003")));
     QVERIFY(c().parts[tentacle].motion.has_value());
     const auto& samples = c().parts[tentacle].motion->stroke.samples;
     QVERIFY2(samples.size() >= kMoves - 2,
