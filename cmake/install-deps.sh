@@ -15,8 +15,11 @@ packages=(
   xvfb xauth libgl1-mesa-dri
   # real X input for the GUI tests that draw as a person does (press, move, release)
   xdotool
-  # Node.js runs the Khronos glTF validator in the export tests (npm below)
+  # Node.js runs the Khronos glTF validator and three.js in the glTF tests (npm below)
   nodejs
+  # Blender, headless, imports Polyp's glTF exports in the tests and made tests/fixtures/rigs
+  # (its glTF add-on needs NumPy)
+  blender python3-numpy
 )
 
 missing=()

@@ -15,6 +15,8 @@ function(polyp_add_gtest name)
     POLYP_CLI="$<TARGET_FILE:polyp-cli>"
     POLYP_NODE_MODULES="${CMAKE_SOURCE_DIR}/build/npm/node_modules"
     POLYP_VALIDATE_GLTF="${CMAKE_SOURCE_DIR}/tests/tools/validate_gltf.js"
+    POLYP_THREE_POSE="${CMAKE_SOURCE_DIR}/tests/tools/three_pose.mjs"
+    POLYP_BLENDER_BONES="${CMAKE_SOURCE_DIR}/tests/tools/blender_bones.py"
     POLYP_EXAMPLE_PLUGINS="${POLYP_EXAMPLE_PLUGIN_DIR}"
     POLYP_WRONG_API_PLUGINS="${CMAKE_BINARY_DIR}/tests/plugins/wrong_api")
   polyp_target_warnings(${name})
@@ -30,7 +32,8 @@ polyp_add_gtest(libanim_tests LABEL unit
 polyp_add_gtest(libmodel_tests LABEL io
   SOURCES libmodel/anemone_test.cpp libmodel/project_file_test.cpp libmodel/stroke_file_test.cpp
     libmodel/mesh_repair_test.cpp libmodel/rig_test.cpp libmodel/implicit_test.cpp
-    libmodel/paint_test.cpp libmodel/rig_edit_test.cpp libmodel/gltf_test.cpp libmodel/level_of_detail_test.cpp
+    libmodel/paint_test.cpp libmodel/rig_edit_test.cpp libmodel/gltf_test.cpp libmodel/foreign_rig_test.cpp
+    libmodel/level_of_detail_test.cpp
   LIBS polyp::model nlohmann_json::nlohmann_json)
 polyp_add_gtest(cli_tests LABEL io
   SOURCES cli/cli_test.cpp cli/cli_group_test.cpp cli/cli_model_test.cpp cli/cli_export_test.cpp cli/cli_plugin_test.cpp

@@ -259,13 +259,38 @@ ChannelTolerances channelTolerances(const std::vector<RigidTransform>& world, co
   return t;
 }
 
+/// The clip's sample times: `fps` a second over [0, length], and every key of every keyframed
+/// (imported) part where it plays, so a clip read from a file is written back with its own keys
+/// (between keys, a glTF player's interpolation then follows the same arcs as Polyp's).
+std::vector<double> sampleTimes(const anim::Scene& scene, double length, double fps) {
+  const int n = std::max(2, static_cast<int>(std::ceil(length * fps - 1e-9)) + 1);
+  std::vector<double> times;
+  for (int i = 0; i < n; ++i) times.push_back(length * i / (n - 1));
+  constexpr std::size_t kMostSamples = 200000;
+  for (const auto& c : scene.creatures) {
+    for (const auto& p : c.parts) {
+      if (!p.keyframes || p.motion || !(p.clipRate > 0.0)) continue;
+      const double span = p.keyframes->duration() / p.clipRate;
+      for (double start = 0.0; span > 0.0 && start < length - 1e-9 && times.size() < kMostSamples;
+           start += span) {
+        for (const double k : p.keyframes->times) {
+          if (start + k / p.clipRate <= length) times.push_back(start + k / p.clipRate);
+        }
+      }
+    }
+  }
+  std::sort(times.begin(), times.end());
+  times.erase(std::unique(times.begin(), times.end(), [](double a, double b) { return b - a < 1e-6; }),
+              times.end());
+  return times;
+}
+
 /// Samples every creature over the clip and adds the channels of the joints that turn or move,
 /// each with the samples it needs within options.tolerance.
 void addClip(tinygltf::Model& model, BufferWriter& buffer, const anim::Scene& scene,
              const std::vector<CreatureNodes>& nodes, double length, const GltfOptions& options) {
-  const int samples = std::max(2, static_cast<int>(std::ceil(length * options.fps - 1e-9)) + 1);
-  std::vector<double> times;
-  for (int i = 0; i < samples; ++i) times.push_back(length * i / (samples - 1));
+  const std::vector<double> times = sampleTimes(scene, length, options.fps);
+  const int samples = static_cast<int>(times.size());
   tinygltf::Animation clip;
   clip.name = "loop";
   std::map<std::vector<int>, int> inputs;  // one time accessor per set of kept samples

@@ -154,20 +154,13 @@ Skeleton readSkeleton(const tinygltf::Model& m, const tinygltf::Skin& skin, cons
     else
       k.jointChildren[static_cast<std::size_t>(k.jointOf[static_cast<std::size_t>(a)])].push_back(j);
   }
-  k.depth.assign(J, 0);
-  for (auto it = tree.order.rbegin(); it != tree.order.rend(); ++it) {
-    const int j = k.jointOf[static_cast<std::size_t>(*it)];
-    if (j < 0) continue;
-    for (const int c : k.jointChildren[static_cast<std::size_t>(j)])
-      k.depth[static_cast<std::size_t>(j)] =
-          std::max(k.depth[static_cast<std::size_t>(j)], k.depth[static_cast<std::size_t>(c)] + 1);
-  }
   return k;
 }
 
 /// Linear chains (depth first, so parents come first): a chain goes on through a joint with one
-/// child (or, for Polyp's own names, into the child of the same part) and ends at a branch; each
-/// other child starts a detail there.
+/// child (or, for Polyp's own names, into the child of the same part) and ends at a branch, where
+/// each child starts a detail: the bones between branch joints are a part (a root bone that
+/// branches at once is a part of one bone).
 std::vector<Chain> linearChains(const Skeleton& k, const std::function<std::string(int)>& nameOf) {
   std::vector<Chain> chains;
   struct Start {
@@ -190,10 +183,6 @@ std::vector<Chain> linearChains(const Skeleton& k, const std::function<std::stri
         }
       } else if (kids.size() == 1) {
         next = kids[0];
-      } else if (chain.joints.size() == 1 && !kids.empty()) {
-        next = *std::max_element(kids.begin(), kids.end(), [&](int a, int b) {
-          return k.depth[static_cast<std::size_t>(a)] < k.depth[static_cast<std::size_t>(b)];
-        });
       }
       for (const int kid : kids) {
         if (kid != next) details.push_back({kid, index, static_cast<int>(chain.joints.size()) - 1});
@@ -217,8 +206,26 @@ std::vector<Chain> linearChains(const Skeleton& k, const std::function<std::stri
   return chains;
 }
 
+/// Where a root bone that branches at once (or stands alone) ends: at the mean of its children's
+/// heads (Blender's bone tail, where they start); else along its bind frame's +y (the bone's axis
+/// in Blender and most tools), as far as its farthest child, or one unit without children.
+Vec3 tipOfBone(const Skeleton& k, int joint) {
+  const RigidTransform& frame = k.bind[static_cast<std::size_t>(joint)];
+  const auto& kids = k.jointChildren[static_cast<std::size_t>(joint)];
+  Vec3 mean = Vec3::Zero();
+  double reach = 0.0;
+  for (const int kid : kids) {
+    const Vec3 at = k.bind[static_cast<std::size_t>(kid)].translation;
+    mean += at / static_cast<double>(kids.size());
+    reach = std::max(reach, (at - frame.translation).norm());
+  }
+  if (!kids.empty() && (mean - frame.translation).norm() > 0.1 * reach) return mean;
+  return frame.translation + frame.rotation * Vec3(0, reach > 0.0 ? reach : 1.0, 0);
+}
+
 /// Parts from the chains: rest joints at the bind positions, frames along each chain.
-void addParts(const std::vector<Chain>& chains, const std::vector<RigidTransform>& bind, anim::Creature& c) {
+void addParts(const std::vector<Chain>& chains, const Skeleton& k, anim::Creature& c) {
+  const std::vector<RigidTransform>& bind = k.bind;
   std::map<std::string, int> used;
   for (const auto& chain : chains) {
     anim::Part p;
@@ -229,10 +236,7 @@ void addParts(const std::vector<Chain>& chains, const std::vector<RigidTransform
     std::vector<Vec3> world;
     for (const int j : chain.joints)
       world.push_back(bind[static_cast<std::size_t>(realJoint(j))].translation);
-    if (world.size() == 1) {  // a skeleton of one joint: a short tip along its bind frame's +y
-      const double size = 1.0;
-      world.push_back(world[0] + bind[static_cast<std::size_t>(chain.joints[0])].rotation * Vec3(0, size, 0));
-    }
+    if (world.size() == 1) world.push_back(tipOfBone(k, chain.joints[0]));
     p.restFrame = (world.back() - world.front()).norm() > 1e-12
                       ? frameAlong(world.front(), world.back())
                       : RigidTransform{Quat::Identity(), world.front()};
@@ -243,6 +247,12 @@ void addParts(const std::vector<Chain>& chains, const std::vector<RigidTransform
   for (std::size_t i = 1; i < c.parts.size(); ++i) {
     anim::Part& p = c.parts[i];
     p.attachment.parentJoint = chains[i].parentJoint;
+    // On a part of one bone, a detail that starts at its tip (where Blender's bone ends) hangs there.
+    const anim::Part& parent = c.parts[static_cast<std::size_t>(p.parent)];
+    if (chains[static_cast<std::size_t>(p.parent)].joints.size() == 1 &&
+        (c.restJointFrame(p.parent, 1).translation - p.restFrame.translation).norm() <
+            (c.restJointFrame(p.parent, 0).translation - p.restFrame.translation).norm())
+      p.attachment.parentJoint = parent.jointCount() - 1;
     p.attachment.offset = c.restJointFrame(p.parent, p.attachment.parentJoint).inverse() * p.restFrame;
   }
 }
@@ -366,7 +376,7 @@ anim::Creature creatureOfSkin(const tinygltf::Model& m, const NodeTree& tree, in
   anim::Creature c;
   const std::string& first = m.nodes[static_cast<std::size_t>(meshNodes.front())].name;
   c.name = first.empty() || meshNodes.size() > 1 ? name : first;
-  addParts(chains, skeleton.bind, c);
+  addParts(chains, skeleton, c);
   const JointMap map = jointMap(c, chains, skin.joints.size());
   for (const int n : meshNodes)
     readSkinnedMesh(m, m.meshes[static_cast<std::size_t>(m.nodes[static_cast<std::size_t>(n)].mesh)], map,
@@ -412,7 +422,9 @@ anim::Scene importGltfBytes(std::string_view bytes, const std::string& name, std
 anim::Scene importGltf(const std::filesystem::path& path, std::vector<std::string>* notes) {
   const std::string bytes = readFile(path);
   try {
-    return importGltfBytes(bytes, path.stem().string(), notes, path.parent_path());
+    // Buffers and images beside the file: its folder, "." for a bare file name.
+    const std::filesystem::path folder = path.has_parent_path() ? path.parent_path() : ".";
+    return importGltfBytes(bytes, path.stem().string(), notes, folder);
   } catch (const Error& e) {
     throw Error(path.string() + ": " + e.what());
   }

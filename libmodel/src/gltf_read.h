@@ -139,7 +139,6 @@ struct Skeleton {
   std::vector<int> jointParent;
   std::vector<std::vector<int>> jointChildren;
   std::vector<int> roots;
-  std::vector<int> depth;  ///< the deepest chain below each joint
 };
 
 /// A chain's joint entry as a skin joint (negative entries are copies of the parent's joint).

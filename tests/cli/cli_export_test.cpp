@@ -9,20 +9,15 @@
 
 #include <Eigen/Geometry>
 
+#include "../tools/node_tools.h"
 #include "cli_fixture.h"
 
 using namespace polyp_cli_test;
 
 namespace {
 
-/// The validator's issues for one file (numErrors, numWarnings, messages).
 Json validate(const fs::path& file) {
-  const fs::path report = file.string() + ".report.json";
-  const std::string cmd = std::string("NODE_PATH=") + POLYP_NODE_MODULES + " node " + POLYP_VALIDATE_GLTF +
-                          " " + file.string() + " >" + report.string();
-  const int status = std::system(cmd.c_str());
-  if (!WIFEXITED(status) || WEXITSTATUS(status) != 0) return Json{{"failed", slurp(report)}};
-  return Json::parse(slurp(report));
+  return polyp_test::validateGltf(file);
 }
 
 tinygltf::Model load(const fs::path& file) {

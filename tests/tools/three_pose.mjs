@@ -1,0 +1,101 @@
+// Plays a glTF file's first clip in three.js (npm package three, pinned by make deps) and prints
+// every bone's world position at the given times after the clip's first key (Polyp's clock starts
+// there), as three.js computes them, with the bind position of each (from the skin's inverse bind
+// matrices), every 5th vertex skinned in the world, the model's size and the first key's time:
+//   node three_pose.mjs FILE.gltf|FILE.glb T1,T2,...
+//   -> {"size": S, "start": T0, "bones": [{"name": N, "node": I, "bind": [x,y,z], "at": [[x,y,z], ...]}, ...],
+//       "vertices": [{"rest": [x,y,z], "at": [[x,y,z], ...]}, ...]}
+// Buffers beside the file are read from its folder; textures are not decoded (no DOM here).
+// Exit status: 0 when printed, 2 when three.js is missing or could not load the file.
+import fs from 'fs';
+import path from 'path';
+
+const modules = process.env.POLYP_NODE_MODULES || path.resolve('build/npm/node_modules');
+let THREE, GLTFLoader, GLTFParser;
+try {
+  THREE = await import(path.join(modules, 'three/build/three.module.js'));
+  ({GLTFLoader} = await import(path.join(modules, 'three/examples/jsm/loaders/GLTFLoader.js')));
+} catch (e) {
+  console.error('three is not installed (make deps installs it into build/npm): ' + e.message);
+  process.exit(2);
+}
+
+// three.js's file loader reports progress with the browser's ProgressEvent.
+globalThis.ProgressEvent ??= class extends Event {
+  constructor(type, init = {}) {
+    super(type);
+    Object.assign(this, init);
+  }
+};
+
+const [file, timeList] = process.argv.slice(2);
+const times = (timeList || '0').split(',').map(Number);
+const folder = path.dirname(path.resolve(file));
+
+const manager = new THREE.LoadingManager();
+// Relative URIs (buffers beside the file) become data URIs of the file's bytes: node's fetch
+// reads no file:// addresses.
+manager.setURLModifier((url) => {
+  if (url.startsWith('data:')) return url;
+  const bytes = fs.readFileSync(path.join(folder, decodeURIComponent(url)));
+  return 'data:application/octet-stream;base64,' + bytes.toString('base64');
+});
+const loader = new GLTFLoader(manager);
+// No images in node: every texture is left out of the materials (poses do not depend on them).
+loader.register((parser) => {
+  parser.loadTexture = () => Promise.resolve(null);
+  return {name: 'polyp_no_textures'};
+});
+
+const bytes = fs.readFileSync(file);
+const data = file.endsWith('.glb') ? bytes.buffer.slice(bytes.byteOffset, bytes.byteOffset + bytes.length)
+                                   : bytes.toString('utf8');
+loader.parse(data, '', (gltf) => {
+  const root = gltf.scene;
+  const clip = gltf.animations[0];
+  const mixer = new THREE.AnimationMixer(root);
+  if (clip) mixer.clipAction(clip).play();
+  const bones = [];
+  const seen = new Set();
+  const meshes = [];
+  root.updateMatrixWorld(true);
+  root.traverse((o) => {
+    if (!o.isSkinnedMesh) return;
+    meshes.push(o);
+    o.skeleton.bones.forEach((b, i) => {
+      if (seen.has(b)) return;
+      seen.add(b);
+      const bind = new THREE.Matrix4().copy(o.skeleton.boneInverses[i]).invert();
+      // The bind frame in world space: three.js skins in the mesh's bind space (its bindMatrix).
+      bind.premultiply(o.bindMatrix);
+      const node = gltf.parser.associations.get(b)?.nodes;
+      const name = node === undefined ? b.name : gltf.parser.json.nodes[node].name;
+      bones.push({bone: b, name, node, bind: new THREE.Vector3().setFromMatrixPosition(bind).toArray(), at: []});
+    });
+  });
+  const start = clip ? Math.min(...clip.tracks.map((k) => k.times[0])) : 0;
+  // Every 5th vertex of each skinned mesh: its position as stored, and skinned in the world.
+  const vertices = [];
+  for (const o of meshes) {
+    const position = o.geometry.attributes.position;
+    for (let i = 0; i < position.count; i += 5)
+      vertices.push({mesh: o, index: i, rest: new THREE.Vector3().fromBufferAttribute(position, i).toArray(), at: []});
+  }
+  for (const t of times) {
+    mixer.setTime(start + t);
+    root.updateMatrixWorld(true);
+    for (const b of bones) b.at.push(new THREE.Vector3().setFromMatrixPosition(b.bone.matrixWorld).toArray());
+    for (const v of vertices) {
+      v.mesh.skeleton.update();
+      const p = v.mesh.getVertexPosition(v.index, new THREE.Vector3()).applyMatrix4(v.mesh.matrixWorld);
+      v.at.push(p.toArray());
+    }
+  }
+  const box = new THREE.Box3().setFromObject(root);
+  const size = box.getSize(new THREE.Vector3()).length();
+  console.log(JSON.stringify({size, start, bones: bones.map(({name, node, bind, at}) => ({name, node, bind, at})),
+                                vertices: vertices.map(({rest, at}) => ({rest, at}))}));
+}, (error) => {
+  console.error('three.js could not load ' + file + ': ' + error);
+  process.exit(2);
+});
