@@ -10,7 +10,7 @@ packages=(
   clang libclang-rt-14-dev libomp-dev
   # libraries (ARCHITECTURE.md, "Build facts")
   qt6-base-dev libvtk9-dev libcgal-dev libeigen3-dev libopenmesh-dev
-  libgtest-dev libgmock-dev libbenchmark-dev libtinygltf-dev nlohmann-json3-dev
+  libgtest-dev libgmock-dev libbenchmark-dev libtinygltf-dev nlohmann-json3-dev libassimp-dev
   # headless GUI tests: X server and Mesa's software OpenGL
   xvfb xauth libgl1-mesa-dri
   # real X input for the GUI tests that draw as a person does (press, move, release)

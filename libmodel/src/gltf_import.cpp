@@ -108,12 +108,14 @@ std::vector<std::pair<int, std::vector<int>>> skinnedNodes(const tinygltf::Model
   return bySkin;
 }
 
-std::vector<RigidTransform> bindFrames(const tinygltf::Model& m, const tinygltf::Skin& skin,
-                                       const std::vector<Eigen::Affine3d>& restWorld) {
+/// The joints' bind matrices (the inverse bind matrices inverted; the rest world transforms
+/// without them).
+std::vector<Eigen::Affine3d> bindMatrices(const tinygltf::Model& m, const tinygltf::Skin& skin,
+                                          const std::vector<Eigen::Affine3d>& restWorld) {
   const std::size_t J = skin.joints.size();
-  std::vector<RigidTransform> bind(J);
+  std::vector<Eigen::Affine3d> bind(J);
   if (skin.inverseBindMatrices < 0) {
-    for (std::size_t j = 0; j < J; ++j) bind[j] = rigid(restWorld[static_cast<std::size_t>(skin.joints[j])]);
+    for (std::size_t j = 0; j < J; ++j) bind[j] = restWorld[static_cast<std::size_t>(skin.joints[j])];
     return bind;
   }
   const AccessorReader ibm(m, skin.inverseBindMatrices, "inverse bind matrices");
@@ -123,7 +125,7 @@ std::vector<RigidTransform> bindFrames(const tinygltf::Model& m, const tinygltf:
     Eigen::Matrix4d a;
     for (int i = 0; i < 16; ++i) a(i % 4, i / 4) = ibm.at(j, i);
     if (std::abs(a.determinant()) < 1e-12) throw Error(message("inverse bind matrix ", j, " is singular"));
-    bind[j] = rigid(Eigen::Affine3d(Eigen::Matrix4d(a.inverse())));
+    bind[j] = Eigen::Affine3d(Eigen::Matrix4d(a.inverse()));
   }
   return bind;
 }
@@ -140,7 +142,8 @@ Skeleton readSkeleton(const tinygltf::Model& m, const tinygltf::Skin& skin, cons
   }
   k.rest.resize(N);
   for (std::size_t n = 0; n < N; ++n) k.rest[n] = restTrs(m.nodes[n]);
-  k.bind = bindFrames(m, skin, worldOf(k.rest, tree.parent, tree.order));
+  const std::vector<Eigen::Affine3d> restWorld = worldOf(k.rest, tree.parent, tree.order);
+  const std::vector<Eigen::Affine3d> bind = bindMatrices(m, skin, restWorld);
   k.jointParent.assign(J, -1);
   k.jointChildren.resize(J);
   for (const int n : tree.order) {
@@ -154,6 +157,13 @@ Skeleton readSkeleton(const tinygltf::Model& m, const tinygltf::Skin& skin, cons
     else
       k.jointChildren[static_cast<std::size_t>(k.jointOf[static_cast<std::size_t>(a)])].push_back(j);
   }
+  // What lies above the skeleton and is not in its bind matrices (an armature node moved, turned
+  // or scaled after binding, as Assimp writes FBX's unit scale and axes): the map from the bind
+  // space to the world at rest, taken at the root joint and applied to every bind frame and vertex.
+  const auto root = static_cast<std::size_t>(k.roots.front());
+  k.bindToWorld = restWorld[static_cast<std::size_t>(skin.joints[root])] * bind[root].inverse();
+  if (k.bindToWorld.matrix().isIdentity(1e-9)) k.bindToWorld.setIdentity();
+  for (const auto& b : bind) k.bind.push_back(rigid(k.bindToWorld * b));
   return k;
 }
 
@@ -332,7 +342,8 @@ void appendTriangles(const tinygltf::Model& m, const tinygltf::Primitive& prim, 
 
 /// The mesh: every triangle primitive, its weights mapped onto the creature's joints.
 void readSkinnedMesh(const tinygltf::Model& m, const tinygltf::Mesh& mesh, const JointMap& map,
-                     anim::SkinBinding& skin, std::vector<std::string>* notes) {
+                     const Eigen::Affine3d& bindToWorld, anim::SkinBinding& skin,
+                     std::vector<std::string>* notes) {
   for (const auto& prim : mesh.primitives) {
     if (prim.mode != TINYGLTF_MODE_TRIANGLES && prim.mode != -1) {
       if (notes) notes->push_back("skipped a primitive that is not made of triangles");
@@ -352,7 +363,8 @@ void readSkinnedMesh(const tinygltf::Model& m, const tinygltf::Mesh& mesh, const
       throw Error("POSITION, JOINTS_0 and WEIGHTS_0 do not match");
     const auto base = static_cast<std::uint32_t>(skin.restVertices.size());
     for (std::size_t v = 0; v < n; ++v) {
-      skin.restVertices.emplace_back(pos.at(v, 0), pos.at(v, 1), pos.at(v, 2));
+      skin.restVertices.push_back(
+          (bindToWorld * Vec3(pos.at(v, 0), pos.at(v, 1), pos.at(v, 2))).cast<float>());
       appendInfluences(joints, weights, v, map, skin);
     }
     appendTriangles(m, prim, base, n, skin);
@@ -380,7 +392,7 @@ anim::Creature creatureOfSkin(const tinygltf::Model& m, const NodeTree& tree, in
   const JointMap map = jointMap(c, chains, skin.joints.size());
   for (const int n : meshNodes)
     readSkinnedMesh(m, m.meshes[static_cast<std::size_t>(m.nodes[static_cast<std::size_t>(n)].mesh)], map,
-                    c.skin, notes);
+                    skeleton.bindToWorld, c.skin, notes);
   if (c.skin.triangles.empty()) throw Error("the skinned mesh has no triangles");
   readClip(m, ClipContext{skin, tree, skeleton, chains}, c, notes);
   if (notes)

@@ -130,12 +130,13 @@ struct Chain {
   std::string name;
 };
 
-/// The skin's joints: their nodes, bind frames (inverse bind matrices inverted), rest locals of
+/// The skin's joints: their nodes, bind frames (inverse bind matrices inverted, in the world), rest locals of
 /// every node, and the joints' own tree (through any nodes between them).
 struct Skeleton {
-  std::vector<int> jointOf;  ///< per node, its skin joint or −1
-  std::vector<RigidTransform> bind;
-  std::vector<Trs> rest;  ///< per node
+  std::vector<int> jointOf;                                   ///< per node, its skin joint or −1
+  std::vector<RigidTransform> bind;                           ///< in the world (bindToWorld applied)
+  Eigen::Affine3d bindToWorld = Eigen::Affine3d::Identity();  ///< the mesh's bind space to the world
+  std::vector<Trs> rest;                                      ///< per node
   std::vector<int> jointParent;
   std::vector<std::vector<int>> jointChildren;
   std::vector<int> roots;

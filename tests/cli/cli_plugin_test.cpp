@@ -17,6 +17,7 @@ TEST_F(Cli, BuiltInPluginsAreListedAndLoaded) {
   ASSERT_EQ(r.code, 0) << r.err;
   EXPECT_NE(r.out.find("loaded   glTF [exporter, importer] built-in"), std::string::npos) << r.out;
   EXPECT_NE(r.out.find("loaded   Mesh files [exporter, importer] built-in"), std::string::npos) << r.out;
+  EXPECT_NE(r.out.find("loaded   Assimp [importer] built-in"), std::string::npos) << r.out;
 }
 
 TEST_F(Cli, TheExamplePluginIsFoundAndWritesTheJointTracks) {

@@ -11,6 +11,7 @@
 
 Q_IMPORT_PLUGIN(GltfPlugin)
 Q_IMPORT_PLUGIN(MeshFilesPlugin)
+Q_IMPORT_PLUGIN(AssimpPlugin)
 
 namespace polyp::plugin {
 
