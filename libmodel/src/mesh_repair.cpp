@@ -83,19 +83,34 @@ NonManifoldEdges nonManifoldEdges(const std::vector<std::vector<std::size_t>>& t
   return found;
 }
 
-/// An edge used by three faces or more cannot be fixed by orientation: refuse, saying where.
-void refuseNonManifoldEdges(const std::vector<Point>& points,
-                            const std::vector<std::vector<std::size_t>>& tris) {
-  const NonManifoldEdges bad = nonManifoldEdges(tris);
-  if (bad.count == 0) return;
+/// Where the first edge used by three faces or more is, and how many there are.
+std::string describe(const std::vector<Point>& points, const NonManifoldEdges& bad) {
   const Point& a = points[bad.first.first];
   const Point& b = points[bad.first.second];
-  throw Error(message("mesh is non-manifold at edge (", a.x(), ", ", a.y(), ", ", a.z(), ") – (", b.x(), ", ",
-                      b.y(), ", ", b.z(), "): it borders ", bad.firstUses, " faces (", bad.count,
-                      " such edges); Polyp needs a surface where every edge borders two faces"));
+  return message("mesh is non-manifold at edge (", a.x(), ", ", a.y(), ", ", a.z(), ") – (", b.x(), ", ",
+                 b.y(), ", ", b.z(), "): it borders ", bad.firstUses, " faces (", bad.count, " such edges)");
+}
+
+/// Edges used by three faces or more: a few are split apart (the faces around each become
+/// separate manifold sheets, as CGAL's orientation of the soup does); more than a few, or a
+/// mesh that is still no solid once split, is refused saying where.
+std::string nonManifoldEdgesToSplit(const std::vector<Point>& points,
+                                    const std::vector<std::vector<std::size_t>>& tris) {
+  const NonManifoldEdges bad = nonManifoldEdges(tris);
+  if (bad.count == 0) return {};
+  const std::size_t few = std::max<std::size_t>(16, tris.size() / 100);
+  if (static_cast<std::size_t>(bad.count) > few) {
+    throw Error(describe(points, bad) +
+                message("; more than ", few,
+                        " such edges is not a surface to repair: Polyp needs one where "
+                        "every edge borders two faces"));
+  }
+  return describe(points, bad);
 }
 
 TriangleMesh repairUnchecked(PolygonSoup soup, RepairReport* report, const RepairOptions& options);
+TriangleMesh solidOf(std::vector<Point> points, std::vector<std::vector<std::size_t>> polygons,
+                     const std::string& nonManifold, RepairReport* report, const RepairOptions& options);
 
 }  // namespace
 
@@ -150,11 +165,25 @@ TriangleMesh repairUnchecked(PolygonSoup soup, RepairReport* report, const Repai
   }
   if (polygons.empty()) throw Error("no surface: every face is degenerate (zero area)");
   polygons = triangles(points, polygons, nullptr);  // welding may have collapsed more
-  refuseNonManifoldEdges(points, polygons);
+  const std::string nonManifold = nonManifoldEdgesToSplit(points, polygons);
+  try {
+    return solidOf(std::move(points), std::move(polygons), nonManifold, report, options);
+  } catch (const Error& e) {
+    if (nonManifold.empty()) throw;
+    throw Error(nonManifold + "; split into manifold sheets, it is still not a solid: " + e.what());
+  }
+}
+
+/// The rest of the repair, from a welded triangle soup: oriented (non-manifold edges and
+/// vertices split), one piece, holes closed, outward, enclosing a volume.
+TriangleMesh solidOf(std::vector<Point> points, std::vector<std::vector<std::size_t>> polygons,
+                     const std::string& nonManifold, RepairReport* report, const RepairOptions& options) {
   const std::size_t beforeOrient = points.size();
   if (!PMP::orient_polygon_soup(points, polygons)) {
-    note(report,
-         message("split ", points.size() - beforeOrient, " pinched vertices (where two sheets touch)"));
+    note(report, nonManifold.empty() ? message("split ", points.size() - beforeOrient,
+                                               " pinched vertices (where two sheets touch)")
+                                     : message(nonManifold, ": split into manifold sheets (",
+                                               points.size() - beforeOrient, " vertices duplicated)"));
   }
   Mesh mesh;
   PMP::polygon_soup_to_polygon_mesh(points, polygons, mesh);

@@ -10,6 +10,7 @@
 
 #include "polyp/anim/types.h"
 #include "polyp/model/mesh_io.h"
+#include "polyp/model/rig.h"
 
 using namespace polyp;
 using model::TriangleMesh;
@@ -291,4 +292,35 @@ TEST(MeshRepair, CoincidentVerticesOfAFineMeshAreNotWeldedIntoANonManifoldEdge) 
   const TriangleMesh welded = model::repairMesh(split);
   EXPECT_EQ(welded.vertices.size(), 8u);
   EXPECT_TRUE(model::topology(welded).closedManifold());
+}
+
+// issue 16: a few edges bordering three faces or more are split apart (the faces around each
+// become manifold sheets) and the mesh repaired, rather than refused; a mesh that split is still
+// no solid is refused, saying where it was non-manifold.
+TEST(MeshRepair, AFewNonManifoldEdgesAreSplitIntoManifoldSheets) {
+  // The cactus with a fin: one triangle hung on one of its edges (that edge borders three faces).
+  const model::PolygonSoup cactus = model::readMesh(meshPath("cactus.off"));
+  model::PolygonSoup fin = cactus;
+  const std::size_t a = cactus.polygons[0][0], b = cactus.polygons[0][1];
+  fin.points.push_back(cactus.points[a] +
+                       3.0 * (cactus.points[b] - cactus.points[a]).norm() * anim::Vec3(0, 0, 1));
+  fin.polygons.push_back({a, b, fin.points.size() - 1});
+  model::RepairReport report;
+  const TriangleMesh repaired = model::repairMesh(fin, &report);
+  EXPECT_TRUE(model::topology(repaired).closedManifold());
+  EXPECT_EQ(repaired.triangles.size(), cactus.polygons.size());  // the cactus whole, the fin dropped
+  const auto fixes = ::testing::PrintToString(report.fixes);
+  EXPECT_NE(fixes.find("split into manifold sheets"), std::string::npos) << fixes;
+  // The repaired cactus rigs as the cactus does.
+  EXPECT_NO_THROW((void)model::rigMesh(repaired, "cactus"));
+
+  // A sheet of three fins on one edge and nothing else: split, it is no solid.
+  model::PolygonSoup fins;
+  fins.points = {{0, 0, 0}, {1, 0, 0}, {0, 1, 0}, {0, -1, 0}, {0, 0, 1}};
+  fins.polygons = {{0, 1, 2}, {1, 0, 3}, {0, 1, 4}};
+  const std::string why = refusal(fins);
+  EXPECT_NE(why.find("mesh is non-manifold at edge (0, 0, 0) – (1, 0, 0): it borders 3 faces"),
+            std::string::npos)
+      << why;
+  EXPECT_NE(why.find("still not a solid"), std::string::npos) << why;
 }
