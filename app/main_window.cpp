@@ -25,6 +25,7 @@
 #include "polyp/model/anemone.h"
 #include "polyp/model/coral.h"
 #include "polyp/model/paint.h"
+#include "polyp/model/stroke_rig.h"
 #include "polyp/plugin/registry.h"
 #include "preferences.h"
 #include "properties_panel.h"
@@ -255,6 +256,7 @@ QToolBar* MainWindow::buildModelBar() {
   connect(viewport_, &Viewport::painted, this, [this](const anim::PaintStroke& stroke) {
     std::vector<anim::PaintStroke> next = document_.scene().painting;
     next.push_back(stroke);
+    model::numberStrokes(next);
     model::TriangleMesh shape;
     try {
       shape = model::paintedShape(next);  // a stroke that cannot make a shape changes nothing

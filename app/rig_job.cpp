@@ -8,6 +8,7 @@
 #include <filesystem>
 
 #include "polyp/model/rig.h"
+#include "polyp/model/stroke_rig.h"
 #include "polyp/plugin/registry.h"
 
 namespace polyp::app {
@@ -48,7 +49,8 @@ bool RigJob::startPainted(const model::TriangleMesh& mesh, const std::vector<ani
     model::RigReport report;
     anim::Scene scene;
     scene.painting = painting;
-    scene.creatures.push_back(model::rigMesh(mesh, "creature", {}, &report, progress));
+    // One part per stroke, the hierarchy as painted (stroke_rig.h).
+    scene.creatures.push_back(model::rigPainted(painting, mesh, "creature", {}, &report, progress));
     for (const auto& line : report.notes) notes_ << QString::fromStdString("rig: " + line);
     return scene;
   });

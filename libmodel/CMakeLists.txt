@@ -26,6 +26,7 @@ add_library(polyp_model STATIC
   src/project_file.cpp
   src/regions_file.cpp
   src/rig.cpp
+  src/stroke_rig.cpp
   src/rig_graph.cpp
   src/rig_edit.cpp
   src/stroke_file.cpp

@@ -11,6 +11,7 @@
 #include "polyp/model/project_file.h"
 #include "polyp/model/regions_file.h"
 #include "polyp/model/rig.h"
+#include "polyp/model/stroke_rig.h"
 
 namespace polyp::cli {
 
@@ -21,13 +22,28 @@ int model(const Args& args) {
   args.allow({"o"});
   if (args.positional().size() != 1) throw Error("expected one regions file (JSON)");
   const std::string out = args.required("o");
-  const auto strokes = model::loadRegionsFile(args.positional()[0]);
+  auto strokes = model::loadRegionsFile(args.positional()[0]);
+  model::numberStrokes(strokes);
   const auto start = std::chrono::steady_clock::now();
   const model::TriangleMesh mesh = model::paintedShape(strokes);
-  model::writeMesh(mesh, out);
-  std::cerr << message(
-      "modelled ", strokes.size(), " strokes: ", mesh.vertices.size(), " vertices, ", mesh.triangles.size(),
-      " faces in ", std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count(), " s\n");
+  const auto seconds = [&] {
+    return std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  };
+  std::cerr << message("modelled ", strokes.size(), " strokes: ", mesh.vertices.size(), " vertices, ",
+                       mesh.triangles.size(), " faces in ", seconds(), " s\n");
+  if (!std::filesystem::path(out).extension().string().ends_with(".polyp")) {
+    model::writeMesh(mesh, out);
+    return 0;
+  }
+  // A project: the shape rigged from its strokes, one part per stroke, the strokes kept.
+  model::RigReport report;
+  anim::Scene scene;
+  scene.painting = strokes;
+  scene.creatures.push_back(
+      model::rigPainted(strokes, mesh, std::filesystem::path(out).stem().string(), {}, &report));
+  for (const auto& line : report.notes) std::cerr << "rig: " << line << "\n";
+  model::saveProject(scene, out);
+  std::cerr << message("rigged in ", seconds(), " s: ", scene.creatures[0].parts.size(), " parts\n");
   return 0;
 }
 

@@ -1,5 +1,6 @@
 #include "polyp/model/paint.h"
 
+#include <algorithm>
 #include <cmath>
 #include <tuple>
 #include <utility>
@@ -26,6 +27,11 @@ constexpr double kMaxCoordinate = 1e6;
 /// The most samples the resampled path of one brush stroke may have (a quarter width apart).
 constexpr double kMaxPathSamples = 1e5;
 
+/// The brush's smallest diameter along the stroke.
+double narrowest(const PaintStroke& s) {
+  return s.widths.empty() ? s.width : *std::min_element(s.widths.begin(), s.widths.end());
+}
+
 void check(const PaintStroke& s) {
   if (s.points.empty()) throw Error("a painted stroke needs at least one point");
   for (const auto& p : s.points) {
@@ -37,6 +43,14 @@ void check(const PaintStroke& s) {
   if (!s.outline && !(s.width > 0.0 && s.width <= kMaxCoordinate))
     throw Error(anim::message("the brush width must be positive and at most ", kMaxCoordinate, " (it is ",
                               s.width, ")"));
+  if (!s.widths.empty() && s.widths.size() != s.points.size())
+    throw Error(anim::message("a painted stroke has ", s.points.size(), " points and ", s.widths.size(),
+                              " widths: one per point"));
+  for (const double w : s.widths) {
+    if (!(w > 0.0 && w <= kMaxCoordinate))
+      throw Error(anim::message("a width along a painted stroke must be positive and at most ",
+                                kMaxCoordinate, " (it is ", w, ")"));
+  }
   if (!s.origin.allFinite() || !s.right.allFinite() || !s.up.allFinite() || s.right.norm() < 1e-12 ||
       s.up.norm() < 1e-12 || std::abs(s.right.normalized().dot(s.up.normalized())) > 1e-6) {
     throw Error("the view plane of a painted stroke is not valid (right and up must be perpendicular)");
@@ -47,8 +61,8 @@ void check(const PaintStroke& s) {
   if (!s.outline) {
     double length = 0.0;
     for (std::size_t k = 1; k < s.points.size(); ++k) length += (s.points[k] - s.points[k - 1]).norm();
-    if (length / (0.25 * s.width) > kMaxPathSamples)
-      throw Error(anim::message("a painted stroke is ", length / s.width, " brush widths long; at most ",
+    if (length / (0.25 * narrowest(s)) > kMaxPathSamples)
+      throw Error(anim::message("a painted stroke is ", length / narrowest(s), " brush widths long; at most ",
                                 0.25 * kMaxPathSamples));
   }
 }
@@ -78,16 +92,24 @@ std::vector<SkeletonCurve> strokeSkeleton(const PaintStroke& stroke) {
     for (const auto& e : edges) out.push_back({{lift(stroke, e.a), e.ra}, {lift(stroke, e.b), e.rb}});
     return out;
   }
-  // The path, resampled every quarter width, lightly smoothed (the hand shakes).
-  const double r = 0.5 * stroke.width, step = 0.25 * stroke.width;
+  // The path, resampled every quarter of the narrowest width, lightly smoothed (the hand shakes);
+  // the radius half the width there (interpolated between the points' widths).
+  const double step = 0.25 * narrowest(stroke);
+  const auto widthAt = [&](std::size_t k) { return stroke.widths.empty() ? stroke.width : stroke.widths[k]; };
   std::vector<Eigen::Vector2d> path{stroke.points.front()};
-  for (const auto& p : stroke.points) {
+  std::vector<double> radius{0.5 * widthAt(0)};
+  for (std::size_t i = 0; i < stroke.points.size(); ++i) {
     // As many steps as fit (counted, so the loop ends whatever the rounding).
     const Eigen::Vector2d from = path.back();
+    const double fromRadius = radius.back();
+    const Eigen::Vector2d& p = stroke.points[i];
     const double gap = (p - from).norm();
     const auto steps = static_cast<long>(std::floor(gap / step));
-    for (long k = 1; k <= steps; ++k)
-      path.push_back(from + (step * static_cast<double>(k) / gap) * (p - from));
+    for (long k = 1; k <= steps; ++k) {
+      const double f = step * static_cast<double>(k) / gap;
+      path.push_back(from + f * (p - from));
+      radius.push_back(fromRadius + f * (0.5 * widthAt(i) - fromRadius));
+    }
   }
   for (int pass = 0; pass < 2; ++pass) {
     std::vector<Eigen::Vector2d> q = path;
@@ -96,7 +118,7 @@ std::vector<SkeletonCurve> strokeSkeleton(const PaintStroke& stroke) {
     path = std::move(q);
   }
   SkeletonCurve curve;
-  for (const auto& p : path) curve.push_back({lift(stroke, p), r});
+  for (std::size_t k = 0; k < path.size(); ++k) curve.push_back({lift(stroke, path[k]), radius[k]});
   out.push_back(std::move(curve));
   return out;
 }

@@ -10,6 +10,7 @@
 #include "polyp/anim/sync.h"
 #include "polyp/model/atomic_file.h"
 #include "polyp/model/paint.h"
+#include "polyp/model/stroke_rig.h"
 
 namespace polyp::model {
 
@@ -124,6 +125,7 @@ Json partJson(const anim::Creature& c, const anim::Part& p) {
     part["attachment"] = {{"parent_joint", p.attachment.parentJoint},
                           {"offset", transform(p.attachment.offset)}};
   }
+  if (p.paintStroke >= 0) part["paint_stroke"] = p.paintStroke;
   if (p.motion) part["motion"] = motionJson(*p.motion);
   if (p.keyframes) part["keyframes"] = keyframesJson(*p.keyframes);
   return part;
@@ -312,6 +314,8 @@ anim::Part readPart(const Node& n, const anim::Creature& c, long long version) {
   if (n.has("motion")) p.motion = readMotion(n["motion"], p, version);
   if (version >= 6 && n.has("keyframes")) p.keyframes = readKeyframes(n["keyframes"]);
   if (version >= 2) p.secondary = readSecondary(n["secondary"]);
+  if (version >= 7 && n.has("paint_stroke"))
+    p.paintStroke = static_cast<int>(n["paint_stroke"].integer(0, 1 << 30));
   return p;
 }
 
@@ -381,25 +385,37 @@ anim::Creature readCreature(const Node& n, long long version) {
   return c;
 }
 
-Json paintingJson(const std::vector<anim::PaintStroke>& strokes) {
+Json paintingJson(std::vector<anim::PaintStroke> strokes) {
+  numberStrokes(strokes);  // a stroke not numbered yet gets the next free id
   Json out = Json::array();
   for (const auto& s : strokes) {
     Json points = Json::array();
     for (const auto& p : s.points) points.push_back({p.x(), p.y()});
-    out.push_back({{"points_xy", points},
+    Json stroke = {{"id", s.id},
+                   {"points_xy", points},
                    {"width", s.width},
                    {"outline", s.outline},
-                   {"view", {{"origin", vec(s.origin)}, {"right", vec(s.right)}, {"up", vec(s.up)}}}});
+                   {"view", {{"origin", vec(s.origin)}, {"right", vec(s.right)}, {"up", vec(s.up)}}}};
+    if (!s.widths.empty()) stroke["widths"] = s.widths;
+    out.push_back(std::move(stroke));
   }
   return out;
 }
 
-/// Version 5 on: the painted strokes, each checked as the painter would (a bad one is refused).
-std::vector<anim::PaintStroke> readPainting(const Node& n) {
+/// Version 5 on: the painted strokes, each checked as the painter would (a bad one is refused);
+/// version 7 on, with their ids (distinct) and widths along them; before, numbered in order.
+std::vector<anim::PaintStroke> readPainting(const Node& n, long long version) {
   std::vector<anim::PaintStroke> strokes;
   for (std::size_t i = 0; i < n.size(); ++i) {
     const Node item = n.item(i);
     anim::PaintStroke s;
+    s.id = version >= 7 ? static_cast<int>(item["id"].integer(0, 1 << 30)) : static_cast<int>(i);
+    for (const auto& other : strokes)
+      if (other.id == s.id) item["id"].fail(message("stroke id ", s.id, " is used twice"));
+    if (version >= 7 && item.has("widths")) {
+      const Node widths = item["widths"];
+      for (std::size_t k = 0; k < widths.size(); ++k) s.widths.push_back(widths.item(k).finite());
+    }
     const Node points = item["points_xy"];
     for (std::size_t k = 0; k < points.size(); ++k) s.points.push_back(points.item(k).vector<2>());
     s.width = item["width"].finite();
@@ -466,7 +482,7 @@ anim::Scene parseProject(std::string_view bytes) {
     scene.secondary.magnitude = s["secondary"]["magnitude"].finite();
     if (scene.secondary.magnitude < 0) s["secondary"]["magnitude"].fail("must not be negative");
   }
-  if (version >= 5) scene.painting = readPainting(s["painting"]);
+  if (version >= 5) scene.painting = readPainting(s["painting"], version);
   if (version >= 6 && !s["camera"].value.is_null()) scene.camera = readCamera(s["camera"]);
   if (version >= 6) {
     const Node tools = s["tools"];

@@ -27,6 +27,10 @@ std::vector<PaintStroke> parseRegionsFile(std::string_view bytes) {
     for (std::size_t k = 0; k < points.size(); ++k) s.points.push_back(points.item(k).vector<2>());
     s.outline = n.has("outline") && n["outline"].boolean();
     if (!s.outline) s.width = n["width"].finite();
+    if (n.has("widths")) {
+      const Node widths = n["widths"];
+      for (std::size_t k = 0; k < widths.size(); ++k) s.widths.push_back(widths.item(k).finite());
+    }
     if (n.has("view")) {
       s.origin = n["view"]["origin"].vector<3>();
       s.right = n["view"]["right"].vector<3>();
@@ -38,6 +42,7 @@ std::vector<PaintStroke> parseRegionsFile(std::string_view bytes) {
     } catch (const Error& e) {
       n.fail(e.what());
     }
+    s.id = static_cast<int>(strokes.size());
     strokes.push_back(std::move(s));
   }
   if (strokes.empty()) root["strokes"].fail("no stroke to model");

@@ -61,6 +61,28 @@ anim::RigidTransform frameAlong(const Vec3& root, const Vec3& tip) {
   return {anim::Quat(m).normalized(), root};
 }
 
+void skinByBoneHeat(const TriangleMesh& mesh, anim::Creature& creature, const Progress& progress) {
+  anim::SkinBinding& skin = creature.skin;
+  skin = {};
+  for (const auto& v : mesh.vertices) skin.restVertices.push_back(v.cast<float>());
+  for (const auto& t : mesh.triangles) {
+    skin.triangles.push_back({static_cast<std::uint32_t>(t[0]), static_cast<std::uint32_t>(t[1]),
+                              static_cast<std::uint32_t>(t[2])});
+  }
+  std::vector<Bone> bones;
+  const auto offsets = creature.jointOffsets();
+  for (std::size_t p = 0; p < creature.parts.size(); ++p) {
+    const anim::Part& part = creature.parts[p];
+    for (int k = 0; k + 1 < part.jointCount(); ++k) {
+      bones.push_back({part.restFrame * part.restJoints[static_cast<std::size_t>(k)],
+                       part.restFrame * part.restJoints[static_cast<std::size_t>(k + 1)],
+                       static_cast<std::uint32_t>(offsets[p] + k)});
+    }
+  }
+  const SurfaceQueries surface(mesh);
+  boneHeatWeights(mesh, bones, &surface, skin, progress);
+}
+
 std::vector<int> partDepths(const anim::Creature& creature) {
   std::vector<int> depth(creature.parts.size(), 0);
   for (std::size_t i = 1; i < creature.parts.size(); ++i) {
@@ -276,33 +298,15 @@ void addParts(const CurveSkeleton& s, const std::vector<Draft>& drafts, const Ri
   }
 }
 
-/// The skin: every vertex labelled by its skeleton node's part (pruned nodes count for what
-/// absorbed them; a vertex whose node belongs to no part takes the part of its heaviest joint),
-/// weights by bone heat.
-void bindSkin(const TriangleMesh& mesh, const CurveSkeleton& s, const Tree& tree,
-              const std::vector<int>& nodePart, anim::Creature& creature, const Progress& progress) {
+/// Every vertex labelled by its skeleton node's part (pruned nodes count for what absorbed them;
+/// a vertex whose node belongs to no part takes the part of its heaviest joint).
+void labelVertices(const TriangleMesh& mesh, const CurveSkeleton& s, const Tree& tree,
+                   const std::vector<int>& nodePart, anim::Creature& creature) {
   anim::SkinBinding& skin = creature.skin;
-  for (const auto& v : mesh.vertices) skin.restVertices.push_back(v.cast<float>());
-  for (const auto& t : mesh.triangles) {
-    skin.triangles.push_back({static_cast<std::uint32_t>(t[0]), static_cast<std::uint32_t>(t[1]),
-                              static_cast<std::uint32_t>(t[2])});
-  }
-  std::vector<Bone> bones;
-  const auto offsets = creature.jointOffsets();
-  for (std::size_t p = 0; p < creature.parts.size(); ++p) {
-    const anim::Part& part = creature.parts[p];
-    for (int k = 0; k + 1 < part.jointCount(); ++k) {
-      bones.push_back({part.restFrame * part.restJoints[static_cast<std::size_t>(k)],
-                       part.restFrame * part.restJoints[static_cast<std::size_t>(k + 1)],
-                       static_cast<std::uint32_t>(offsets[p] + k)});
-    }
-  }
-  const SurfaceQueries surface(mesh);
-  boneHeatWeights(mesh, bones, &surface, skin,
-                  [&](double f, const char* stage) { return !progress || progress(0.65 + 0.35 * f, stage); });
   std::vector<int> jointPart;
   for (std::size_t p = 0; p < creature.parts.size(); ++p)
     jointPart.insert(jointPart.end(), creature.parts[p].jointCount(), static_cast<int>(p));
+  skin.vertexPart.clear();
   for (std::size_t v = 0; v < mesh.vertices.size(); ++v) {
     int node = s.vertexNode[v];
     for (int hops = 0; hops < 64 && node >= 0 && tree.owner[static_cast<std::size_t>(node)] != node; ++hops)
@@ -338,7 +342,9 @@ anim::Creature rigMesh(const TriangleMesh& mesh, const std::string& name, const 
   note(report, message(creature.parts.size(), " parts, ", *std::max_element(depths.begin(), depths.end()) + 1,
                        " levels"));
   reportProgress(progress, 0.6, 0.65, 1.0, "parts");
-  bindSkin(mesh, s, tree, nodePart, creature, progress);
+  skinByBoneHeat(mesh, creature,
+                 [&](double f, const char* stage) { return !progress || progress(0.65 + 0.35 * f, stage); });
+  labelVertices(mesh, s, tree, nodePart, creature);
   creature.validate();
   reportProgress(progress, 0.0, 1.0, 1.0, "done");
   return creature;

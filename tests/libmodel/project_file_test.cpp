@@ -292,11 +292,17 @@ TEST(ProjectFile, PaintedStrokesRoundTripAndBadOnesAreRefused) {
   outline.points = {{-5, 0}, {5, 0}, {5, 3}, {-5, 3}};
   outline.origin = anim::Vec3(1, 2, 3);
   outline.right = anim::Vec3(0, 0, 1);
+  body.id = 0;
+  body.widths = {20, 12};  // tapering (issue 17)
+  outline.id = 3;
   scene.painting = {body, outline};
   scene.creatures[0].parts[2].rigid = true;
+  scene.creatures[0].parts[1].paintStroke = 3;  // rigged from the outline
   const std::string bytes = model::serializeProject(scene);
   const anim::Scene loaded = model::parseProject(bytes);
   EXPECT_EQ(loaded.painting, scene.painting);
+  EXPECT_EQ(loaded.creatures[0].parts[1].paintStroke, 3);
+  EXPECT_EQ(loaded.creatures[0].parts[0].paintStroke, -1);
   EXPECT_TRUE(loaded.creatures[0].parts[2].rigid);
   EXPECT_FALSE(loaded.creatures[0].parts[1].rigid);
   EXPECT_EQ(model::serializeProject(loaded), bytes);
@@ -308,6 +314,14 @@ TEST(ProjectFile, PaintedStrokesRoundTripAndBadOnesAreRefused) {
   } catch (const anim::Error& e) {
     EXPECT_STREQ(e.what(),
                  "scene.painting[0]: the brush width must be positive and at most 1e+06 (it is -3)");
+  }
+  doc = nlohmann::json::parse(bytes);
+  doc["scene"]["painting"][1]["id"] = 0;
+  try {
+    (void)model::parseProject(doc.dump());
+    FAIL();
+  } catch (const anim::Error& e) {
+    EXPECT_STREQ(e.what(), "scene.painting[1].id: stroke id 0 is used twice");
   }
 }
 

@@ -68,6 +68,9 @@ struct Part {
   /// A rigid part (a shell, a horn) never bends: its motion turns the whole chain about its root,
   /// and no secondary motion deforms it (issue 6, rig corrections).
   bool rigid = false;
+  /// The painted stroke this part was rigged from (PaintStroke::id), −1 for a part of a mesh's
+  /// skeleton: a repainted shape is rigged again with each part's motion kept through its stroke.
+  int paintStroke = -1;
   std::optional<Motion> motion;
   /// An imported clip (keyframes.h): plays, as made, when there is no drawn motion.
   std::shared_ptr<const Keyframes> keyframes;

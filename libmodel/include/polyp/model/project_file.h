@@ -12,7 +12,7 @@ namespace polyp::model {
 /// The version this build writes; every older version stays loadable.
 /// 1: scene, parts, strokes, mesh. 2: secondary-motion settings (scene and parts).
 /// 3: stroke processing gains clean path, cycle extraction and speed.
-constexpr int kProjectVersion = 6;
+constexpr int kProjectVersion = 7;
 
 /// The whole scene, raw strokes included; deterministic (same scene, same bytes).
 std::string serializeProject(const anim::Scene& scene);

@@ -39,6 +39,10 @@ anim::Creature rigMesh(const TriangleMesh& mesh, const std::string& name = "crea
                        const RigOptions& options = {}, RigReport* report = nullptr,
                        const Progress& progress = {});
 
+/// The skin of `creature` (its parts and joints made): `mesh`'s vertices and triangles, and each
+/// vertex's weights by bone heat over every bone (bone_heat.h). vertexPart is left for the caller.
+void skinByBoneHeat(const TriangleMesh& mesh, anim::Creature& creature, const Progress& progress = {});
+
 /// A part frame with its origin at `root` and +y toward `tip` (x, z: any right-handed pair).
 anim::RigidTransform frameAlong(const anim::Vec3& root, const anim::Vec3& tip);
 
