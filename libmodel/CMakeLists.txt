@@ -27,6 +27,7 @@ add_library(polyp_model STATIC
   src/regions_file.cpp
   src/rig.cpp
   src/stroke_rig.cpp
+  src/repaint.cpp
   src/rig_graph.cpp
   src/rig_edit.cpp
   src/stroke_file.cpp

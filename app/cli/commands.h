@@ -22,6 +22,7 @@ int timing(const Args& args);
 int group(const Args& args);
 int rig(const Args& args);
 int model(const Args& args);
+int repaint(const Args& args);
 int exportScene(const Args& args);
 int importScene(const Args& args);
 

@@ -67,12 +67,20 @@ Commands:
       retimed by the least change that repeats it a whole number of times within it — a parent
       as many times as its synced details' cycles need — so pose(t) = pose(t + loop) for the
       whole scene (0 turns it off).
-  model REGIONS.json -o MESH.obj|.off|.ply|.stl
+  model REGIONS.json -o OUT.polyp|MESH.obj|.off|.ply|.stl
       Paint a shape from strokes (Matisse style): each brush stroke or closed outline, drawn in
       its view plane, becomes a round 3D part around the region's skeleton, blending locally with
-      what it touches; one closed mesh out. REGIONS.json: {"polyp_regions": 1, "strokes": [{"points":
-      [[x, y], ...], "width": W, "outline": false, "view": {"origin": [x,y,z], "right": [x,y,z],
-      "up": [x,y,z]}, "on_surface": true}, ...]} (on_surface: start on the shape painted before).
+      what it touches. OUT.polyp: rigged from the strokes, one part per stroke, its parent the
+      stroke it starts on; a mesh file: the closed mesh alone. REGIONS.json: {"polyp_regions": 1,
+      "strokes": [{"points": [[x, y], ...], "width": W, "widths": [W, ...], "outline": false,
+      "view": {"origin": [x,y,z], "right": [x,y,z], "up": [x,y,z]}, "on_surface": true}, ...]}
+      (widths: one per point, a tapering stroke; on_surface: start on the shape painted before).
+      Strokes are numbered from 0 in order.
+  repaint FILE.polyp [--remove ID[,ID...]] [--replace ID --with ONE_STROKE.json] [--add REGIONS.json]
+          -o OUT.polyp
+      Edit a painted, rigged (and animated) shape: remove strokes, repaint one (it keeps its id),
+      add more (placed on what is painted); the shape and the rig are rebuilt and every part whose
+      stroke remains keeps its name, settings and motion (unchanged chains: the same motion).
   rig MESH.obj|.off|.ply|.stl [--progress] [--name NAME] [--max-hole EDGES] -o OUT.polyp
       Rig a mesh: repair it (weld, drop degenerate faces, orient, close holes of up to EDGES
       edges, default 200, keep the largest piece), take its curve skeleton (mean curvature flow),
@@ -139,6 +147,7 @@ int main(int argc, char** argv) {
     if (command == "render") return render(Args(argc, argv, 2, {}));
     if (command == "rig") return rig(Args(argc, argv, 2, {"progress"}));
     if (command == "model") return model(Args(argc, argv, 2, {}));
+    if (command == "repaint") return repaint(Args(argc, argv, 2, {}));
     if (command == "paste")
       return paste(Args(argc, argv, 2, {"to-siblings", "to-similar", "with-secondary"}));
     std::cerr << "polyp-cli: unknown command '" << command << "' (see polyp-cli --help)\n";

@@ -10,6 +10,7 @@
 #include "polyp/model/mesh_repair.h"
 #include "polyp/model/project_file.h"
 #include "polyp/model/regions_file.h"
+#include "polyp/model/repaint.h"
 #include "polyp/model/rig.h"
 #include "polyp/model/stroke_rig.h"
 
@@ -44,6 +45,74 @@ int model(const Args& args) {
   for (const auto& line : report.notes) std::cerr << "rig: " << line << "\n";
   model::saveProject(scene, out);
   std::cerr << message("rigged in ", seconds(), " s: ", scene.creatures[0].parts.size(), " parts\n");
+  return 0;
+}
+
+namespace {
+
+/// Stroke ids from "3,5".
+std::vector<int> strokeIds(const std::string& list) {
+  std::vector<int> ids;
+  std::size_t at = 0;
+  while (at <= list.size()) {
+    const std::size_t comma = std::min(list.find(',', at), list.size());
+    const std::string item = list.substr(at, comma - at);
+    char* end = nullptr;
+    const long id = std::strtol(item.c_str(), &end, 10);
+    if (item.empty() || *end != '\0' || id < 0 || id > (1 << 30))
+      throw Error("expected stroke ids like 3,5, not '" + list + "'");
+    ids.push_back(static_cast<int>(id));
+    at = comma + 1;
+  }
+  return ids;
+}
+
+/// The strokes of a regions file, placed against what is painted already (on_surface), with new ids.
+std::vector<model::PaintStroke> addedStrokes(const std::vector<model::PaintStroke>& painting,
+                                             const std::string& file) {
+  std::vector<model::PaintStroke> added = model::loadRegionsFile(file, painting);
+  std::vector<model::PaintStroke> all = painting;
+  for (auto& s : added) s.id = -1;
+  all.insert(all.end(), added.begin(), added.end());
+  model::numberStrokes(all);
+  return all;
+}
+
+}  // namespace
+
+int repaint(const Args& args) {
+  args.allow({"o", "remove", "add", "replace", "with"});
+  if (args.positional().size() != 1) throw Error("expected one project (.polyp)");
+  anim::Scene scene = model::loadProject(args.positional()[0]);
+  const std::string out = args.required("o");
+  if (scene.painting.empty()) throw Error("the project has no painted strokes to edit");
+  if (scene.creatures.empty() ||
+      std::none_of(scene.creatures[0].parts.begin(), scene.creatures[0].parts.end(),
+                   [](const anim::Part& p) { return p.paintStroke >= 0; }))
+    throw Error("the project's creature was not rigged from its strokes: rig it with polyp-cli model first");
+  std::vector<model::PaintStroke> painting = scene.painting;
+  if (const auto ids = args.value("remove")) painting = model::withoutStrokes(painting, strokeIds(*ids));
+  if (const auto replace = args.value("replace")) {
+    const std::vector<int> ids = strokeIds(*replace);
+    if (ids.size() != 1) throw Error("--replace takes one stroke id");
+    const auto at = std::find_if(painting.begin(), painting.end(),
+                                 [&](const model::PaintStroke& s) { return s.id == ids[0]; });
+    if (at == painting.end()) throw Error(message("no painted stroke has id ", ids[0]));
+    const std::vector<model::PaintStroke> before(painting.begin(), at);  // what it was painted on
+    std::vector<model::PaintStroke> with = model::loadRegionsFile(args.required("with"), before);
+    if (with.size() != 1) throw Error("--with takes a regions file of one stroke");
+    with[0].id = ids[0];
+    *at = with[0];
+  }
+  if (const auto file = args.value("add")) painting = addedStrokes(painting, *file);
+  const model::TriangleMesh mesh = model::paintedShape(painting);
+  model::RigReport report;
+  scene.creatures[0] = model::repaintCreature(scene.creatures[0], painting, mesh, &report);
+  scene.painting = painting;
+  for (const auto& line : report.notes) std::cerr << "rig: " << line << "\n";
+  model::saveProject(scene, out);
+  std::cerr << message("repainted: ", painting.size(), " strokes, ", scene.creatures[0].parts.size(),
+                       " parts\n");
   return 0;
 }
 

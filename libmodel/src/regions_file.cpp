@@ -9,7 +9,7 @@ using anim::Error;
 using json_read::Json;
 using json_read::Node;
 
-std::vector<PaintStroke> parseRegionsFile(std::string_view bytes) {
+std::vector<PaintStroke> parseRegionsFile(std::string_view bytes, const std::vector<PaintStroke>& existing) {
   const Json doc = json_read::parseJson(bytes, "regions file");
   if (!doc.is_object() || !doc.contains("polyp_regions")) {
     throw Error("not a Polyp regions file (no \"polyp_regions\" key)");
@@ -37,7 +37,11 @@ std::vector<PaintStroke> parseRegionsFile(std::string_view bytes) {
       s.up = n["view"]["up"].vector<3>();
     }
     try {
-      if (n.has("on_surface") && n["on_surface"].boolean()) s = placedOnSurface(strokes, std::move(s));
+      if (n.has("on_surface") && n["on_surface"].boolean()) {
+        std::vector<PaintStroke> there = existing;
+        there.insert(there.end(), strokes.begin(), strokes.end());
+        s = placedOnSurface(there, std::move(s));
+      }
       (void)strokeSkeleton(s);  // refuse a bad stroke here, with its place
     } catch (const Error& e) {
       n.fail(e.what());
@@ -49,10 +53,11 @@ std::vector<PaintStroke> parseRegionsFile(std::string_view bytes) {
   return strokes;
 }
 
-std::vector<PaintStroke> loadRegionsFile(const std::filesystem::path& path) {
+std::vector<PaintStroke> loadRegionsFile(const std::filesystem::path& path,
+                                         const std::vector<PaintStroke>& existing) {
   const std::string bytes = readFile(path);
   try {
-    return parseRegionsFile(bytes);
+    return parseRegionsFile(bytes, existing);
   } catch (const Error& e) {
     throw Error(path.string() + ": " + e.what());
   }

@@ -15,8 +15,11 @@
 
 namespace polyp::model {
 
-/// Parses and places the strokes (on_surface resolved in order). Throws Error naming the place.
-std::vector<PaintStroke> parseRegionsFile(std::string_view bytes);
-std::vector<PaintStroke> loadRegionsFile(const std::filesystem::path& path);
+/// Parses and places the strokes (on_surface resolved in order, on `existing` and the file's
+/// strokes before each). Throws Error naming the place.
+std::vector<PaintStroke> parseRegionsFile(std::string_view bytes,
+                                          const std::vector<PaintStroke>& existing = {});
+std::vector<PaintStroke> loadRegionsFile(const std::filesystem::path& path,
+                                         const std::vector<PaintStroke>& existing = {});
 
 }  // namespace polyp::model
