@@ -157,6 +157,32 @@ class SetCreatureCommand : public QUndoCommand {
   anim::Creature before_, after_;
 };
 
+/// A painted creature after an edit of its painting (a stroke added, removed or repainted): the
+/// painting, its shape and the creature rigged again, as one step.
+class RepaintCommand : public QUndoCommand {
+ public:
+  RepaintCommand(Document* document, std::vector<anim::PaintStroke> strokes, model::TriangleMesh shape,
+                 anim::Creature creature, const QString& text)
+      : document_(document),
+        painting_(document, std::move(strokes), std::move(shape), text),
+        creature_(document, 0, std::move(creature), text) {
+    setText(text);
+  }
+  void redo() override {
+    painting_.redo();
+    creature_.redo();
+  }
+  void undo() override {
+    creature_.undo();
+    painting_.undo();
+  }
+
+ private:
+  Document* document_;
+  SetPaintingCommand painting_;
+  SetCreatureCommand creature_;
+};
+
 /// Marks a part rigid or flexible again (Rig menu, Properties).
 SetCreatureCommand* rigidCommand(Document* document, int creature, int part, bool rigid);
 

@@ -1,4 +1,6 @@
 #pragma once
+
+#include <algorithm>
 // The open project: the scene, its file, its undo stack and the scene clock.
 
 #include <QObject>
@@ -62,6 +64,13 @@ class Document : public QObject {
   /// Only for commands: the painted strokes and the shape they make (model::paintedShape).
   void setPainting(std::vector<anim::PaintStroke> strokes, model::TriangleMesh shape);
   /// The shape the painted strokes make (empty when there is none).
+  /// Whether the creature was rigged from the painted strokes (one part per stroke): then a
+  /// painting edit rigs it again, and the creature is the painted shape.
+  bool rigFollowsPainting() const {
+    return scene_.creatures.size() == 1 && !scene_.painting.empty() &&
+           std::any_of(scene_.creatures[0].parts.begin(), scene_.creatures[0].parts.end(),
+                       [](const anim::Part& p) { return p.paintStroke >= 0; });
+  }
   const model::TriangleMesh& paintedMesh() const { return paintedMesh_; }
 
   const Selection& selection() const { return selection_; }

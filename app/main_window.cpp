@@ -206,73 +206,6 @@ void MainWindow::buildActions() {
   buildHelpMenu();
 }
 
-QToolBar* MainWindow::buildModelBar() {
-  QToolBar* bar = new QToolBar(tr("Model"), this);
-  bar->setObjectName("modelToolBar");
-  addToolBar(Qt::TopToolBarArea, bar);
-  QAction* paint = bar->addAction(tr("Paint"));
-  paint->setObjectName("paintTool");
-  paint->setCheckable(true);
-  paint->setShortcut(Qt::Key_B);
-  paint->setToolTip(
-      tr("Paint a shape (B): drag to paint a round part in the view plane; start on the shape to "
-         "grow from it; turn the view and paint more"));
-  connect(paint, &QAction::toggled, this,
-          [this](bool on) { viewport_->setTool(on ? Viewport::Tool::Paint : Viewport::Tool::Draw); });
-  connect(viewport_, &Viewport::toolChanged, paint, [paint](Viewport::Tool tool) {
-    const QSignalBlocker block(paint);
-    paint->setChecked(tool == Viewport::Tool::Paint);
-  });
-  auto* width = new QDoubleSpinBox(bar);
-  width->setObjectName("brushWidth");
-  width->setRange(0.5, 500.0);
-  width->setValue(viewport_->brushWidth());
-  width->setPrefix(tr("brush "));
-  width->setToolTip(tr("Brush width: the diameter of the part a stroke paints"));
-  connect(width, &QDoubleSpinBox::valueChanged, this, [this](double w) { viewport_->setBrushWidth(w); });
-  bar->addWidget(width);
-  QAction* outline = bar->addAction(tr("Outline"));
-  outline->setObjectName("paintOutline");
-  outline->setCheckable(true);
-  outline->setShortcut(Qt::Key_O);
-  outline->setToolTip(
-      tr("Paint outlines (O): each drag draws a closed loop and the region inside it becomes a round "
-         "part, thickest where the region is widest"));
-  connect(outline, &QAction::toggled, this, [this](bool on) {
-    viewport_->setPaintOutline(on);
-    viewport_->setTool(Viewport::Tool::Paint);
-  });
-  QAction* rig = bar->addAction(tr("Rig"), this, [this] {
-    if (document_.scene().painting.empty()) {
-      statusBar()->showMessage(tr("Paint a shape first (B), or import a mesh (Ctrl+I)"));
-      return;
-    }
-    viewport_->setTool(Viewport::Tool::Draw);
-    rigJob_->startPainted(document_.paintedMesh(), document_.scene().painting);
-  });
-  rig->setObjectName("rigPainted");
-  rig->setShortcut(QKeySequence(Qt::CTRL | Qt::Key_R));
-  rig->setToolTip(tr("Split the painted shape into parts with skeletons and skin it (Ctrl+R)"));
-  connect(viewport_, &Viewport::painted, this, [this](const anim::PaintStroke& stroke) {
-    std::vector<anim::PaintStroke> next = document_.scene().painting;
-    next.push_back(stroke);
-    model::numberStrokes(next);
-    model::TriangleMesh shape;
-    try {
-      shape = model::paintedShape(next);  // a stroke that cannot make a shape changes nothing
-    } catch (const anim::Error& e) {
-      strokeRefused(QString::fromStdString(e.what()));
-      return;
-    }
-    document_.undoStack()->push(
-        new SetPaintingCommand(&document_, std::move(next), std::move(shape),
-                               stroke.outline ? tr("Paint outline") : tr("Paint stroke")));
-    statusBar()->showMessage(
-        tr("%1 strokes painted: paint more, or Rig (Ctrl+R)").arg(document_.scene().painting.size()));
-  });
-  return bar;
-}
-
 void MainWindow::buildPlaybackBar() {
   QToolBar* bar = new QToolBar(tr("Playback"), this);
   bar->setObjectName("playbackToolBar");
@@ -433,6 +366,10 @@ bool MainWindow::importMesh(const QString& path, bool interactive) {
 }
 
 void MainWindow::rigFinished(const anim::Scene& scene, const QString& path, const QStringList& notes) {
+  if (rigJob_->repainting()) {
+    repainted(scene, notes);
+    return;
+  }
   document_.reset(scene, {});
   modes_->setMode(Mode::Rig);  // check the parts, then animate
   const auto& c = document_.scene().creatures.front();

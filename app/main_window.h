@@ -83,6 +83,11 @@ class MainWindow : public QMainWindow {
   /// status bar; the scene is unchanged.
   void strokeRefused(const QString& reason);
   QToolBar* buildModelBar();
+  /// The painting changed (a stroke painted, removed): the shape rebuilt and, for a creature
+  /// rigged from its strokes, rigged again with its motions kept (window_model.cpp).
+  void editPainting(std::vector<anim::PaintStroke> next, const QString& what);
+  void repainted(const anim::Scene& scene, const QStringList& notes);
+  void removeSelectedStroke();
   void buildDocks();
   void buildViewMenu();
   void buildHelpMenu();
@@ -112,6 +117,8 @@ class MainWindow : public QMainWindow {
   QuickTour* tour_ = nullptr;
   QMessageBox* strokeWarning_ = nullptr;
   bool importInteractive_ = true;
+  QString repaintWhat_;               ///< the painting edit being rigged again
+  model::TriangleMesh repaintShape_;  ///< … and its shape
   QSlider* slider_ = nullptr;
   QLabel* timeLabel_ = nullptr;
   QDoubleSpinBox* playbackSpeed_ = nullptr;

@@ -7,6 +7,7 @@
 
 #include <filesystem>
 
+#include "polyp/model/repaint.h"
 #include "polyp/model/rig.h"
 #include "polyp/model/stroke_rig.h"
 #include "polyp/plugin/registry.h"
@@ -35,6 +36,8 @@ bool RigJob::start(const QString& path) {
         this, [this] { emit failed(label_ + ": " + error_, false); }, Qt::QueuedConnection);
     return true;
   }
+  if (thread_) return false;
+  repainting_ = false;
   return run(QFileInfo(path).fileName(), [this, file, importer](const model::Progress& progress) {
     std::vector<std::string> notes;
     anim::Scene scene = importer->read(file, notes, progress);
@@ -43,8 +46,25 @@ bool RigJob::start(const QString& path) {
   });
 }
 
+bool RigJob::startRepaint(const anim::Creature& creature, const model::TriangleMesh& mesh,
+                          const std::vector<anim::PaintStroke>& painting) {
+  if (thread_) return false;
+  path_ = tr("the repainted shape");
+  repainting_ = true;
+  return run(path_, [this, creature, mesh, painting](const model::Progress& progress) {
+    model::RigReport report;
+    anim::Scene scene;
+    scene.painting = painting;
+    scene.creatures.push_back(model::repaintCreature(creature, painting, mesh, &report, progress));
+    for (const auto& line : report.notes) notes_ << QString::fromStdString("rig: " + line);
+    return scene;
+  });
+}
+
 bool RigJob::startPainted(const model::TriangleMesh& mesh, const std::vector<anim::PaintStroke>& painting) {
+  if (thread_) return false;
   path_ = tr("the painted shape");
+  repainting_ = false;
   return run(path_, [this, mesh, painting](const model::Progress& progress) {
     model::RigReport report;
     anim::Scene scene;

@@ -29,6 +29,12 @@ class RigJob : public QObject {
   bool start(const QString& path);
   /// Starts rigging a painted shape; the result keeps `painting` so the shape can be rebuilt.
   bool startPainted(const model::TriangleMesh& mesh, const std::vector<anim::PaintStroke>& painting);
+  /// Starts rigging a painted creature again after an edit of its painting (repaint.h: the parts
+  /// of remaining strokes keep their motion); the result holds the new painting and creature.
+  bool startRepaint(const anim::Creature& creature, const model::TriangleMesh& mesh,
+                    const std::vector<anim::PaintStroke>& painting);
+  /// Whether the running (or last) job is a repaint.
+  bool repainting() const { return repainting_; }
   bool running() const { return thread_ != nullptr; }
   /// The progress dialog while running (for tests), else null.
   QProgressDialog* dialog() const { return dialog_; }
@@ -56,6 +62,7 @@ class RigJob : public QObject {
   QStringList notes_;
   QString error_;
   bool cancelled_ = false;
+  bool repainting_ = false;
 };
 
 }  // namespace polyp::app

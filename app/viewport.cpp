@@ -383,9 +383,11 @@ QPointF Viewport::jointScreenPosition(int creature, int joint) const {
 }
 
 void Viewport::showPaintedShape() {
-  // The clay shape while painting, or when nothing is rigged yet; the rigged creature otherwise.
-  const bool visible = !document_->paintedMesh().triangles.empty() &&
-                       (d_->tool == Tool::Paint || document_->scene().creatures.empty());
+  // The clay shape while painting, or when nothing is rigged yet; the rigged creature otherwise,
+  // and always when it was rigged from the strokes (it is the painted shape, kept up to date).
+  const bool visible =
+      !document_->paintedMesh().triangles.empty() &&
+      (document_->scene().creatures.empty() || (d_->tool == Tool::Paint && !document_->rigFollowsPainting()));
   d_->actors->paintedActor()->SetVisibility(visible);
   update();
 }

@@ -156,4 +156,16 @@ PaintStroke placedOnSurface(const std::vector<PaintStroke>& existing, PaintStrok
   return stroke;
 }
 
+PaintStroke mirroredStroke(PaintStroke stroke, const Vec3& normal, const Vec3& point) {
+  if (!(normal.norm() > 1e-12) || !normal.allFinite() || !point.allFinite())
+    throw Error("a mirror plane needs a finite, non-zero normal");
+  const Vec3 n = normal.normalized();
+  const auto reflect = [&](const Vec3& v) { return Vec3(v - 2.0 * v.dot(n) * n); };
+  stroke.origin = point + reflect(stroke.origin - point);
+  stroke.right = reflect(stroke.right);
+  stroke.up = reflect(stroke.up);
+  stroke.id = -1;
+  return stroke;
+}
+
 }  // namespace polyp::model

@@ -28,4 +28,9 @@ TriangleMesh paintedShape(const std::vector<PaintStroke>& strokes, const Implici
 /// its first point (so a tentacle starts on the body); unchanged on empty space.
 PaintStroke placedOnSurface(const std::vector<PaintStroke>& existing, PaintStroke stroke);
 
+/// The stroke's mirror image about the plane through `point` with normal `normal` (its view plane
+/// reflected; the points stay where they are in it): mirror painting's twin.
+PaintStroke mirroredStroke(PaintStroke stroke, const anim::Vec3& normal = anim::Vec3::UnitX(),
+                           const anim::Vec3& point = anim::Vec3::Zero());
+
 }  // namespace polyp::model

@@ -1,0 +1,111 @@
+// Painting in the window (issue 17), through the real widgets: mirror painting gives a stroke its
+// twin; Rig makes one part per stroke; painting more after animating, or removing a stroke, rigs
+// again as one undo step and every remaining part keeps its motion.
+#include <QAction>
+#include <QDoubleSpinBox>
+#include <QSignalSpy>
+#include <QUndoStack>
+#include <QtTest>
+
+#include "gui_helpers.h"
+#include "main_window.h"
+#include "rig_job.h"
+#include "viewport.h"
+
+using namespace polyp;
+using namespace gui_test;
+
+namespace {
+
+/// The same drawn stroke: every sample at the same time and place.
+bool sameStroke(const anim::Stroke& a, const anim::Stroke& b) {
+  if (a.samples.size() != b.samples.size()) return false;
+  for (std::size_t k = 0; k < a.samples.size(); ++k)
+    if (a.samples[k].t != b.samples[k].t || a.samples[k].p != b.samples[k].p) return false;
+  return true;
+}
+
+}  // namespace
+
+class PaintEditTest : public QObject {
+  Q_OBJECT
+
+ private slots:
+  void initTestCase() { useVtkSurfaceFormat(); }
+
+  void mirrorRigAnimateThenAddAndRemoveStrokes() {
+    app::MainWindow window;
+    QVERIFY(shown(window));
+    app::Document* document = window.document();
+    app::Viewport* viewport = window.viewport();
+    window.findChild<QAction*>("newEmptyScene")->trigger();
+    auto* width = window.findChild<QDoubleSpinBox*>("brushWidth");
+    const QSize size = viewport->size();
+    width->setValue(24.0);
+    drag(viewport, QPointF(size.width() * 0.5, size.height() * 0.78),
+         QPointF(0.0, -size.height() * 0.35 / 12), 12);
+    // One arm painted with Mirror on: it and its twin across x = 0.
+    window.findChild<QAction*>("paintMirror")->setChecked(true);
+    width->setValue(7.0);
+    const QPointF top(size.width() * 0.5, size.height() * 0.45);
+    drag(viewport, top, QPointF(size.width() * 0.22 / 10, -size.height() * 0.22 / 10), 10);
+    window.findChild<QAction*>("paintMirror")->setChecked(false);
+    QCOMPARE(document->scene().painting.size(), std::size_t(3));
+    const auto& painting = document->scene().painting;
+    QVERIFY((painting[1].origin + painting[2].origin).x() < 1e-9);  // the twin's plane mirrored
+    QVERIFY(std::abs(painting[1].right.x() + painting[2].right.x()) < 1e-9);
+
+    QSignalSpy rigged(window.rigJob(), &app::RigJob::succeeded);
+    window.findChild<QAction*>("rigPainted")->trigger();
+    QVERIFY(rigged.wait(60000));
+    const auto c = [&]() -> const anim::Creature& { return document->scene().creatures.at(0); };
+    QCOMPARE(c().parts.size(), std::size_t(3));  // one part per stroke
+    QCOMPARE(c().parts[1].parent, 0);
+    QCOMPARE(c().parts[2].parent, 0);
+
+    // Animate the arm from its tip, as a user does.
+    const int tip = c().parts[1].jointCount() - 1;
+    drag(viewport, viewport->jointScreenPosition(0, c().jointOffsets()[1] + tip), QPointF(6.0, 3.0), 12);
+    QVERIFY2(c().parts[1].motion.has_value(), "the drag drew no motion");
+    document->setPlaying(false);
+    const anim::Motion armMotion = *c().parts[1].motion;
+    const std::vector<anim::Vec3> armJoints = c().parts[1].restJoints;
+    const int steps = document->undoStack()->count();
+
+    // Back to painting: a bud on the stem, after animating. It is rigged again, one undo step.
+    window.findChild<QAction*>("paintTool")->trigger();
+    width->setValue(5.0);
+    QSignalSpy again(window.rigJob(), &app::RigJob::succeeded);
+    drag(viewport, QPointF(size.width() * 0.5, size.height() * 0.62),
+         QPointF(-size.width() * 0.015, -size.height() * 0.01), 10);
+    QVERIFY(again.wait(60000));
+    QTest::qWait(50);
+    QCOMPARE(document->scene().painting.size(), std::size_t(4));
+    QCOMPARE(c().parts.size(), std::size_t(4));
+    QCOMPARE(document->undoStack()->count(), steps + 1);
+    QVERIFY(c().parts[1].motion.has_value());
+    QCOMPARE(c().parts[1].restJoints, armJoints);                        // the arm's chain is as it was…
+    QVERIFY(sameStroke(c().parts[1].motion->stroke, armMotion.stroke));  // … and so is its motion
+    QCOMPARE(c().parts[1].motion->effector, armMotion.effector);
+
+    // Undo: the bud and its part go, in one step; the arm keeps its motion.
+    document->undoStack()->undo();
+    QCOMPARE(document->scene().painting.size(), std::size_t(3));
+    QCOMPARE(c().parts.size(), std::size_t(3));
+    QVERIFY(c().parts[1].motion.has_value());
+
+    // Remove the twin's stroke (select its part, Remove Stroke): rigged again, the arm animated still.
+    document->setSelection({0, {2}, 2, -1});
+    QSignalSpy removed(window.rigJob(), &app::RigJob::succeeded);
+    window.findChild<QAction*>("removeStroke")->trigger();
+    QVERIFY(removed.wait(60000));
+    QTest::qWait(50);
+    QCOMPARE(document->scene().painting.size(), std::size_t(2));
+    QCOMPARE(c().parts.size(), std::size_t(2));
+    QVERIFY(c().parts[1].motion.has_value());
+    QVERIFY(sameStroke(c().parts[1].motion->stroke, armMotion.stroke));
+  }
+};
+
+QTEST_MAIN(PaintEditTest)
+#include "paint_edit_test.moc"
