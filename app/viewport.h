@@ -1,4 +1,6 @@
 #pragma once
+
+#include <algorithm>
 // The 3D view: a VTK render window drawn in an offscreen GL context and shown by a plain widget
 // (its picture read back into an image), showing the skinned creatures at the document's time;
 // mouse camera and stroke drawing. Not a QOpenGLWidget: one of those makes Qt compose the whole
@@ -98,6 +100,10 @@ class Viewport : public QWidget {
   void setTool(Tool tool);
   void setBrushWidth(double width) { brushWidth_ = width; }
   double brushWidth() const { return brushWidth_; }
+  /// The brush's width at the end of a stroke, as a fraction of its width at the start (1: no
+  /// taper); a pen's pressure scales the width too, point by point.
+  void setBrushTaper(double fraction) { brushTaper_ = std::clamp(fraction, 0.05, 1.0); }
+  double brushTaper() const { return brushTaper_; }
   /// Paint closed outlines (the region inside each loop) instead of brush strokes.
   void setPaintOutline(bool outline) { paintOutline_ = outline; }
   bool paintOutline() const { return paintOutline_; }
@@ -152,7 +158,7 @@ class Viewport : public QWidget {
   void clickPart(const Pick& pick, Qt::KeyboardModifiers modifiers);
   // A left press starts one of these drags (viewport_input.cpp).
   void beginGradient();
-  void beginPaint(const QPointF& position);
+  void beginPaint(const QPointF& position, double pressure);
   void beginLasso(const QPointF& position);
   void beginDrawing(const Pick& on, bool shift, bool ctrl);
   /// While a stroke is drawn, every pointer move is delivered (none merged): see viewport_input.cpp.
@@ -165,6 +171,7 @@ class Viewport : public QWidget {
   std::unique_ptr<Impl> d_;
   Document* document_;
   double brushWidth_ = 12.0;
+  double brushTaper_ = 1.0;
   bool paintOutline_ = false;
   Aids aids_;
   std::vector<std::vector<bool>> hidden_;  ///< per creature, per part

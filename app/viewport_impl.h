@@ -62,9 +62,10 @@ struct Viewport::Impl {
   std::vector<Vec3> lassoWorld;  ///< the same on the focal plane, to show it
   Vec3 planePoint, planeNormal;  ///< the view plane a gradient stroke or handle moves in
   QElapsedTimer gradientClock;
-  anim::PaintStroke paint;  ///< the brush stroke being painted
-  anim::Stroke gradient;    ///< world
-  std::vector<Vec3> trail;  ///< world points of the gradient or brush stroke being drawn
+  anim::PaintStroke paint;        ///< the brush stroke being painted
+  std::vector<double> pressures;  ///< a pen's pressure at each of its points (1 for a mouse)
+  anim::Stroke gradient;          ///< world
+  std::vector<Vec3> trail;        ///< world points of the gradient or brush stroke being drawn
 
   /// Whether the pointer has left the 4-pixel disc round where it was pressed since the press.
   bool wandered = false;

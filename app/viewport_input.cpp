@@ -91,7 +91,41 @@ void Viewport::beginGradient() {
   d_->drag = Impl::Drag::Gradient;
 }
 
-void Viewport::beginPaint(const QPointF& position) {
+namespace {
+
+/// A pen's pressure (0–1] for a stylus, 1 for a mouse or touch.
+double penPressure(const QMouseEvent* event) {
+  const auto* device = event->pointingDevice();
+  if (!device || (device->type() != QInputDevice::DeviceType::Stylus &&
+                  device->type() != QInputDevice::DeviceType::Airbrush))
+    return 1.0;
+  const double p = event->points().isEmpty() ? 1.0 : event->points().first().pressure();
+  return std::isfinite(p) && p > 0.0 ? std::clamp(p, 0.05, 1.0) : 1.0;
+}
+
+/// The brush width at each point: the pen's pressure there, times the taper along the stroke
+/// (1 at its start, `taper` at its end, by arc length); empty when it is the same all along.
+std::vector<double> strokeWidths(const anim::PaintStroke& stroke, const std::vector<double>& pressures,
+                                 double taper) {
+  const std::size_t n = stroke.points.size();
+  std::vector<double> along(n, 0.0);
+  for (std::size_t k = 1; k < n; ++k)
+    along[k] = along[k - 1] + (stroke.points[k] - stroke.points[k - 1]).norm();
+  std::vector<double> widths;
+  bool varies = false;
+  for (std::size_t k = 0; k < n; ++k) {
+    const double s = along.back() > 0.0 ? along[k] / along.back() : 0.0;
+    const double pressure = k < pressures.size() ? pressures[k] : 1.0;
+    widths.push_back(stroke.width * pressure * (1.0 - (1.0 - taper) * s));
+    varies = varies || std::abs(widths.back() - stroke.width) > 1e-9;
+  }
+  if (!varies || stroke.outline) widths.clear();
+  return widths;
+}
+
+}  // namespace
+
+void Viewport::beginPaint(const QPointF& position, double pressure) {
   // The view plane through the surface under the press, else through the focal point.
   const Eigen::Vector2d at = d_->toDisplay(position, this);
   Vec3 origin = d_->focalPoint();
@@ -110,9 +144,11 @@ void Viewport::beginPaint(const QPointF& position) {
   d_->planePoint = origin;
   d_->planeNormal = forward;
   d_->trail.clear();
+  d_->pressures.clear();
   d_->drag = Impl::Drag::Paint;
   if (const auto w = d_->onViewPlane(position, this, origin, forward)) {
     d_->paint.points.emplace_back((*w - origin).dot(d_->paint.right), (*w - origin).dot(d_->paint.up));
+    d_->pressures.push_back(pressure);
     d_->trail.push_back(*w);
   }
 }
@@ -206,7 +242,7 @@ void Viewport::mousePressEvent(QMouseEvent* event) {
     return;
   }
   if (d_->tool == Tool::Paint) {
-    beginPaint(event->position());
+    beginPaint(event->position(), penPressure(event));
     return;
   }
   if (d_->tool == Tool::Lasso) {
@@ -318,6 +354,7 @@ void Viewport::mouseMoveEvent(QMouseEvent* event) {
       if (const auto w = d_->onViewPlane(event->position(), this, d_->planePoint, d_->planeNormal)) {
         d_->paint.points.emplace_back((*w - d_->paint.origin).dot(d_->paint.right),
                                       (*w - d_->paint.origin).dot(d_->paint.up));
+        d_->pressures.push_back(penPressure(event));
         d_->trail.push_back(*w);
         d_->actors->setStroke(d_->trail);
         update();
@@ -360,7 +397,9 @@ void Viewport::mouseReleaseEvent(QMouseEvent* event) {
   if (drag == Impl::Drag::Paint) {
     d_->actors->setStroke({});
     update();
-    if (!d_->paint.points.empty()) emit painted(d_->paint);
+    if (d_->paint.points.empty()) return;
+    d_->paint.widths = strokeWidths(d_->paint, d_->pressures, brushTaper_);
+    emit painted(d_->paint);
     return;
   }
   if (drag == Impl::Drag::Orbit && click && !(event->modifiers() & Qt::ShiftModifier)) {

@@ -3,8 +3,10 @@
 
 #include <QAction>
 #include <QDoubleSpinBox>
+#include <QSpinBox>
 #include <QStatusBar>
 #include <QToolBar>
+#include <cmath>
 
 #include "commands.h"
 #include "main_window.h"
@@ -40,6 +42,18 @@ QToolBar* MainWindow::buildModelBar() {
   width->setToolTip(tr("Brush width: the diameter of the part a stroke paints"));
   connect(width, &QDoubleSpinBox::valueChanged, this, [this](double w) { viewport_->setBrushWidth(w); });
   bar->addWidget(width);
+  auto* taper = new QSpinBox(bar);
+  taper->setObjectName("brushTaper");
+  taper->setRange(5, 100);
+  taper->setValue(static_cast<int>(std::lround(viewport_->brushTaper() * 100.0)));
+  taper->setPrefix(tr("end "));
+  taper->setSuffix(tr("%"));
+  taper->setToolTip(
+      tr("Taper: the brush's width at the end of a stroke, as a share of its width at the start "
+         "(a pen's pressure narrows it too)"));
+  connect(taper, &QSpinBox::valueChanged, this,
+          [this](int percent) { viewport_->setBrushTaper(percent / 100.0); });
+  bar->addWidget(taper);
   QAction* outline = bar->addAction(tr("Outline"));
   outline->setObjectName("paintOutline");
   outline->setCheckable(true);

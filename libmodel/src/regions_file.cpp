@@ -1,11 +1,14 @@
 #include "polyp/model/regions_file.h"
 
+#include <optional>
+
 #include "json_read.h"
 #include "polyp/model/atomic_file.h"
 
 namespace polyp::model {
 
 using anim::Error;
+using anim::Vec3;
 using json_read::Json;
 using json_read::Node;
 
@@ -47,7 +50,26 @@ std::vector<PaintStroke> parseRegionsFile(std::string_view bytes, const std::vec
       n.fail(e.what());
     }
     s.id = static_cast<int>(strokes.size());
+    // Mirror painting: the stroke's twin across a plane (x = 0 unless given), a part of its own.
+    std::optional<PaintStroke> twin;
+    if (n.has("mirror")) {
+      const Node m = n["mirror"];
+      if (m.value.is_boolean()) {
+        if (m.boolean()) twin = mirroredStroke(s);
+      } else {
+        try {
+          twin = mirroredStroke(s, m["normal"].vector<3>(),
+                                m.has("point") ? m["point"].vector<3>() : Vec3::Zero());
+        } catch (const Error& e) {
+          m.fail(e.what());
+        }
+      }
+    }
     strokes.push_back(std::move(s));
+    if (twin) {
+      twin->id = static_cast<int>(strokes.size());
+      strokes.push_back(std::move(*twin));
+    }
   }
   if (strokes.empty()) root["strokes"].fail("no stroke to model");
   return strokes;

@@ -1,9 +1,10 @@
 // Painting in the window (issue 17), through the real widgets: mirror painting gives a stroke its
-// twin; Rig makes one part per stroke; painting more after animating, or removing a stroke, rigs
-// again as one undo step and every remaining part keeps its motion.
+// twin, the taper narrows it toward its end; Rig makes one part per stroke; painting more after animating, or
+// removing a stroke, rigs again as one undo step and every remaining part keeps its motion.
 #include <QAction>
 #include <QDoubleSpinBox>
 #include <QSignalSpy>
+#include <QSpinBox>
 #include <QUndoStack>
 #include <QtTest>
 
@@ -47,11 +48,19 @@ class PaintEditTest : public QObject {
     // One arm painted with Mirror on: it and its twin across x = 0.
     window.findChild<QAction*>("paintMirror")->setChecked(true);
     width->setValue(7.0);
+    auto* taper = window.findChild<QSpinBox*>("brushTaper");
+    taper->setValue(40);  // the arm tapers to 40% of its width
     const QPointF top(size.width() * 0.5, size.height() * 0.45);
     drag(viewport, top, QPointF(size.width() * 0.22 / 10, -size.height() * 0.22 / 10), 10);
     window.findChild<QAction*>("paintMirror")->setChecked(false);
+    taper->setValue(100);
     QCOMPARE(document->scene().painting.size(), std::size_t(3));
     const auto& painting = document->scene().painting;
+    QVERIFY(painting[0].widths.empty());  // painted before the taper: the same width all along
+    QCOMPARE(painting[1].widths.size(), painting[1].points.size());
+    QVERIFY(std::abs(painting[1].widths.front() - 7.0) < 1e-9);
+    QVERIFY(std::abs(painting[1].widths.back() - 0.4 * 7.0) < 1e-9);
+    QCOMPARE(painting[2].widths, painting[1].widths);               // the twin tapers the same
     QVERIFY((painting[1].origin + painting[2].origin).x() < 1e-9);  // the twin's plane mirrored
     QVERIFY(std::abs(painting[1].right.x() + painting[2].right.x()) < 1e-9);
 

@@ -395,3 +395,20 @@ TEST(ProjectFile, OrientationAndMirrorRoundTrip) {
   EXPECT_EQ(*l.mirror, *m.mirror);
   EXPECT_FALSE(loaded.creatures[0].parts[1].motion.has_value());
 }
+
+// Version 7 (issue 17): a painted shape rigged from its strokes keeps the strokes' ids and each
+// part's stroke. Made by `polyp-cli model data/painted/y.json -o v7_painted.polyp`, then a stroke
+// on limb_1 (effector 6).
+TEST(ProjectFile, Version7FixtureKeepsItsStrokesAndTheirParts) {
+  const anim::Scene scene =
+      model::loadProject(std::string(POLYP_TEST_DATA) + "/../tests/fixtures/v7_painted.polyp");
+  ASSERT_EQ(scene.painting.size(), 3u);
+  const auto& c = scene.creatures.at(0);
+  ASSERT_EQ(c.parts.size(), 3u);
+  for (int k = 0; k < 3; ++k) {
+    EXPECT_EQ(scene.painting[static_cast<std::size_t>(k)].id, k);
+    EXPECT_EQ(c.parts[static_cast<std::size_t>(k)].paintStroke, k);
+  }
+  EXPECT_TRUE(c.parts[1].motion.has_value());
+  expectPoseAsSaved(scene, "v7_painted");
+}

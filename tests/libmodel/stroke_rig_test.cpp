@@ -133,3 +133,26 @@ TEST(StrokeRig, AStrokeTapersWithItsWidths) {
   s.widths.pop_back();
   EXPECT_THROW((void)model::paintedShape({s}), anim::Error);  // one width per point
 }
+
+// Mirror painting: one stroke and its twin across x = 0, both parts, the twin's joints the
+// mirror images of the stroke's.
+TEST(StrokeRig, AMirroredStrokeIsTwoPartsMirrorImagesOfEachOther) {
+  std::vector<model::PaintStroke> strokes = model::parseRegionsFile(R"({"polyp_regions": 1, "strokes": [
+    {"points": [[0, 0], [0, 40]], "width": 14},
+    {"points": [[3, 30], [20, 38], [34, 46]], "width": 5, "on_surface": true, "mirror": true}]})");
+  ASSERT_EQ(strokes.size(), 3u);
+  EXPECT_EQ(strokes[2].id, 2);
+  const model::TriangleMesh mesh = model::paintedShape(strokes);
+  const anim::Creature c = model::rigPainted(strokes, mesh);
+  ASSERT_EQ(c.parts.size(), 3u);
+  EXPECT_EQ(c.parts[1].parent, 0);
+  EXPECT_EQ(c.parts[2].parent, 0);
+  ASSERT_EQ(c.parts[1].jointCount(), c.parts[2].jointCount());
+  for (int j = 0; j < c.parts[1].jointCount(); ++j) {
+    const anim::Vec3 a = c.restJointFrame(1, j).translation, b = c.restJointFrame(2, j).translation;
+    EXPECT_LT((a - anim::Vec3(-b.x(), b.y(), b.z())).norm(), 1e-6) << j;
+  }
+  EXPECT_THROW((void)model::parseRegionsFile(R"({"polyp_regions": 1, "strokes": [
+    {"points": [[0, 0], [0, 40]], "width": 14, "mirror": {"normal": [0, 0, 0]}}]})"),
+               anim::Error);
+}

@@ -4,7 +4,9 @@
 ///   "view": {"origin": [x, y, z], "right": [x, y, z], "up": [x, y, z]}, "on_surface": true}, …]}
 /// Points are in the view plane (world = origin + x·right + y·up); "on_surface" moves the plane
 /// along the view direction onto the shape painted before, under the stroke's first point.
-/// "widths": [w, …] (optional, one per point) tapers a brush stroke. Strokes are numbered in order
+/// "widths": [w, …] (optional, one per point) tapers a brush stroke. "mirror": true (or {"normal":
+/// [x, y, z], "point": [x, y, z]}) adds the stroke's mirror image across x = 0 (or that plane)
+/// right after it. Strokes are numbered in order
 /// (PaintStroke::id).
 
 #include <filesystem>
