@@ -14,7 +14,7 @@ render() { xvfb-run -a -s "-screen 0 1600x1000x24" "$cli" render "$@"; }
 "$cli" demo anemone --animated -o "$work/anemone.polyp"
 render "$work/anemone.polyp" -o docs/images/demo.gif --size 320x240 --fps 12
 
-# A body and two tentacles painted (brush strokes in the view plane), then rigged.
+# A body and two tentacles painted (brush strokes in the view plane), rigged from the strokes.
 cat > "$work/regions.json" <<'JSON'
 {"polyp_regions": 1, "strokes": [
  {"points": [[0, 0], [0, 20], [0, 40]], "width": 24},
@@ -22,8 +22,7 @@ cat > "$work/regions.json" <<'JSON'
  {"points": [[-2, 38], [-9, 47], [-16, 58]], "width": 7, "on_surface": true}
 ]}
 JSON
-"$cli" model "$work/regions.json" -o "$work/shape.obj"
-"$cli" rig "$work/shape.obj" -o "$work/rigged.polyp"
+"$cli" model "$work/regions.json" -o "$work/rigged.polyp"
 render "$work/rigged.polyp" -o "$work/rigged" --frames 0:0 --size 480x360
 cp "$work/rigged/frame_0000.png" docs/images/rigged.png
 

@@ -31,8 +31,9 @@ std::vector<Vec3> smoothed(const CurveSkeleton& s, const std::vector<int>& nodes
   return p;
 }
 
-/// Points at equal arc length along a polyline, from arc length `from` to the end.
-std::vector<Vec3> resample(const std::vector<Vec3>& p, double from, int bones) {
+}  // namespace
+
+std::vector<Vec3> pointsAlong(const std::vector<Vec3>& p, double from, int bones) {
   std::vector<double> at{0.0};
   for (std::size_t k = 1; k < p.size(); ++k) at.push_back(at.back() + (p[k] - p[k - 1]).norm());
   std::vector<Vec3> out;
@@ -47,7 +48,18 @@ std::vector<Vec3> resample(const std::vector<Vec3>& p, double from, int bones) {
   return out;
 }
 
-}  // namespace
+int nearestJoint(const anim::Part& part, const Vec3& at) {
+  int nearest = 0;
+  double best = INFINITY;
+  for (int j = 0; j < part.jointCount(); ++j) {
+    const double dist = (part.restFrame * part.restJoints[static_cast<std::size_t>(j)] - at).norm();
+    if (dist < best) {
+      best = dist;
+      nearest = j;
+    }
+  }
+  return nearest;
+}
 
 anim::RigidTransform frameAlong(const Vec3& root, const Vec3& tip) {
   const Vec3 y = (tip - root).normalized();
@@ -236,20 +248,6 @@ std::vector<Draft> draftParts(const CurveSkeleton& s, const Tree& tree,
   return drafts;
 }
 
-/// The joint of `parent` nearest to a world point.
-int nearestJoint(const anim::Part& parent, const Vec3& at) {
-  int nearest = 0;
-  double best = INFINITY;
-  for (int j = 0; j < parent.jointCount(); ++j) {
-    const double dist = (parent.restFrame * parent.restJoints[static_cast<std::size_t>(j)] - at).norm();
-    if (dist < best) {
-      best = dist;
-      nearest = j;
-    }
-  }
-  return nearest;
-}
-
 /// Parts with joints, frames and attachments, named body, limb_k, limb_k_m…; `nodePart` gets
 /// each skeleton node's part.
 void addParts(const CurveSkeleton& s, const std::vector<Draft>& drafts, const RigOptions& options,
@@ -282,7 +280,7 @@ void addParts(const CurveSkeleton& s, const std::vector<Draft>& drafts, const Ri
     const int bones =
         std::clamp(static_cast<int>(std::lround(span / std::max(options.jointSpacing * radius, 1e-12))),
                    options.minBones, options.maxBones);
-    const std::vector<Vec3> joints = resample(line, from, bones);
+    const std::vector<Vec3> joints = pointsAlong(line, from, bones);
     anim::Part part;
     part.name = names[p];
     part.parent = d.parent;
@@ -316,6 +314,43 @@ void labelVertices(const TriangleMesh& mesh, const CurveSkeleton& s, const Tree&
   }
 }
 
+/// The creature without part `p` (not the root): its joints' weights go to the parent joint it
+/// hangs on, its details hang there too.
+anim::Creature withoutPart(const anim::Creature& c, int p) {
+  const auto offsets = c.jointOffsets();
+  const anim::Part& gone = c.parts[static_cast<std::size_t>(p)];
+  const int parent = gone.parent, at = gone.attachment.parentJoint;
+  const auto first = static_cast<std::uint32_t>(offsets[static_cast<std::size_t>(p)]);
+  const auto count = static_cast<std::uint32_t>(gone.jointCount());
+  const std::uint32_t heir = static_cast<std::uint32_t>(offsets[static_cast<std::size_t>(parent)] + at);
+  anim::Creature out = c;
+  out.parts.erase(out.parts.begin() + p);
+  const auto index = [p](int i) { return i > p ? i - 1 : i; };
+  for (std::size_t i = 0; i < out.parts.size(); ++i) {
+    anim::Part& part = out.parts[i];
+    if (part.parent == p) {
+      part.parent = parent;
+      part.attachment.parentJoint = at;
+      part.attachment.offset = c.restJointFrame(parent, at).inverse() * part.restFrame;
+    }
+    if (part.parent >= 0) part.parent = index(part.parent);
+  }
+  for (auto& joints : out.skin.joints) {
+    for (auto& j : joints) {
+      if (j >= first && j < first + count)
+        j = heir;
+      else if (j >= first + count)
+        j -= count;
+    }
+  }
+  for (auto& v : out.skin.vertexPart) v = index(v);
+  for (auto& g : out.groups) {
+    std::erase(g.parts, p);
+    for (auto& i : g.parts) i = index(i);
+  }
+  return out;
+}
+
 }  // namespace
 
 anim::Creature rigMesh(const TriangleMesh& mesh, const std::string& name, const RigOptions& options,
@@ -345,6 +380,20 @@ anim::Creature rigMesh(const TriangleMesh& mesh, const std::string& name, const 
   skinByBoneHeat(mesh, creature,
                  [&](double f, const char* stage) { return !progress || progress(0.65 + 0.35 * f, stage); });
   labelVertices(mesh, s, tree, nodePart, creature);
+  // A part no vertex belongs to (a short chain inside a junction) moves nothing of its own: it goes
+  // into its parent, so no part is ever empty.
+  for (bool merged = true; merged;) {
+    merged = false;
+    std::vector<int> vertices(creature.parts.size(), 0);
+    for (const int p : creature.skin.vertexPart) ++vertices[static_cast<std::size_t>(p)];
+    for (std::size_t p = creature.parts.size(); p-- > 1;) {
+      if (vertices[p] > 0) continue;
+      note(report, message("merged ", creature.parts[p].name, " (no vertex of its own) into its parent"));
+      creature = withoutPart(creature, static_cast<int>(p));
+      merged = true;
+      break;
+    }
+  }
   creature.validate();
   reportProgress(progress, 0.0, 1.0, 1.0, "done");
   return creature;

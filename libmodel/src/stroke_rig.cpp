@@ -141,22 +141,6 @@ Axis axisOf(const PaintStroke& stroke) {
   return longestPath(curves);
 }
 
-/// Points at equal arc length along a polyline, from arc length `from` to the end.
-std::vector<Vec3> resample(const std::vector<Vec3>& p, double from, int bones) {
-  std::vector<double> at{0.0};
-  for (std::size_t k = 1; k < p.size(); ++k) at.push_back(at.back() + (p[k] - p[k - 1]).norm());
-  std::vector<Vec3> out;
-  std::size_t seg = 1;
-  for (int j = 0; j <= bones; ++j) {
-    const double want = from + (at.back() - from) * j / bones;
-    while (seg + 1 < p.size() && at[seg] < want) ++seg;
-    const double span = at[seg] - at[seg - 1];
-    const double f = span > 0.0 ? std::clamp((want - at[seg - 1]) / span, 0.0, 1.0) : 0.0;
-    out.push_back(p[seg - 1] + f * (p[seg] - p[seg - 1]));
-  }
-  return out;
-}
-
 /// Where along the axis (arc length) it leaves the parent's paint: the first point with depth ≥ 1
 /// in the parent (sampled every tenth of the radius), at most half its length.
 double leavesParentAt(const Axis& axis, const Axis& parent) {
@@ -173,20 +157,6 @@ double leavesParentAt(const Axis& axis, const Axis& parent) {
     at += l;
   }
   return 0.5 * total;
-}
-
-/// The joint of `part` nearest to a point (creature frame).
-int nearestJoint(const anim::Part& part, const Vec3& at) {
-  int nearest = 0;
-  double best = INFINITY;
-  for (int j = 0; j < part.jointCount(); ++j) {
-    const double d = (part.restFrame * part.restJoints[static_cast<std::size_t>(j)] - at).norm();
-    if (d < best) {
-      best = d;
-      nearest = j;
-    }
-  }
-  return nearest;
 }
 
 /// Each vertex's stroke: the one whose paint (its own convolution field) is strongest there.
@@ -273,7 +243,7 @@ anim::Creature rigPainted(const std::vector<PaintStroke>& given, const TriangleM
         std::clamp(static_cast<int>(std::lround((axis.length() - from) /
                                                 std::max(options.jointSpacing * meanRadius, 1e-12))),
                    options.minBones, options.maxBones);
-    const std::vector<Vec3> joints = resample(axis.p, from, bones);
+    const std::vector<Vec3> joints = pointsAlong(axis.p, from, bones);
     anim::Part part;
     part.name = parent < 0 ? std::string("body") : message("limb_", strokes[k].id);
     part.paintStroke = strokes[k].id;

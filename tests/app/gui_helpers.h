@@ -1,7 +1,9 @@
 #pragma once
 // Shared helpers of the GUI tests: showing the window, mouse strokes, frame comparison, artifacts.
 
+#include <QAction>
 #include <QDir>
+#include <QDoubleSpinBox>
 #include <QImage>
 #include <QSurfaceFormat>
 #include <QtTest>
@@ -81,6 +83,16 @@ inline void drag(polyp::app::Viewport* viewport, QPointF from, QPointF step, int
     QTest::mouseMove(viewport, (from + k * step).toPoint(), ms);
   }
   QTest::mouseRelease(viewport, Qt::LeftButton, modifiers, (from + steps * step).toPoint());
+}
+
+/// A new empty scene with a body painted: a stroke of width 24 up the middle of the view.
+inline void paintBody(polyp::app::MainWindow& window) {
+  polyp::app::Viewport* viewport = window.viewport();
+  window.findChild<QAction*>("newEmptyScene")->trigger();
+  window.findChild<QDoubleSpinBox*>("brushWidth")->setValue(24.0);
+  const QSize size = viewport->size();
+  drag(viewport, QPointF(size.width() * 0.5, size.height() * 0.78), QPointF(0.0, -size.height() * 0.35 / 12),
+       12);
 }
 
 inline void saveArtifact(const QImage& image, const QString& name) {

@@ -39,12 +39,9 @@ class PaintEditTest : public QObject {
     QVERIFY(shown(window));
     app::Document* document = window.document();
     app::Viewport* viewport = window.viewport();
-    window.findChild<QAction*>("newEmptyScene")->trigger();
+    paintBody(window);
     auto* width = window.findChild<QDoubleSpinBox*>("brushWidth");
     const QSize size = viewport->size();
-    width->setValue(24.0);
-    drag(viewport, QPointF(size.width() * 0.5, size.height() * 0.78),
-         QPointF(0.0, -size.height() * 0.35 / 12), 12);
     // One arm painted with Mirror on: it and its twin across x = 0.
     window.findChild<QAction*>("paintMirror")->setChecked(true);
     width->setValue(7.0);

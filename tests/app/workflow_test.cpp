@@ -151,12 +151,9 @@ class WorkflowTest : public QObject {
     QVERIFY(shown(window));
     app::Document* document = window.document();
     app::Viewport* viewport = window.viewport();
-    window.findChild<QAction*>("newEmptyScene")->trigger();
+    paintBody(window);
     auto* width = window.findChild<QDoubleSpinBox*>("brushWidth");
     const QSize size = viewport->size();
-    width->setValue(24.0);
-    drag(viewport, QPointF(size.width() * 0.5, size.height() * 0.78),
-         QPointF(0.0, -size.height() * 0.35 / 12), 12);
     width->setValue(7.0);
     const QPointF top(size.width() * 0.5, size.height() * 0.45);
     drag(viewport, top, QPointF(size.width() * 0.22 / 10, -size.height() * 0.22 / 10), 10);
@@ -166,7 +163,7 @@ class WorkflowTest : public QObject {
     window.findChild<QAction*>("rigPainted")->trigger();
     QVERIFY(rigged.wait(60000));
     const auto c = [&]() -> const anim::Creature& { return document->scene().creatures.at(0); };
-    QVERIFY2(c().parts.size() >= 3, qPrintable(QString::number(c().parts.size())));
+    QCOMPARE(c().parts.size(), std::size_t(3));  // one part per stroke (issue 17)
     QTest::qWait(100);
     saveArtifact(viewport->grabFramebuffer(), "workflow_rigged.png");
     // Draw on the first detail of the body, from its tip joint.

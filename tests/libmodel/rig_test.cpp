@@ -45,6 +45,11 @@ void expectValidRig(const anim::Creature& c, const model::TriangleMesh& mesh) {
     }
     EXPECT_NEAR(sum, 1.0f, 1e-6f);
   }
+  // Every part has vertices of its own (issue 17: the skeleton path made empty ones).
+  std::vector<int> vertices(c.parts.size(), 0);
+  for (const int p : c.skin.vertexPart) ++vertices[static_cast<std::size_t>(p)];
+  for (std::size_t p = 0; p < c.parts.size(); ++p)
+    EXPECT_GT(vertices[p], 0) << c.parts[p].name << " has no vertex";
 }
 
 void print(const anim::Creature& c, const model::RigReport& report) {

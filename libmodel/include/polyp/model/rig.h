@@ -43,6 +43,13 @@ anim::Creature rigMesh(const TriangleMesh& mesh, const std::string& name = "crea
 /// vertex's weights by bone heat over every bone (bone_heat.h). vertexPart is left for the caller.
 void skinByBoneHeat(const TriangleMesh& mesh, anim::Creature& creature, const Progress& progress = {});
 
+/// bones + 1 points at equal arc length along a polyline, from arc length `from` to its end (the
+/// joints of a part along its axis).
+std::vector<anim::Vec3> pointsAlong(const std::vector<anim::Vec3>& polyline, double from, int bones);
+
+/// The joint of `part` nearest to a point (creature frame): where a detail there attaches.
+int nearestJoint(const anim::Part& part, const anim::Vec3& at);
+
 /// A part frame with its origin at `root` and +y toward `tip` (x, z: any right-handed pair).
 anim::RigidTransform frameAlong(const anim::Vec3& root, const anim::Vec3& tip);
 
