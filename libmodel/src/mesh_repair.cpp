@@ -171,6 +171,12 @@ TriangleMesh repairUnchecked(PolygonSoup soup, RepairReport* report, const Repai
   } catch (const Error& e) {
     if (nonManifold.empty()) throw;
     throw Error(nonManifold + "; split into manifold sheets, it is still not a solid: " + e.what());
+  } catch (const CGAL::Failure_exception& e) {
+    // A sheet CGAL's own checks find too degenerate (coplanar pieces), with assertions on.
+    if (nonManifold.empty()) throw;
+    throw Error(nonManifold +
+                "; split into manifold sheets, it is still not a solid: too degenerate (CGAL: " +
+                e.expression() + ")");
   }
 }
 
