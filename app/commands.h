@@ -163,8 +163,7 @@ class RepaintCommand : public QUndoCommand {
  public:
   RepaintCommand(Document* document, std::vector<anim::PaintStroke> strokes, model::TriangleMesh shape,
                  anim::Creature creature, const QString& text)
-      : document_(document),
-        painting_(document, std::move(strokes), std::move(shape), text),
+      : painting_(document, std::move(strokes), std::move(shape), text),
         creature_(document, 0, std::move(creature), text) {
     setText(text);
   }
@@ -178,7 +177,6 @@ class RepaintCommand : public QUndoCommand {
   }
 
  private:
-  Document* document_;
   SetPaintingCommand painting_;
   SetCreatureCommand creature_;
 };

@@ -25,7 +25,6 @@
 #include "polyp/model/anemone.h"
 #include "polyp/model/coral.h"
 #include "polyp/model/paint.h"
-#include "polyp/model/stroke_rig.h"
 #include "polyp/plugin/registry.h"
 #include "preferences.h"
 #include "properties_panel.h"

@@ -11,7 +11,6 @@
 #include "commands.h"
 #include "main_window.h"
 #include "polyp/model/paint.h"
-#include "polyp/model/stroke_rig.h"
 #include "rig_job.h"
 #include "viewport.h"
 

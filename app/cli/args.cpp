@@ -78,4 +78,14 @@ void Args::allow(const std::vector<std::string>& names) const {
   }
 }
 
+std::vector<std::string> commaList(const std::string& list) {
+  std::vector<std::string> out;
+  for (std::size_t start = 0; start <= list.size();) {
+    const std::size_t comma = std::min(list.find(',', start), list.size());
+    out.push_back(list.substr(start, comma - start));
+    start = comma + 1;
+  }
+  return out;
+}
+
 }  // namespace polyp::cli

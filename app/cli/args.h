@@ -28,4 +28,7 @@ class Args {
   std::vector<std::string> flags_;
 };
 
+/// The items of a comma-separated list ("a,b,c"; an empty item stays an empty string).
+std::vector<std::string> commaList(const std::string& list);
+
 }  // namespace polyp::cli

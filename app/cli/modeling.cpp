@@ -53,16 +53,12 @@ namespace {
 /// Stroke ids from "3,5".
 std::vector<int> strokeIds(const std::string& list) {
   std::vector<int> ids;
-  std::size_t at = 0;
-  while (at <= list.size()) {
-    const std::size_t comma = std::min(list.find(',', at), list.size());
-    const std::string item = list.substr(at, comma - at);
+  for (const std::string& item : commaList(list)) {
     char* end = nullptr;
     const long id = std::strtol(item.c_str(), &end, 10);
     if (item.empty() || *end != '\0' || id < 0 || id > (1 << 30))
       throw Error("expected stroke ids like 3,5, not '" + list + "'");
     ids.push_back(static_cast<int>(id));
-    at = comma + 1;
   }
   return ids;
 }

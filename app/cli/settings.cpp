@@ -92,13 +92,10 @@ anim::Vec3 vectorOption(const Args& args, const std::string& name, const anim::V
 
 std::vector<int> partList(const anim::Creature& creature, const std::string& names) {
   std::vector<int> out;
-  for (std::size_t start = 0; start <= names.size();) {
-    const std::size_t comma = std::min(names.find(',', start), names.size());
-    const std::string name = names.substr(start, comma - start);
+  for (const std::string& name : commaList(names)) {
     const int i = creature.findPart(name);
     if (i < 0) throw Error(message("unknown part '", name, "'"));
     out.push_back(i);
-    start = comma + 1;
   }
   return out;
 }
@@ -337,13 +334,10 @@ int group(const Args& args) {
     if (!args.value("parts") && !args.value("groups")) throw Error("a group needs --parts and/or --groups");
     if (const auto parts = args.value("parts")) group.parts = partList(creature, *parts);
     if (const auto groups = args.value("groups")) {
-      for (std::size_t start = 0; start <= groups->size();) {
-        const std::size_t comma = std::min(groups->find(',', start), groups->size());
-        const std::string sub = groups->substr(start, comma - start);
+      for (const std::string& sub : commaList(*groups)) {
         const int g = creature.findGroup(sub);
         if (g < 0) throw Error(message("unknown group '", sub, "'"));
         group.groups.push_back(g);
-        start = comma + 1;
       }
     }
     creature.groups = anim::withGroup(creature, std::move(group));

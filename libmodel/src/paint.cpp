@@ -156,6 +156,13 @@ PaintStroke placedOnSurface(const std::vector<PaintStroke>& existing, PaintStrok
   return stroke;
 }
 
+void numberStrokes(std::vector<PaintStroke>& strokes) {
+  int next = 0;
+  for (const auto& s : strokes) next = std::max(next, s.id + 1);
+  for (auto& s : strokes)
+    if (s.id < 0) s.id = next++;
+}
+
 PaintStroke mirroredStroke(PaintStroke stroke, const Vec3& normal, const Vec3& point) {
   if (!(normal.norm() > 1e-12) || !normal.allFinite() || !point.allFinite())
     throw Error("a mirror plane needs a finite, non-zero normal");

@@ -10,7 +10,6 @@
 #include "polyp/anim/sync.h"
 #include "polyp/model/atomic_file.h"
 #include "polyp/model/paint.h"
-#include "polyp/model/stroke_rig.h"
 
 namespace polyp::model {
 

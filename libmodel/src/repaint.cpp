@@ -6,17 +6,15 @@
 #include <algorithm>
 
 #include "polyp/anim/message.h"
+#include "rig_graph.h"
 
 namespace polyp::model {
 
 using anim::Error;
 using anim::message;
+using rig_graph::note;
 
 namespace {
-
-void note(RigReport* report, std::string line) {
-  if (report) report->notes.push_back(std::move(line));
-}
 
 /// The old part's motion on the new part: unchanged when the chain is, else re-derived.
 std::optional<anim::Motion> carried(const anim::Part& from, const anim::Part& to, RigReport* report) {

@@ -9,6 +9,7 @@
 #include <map>
 
 #include "polyp/anim/message.h"
+#include "rig_graph.h"
 
 namespace polyp::model {
 
@@ -121,8 +122,7 @@ Axis longestPath(const std::vector<SkeletonCurve>& edges) {
   return axis;
 }
 
-Axis axisOf(const PaintStroke& stroke) {
-  const std::vector<SkeletonCurve> curves = strokeSkeleton(stroke);
+Axis axisOf(const PaintStroke& stroke, const std::vector<SkeletonCurve>& curves) {
   Axis axis;
   if (curves.size() == 1 && curves[0].size() == 1) {  // a round blob: a short part through its centre
     const SkeletonPoint& c = curves[0][0];
@@ -160,10 +160,10 @@ double leavesParentAt(const Axis& axis, const Axis& parent) {
 }
 
 /// Each vertex's stroke: the one whose paint (its own convolution field) is strongest there.
-std::vector<int> vertexStrokes(const std::vector<PaintStroke>& strokes, const TriangleMesh& mesh,
-                               const Progress& progress) {
+std::vector<int> vertexStrokes(const std::vector<std::vector<SkeletonCurve>>& curves,
+                               const TriangleMesh& mesh, const Progress& progress) {
   std::vector<ConvolutionField> fields;
-  for (const auto& s : strokes) fields.emplace_back(strokeSkeleton(s));
+  for (const auto& c : curves) fields.emplace_back(c);
   std::vector<int> label(mesh.vertices.size(), 0);
   for (std::size_t v = 0; v < mesh.vertices.size(); ++v) {
     if (v % 512 == 0)
@@ -182,13 +182,6 @@ std::vector<int> vertexStrokes(const std::vector<PaintStroke>& strokes, const Tr
 
 }  // namespace
 
-void numberStrokes(std::vector<PaintStroke>& strokes) {
-  int next = 0;
-  for (const auto& s : strokes) next = std::max(next, s.id + 1);
-  for (auto& s : strokes)
-    if (s.id < 0) s.id = next++;
-}
-
 anim::Creature rigPainted(const std::vector<PaintStroke>& given, const TriangleMesh& mesh,
                           const std::string& name, const RigOptions& options, RigReport* report,
                           const Progress& progress) {
@@ -197,9 +190,13 @@ anim::Creature rigPainted(const std::vector<PaintStroke>& given, const TriangleM
   std::vector<PaintStroke> strokes = given;
   numberStrokes(strokes);
   const std::size_t n = strokes.size();
+  std::vector<std::vector<SkeletonCurve>> curves;
   std::vector<Axis> axes;
-  for (const auto& s : strokes) axes.push_back(axisOf(s));
-  const std::vector<int> label = vertexStrokes(strokes, mesh, progress);
+  for (const auto& s : strokes) {
+    curves.push_back(strokeSkeleton(s));
+    axes.push_back(axisOf(s, curves.back()));
+  }
+  const std::vector<int> label = vertexStrokes(curves, mesh, progress);
   std::vector<int> count(n, 0);
   for (const int k : label) ++count[static_cast<std::size_t>(k)];
 
@@ -213,9 +210,8 @@ anim::Creature rigPainted(const std::vector<PaintStroke>& given, const TriangleM
   for (std::size_t k = 0; k < n; ++k) {
     Axis& axis = axes[k];
     if (count[k] == 0 || axis.length() <= 0.0) {
-      if (report)
-        report->notes.push_back(
-            message("stroke ", strokes[k].id, " lies inside the others' paint: no part of its own"));
+      rig_graph::note(
+          report, message("stroke ", strokes[k].id, " lies inside the others' paint: no part of its own"));
       continue;
     }
     int parent = -1;
@@ -261,9 +257,8 @@ anim::Creature rigPainted(const std::vector<PaintStroke>& given, const TriangleM
   }
   if (creature.parts.empty()) throw Error("no painted stroke makes a part");
   const auto depths = partDepths(creature);
-  if (report)
-    report->notes.push_back(message(creature.parts.size(), " parts from ", n, " strokes, ",
-                                    *std::max_element(depths.begin(), depths.end()) + 1, " levels"));
+  rig_graph::note(report, message(creature.parts.size(), " parts from ", n, " strokes, ",
+                                  *std::max_element(depths.begin(), depths.end()) + 1, " levels"));
   skinByBoneHeat(mesh, creature,
                  [&](double f, const char* stage) { return !progress || progress(0.2 + 0.8 * f, stage); });
   for (const int k : label) creature.skin.vertexPart.push_back(partOf[static_cast<std::size_t>(k)]);

@@ -173,12 +173,7 @@ double largestDifference(const anim::Scene& a, const anim::Scene& b, double size
 void expectBlenderSeesTheJoints(const std::filesystem::path& glb, const anim::Creature& c) {
   const std::string cmd = "blender -b --factory-startup --python " + std::string(POLYP_BLENDER_BONES) +
                           " -- '" + glb.string() + "' 2>&1";
-  std::string out;
-  FILE* pipe = popen(cmd.c_str(), "r");
-  ASSERT_NE(pipe, nullptr);
-  char buffer[4096];
-  while (const std::size_t n = std::fread(buffer, 1, sizeof buffer, pipe)) out.append(buffer, n);
-  pclose(pipe);
+  const std::string out = polyp_test::runCommand(cmd).second;
   const auto at = out.find("BONES ");
   ASSERT_NE(at, std::string::npos) << "Blender did not import " << glb << ":\n" << out;
   const Json bones = Json::parse(out.substr(at + 6, out.find('\n', at) - at - 6));

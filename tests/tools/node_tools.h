@@ -1,6 +1,6 @@
 #pragma once
-// The tests' outside referees, run with Node.js from build/npm (make deps): the Khronos glTF
-// validator (validate_gltf.js) and three.js playing a file (three_pose.mjs).
+// The tests' outside referees: run with Node.js from build/npm (make deps), the Khronos glTF
+// validator (validate_gltf.js) and three.js playing a file (three_pose.mjs); and any command.
 
 #include <cstdio>
 #include <filesystem>
@@ -10,6 +10,16 @@
 
 namespace polyp_test {
 
+/// Runs a shell command: its exit status and what it printed on stdout.
+inline std::pair<int, std::string> runCommand(const std::string& cmd) {
+  std::string out;
+  FILE* pipe = popen(cmd.c_str(), "r");
+  if (!pipe) return {-1, "could not run " + cmd};
+  char buffer[4096];
+  while (const std::size_t n = std::fread(buffer, 1, sizeof buffer, pipe)) out.append(buffer, n);
+  return {pclose(pipe), out};
+}
+
 /// Runs `node SCRIPT ARGS...` with the project's node modules; its exit status and its output
 /// (stdout; stderr too when `withErrors`).
 inline std::pair<int, std::string> runNode(const std::string& script, const std::vector<std::string>& args,
@@ -18,12 +28,7 @@ inline std::pair<int, std::string> runNode(const std::string& script, const std:
                     " NODE_PATH=" + POLYP_NODE_MODULES + " node " + script;
   for (const auto& a : args) cmd += " '" + a + "'";
   if (withErrors) cmd += " 2>&1";
-  std::string out;
-  FILE* pipe = popen(cmd.c_str(), "r");
-  if (!pipe) return {-1, "could not run node"};
-  char buffer[4096];
-  while (const std::size_t n = std::fread(buffer, 1, sizeof buffer, pipe)) out.append(buffer, n);
-  return {pclose(pipe), out};
+  return runCommand(cmd);
 }
 
 /// The validator's issues for one file (numErrors, numWarnings, messages), or {"failed": why}.

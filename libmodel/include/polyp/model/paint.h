@@ -28,6 +28,9 @@ TriangleMesh paintedShape(const std::vector<PaintStroke>& strokes, const Implici
 /// its first point (so a tentacle starts on the body); unchanged on empty space.
 PaintStroke placedOnSurface(const std::vector<PaintStroke>& existing, PaintStroke stroke);
 
+/// Gives every stroke without an id (−1) the next free one, in order.
+void numberStrokes(std::vector<PaintStroke>& strokes);
+
 /// The stroke's mirror image about the plane through `point` with normal `normal` (its view plane
 /// reflected; the points stay where they are in it): mirror painting's twin.
 PaintStroke mirroredStroke(PaintStroke stroke, const anim::Vec3& normal = anim::Vec3::UnitX(),

@@ -24,7 +24,4 @@ anim::Creature rigPainted(const std::vector<PaintStroke>& strokes, const Triangl
                           const std::string& name = "creature", const RigOptions& options = {},
                           RigReport* report = nullptr, const Progress& progress = {});
 
-/// Gives every stroke without an id (−1) the next free one, in order.
-void numberStrokes(std::vector<PaintStroke>& strokes);
-
 }  // namespace polyp::model
