@@ -9,6 +9,7 @@
 #include <vtkPolyDataMapper.h>
 #include <vtkRenderer.h>
 
+#include <QCoreApplication>
 #include <QOffscreenSurface>
 #include <QOpenGLContext>
 #include <QOpenGLFunctions>
@@ -41,6 +42,11 @@ Viewport::Viewport(Document* document, QWidget* parent)
   setObjectName("viewport");
   setFocusPolicy(Qt::StrongFocus);
   setMouseTracking(false);
+  // X11 merges the pointer moves a busy window has not read yet (Qt's high-frequency event
+  // compression), before any widget sees them: a stroke pressed while a slow frame was drawn
+  // would lose its first moves, its shape and its timing. Every move is read instead, and each
+  // handler is cheap (it records the move; the picture waits for the next frame).
+  QCoreApplication::setAttribute(Qt::AA_CompressHighFrequencyEvents, false);
   setMinimumSize(320, 240);
   setAttribute(Qt::WA_OpaquePaintEvent);  // every paint covers the whole view
   setAttribute(Qt::WA_NoSystemBackground);
@@ -113,7 +119,6 @@ Viewport::Viewport(Document* document, QWidget* parent)
 }
 
 Viewport::~Viewport() {
-  keepEveryMove(false);
   if (makeCurrent()) {
     d_->actors.reset();
     d_->window->Finalize();
@@ -274,7 +279,6 @@ bool Viewport::partHidden(int creature, int part) const {
 
 void Viewport::rebuildScene() {
   d_->drawing.reset();
-  keepEveryMove(false);
   d_->pick = {};
   hidden_.clear();  // a new scene or new parts: everything shown
   d_->rest.reset();

@@ -162,7 +162,6 @@ class Viewport : public QWidget {
   void beginLasso(const QPointF& position);
   void beginDrawing(const Pick& on, bool shift, bool ctrl);
   /// While a stroke is drawn, every pointer move is delivered (none merged): see viewport_input.cpp.
-  void keepEveryMove(bool keep);
   /// Poses the scene at the document's time and shows it (poseScene, then a paint).
   void updatePose();
   void poseScene();
@@ -186,7 +185,6 @@ class Viewport : public QWidget {
   QElapsedTimer sinceScene_;
   QTimer sceneDue_;  ///< the next scene frame while drawing, when the overlay went first
   long sceneFrames_ = 0, overlayFrames_ = 0;
-  bool keepingEveryMove_ = false, compressedMoves_ = true;
 };
 
 }  // namespace polyp::app

@@ -197,24 +197,11 @@ void Viewport::beginDrawing(const Pick& best, bool shift, bool ctrl) {
     dr.edit = static_cast<int>(shift ? anim::StrokeEdit::Kind::Redraw : anim::StrokeEdit::Kind::Continue);
   }
   d_->drawing = std::move(dr);
-  keepEveryMove(true);
   document_->setPlaying(false);
   emit statusMessage(tr("Drawing on %1, joint %2: drag beside it, release to play")
                          .arg(QString::fromStdString(drawnPart.name))
                          .arg(best.joint));
   updatePose();
-}
-
-void Viewport::keepEveryMove(bool keep) {
-  // X11 merges the pointer moves a busy window has not read yet (Qt's high-frequency event
-  // compression): a stroke drawn over a slow scene would lose its shape and its timing.
-  if (keep && !keepingEveryMove_) {
-    compressedMoves_ = QCoreApplication::testAttribute(Qt::AA_CompressHighFrequencyEvents);
-    QCoreApplication::setAttribute(Qt::AA_CompressHighFrequencyEvents, false);
-  } else if (!keep && keepingEveryMove_) {
-    QCoreApplication::setAttribute(Qt::AA_CompressHighFrequencyEvents, compressedMoves_);
-  }
-  keepingEveryMove_ = keep;
 }
 
 void Viewport::mousePressEvent(QMouseEvent* event) {
@@ -413,7 +400,6 @@ void Viewport::mouseReleaseEvent(QMouseEvent* event) {
   if (!d_->drawing) return;
   Impl::Drawing dr = std::move(*d_->drawing);
   d_->drawing.reset();
-  keepEveryMove(false);
   // ...and ends where it went up.
   const double end = strokeTime(event->timestamp(), d_->pressedAt, dr.clock);
   const auto w = d_->onViewPlane(event->position(), this, dr.planePoint, dr.planeNormal);

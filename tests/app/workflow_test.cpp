@@ -124,8 +124,8 @@ class WorkflowTest : public QObject {
   }
 
   // issue 15: a quick stroke under real X input keeps every move, however slow the scene is to
-  // draw (X merges the moves a busy window has not read; while drawing, Polyp reads them all and
-  // poses the scene once per frame).
+  // draw (Qt merges the moves a busy window has not read, before any widget sees them: those that
+  // came with the press as well; Polyp reads them all and poses the scene once per frame).
   void aQuickStrokeKeepsEveryMoveUnderRealInput() {
     app::MainWindow window;
     const int tentacle = 3;
