@@ -5,6 +5,9 @@
 
 #include <gtest/gtest.h>
 
+#include <numeric>
+#include <vector>
+
 #include "polyp/model/rig.h"
 #include "polyp/model/skeleton.h"
 
@@ -89,7 +92,13 @@ TEST(ConvolutionSurface, BadCurvesAreRefused) {
 
 // Procedural shapes of known structure: k tentacles give k + 1 parts, the body the root.
 TEST(RigProcedural, BodyWithKTentaclesGivesKPlusOneParts) {
-  for (int k = 1; k <= 12; ++k) {
+#ifdef __SANITIZE_ADDRESS__
+  const std::vector<int> counts{1, 6, 12};  // the sanitizers watch the same code at a tenth the speed
+#else
+  std::vector<int> counts(12);
+  std::iota(counts.begin(), counts.end(), 1);
+#endif
+  for (const int k : counts) {
     const auto mesh = model::convolutionSurface(anemone(k));
     model::RigReport report;
     const anim::Creature c = model::rigMesh(mesh, "anemone", {}, &report);
