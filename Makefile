@@ -52,12 +52,12 @@ fuzz-build: deps
 fuzz: fuzz-build
 	rm -rf build/fuzz/ci && mkdir -p build/fuzz/ci/project build/fuzz/ci/stroke build/fuzz/ci/mesh
 	cd build/fuzz && $(NORANDOM) tests/fuzz/fuzz_project -seed=1 -runs=$(FUZZ_RUNS) $(FUZZ_LIMITS) ci/project ../../tests/fixtures
-	cd build/fuzz && $(NORANDOM) tests/fuzz/fuzz_stroke -seed=1 -runs=$$(( $(FUZZ_RUNS) * 10 )) $(FUZZ_LIMITS) ci/stroke ../../data/strokes ../../data/painted ../../tests/fuzz/seeds/stroke
+	cd build/fuzz && $(NORANDOM) tests/fuzz/fuzz_stroke -seed=1 -runs=$$(( $(FUZZ_RUNS) * 10 )) $(FUZZ_LIMITS) ci/stroke ../../data/strokes ../../data/painted ../../data/prototype/logs ../../tests/fuzz/seeds/stroke
 	cd build/fuzz && $(NORANDOM) tests/fuzz/fuzz_mesh -seed=1 -runs=$(FUZZ_RUNS) $(FUZZ_LIMITS) ci/mesh ../../tests/fuzz/seeds/mesh
 fuzz-explore: fuzz-build
 	mkdir -p build/fuzz/corpus/project build/fuzz/corpus/stroke build/fuzz/corpus/mesh
 	cd build/fuzz && tests/fuzz/fuzz_project -max_total_time=$(FUZZ_SECONDS) $(FUZZ_LIMITS) corpus/project ../../tests/fixtures
-	cd build/fuzz && tests/fuzz/fuzz_stroke -max_total_time=$(FUZZ_SECONDS) $(FUZZ_LIMITS) corpus/stroke ../../data/strokes ../../data/painted ../../tests/fuzz/seeds/stroke
+	cd build/fuzz && tests/fuzz/fuzz_stroke -max_total_time=$(FUZZ_SECONDS) $(FUZZ_LIMITS) corpus/stroke ../../data/strokes ../../data/painted ../../data/prototype/logs ../../tests/fuzz/seeds/stroke
 	cd build/fuzz && tests/fuzz/fuzz_mesh -max_total_time=$(FUZZ_SECONDS) $(FUZZ_LIMITS) corpus/mesh ../../tests/fuzz/seeds/mesh
 
 format:

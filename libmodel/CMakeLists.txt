@@ -24,6 +24,8 @@ add_library(polyp_model STATIC
   src/paint.cpp
   src/skeleton.cpp
   src/project_file.cpp
+  src/prototype_scene.cpp
+  ${CMAKE_CURRENT_BINARY_DIR}/prototype_scenes_data.cpp
   src/regions_file.cpp
   src/rig.cpp
   src/stroke_rig.cpp
@@ -31,10 +33,16 @@ add_library(polyp_model STATIC
   src/rig_graph.cpp
   src/rig_edit.cpp
   src/stroke_file.cpp
+  src/stroke_log.cpp
   src/tinygltf_impl.cpp
   src/tube.cpp
 )
 add_library(polyp::model ALIAS polyp_model)
+# The prototype's scene layout (data/prototype/scenes.json) is compiled in, so the demos need no files.
+set(POLYP_PROTOTYPE_SCENES_FILE ${PROJECT_SOURCE_DIR}/data/prototype/scenes.json)
+file(READ ${POLYP_PROTOTYPE_SCENES_FILE} POLYP_PROTOTYPE_SCENES)
+set_property(DIRECTORY APPEND PROPERTY CMAKE_CONFIGURE_DEPENDS ${POLYP_PROTOTYPE_SCENES_FILE})
+configure_file(src/prototype_scenes_data.cpp.in ${CMAKE_CURRENT_BINARY_DIR}/prototype_scenes_data.cpp @ONLY)
 target_include_directories(polyp_model PUBLIC include)
 target_link_libraries(polyp_model PUBLIC polyp::anim
   PRIVATE nlohmann_json::nlohmann_json OpenMeshCore OpenMeshTools CGAL::CGAL OpenMP::OpenMP_CXX

@@ -11,8 +11,10 @@
 #include "polyp/model/coral.h"
 #include "polyp/model/demo_motion.h"
 #include "polyp/model/project_file.h"
+#include "polyp/model/prototype_scene.h"
 #include "polyp/model/rig.h"
 #include "polyp/model/stroke_file.h"
+#include "polyp/model/stroke_log.h"
 
 namespace polyp::cli {
 
@@ -47,11 +49,27 @@ int demo(const Args& args) {
     options.polyps = static_cast<int>(args.integer("polyps", options.polyps, 0, 1000));
     options.seed = static_cast<unsigned>(args.integer("seed", options.seed, 0, 4294967295LL));
     scene.creatures.push_back(model::buildCoral(options));
+  } else if (const std::string prototype = model::prototypeSceneName(kind); !prototype.empty()) {
+    args.allow({"animated", "o"});
+    scene = model::buildPrototypeScene(prototype);  // the report's scenes, as its prototype had them
   } else {
-    throw Error("unknown demo; available: anemone, coral");
+    throw Error("unknown demo; available: anemone, coral, test1, test2, anemone-study, flower, pole, levels");
   }
   if (args.flag("animated")) model::addDemoMotions(scene);
   model::saveProject(scene, args.required("o"));
+  return 0;
+}
+
+int replay(const Args& args) {
+  args.allow({"o"});
+  const model::StrokeLog log = model::loadStrokeLog(onlyInput(args, "stroke log"));
+  model::ReplayReport report;
+  const anim::Scene scene = model::replayStrokeLog(log, &report);
+  std::cout << log.source << " on " << log.scene << ": " << report.strokes << " strokes, " << report.pastes
+            << " pastes, " << report.deletes << " deletes; " << report.animated.size() << " of "
+            << scene.creatures.front().parts.size() << " parts animated, loop " << scene.loopLength << " s\n";
+  for (const auto& line : report.refused) std::cerr << "refused: " << line << "\n";
+  if (const auto out = args.value("o")) model::saveProject(scene, *out);
   return 0;
 }
 
@@ -71,6 +89,10 @@ int info(const Args& args) {
                        {"vertices", vertices[i]},
                        {"has_motion", p.motion.has_value()},
                        {"depth", depths[i]}});
+      if (p.motion) {
+        parts.back()["effector"] = p.motion->effector;
+        parts.back()["cycle_seconds"] = p.motion->playedLength();
+      }
     }
   }
   Json groups = Json::array();
@@ -83,7 +105,8 @@ int info(const Args& args) {
     }
   }
   if (args.flag("json")) {
-    std::cout << Json{{"parts", parts}, {"groups", groups}}.dump() << "\n";
+    std::cout << Json{{"parts", parts}, {"groups", groups}, {"loop_seconds", scene.loopLength}}.dump()
+              << "\n";
     return 0;
   }
   std::cout << scene.partCount() << " parts, " << scene.jointCount() << " joints, " << scene.vertexCount()

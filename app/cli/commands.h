@@ -9,6 +9,7 @@
 namespace polyp::cli {
 
 int demo(const Args& args);
+int replay(const Args& args);
 int info(const Args& args);
 int stroke(const Args& args);
 int pose(const Args& args);

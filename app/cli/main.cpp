@@ -18,6 +18,15 @@ Commands:
       Build the three-level demo coral: body, N branches (default 6), M polyps per branch (4).
       --animated (either demo): the body swings side to side, its first detail circles, in a
       6 s scene loop.
+  demo test1|test2|anemone-study|flower|pole|levels [--animated] -o FILE.polyp
+      The report's prototype scenes, in its world coordinates and object order (part k is its
+      object k): Levels has three levels, Flower petals on a stem.
+  replay LOG.json [-o OUT.polyp]
+      Replay a log recorded in the report's prototype (data/prototype/README.md) in its scene:
+      each stroke on its object and effector, each paste (scaled by the height ratio, the logged
+      effectors), each delete, in order. Prints what applied and the parts animated; the scene
+      loop is set so the result plays seamlessly. A log naming a scene or object that does not
+      exist is refused with what is missing.
   info FILE.polyp [--json]
       The part hierarchy (indented by depth), the parent of each, joint and vertex counts, which
       parts have motion, and the groups.
@@ -131,6 +140,7 @@ int main(int argc, char** argv) {
     // Plugins first: a project may name a plugin's secondary-motion model.
     (void)polyp::plugin::Registry::instance();
     if (command == "demo") return demo(Args(argc, argv, 2, {"animated"}));
+    if (command == "replay") return replay(Args(argc, argv, 2, {}));
     if (command == "info") return info(Args(argc, argv, 2, {"json"}));
     if (command == "stroke") return stroke(Args(argc, argv, 2, {"clean-path"}));
     if (command == "pose") return pose(Args(argc, argv, 2, {"json"}));

@@ -21,7 +21,7 @@ int retargetedEffector(const Part& reference, int effector, const Part& target, 
   return best;
 }
 
-Motion pasteMotion(const Part& reference, const Part& target) {
+Motion pasteMotion(const Part& reference, const Part& target, int effector) {
   if (!reference.motion) throw Error(message("part '", reference.name, "' has no motion to copy"));
   const Motion& m = *reference.motion;
   // report §3.4.1: trajectories are local to their part, so copying is scaling by the size ratio;
@@ -33,8 +33,8 @@ Motion pasteMotion(const Part& reference, const Part& target) {
   };
   std::vector<StrokeEdit> edits = m.edits;
   for (auto& e : edits) e.stroke = scaled(std::move(e.stroke));
-  Motion pasted = makeMotion(target, retargetedEffector(reference, m.effector, target, scale),
-                             scaled(m.stroke), m.processing, m.startTime, std::move(edits));
+  if (effector < 0) effector = retargetedEffector(reference, m.effector, target, scale);
+  Motion pasted = makeMotion(target, effector, scaled(m.stroke), m.processing, m.startTime, std::move(edits));
   pasted.syncToParent = m.syncToParent;
   pasted.orientation = m.orientation;  // local space: the same orientation in the target's frame
   return pasted;

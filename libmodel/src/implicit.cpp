@@ -93,6 +93,16 @@ std::array<Vec3, 2> ConvolutionField::support() const {
   return b;
 }
 
+std::optional<ConvolutionField> ConvolutionField::onLine(const Vec3& point, const Vec3& direction) const {
+  ConvolutionField near;
+  for (const auto& s : samples_) {
+    const Vec3 d = s.p - point;
+    if ((d - d.dot(direction) * direction).norm() < kSupport * s.radius) near.samples_.push_back(s);
+  }
+  if (near.samples_.empty()) return std::nullopt;
+  return near;
+}
+
 double ConvolutionField::smallestRadius() const {
   double r = INFINITY;
   for (const auto& s : samples_) r = std::min(r, s.radius);

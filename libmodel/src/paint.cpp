@@ -139,19 +139,28 @@ PaintStroke placedOnSurface(const std::vector<PaintStroke>& existing, PaintStrok
   for (const auto& s : existing) {
     for (auto& c : strokeSkeleton(s)) curves.push_back(std::move(c));
   }
-  const ConvolutionField field(curves);
-  const auto [lo, hi] = field.support();
-  const double reach = (hi - lo).norm();
   const Vec3 start = lift(stroke, stroke.points.front());
   const Vec3 toward = stroke.right.normalized().cross(stroke.up.normalized());  // toward the viewer
-  // March from the viewer's side through the shape: the first point inside is the surface.
-  const int steps = 2000;
-  for (int i = 0; i <= steps; ++i) {
-    const double t = reach - 2.0 * reach * i / steps;
-    if (field(start + t * toward) >= ConvolutionField::level()) {
-      stroke.origin += t * toward;
-      return stroke;
+  // Only what the line of sight through the start reaches matters.
+  const auto field = ConvolutionField(curves).onLine(start, toward);
+  if (!field) return stroke;
+  // March from the viewer's side through the shape, in steps of a quarter of the thinnest part
+  // there; the first step that lands inside brackets the surface, which bisection then finds.
+  const auto [lo, hi] = field->support();
+  const double reach = (hi - start).cwiseAbs().cwiseMax((lo - start).cwiseAbs()).norm();
+  const double step = 0.25 * field->smallestRadius();
+  const auto steps = static_cast<int>(std::min(1e6, std::ceil(2.0 * reach / step)));
+  const auto inside = [&](double t) { return (*field)(start + t * toward) >= ConvolutionField::level(); };
+  for (int i = 1; i <= steps; ++i) {
+    double in = reach - 2.0 * reach * i / steps;
+    if (!inside(in)) continue;
+    double out = reach - 2.0 * reach * (i - 1) / steps;
+    for (int k = 0; k < 40; ++k) {
+      const double mid = 0.5 * (in + out);
+      (inside(mid) ? in : out) = mid;
     }
+    stroke.origin += in * toward;
+    return stroke;
   }
   return stroke;
 }

@@ -49,6 +49,11 @@ TEST(Paint, ASecondStrokeOnTheFirstBlendsAndUndoGivesTheMeshBack) {
   tentacle.origin = Vec3(0, 0, 30);  // drawn in front of the body…
   tentacle = model::placedOnSurface(strokes, tentacle);
   EXPECT_NEAR(tentacle.origin.z(), 8.0, 1.0);  // …placed at the body's surface under its start
+  // Over the middle of the body the surface is where a straight line's field puts it: at the
+  // brush's radius (the iso-level's definition), found to a hundredth of it.
+  PaintStroke middle = brush({{0, 0}, {15, 10}}, 5.0);
+  middle.origin = Vec3(0, 0, 30);
+  EXPECT_NEAR(model::placedOnSurface(strokes, middle).origin.z(), 8.0, 0.08);
   strokes.push_back(tentacle);
   const auto both = model::paintedShape(strokes);
   const auto t = model::topology(both);

@@ -17,9 +17,9 @@ int retargetedEffector(const Part& reference, int effector, const Part& target, 
 
 /// report §3.4.1: the reference's motion put in the target's local frame — its raw stroke (and
 /// edits) scaled by the ratio of chain lengths, its processing, timing and sync choice kept —
-/// with the effector at the same scaled distance along the chain. Works across joint counts and sizes.
-/// Throws Error when the reference has no motion.
-Motion pasteMotion(const Part& reference, const Part& target);
+/// with the effector at the same scaled distance along the chain (or `effector`, when one is
+/// given). Works across joint counts and sizes. Throws Error when the reference has no motion.
+Motion pasteMotion(const Part& reference, const Part& target, int effector = -1);
 
 /// Parts sharing the reference's parent (not the reference itself).
 std::vector<int> siblingsOf(const Creature& creature, int reference);

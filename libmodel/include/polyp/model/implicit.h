@@ -2,6 +2,8 @@
 /// Convolution surfaces (after Matisse, Bernhardt et al. 2008): a smooth closed shape around
 /// skeleton curves with radii, blending where curves meet, polygonized by VTK's flying edges.
 
+#include <array>
+#include <optional>
 #include <vector>
 
 #include "polyp/model/mesh.h"
@@ -35,8 +37,12 @@ class ConvolutionField {
   std::array<anim::Vec3, 2> support() const;
   /// The smallest radius of any sample.
   double smallestRadius() const;
+  /// The same field on the line through `point` along `direction` (unit): only the samples whose
+  /// support reaches the line; empty when none does.
+  std::optional<ConvolutionField> onLine(const anim::Vec3& point, const anim::Vec3& direction) const;
 
  private:
+  ConvolutionField() = default;
   friend TriangleMesh convolutionSurface(const std::vector<SkeletonCurve>&, const ImplicitOptions&);
   struct Sample {
     anim::Vec3 p;
