@@ -22,8 +22,6 @@
 #include "groups_panel.h"
 #include "modes.h"
 #include "outliner.h"
-#include "polyp/model/anemone.h"
-#include "polyp/model/coral.h"
 #include "polyp/model/paint.h"
 #include "polyp/plugin/registry.h"
 #include "preferences.h"
@@ -127,17 +125,12 @@ void MainWindow::buildActions() {
     if (maybeSave()) newDemo();
   });
   demo->setShortcut(QKeySequence::New);
-  file->addAction(tr("New Demo &Coral (three levels)"), this, [this] {
-    if (!maybeSave()) return;
-    anim::Scene scene = newScene();
-    scene.creatures.push_back(model::buildCoral({}));
-    document_.reset(std::move(scene), {});
-  });
+  addDemoMenu(file);
   file->addAction(tr("&Open…"), QKeySequence::Open, this, [this] {
     if (!maybeSave()) return;
-    const QString path =
-        QFileDialog::getOpenFileName(this, tr("Open Project"), {}, tr("Polyp projects (*.polyp)"));
-    if (!path.isEmpty()) openProject(path);
+    const QString path = QFileDialog::getOpenFileName(
+        this, tr("Open"), {}, tr("Polyp projects (*.polyp);;Stroke logs of the report's prototype (*.json)"));
+    if (!path.isEmpty()) openDropped(path);
   });
   recentMenu_ = file->addMenu(tr("Open &Recent"));
   recentMenu_->setObjectName("recentMenu");
@@ -349,9 +342,7 @@ void MainWindow::strokeRefused(const QString& reason) {
 }
 
 void MainWindow::newDemo() {
-  anim::Scene scene = newScene();
-  scene.creatures.push_back(model::buildAnemone({}));
-  document_.reset(std::move(scene), {});
+  newDemo("anemone");
 }
 
 bool MainWindow::importMesh(const QString& path, bool interactive) {

@@ -57,12 +57,18 @@ class MainWindow : public QMainWindow {
   std::string projectBytes() const;
   /// Saves the project (the scene and the view) to `path` atomically; on error a message box.
   bool save(const QString& path);
-  /// Opens a dropped file: a project, or a mesh / glTF to import. Returns success (or started).
+  /// Opens a dropped file: a project, a prototype stroke log, or a mesh / glTF to import.
+  /// Returns success (or started).
   bool openDropped(const QString& path);
+  /// Replays a stroke log of the report's prototype (stroke_log.h) in its scene, as a new,
+  /// unsaved scene; a log that cannot be read keeps the current scene. Returns success.
+  bool openStrokeLog(const QString& path, bool interactive = true);
   /// The most recent projects, newest first (kept in QSettings).
   QStringList recentFiles() const;
   /// Replaces the scene with the demo anemone.
   void newDemo();
+  /// Replaces the scene with a demo: "anemone", "coral" or a prototype scene ("flower", …).
+  void newDemo(const QString& name);
   /// An empty scene with the preferred tool settings (brush width, frame rate).
   anim::Scene newScene() const;
   /// Saves and applies preferences (Edit → Preferences).
@@ -72,6 +78,7 @@ class MainWindow : public QMainWindow {
 
  protected:
   void closeEvent(QCloseEvent* event) override;
+  void addDemoMenu(QMenu* file);
   void dragEnterEvent(QDragEnterEvent* event) override;
   void dropEvent(QDropEvent* event) override;
 

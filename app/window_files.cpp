@@ -16,7 +16,11 @@
 
 #include "autosave.h"
 #include "main_window.h"
+#include "polyp/model/anemone.h"
+#include "polyp/model/coral.h"
 #include "polyp/model/project_file.h"
+#include "polyp/model/prototype_scene.h"
+#include "polyp/model/stroke_log.h"
 #include "polyp/plugin/registry.h"
 #include "viewport.h"
 
@@ -65,8 +69,11 @@ void MainWindow::dropEvent(QDropEvent* event) {
 bool MainWindow::openDropped(const QString& path) {
   if (!maybeSave()) return false;
   if (path.endsWith(".polyp", Qt::CaseInsensitive)) return openProject(path);
+  if (path.endsWith(".json", Qt::CaseInsensitive)) return openStrokeLog(path);
   if (!plugin::Registry::instance().importerFor(path.toStdString())) {
-    statusBar()->showMessage(tr("Cannot open %1: drop a .polyp project, a mesh or a skinned glTF").arg(path));
+    statusBar()->showMessage(
+        tr("Cannot open %1: drop a .polyp project, a prototype stroke log, a mesh or a skinned glTF")
+            .arg(path));
     return false;
   }
   return importMesh(path);
@@ -85,6 +92,66 @@ bool MainWindow::openProject(const QString& path, bool interactive) {
       statusBar()->showMessage(QString::fromStdString(e.what()));
     return false;
   }
+}
+
+bool MainWindow::openStrokeLog(const QString& path, bool interactive) {
+  try {
+    const model::StrokeLog log = model::loadStrokeLog(path.toStdString());
+    model::ReplayReport report;
+    anim::Scene scene = model::replayStrokeLog(log, &report);
+    scene.tools = newScene().tools;
+    document_.reset(std::move(scene), {});  // a new scene: saving asks where
+    const QString summary = tr("Replayed %1 on %2: %3 strokes, %4 pastes, %5 deletes; %6 parts animated")
+                                .arg(QString::fromStdString(log.source), QString::fromStdString(log.scene))
+                                .arg(report.strokes)
+                                .arg(report.pastes)
+                                .arg(report.deletes)
+                                .arg(report.animated.size());
+    statusBar()->showMessage(summary);
+    if (!report.refused.empty() && interactive) {
+      QStringList lines;
+      for (const auto& line : report.refused) lines << QString::fromStdString(line);
+      QMessageBox::information(this, tr("Some actions were not replayed"),
+                               summary + "\n\n" + lines.join('\n'));
+    }
+    return true;
+  } catch (const anim::Error& e) {
+    if (interactive)
+      QMessageBox::warning(this, tr("Cannot replay the log"), QString::fromStdString(e.what()));
+    else
+      statusBar()->showMessage(QString::fromStdString(e.what()));
+    return false;
+  }
+}
+
+void MainWindow::addDemoMenu(QMenu* file) {
+  QMenu* demos = file->addMenu(tr("New &Demo"));
+  demos->setObjectName("demoMenu");
+  demos->addAction(tr("&Coral (three levels)"), this, [this] {
+    if (maybeSave()) newDemo("coral");
+  });
+  demos->addSection(tr("The report's scenes"));
+  for (const auto& scene : model::prototypeSceneNames()) {
+    const QString name = QString::fromStdString(model::prototypeDemoName(scene));
+    QAction* a = demos->addAction(QString::fromStdString(scene), this, [this, name] {
+      if (maybeSave()) newDemo(name);
+    });
+    a->setObjectName("demo_" + name);
+  }
+}
+
+void MainWindow::newDemo(const QString& name) {
+  anim::Scene scene = newScene();
+  if (name == "anemone") {
+    scene.creatures.push_back(model::buildAnemone({}));
+  } else if (name == "coral") {
+    scene.creatures.push_back(model::buildCoral({}));
+  } else {
+    anim::Scene prototype = model::buildPrototypeScene(name.toStdString());
+    scene.creatures = std::move(prototype.creatures);
+    scene.camera = prototype.camera;
+  }
+  document_.reset(std::move(scene), {});
 }
 
 std::string MainWindow::projectBytes() const {

@@ -1,0 +1,100 @@
+// The report's material in the window (issue 18): its prototype scenes from File → New Demo, its
+// recorded logs opened (File → Open, or dropped) and replayed, and what cannot be replayed refused
+// with the scene kept.
+
+#include <QFile>
+#include <QMenu>
+#include <QMenuBar>
+#include <QStatusBar>
+#include <QTemporaryDir>
+#include <QtTest>
+
+#include "gui_helpers.h"
+#include "main_window.h"
+#include "viewport.h"
+
+using namespace polyp;
+using namespace gui_test;
+
+class ExamplesTest : public QObject {
+  Q_OBJECT
+  QTemporaryDir dir_;
+  const QString logs_ = QString(POLYP_TEST_DATA) + "/prototype/logs/";
+
+  static int animatedParts(const anim::Scene& scene) {
+    int n = 0;
+    for (const auto& p : scene.creatures.at(0).parts) n += p.motion ? 1 : 0;
+    return n;
+  }
+
+ private slots:
+  void initTestCase() {
+    useVtkSurfaceFormat();
+    QVERIFY(dir_.isValid());
+  }
+
+  void newDemoBuildsTheReportsScenes() {
+    app::MainWindow window;
+    QVERIFY(shown(window));
+    auto* menu = window.findChild<QMenu*>("demoMenu");
+    QVERIFY(menu);
+    const std::vector<std::pair<QString, std::size_t>> demos{
+        {"test1", 25}, {"test2", 34}, {"anemone-study", 64}, {"flower", 11}, {"pole", 26}, {"levels", 46}};
+    for (const auto& [name, parts] : demos) {
+      QAction* action = menu->findChild<QAction*>("demo_" + name);
+      QVERIFY2(action, qPrintable(name));
+      action->trigger();
+      QCOMPARE(window.document()->scene().creatures.at(0).parts.size(), parts);
+      QVERIFY(window.document()->path().isEmpty());  // a new scene, not a file
+    }
+    // The prototype's view: from 350 units along +z, the whole Levels scene on screen.
+    const auto camera = window.viewport()->camera();
+    QVERIFY((camera.position - anim::Vec3(0, 0, 350)).norm() < 1e-6);
+  }
+
+  void aRecordedLogOpensReplayed() {
+    app::MainWindow window;
+    QVERIFY(shown(window));
+    QVERIFY(window.openDropped(logs_ + "ParentVS_Test2.json"));
+    const anim::Scene& scene = window.document()->scene();
+    QCOMPARE(scene.creatures.at(0).parts.size(), std::size_t{34});
+    QCOMPARE(animatedParts(scene), 34);  // the tentacle's motion pasted onto all, then the body's
+    QVERIFY(scene.loopLength > 0.0);
+    QVERIFY(window.document()->path().isEmpty());
+    QVERIFY2(window.statusBar()->currentMessage().startsWith(
+                 "Replayed ParentVS_Test2 on Test2: 2 strokes, 1 pastes, 0 deletes; 34 parts animated"),
+             qPrintable(window.statusBar()->currentMessage()));
+    // It plays: the body's tip sweeps over the loop.
+    double sweep = 0.0;
+    window.document()->setTime(0.0);
+    const anim::Vec3 start = window.viewport()->pose().creatures[0].positions[20];
+    for (int k = 1; k < 8; ++k) {
+      window.document()->setTime(scene.loopLength * k / 8);
+      sweep = std::max(sweep, (window.viewport()->pose().creatures[0].positions[20] - start).norm());
+    }
+    QVERIFY2(sweep > 20.0, qPrintable(QString::number(sweep)));
+  }
+
+  void aLogOfAMissingObjectIsRefusedAndTheSceneKept() {
+    app::MainWindow window;
+    QVERIFY(shown(window));
+    QVERIFY(window.openDropped(logs_ + "Bend_Levels.json"));
+    const std::size_t before = window.document()->scene().creatures[0].parts.size();
+    QFile in(logs_ + "Cycle_Pole.json");
+    QVERIFY(in.open(QIODevice::ReadOnly));
+    QByteArray bytes = in.readAll();
+    bytes.replace("\"objectIndex\": 3", "\"objectIndex\": 26");
+    const QString bad = dir_.filePath("bad_Pole.json");
+    QFile out(bad);
+    QVERIFY(out.open(QIODevice::WriteOnly));
+    out.write(bytes);
+    out.close();
+    QVERIFY(!window.openStrokeLog(bad, false));
+    QCOMPARE(window.document()->scene().creatures[0].parts.size(), before);  // Levels, still
+    QVERIFY2(window.statusBar()->currentMessage().contains("no object 26 in scene pole (objects 0..25)"),
+             qPrintable(window.statusBar()->currentMessage()));
+  }
+};
+
+QTEST_MAIN(ExamplesTest)
+#include "examples_test.moc"
