@@ -37,7 +37,7 @@ polyp_add_gtest(libmodel_tests LABEL io
   LIBS polyp::model nlohmann_json::nlohmann_json)
 polyp_add_gtest(cli_tests LABEL io
   SOURCES cli/cli_test.cpp cli/cli_group_test.cpp cli/cli_model_test.cpp cli/cli_export_test.cpp cli/cli_plugin_test.cpp
-    cli/cli_assimp_test.cpp cli/cli_repaint_test.cpp cli/cli_prototype_test.cpp
+    cli/cli_assimp_test.cpp cli/cli_repaint_test.cpp cli/cli_prototype_test.cpp cli/cli_examples_test.cpp
   LIBS polyp::model nlohmann_json::nlohmann_json)
 add_dependencies(cli_tests polyp-cli polyp_csv_tracks polyp_delayed_model polyp_wrong_api)
 

@@ -32,7 +32,7 @@ std::string onlyInput(const Args& args, const char* what) {
 }  // namespace
 
 int demo(const Args& args) {
-  args.allow({"tentacles", "joints", "seed", "branches", "polyps", "animated", "o"});
+  args.allow({"tentacles", "joints", "seed", "branches", "polyps", "count", "animated", "o"});
   const std::string kind = args.positional().size() == 1 ? args.positional()[0] : "";
   anim::Scene scene;
   if (kind == "anemone") {
@@ -49,11 +49,16 @@ int demo(const Args& args) {
     options.polyps = static_cast<int>(args.integer("polyps", options.polyps, 0, 1000));
     options.seed = static_cast<unsigned>(args.integer("seed", options.seed, 0, 4294967295LL));
     scene.creatures.push_back(model::buildCoral(options));
+  } else if (kind == "flowers") {
+    args.allow({"count", "animated", "o"});
+    scene = model::buildFlowerBed(static_cast<int>(args.integer("count", 3, 1, 12)));
   } else if (const std::string prototype = model::prototypeSceneName(kind); !prototype.empty()) {
     args.allow({"animated", "o"});
     scene = model::buildPrototypeScene(prototype);  // the report's scenes, as its prototype had them
   } else {
-    throw Error("unknown demo; available: anemone, coral, test1, test2, anemone-study, flower, pole, levels");
+    throw Error(
+        "unknown demo; available: anemone, coral, flowers, test1, test2, anemone-study, flower, pole, "
+        "levels");
   }
   if (args.flag("animated")) model::addDemoMotions(scene);
   model::saveProject(scene, args.required("o"));

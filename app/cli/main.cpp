@@ -21,6 +21,8 @@ Commands:
   demo test1|test2|anemone-study|flower|pole|levels [--animated] -o FILE.polyp
       The report's prototype scenes, in its world coordinates and object order (part k is its
       object k): Levels has three levels, Flower petals on a stem.
+  demo flowers [--count N] -o FILE.polyp
+      N of the prototype's flowers (default 3) on a bed: stem_i, petal_i_1..petal_i_10.
   replay LOG.json [-o OUT.polyp]
       Replay a log recorded in the report's prototype (data/prototype/README.md) in its scene:
       each stroke on its object and effector, each paste (scaled by the height ratio, the logged
@@ -38,7 +40,7 @@ Commands:
       cycle (back-and-forth or loop, chosen by --loop auto); --speed 2 plays twice as fast.
   pose FILE.polyp --time T [--json]
       World positions of every joint at scene time T (seconds).
-  set FILE.polyp (--part NAME | --all | --scene) KEY=VALUE... -o OUT.polyp
+  set FILE.polyp (--part NAME[,NAME...] | --all | --scene) KEY=VALUE... -o OUT.polyp
       Secondary-motion settings. Part keys: secondary=on|off,
       model=velocity_skinning|mass_spring, own_gain=K, induced_gain=K (how floppy: 0 = stiff),
       blend_low=S, blend_high=S (attachment speeds, part lengths per second, between which the
@@ -71,11 +73,12 @@ Commands:
       Named groups of parts and of groups (groups of groups: e.g. one group per flower's petals,
       then a group of the flowers). --name creates or replaces a group; --remove deletes one
       (groups containing it lose it). Without --name or --remove, lists the groups.
-  loop FILE.polyp --length SECONDS -o OUT.polyp
+  loop FILE.polyp (--length SECONDS | --auto) -o OUT.polyp
       Set the scene loop: every cycle (drawn, synced, an imported clip, a mass-spring bake) is
       retimed by the least change that repeats it a whole number of times within it — a parent
       as many times as its synced details' cycles need — so pose(t) = pose(t + loop) for the
-      whole scene (0 turns it off).
+      whole scene (0 turns it off). --auto picks the fewest repeats of the longest cycle that
+      retime the others by 5% or less.
   model REGIONS.json -o OUT.polyp|MESH.obj|.off|.ply|.stl
       Paint a shape from strokes (Matisse style): each brush stroke or closed outline, drawn in
       its view plane, becomes a round 3D part around the region's skeleton, blending locally with
@@ -147,7 +150,7 @@ int main(int argc, char** argv) {
     if (command == "bench") return bench(Args(argc, argv, 2, {}));
     if (command == "set") return set(Args(argc, argv, 2, {"all", "scene"}));
     if (command == "sync") return sync(Args(argc, argv, 2, {"off"}));
-    if (command == "loop") return loop(Args(argc, argv, 2, {}));
+    if (command == "loop") return loop(Args(argc, argv, 2, {"auto"}));
     if (command == "orient") return orient(Args(argc, argv, 2, {}));
     if (command == "timing") return timing(Args(argc, argv, 2, {}));
     if (command == "group") return group(Args(argc, argv, 2, {}));

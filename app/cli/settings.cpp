@@ -3,6 +3,7 @@
 #include <charconv>
 #include <cmath>
 #include <cstdio>
+#include <iostream>
 #include <optional>
 
 #include "commands.h"
@@ -113,13 +114,22 @@ int set(const Args& args) {
   anim::Scene scene = model::loadProject(words[0]);
 
   std::vector<anim::SecondarySettings*> parts;
+  const std::vector<std::string> names =
+      args.value("part") ? commaList(*args.value("part")) : std::vector<std::string>{};
+  for (const auto& name : names) {
+    bool found = false;
+    for (auto& creature : scene.creatures) {
+      for (auto& part : creature.parts) {
+        if (part.name == name) parts.push_back(&part.secondary), found = true;
+      }
+    }
+    if (!found) throw Error(message("unknown part '", name, "'"));
+  }
   for (auto& creature : scene.creatures) {
     for (auto& part : creature.parts) {
-      if (args.flag("all") || (args.value("part") && part.name == *args.value("part")))
-        parts.push_back(&part.secondary);
+      if (args.flag("all")) parts.push_back(&part.secondary);
     }
   }
-  if (args.value("part") && parts.empty()) throw Error(message("unknown part '", *args.value("part"), "'"));
   for (std::size_t i = 1; i < words.size(); ++i) {
     const auto eq = words[i].find('=');
     if (eq == std::string::npos || eq == 0)
@@ -161,15 +171,17 @@ int sync(const Args& args) {
 }
 
 int loop(const Args& args) {
-  args.allow({"length", "o"});
+  args.allow({"length", "auto", "o"});
   if (args.positional().size() != 1) throw Error("expected one project file");
-  if (!args.value("length")) throw Error("missing option --length");
+  if (!args.value("length") && !args.flag("auto")) throw Error("missing option --length (or --auto)");
+  if (args.value("length") && args.flag("auto")) throw Error("--length and --auto exclude each other");
   const double length = args.number("length", 0.0);
   if (length < 0.0 || length > 3600.0)
     throw Error(message("--length ", length, " is out of range 0..3600 s"));
   const std::string out = args.required("o");
   anim::Scene scene = model::loadProject(args.positional()[0]);
-  scene.loopLength = length;
+  scene.loopLength = args.flag("auto") ? anim::fittingLoopLength(scene) : length;
+  if (args.flag("auto")) std::cout << "loop " << scene.loopLength << " s\n";
   anim::refreshDerived(scene);
   model::saveProject(scene, out);
   return 0;

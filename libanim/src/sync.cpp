@@ -149,6 +149,33 @@ void refreshCreature(Creature& creature, double loop) {
 
 }  // namespace
 
+double fittingLoopLength(const Scene& scene) {
+  std::vector<double> periods;
+  for (const auto& c : scene.creatures) {
+    for (const auto& p : c.parts) {
+      if (p.motion)
+        periods.push_back(p.motion->trajectory.period());
+      else if (p.keyframes)
+        periods.push_back(p.keyframes->duration());
+    }
+  }
+  std::erase_if(periods, [](double p) { return !(p > 0.0); });
+  if (periods.empty()) return 0.0;
+  const double longest = *std::max_element(periods.begin(), periods.end());
+  double best = longest, bestChange = INFINITY;
+  for (int k = 1; k <= 4; ++k) {
+    const double length = k * longest;
+    double change = 0.0;
+    for (const double p : periods) {
+      const double repeats = repetitionsInLoop(p, length);
+      change = std::max(change, std::abs(length / (repeats * p) - 1.0));
+    }
+    if (change <= 0.05) return length;
+    if (change < bestChange) best = length, bestChange = change;
+  }
+  return best;
+}
+
 void refreshDerived(Scene& scene) {
   for (auto& creature : scene.creatures) refreshCreature(creature, scene.loopLength);
   refreshBakes(scene);

@@ -117,4 +117,57 @@ anim::Scene buildPrototypeScene(std::string_view requested, int around) {
   return scene;
 }
 
+anim::Scene buildFlowerBed(int flowers, int around) {
+  if (flowers < 1 || flowers > 12)
+    throw anim::Error(anim::message("a bed has 1 to 12 flowers, not ", flowers));
+  const anim::Creature flower = buildPrototypeScene("Flower", 0).creatures.front();
+  const double spacing = 80.0, length = spacing * flowers;
+  anim::Creature bed;
+  bed.name = "flowers";
+  anim::Part ground;
+  ground.name = "bed";
+  ground.restJoints = straightChain(4 * flowers + 1, length);
+  // Along +x, just below the stems' roots, with the first flower at x = 0.
+  ground.restFrame.rotation = Quat::FromTwoVectors(Vec3::UnitY(), Vec3::UnitX());
+  ground.restFrame.translation = flower.parts[0].restFrame.translation - Vec3(0.5 * spacing, 2.0, 0.0);
+  bed.parts.push_back(ground);
+  for (int f = 0; f < flowers; ++f) {
+    const int first = static_cast<int>(bed.parts.size());
+    const Vec3 shift(spacing * f, 0.0, 0.0);
+    for (std::size_t k = 0; k < flower.parts.size(); ++k) {
+      anim::Part part = flower.parts[k];
+      part.name = k == 0 ? anim::message("stem_", f) : anim::message("petal_", f, "_", k);
+      part.restFrame.translation += shift;
+      if (k == 0) {
+        part.parent = 0;
+        part.attachment.parentJoint = 4 * f + 2;  // the bed joint under the stem
+      } else {
+        part.parent = first;  // petals on their stem, as in the Flower scene
+      }
+      bed.parts.push_back(std::move(part));
+    }
+    anim::Part& stem = bed.parts[static_cast<std::size_t>(first)];
+    stem.attachment.offset = bed.restJointFrame(0, stem.attachment.parentJoint).inverse() * stem.restFrame;
+  }
+  std::vector<double> top(bed.parts.size(), 4.0), bottom(bed.parts.size(), 4.0);
+  const Node objects = Node{layout(), ""}["Flower"]["objects"];
+  for (std::size_t i = 1; i < bed.parts.size(); ++i) {
+    const std::size_t k = (i - 1) % flower.parts.size();
+    top[i] = objects.item(k)["radius_top"].finite();
+    bottom[i] = objects.item(k)["radius_bottom"].finite();
+  }
+  for (int i = 0; around > 0 && i < static_cast<int>(bed.parts.size()); ++i) {
+    const double t = top[static_cast<std::size_t>(i)], b = bottom[static_cast<std::size_t>(i)];
+    appendTube(bed, i, {around, 20, [t, b](double s) { return b + (t - b) * s; }, i == 0 ? 0.0 : b});
+  }
+  bed.validate();
+  anim::Scene scene;
+  scene.creatures.push_back(std::move(bed));
+  anim::ViewCamera camera;
+  camera.focalPoint = Vec3(spacing * (flowers - 1) / 2.0, 0.0, 0.0);
+  camera.position = camera.focalPoint + Vec3(0.0, 60.0, 120.0 + 110.0 * flowers);
+  scene.camera = camera;
+  return scene;
+}
+
 }  // namespace polyp::model

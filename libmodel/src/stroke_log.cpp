@@ -33,31 +33,6 @@ LogTarget readTarget(const Node& n, const anim::Creature& creature) {
   return t;
 }
 
-/// The scene loop: the fewest whole repeats of the longest cycle that retime every other cycle
-/// by 5% or less (a whole number of times within it), else the one of up to four that retimes least.
-double loopFor(const anim::Scene& scene) {
-  std::vector<double> periods;
-  for (const auto& c : scene.creatures) {
-    for (const auto& p : c.parts) {
-      if (p.motion) periods.push_back(p.motion->trajectory.period());
-    }
-  }
-  if (periods.empty()) return 0.0;
-  const double longest = *std::max_element(periods.begin(), periods.end());
-  double best = longest, bestChange = 1e9;
-  for (int k = 1; k <= 4; ++k) {
-    const double length = k * longest;
-    double change = 0.0;
-    for (const double p : periods) {
-      const double repeats = std::max(1.0, std::round(length / p));
-      change = std::max(change, std::abs(length / (repeats * p) - 1.0));
-    }
-    if (change <= 0.05) return length;
-    if (change < bestChange) best = length, bestChange = change;
-  }
-  return best;
-}
-
 }  // namespace
 
 bool looksLikeStrokeLog(std::string_view bytes) {
@@ -193,7 +168,7 @@ anim::Scene replayStrokeLog(const StrokeLog& log, ReplayReport* report) {
         break;
     }
   }
-  scene.loopLength = loopFor(scene);
+  scene.loopLength = anim::fittingLoopLength(scene);
   anim::refreshDerived(scene);
   for (int k = 0; k < static_cast<int>(creature.parts.size()); ++k) {
     if (creature.parts[static_cast<std::size_t>(k)].motion) r.animated.push_back(name(k));

@@ -30,6 +30,11 @@ SyncedCycle syncToParent(const Motion& child, const Motion& parent);
 /// one whose period changes least (report §3.4, "a scene-wide loop length").
 int repetitionsInLoop(double period, double loop);
 
+/// A scene loop for the cycles the scene has (drawn ones, and imported clips): the fewest whole
+/// repeats (up to four) of the longest cycle that retime every other cycle by 5% or less when
+/// fitted into it, else the one of those that retimes least; 0 when nothing moves.
+double fittingLoopLength(const Scene& scene);
+
 /// Re-derives what is derived from the scene: synchronized cycles (parents first), the rate that
 /// fits each cycle to the scene loop — drawn and synced cycles, imported clips — so that
 /// pose(t) = pose(t + loop) for the whole scene (a parent repeats a multiple of the cycles its

@@ -27,4 +27,10 @@ std::string prototypeSceneName(std::string_view name);
 /// scenes there are when `name` is none of them.
 anim::Scene buildPrototypeScene(std::string_view name, int around = 24);
 
+/// Several of the prototype's flowers on one bed (report Figures 50–51, flowers that close at
+/// different times): "bed" (a low horizontal root along x), then for each flower i "stem_i" (the
+/// Flower's stem, rooted on the bed 80 units apart) and its ten petals "petal_i_k" (k = 1..10),
+/// exactly as in the Flower scene. Throws Error unless 1 <= flowers <= 12.
+anim::Scene buildFlowerBed(int flowers, int around = 24);
+
 }  // namespace polyp::model

@@ -1,0 +1,130 @@
+// The report's figures as example projects (issue 18): each data/examples/<name>/make.sh is run
+// as a user would run it, with this build's polyp-cli, and its result checked against what the
+// figure shows.
+
+#include <set>
+
+#include "cli_fixture.h"
+#include "polyp/anim/evaluate.h"
+#include "polyp/anim/sync.h"
+#include "polyp/model/project_file.h"
+
+using namespace polyp_cli_test;
+using namespace polyp;
+
+namespace {
+
+const std::string kExamples = std::string(POLYP_TEST_DATA) + "/examples/";
+
+/// Largest distance of any joint between t and t + loop.
+double seam(const anim::Scene& scene, double t) {
+  const anim::ScenePose a = anim::evaluate(scene, t), b = anim::evaluate(scene, t + scene.loopLength);
+  double worst = 0.0;
+  for (std::size_t j = 0; j < a.creatures[0].positions.size(); ++j)
+    worst = std::max(worst, (a.creatures[0].positions[j] - b.creatures[0].positions[j]).norm());
+  return worst;
+}
+
+anim::Vec3 tip(const anim::Scene& scene, const std::string& part, double t, bool secondary = true) {
+  const anim::Creature& c = scene.creatures[0];
+  const int p = c.findPart(part);
+  anim::SceneSecondary s = scene.secondary;
+  s.enabled = secondary;
+  anim::CreaturePose pose;
+  anim::evaluateCreature(c, t, pose, s);
+  return pose.positions[static_cast<std::size_t>(c.jointOffsets()[p] + c.parts[p].jointCount() - 1)];
+}
+
+}  // namespace
+
+class Example : public Cli {
+ protected:
+  /// Runs the example's script into the test folder and loads what it made.
+  anim::Scene make(const std::string& name) {
+    const std::string cmd = "POLYP_CLI=" + std::string(POLYP_CLI) + " sh " + kExamples + name + "/make.sh " +
+                            path("").string() + " >" + path("out.txt").string() + " 2>&1";
+    EXPECT_EQ(std::system(cmd.c_str()), 0) << slurp(path("out.txt"));
+    anim::Scene scene = model::loadProject(path(name + ".polyp"));
+    EXPECT_GT(scene.loopLength, 0.0) << name;
+    for (double t : {0.1, 0.7}) EXPECT_LT(seam(scene, t), 1e-6) << name << ": a seam at t = " << t;
+    return scene;
+  }
+};
+
+// Figure 46/52: one stroke pasted to every tentacle, started by a current drawn left to right.
+TEST_F(Example, ACurrentRunsThroughTheAnemonesTentacles) {
+  const anim::Scene scene = make("current");
+  const anim::Creature& c = scene.creatures[0];
+  int animated = 0, ordered = 0, pairs = 0;
+  for (const auto& p : c.parts) animated += p.motion ? 1 : 0;
+  EXPECT_EQ(animated, 63);
+  EXPECT_FALSE(c.parts[0].motion);  // the body stays still
+  for (std::size_t a = 1; a < c.parts.size(); ++a) {
+    for (std::size_t b = 1; b < c.parts.size(); ++b) {
+      const double dx = c.parts[b].restFrame.translation.x() - c.parts[a].restFrame.translation.x();
+      if (dx < 10.0) continue;  // b well right of a: the current reaches it later
+      ++pairs;
+      ordered += c.parts[b].motion->startTime > c.parts[a].motion->startTime ? 1 : 0;
+    }
+  }
+  EXPECT_GT(pairs, 500);
+  EXPECT_EQ(ordered, pairs);
+}
+
+// Figure 47/53: the tentacles move with no stroke of their own, by the body's velocity skinning.
+TEST_F(Example, TheTentaclesFollowTheBodyByVelocitySkinningAlone) {
+  const anim::Scene scene = make("parent_skinning");
+  const anim::Creature& c = scene.creatures[0];
+  for (std::size_t k = 0; k < c.parts.size(); ++k) EXPECT_EQ(c.parts[k].motion.has_value(), k == 0) << k;
+  double trail = 0.0;
+  for (double t = 0.0; t < scene.loopLength; t += scene.loopLength / 16)
+    trail = std::max(trail, (tip(scene, "tentacle_1", t) - tip(scene, "tentacle_1", t, false)).norm());
+  EXPECT_GT(trail, 2.0);  // units: the 31-unit tentacle trails behind the bending body
+}
+
+// Figures 50/51: each flower's petals share their timing, the flowers differ.
+TEST_F(Example, FlowersCloseAtDifferentTimesTheirPetalsTogether) {
+  const anim::Scene scene = make("flowers");
+  const anim::Creature& c = scene.creatures[0];
+  std::set<double> starts;
+  for (int f = 0; f < 3; ++f) {
+    const double first = c.parts[c.findPart("petal_" + std::to_string(f) + "_1")].motion->startTime;
+    for (int k = 1; k <= 10; ++k) {
+      const auto& m = c.parts[c.findPart("petal_" + std::to_string(f) + "_" + std::to_string(k))].motion;
+      ASSERT_TRUE(m.has_value()) << f << " " << k;
+      EXPECT_DOUBLE_EQ(m->startTime, first) << "flower " << f << " petal " << k;
+    }
+    starts.insert(first);
+  }
+  EXPECT_EQ(starts.size(), 3u);
+  EXPECT_FALSE(c.parts[c.findPart("stem_0")].motion);
+  EXPECT_EQ(c.groups.size(), 4u);
+}
+
+// Figure 54: the same drive, mass-spring chains beside velocity-skinned ones.
+TEST_F(Example, MassSpringBesideVelocitySkinning) {
+  anim::Scene scene = make("mass_spring");
+  const anim::Creature& c = scene.creatures[0];
+  EXPECT_EQ(c.parts[c.findPart("tentacle_28")].secondary.model, anim::SecondaryModel::MassSpring);
+  EXPECT_EQ(c.parts[c.findPart("tentacle_27")].secondary.model, anim::SecondaryModel::VelocitySkinning);
+  anim::Scene skinned = scene;
+  for (auto& p : skinned.creatures[0].parts) p.secondary.model = anim::SecondaryModel::VelocitySkinning;
+  anim::refreshDerived(skinned);
+  double apart = 0.0, same = 0.0;
+  for (double t = 0.0; t < scene.loopLength; t += scene.loopLength / 12) {
+    apart = std::max(apart, (tip(scene, "tentacle_28", t) - tip(skinned, "tentacle_28", t)).norm());
+    same = std::max(same, (tip(scene, "tentacle_27", t) - tip(skinned, "tentacle_27", t)).norm());
+  }
+  EXPECT_GT(apart, 1.0);
+  EXPECT_LT(same, 1e-9);
+}
+
+// Figure 55: five quick jiggles drawn, one even cycle extracted from them.
+TEST_F(Example, AJiggleDrawnSeveralTimesIsOneExtractedCycle) {
+  const anim::Scene scene = make("jiggle");
+  const anim::Motion& m = *scene.creatures[0].parts[3].motion;
+  const double drawn = m.stroke.samples.back().t;
+  EXPECT_NEAR(drawn, 2.35, 1e-9);
+  EXPECT_LT(m.trajectory.period(), drawn / 3.0);
+  EXPECT_GT(m.trajectory.period(), drawn / 8.0);
+}
