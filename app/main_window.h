@@ -65,9 +65,12 @@ class MainWindow : public QMainWindow {
   bool openStrokeLog(const QString& path, bool interactive = true);
   /// The most recent projects, newest first (kept in QSettings).
   QStringList recentFiles() const;
+  /// Where the example projects are (examples.json and <name>.polyp, .png): $POLYP_EXAMPLES, or
+  /// the build's examples folder beside the programs; empty when there is none.
+  static QString examplesFolder();
   /// Replaces the scene with the demo anemone.
   void newDemo();
-  /// Replaces the scene with a demo: "anemone", "coral" or a prototype scene ("flower", …).
+  /// Replaces the scene with a demo: "anemone", "coral", "flowers" or a prototype scene ("flower", …).
   void newDemo(const QString& name);
   /// An empty scene with the preferred tool settings (brush width, frame rate).
   anim::Scene newScene() const;
@@ -79,6 +82,7 @@ class MainWindow : public QMainWindow {
  protected:
   void closeEvent(QCloseEvent* event) override;
   void addDemoMenu(QMenu* file);
+  void fillExamplesMenu(QMenu* menu);
   void dragEnterEvent(QDragEnterEvent* event) override;
   void dropEvent(QDropEvent* event) override;
 

@@ -3,10 +3,16 @@
 // layout saved on close.
 
 #include <QCloseEvent>
+#include <QCoreApplication>
+#include <QDir>
 #include <QDragEnterEvent>
 #include <QDropEvent>
 #include <QFileDialog>
 #include <QFileInfo>
+#include <QIcon>
+#include <QJsonArray>
+#include <QJsonDocument>
+#include <QJsonObject>
 #include <QMenu>
 #include <QMessageBox>
 #include <QMimeData>
@@ -125,10 +131,17 @@ bool MainWindow::openStrokeLog(const QString& path, bool interactive) {
 }
 
 void MainWindow::addDemoMenu(QMenu* file) {
+  QMenu* examples = file->addMenu(tr("Open E&xample"));
+  examples->setObjectName("examplesMenu");
+  connect(examples, &QMenu::aboutToShow, this, [this, examples] { fillExamplesMenu(examples); });
+  fillExamplesMenu(examples);
   QMenu* demos = file->addMenu(tr("New &Demo"));
   demos->setObjectName("demoMenu");
   demos->addAction(tr("&Coral (three levels)"), this, [this] {
     if (maybeSave()) newDemo("coral");
+  });
+  demos->addAction(tr("&Flowers (three on a bed)"), this, [this] {
+    if (maybeSave()) newDemo("flowers");
   });
   demos->addSection(tr("The report's scenes"));
   for (const auto& scene : model::prototypeSceneNames()) {
@@ -140,12 +153,54 @@ void MainWindow::addDemoMenu(QMenu* file) {
   }
 }
 
+QString MainWindow::examplesFolder() {
+  const QByteArray env = qgetenv("POLYP_EXAMPLES");
+  if (!env.isEmpty()) return QString::fromLocal8Bit(env);
+  // Built beside the programs: <build>/app/polyp and <build>/app/cli/polyp-cli, <build>/examples.
+  for (const char* up : {"/../examples", "/../../examples"}) {
+    const QString folder = QDir::cleanPath(QCoreApplication::applicationDirPath() + up);
+    if (QFileInfo::exists(folder + "/examples.json")) return folder;
+  }
+  return {};
+}
+
+void MainWindow::fillExamplesMenu(QMenu* menu) {
+  menu->clear();
+  const QString folder = examplesFolder();
+  QFile index(folder + "/examples.json");
+  const QJsonArray examples = index.open(QIODevice::ReadOnly)
+                                  ? QJsonDocument::fromJson(index.readAll())["examples"].toArray()
+                                  : QJsonArray{};
+  for (const auto& item : examples) {
+    const QJsonObject e = item.toObject();
+    const QString name = e["name"].toString(), path = folder + "/" + name + ".polyp";
+    const QString title = e["title"].toString();
+    QAction* a = menu->addAction(QIcon(folder + "/" + name + ".png"), title, this, [this, path, title] {
+      if (!maybeSave()) return;
+      try {  // a new scene to change and save anywhere: the example itself stays as it is
+        document_.reset(model::loadProject(path.toStdString()), {});
+        statusBar()->showMessage(tr("Example: %1. Press Space to play").arg(title));
+      } catch (const anim::Error& error) {
+        QMessageBox::warning(this, tr("Cannot open the example"), QString::fromStdString(error.what()));
+      }
+    });
+    a->setObjectName("example_" + name);
+    a->setToolTip(tr("%1 stroke(s), %2 tool click(s)").arg(e["strokes"].toInt()).arg(e["clicks"].toInt()));
+    a->setEnabled(QFileInfo::exists(path));
+  }
+  if (examples.isEmpty()) menu->addAction(tr("(the examples are not built: make)"))->setEnabled(false);
+}
+
 void MainWindow::newDemo(const QString& name) {
   anim::Scene scene = newScene();
   if (name == "anemone") {
     scene.creatures.push_back(model::buildAnemone({}));
   } else if (name == "coral") {
     scene.creatures.push_back(model::buildCoral({}));
+  } else if (name == "flowers") {
+    anim::Scene bed = model::buildFlowerBed(3);
+    scene.creatures = std::move(bed.creatures);
+    scene.camera = bed.camera;
   } else {
     anim::Scene prototype = model::buildPrototypeScene(name.toStdString());
     scene.creatures = std::move(prototype.creatures);

@@ -14,6 +14,7 @@ foreach(name main_window group_tools rig_job render file_actions workflow deskto
     ENVIRONMENT "POLYP_ARTIFACTS=${CMAKE_BINARY_DIR}/artifacts")
 endforeach()
 add_dependencies(render_tests polyp-cli)
+add_dependencies(examples_tests examples)
 add_dependencies(group_tools_tests polyp_csv_tracks polyp_delayed_model polyp_stagger_tool)
 # The real-input test moves the pointer of the one Xvfb that all the tests share (xvfb-run wraps
 # ctest): no other test may show a window meanwhile, or that window takes the events.

@@ -52,6 +52,29 @@ class ExamplesTest : public QObject {
     QVERIFY((camera.position - anim::Vec3(0, 0, 350)).norm() < 1e-6);
   }
 
+  // File → Open Example: the report's figures, each with its picture, opened as new scenes.
+  void openExampleListsTheFiguresWithPictures() {
+    app::MainWindow window;
+    QVERIFY(shown(window));
+    auto* menu = window.findChild<QMenu*>("examplesMenu");
+    QVERIFY(menu);
+    QVERIFY2(!app::MainWindow::examplesFolder().isEmpty(), "the build made no examples");
+    int shown = 0;
+    for (const char* name : {"current", "parent_skinning", "flowers", "mass_spring", "jiggle"}) {
+      QAction* a = menu->findChild<QAction*>(QString("example_") + name);
+      QVERIFY2(a && a->isEnabled(), name);
+      QVERIFY2(!a->icon().pixmap(64, 48).isNull(), name);  // the example's picture
+      shown += a->text().contains("Figure") ? 1 : 0;
+    }
+    QCOMPARE(shown, 5);
+    menu->findChild<QAction*>("example_flowers")->trigger();
+    const anim::Scene& scene = window.document()->scene();
+    QCOMPARE(scene.creatures.at(0).parts.size(), std::size_t{34});  // a bed, 3 stems, 30 petals
+    QCOMPARE(scene.creatures[0].groups.size(), std::size_t{4});
+    QCOMPARE(animatedParts(scene), 30);
+    QVERIFY(window.document()->path().isEmpty());  // saving asks where: the example stays as built
+  }
+
   void aRecordedLogOpensReplayed() {
     app::MainWindow window;
     QVERIFY(shown(window));
