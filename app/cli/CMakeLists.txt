@@ -13,7 +13,8 @@ foreach(example ${POLYP_EXAMPLES})
   set(preview ${PROJECT_SOURCE_DIR}/data/examples/${example}/preview.png)
   add_custom_command(OUTPUT ${output}
     COMMAND ${CMAKE_COMMAND} -E make_directory ${CMAKE_BINARY_DIR}/examples
-    COMMAND ${CMAKE_COMMAND} -E env POLYP_CLI=$<TARGET_FILE:polyp-cli> sh ${script} ${CMAKE_BINARY_DIR}/examples
+    COMMAND ${CMAKE_COMMAND} -E env POLYP_CLI=$<TARGET_FILE:polyp-cli> ASAN_OPTIONS=detect_leaks=0
+            sh ${script} ${CMAKE_BINARY_DIR}/examples
     COMMAND ${CMAKE_COMMAND} -E copy ${preview} ${CMAKE_BINARY_DIR}/examples/${example}.png
     DEPENDS polyp-cli ${script} ${preview} ${POLYP_EXAMPLE_STROKES}
     COMMENT "Example ${example}"
