@@ -81,13 +81,17 @@ class MainWindow : public QMainWindow {
 
  protected:
   void closeEvent(QCloseEvent* event) override;
-  void addDemoMenu(QMenu* file);
-  void fillExamplesMenu(QMenu* menu);
   void dragEnterEvent(QDragEnterEvent* event) override;
   void dropEvent(QDropEvent* event) override;
 
  private:
   void buildActions();
+  /// File → Open Example and File → New Demo (window_files.cpp).
+  void addDemoMenu(QMenu* file);
+  void fillExamplesMenu(QMenu* menu);
+  /// A file that could not be opened: a message box titled `title`, or the status bar when not
+  /// interactive; the scene is unchanged.
+  void openFailed(const QString& title, const anim::Error& error, bool interactive);
   void rigFinished(const anim::Scene& scene, const QString& path, const QStringList& notes);
   void rigFailed(const QString& reason, bool cancelled);
   /// A stroke that cannot be used: the reason in a message box that does not block, and the

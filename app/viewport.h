@@ -161,7 +161,6 @@ class Viewport : public QWidget {
   void beginPaint(const QPointF& position, double pressure);
   void beginLasso(const QPointF& position);
   void beginDrawing(const Pick& on, bool shift, bool ctrl);
-  /// While a stroke is drawn, every pointer move is delivered (none merged): see viewport_input.cpp.
   /// Poses the scene at the document's time and shows it (poseScene, then a paint).
   void updatePose();
   void poseScene();

@@ -92,12 +92,16 @@ bool MainWindow::openProject(const QString& path, bool interactive) {
     rememberRecent(path);
     return true;
   } catch (const anim::Error& e) {
-    if (interactive)
-      QMessageBox::warning(this, tr("Cannot open project"), QString::fromStdString(e.what()));
-    else
-      statusBar()->showMessage(QString::fromStdString(e.what()));
+    openFailed(tr("Cannot open project"), e, interactive);
     return false;
   }
+}
+
+void MainWindow::openFailed(const QString& title, const anim::Error& error, bool interactive) {
+  if (interactive)
+    QMessageBox::warning(this, title, QString::fromStdString(error.what()));
+  else
+    statusBar()->showMessage(QString::fromStdString(error.what()));
 }
 
 bool MainWindow::openStrokeLog(const QString& path, bool interactive) {
@@ -122,10 +126,7 @@ bool MainWindow::openStrokeLog(const QString& path, bool interactive) {
     }
     return true;
   } catch (const anim::Error& e) {
-    if (interactive)
-      QMessageBox::warning(this, tr("Cannot replay the log"), QString::fromStdString(e.what()));
-    else
-      statusBar()->showMessage(QString::fromStdString(e.what()));
+    openFailed(tr("Cannot replay the log"), e, interactive);
     return false;
   }
 }
@@ -181,7 +182,7 @@ void MainWindow::fillExamplesMenu(QMenu* menu) {
         document_.reset(model::loadProject(path.toStdString()), {});
         statusBar()->showMessage(tr("Example: %1. Press Space to play").arg(title));
       } catch (const anim::Error& error) {
-        QMessageBox::warning(this, tr("Cannot open the example"), QString::fromStdString(error.what()));
+        openFailed(tr("Cannot open the example"), error, true);
       }
     });
     a->setObjectName("example_" + name);
@@ -197,14 +198,11 @@ void MainWindow::newDemo(const QString& name) {
     scene.creatures.push_back(model::buildAnemone({}));
   } else if (name == "coral") {
     scene.creatures.push_back(model::buildCoral({}));
-  } else if (name == "flowers") {
-    anim::Scene bed = model::buildFlowerBed(3);
-    scene.creatures = std::move(bed.creatures);
-    scene.camera = bed.camera;
-  } else {
-    anim::Scene prototype = model::buildPrototypeScene(name.toStdString());
-    scene.creatures = std::move(prototype.creatures);
-    scene.camera = prototype.camera;
+  } else {  // the flower bed or one of the report's scenes, seen from their own camera
+    anim::Scene built =
+        name == "flowers" ? model::buildFlowerBed(3) : model::buildPrototypeScene(name.toStdString());
+    scene.creatures = std::move(built.creatures);
+    scene.camera = built.camera;
   }
   document_.reset(std::move(scene), {});
 }

@@ -46,6 +46,12 @@ const std::vector<std::string>& prototypeSceneNames() {
   return names;
 }
 
+std::string prototypeSceneList() {
+  std::string list;
+  for (const auto& scene : prototypeSceneNames()) list += (list.empty() ? "" : ", ") + scene;
+  return list;
+}
+
 std::string prototypeDemoName(std::string_view scene) {
   const std::string name = prototypeSceneName(scene);
   if (name.empty()) return {};
@@ -62,11 +68,9 @@ std::string prototypeSceneName(std::string_view name) {
 
 anim::Scene buildPrototypeScene(std::string_view requested, int around) {
   const std::string name = prototypeSceneName(requested);
-  if (name.empty()) {
-    std::string known;
-    for (const auto& scene : prototypeSceneNames()) known += (known.empty() ? "" : ", ") + scene;
-    throw anim::Error(anim::message("no prototype scene '", requested, "' (there are ", known, ")"));
-  }
+  if (name.empty())
+    throw anim::Error(
+        anim::message("no prototype scene '", requested, "' (there are ", prototypeSceneList(), ")"));
   const Node objects = Node{layout(), ""}[name.c_str()]["objects"];
   anim::Creature creature;
   creature.name = lower(name);

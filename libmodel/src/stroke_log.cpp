@@ -49,8 +49,8 @@ StrokeLog parseStrokeLog(std::string_view bytes) {
   StrokeLog log;
   log.scene = root["scene"].string();
   if (prototypeSceneName(log.scene).empty()) {
-    root["scene"].fail(message("no prototype scene '", log.scene,
-                               "' (Polyp has Test1, Test2, Anemone, Flower, ", "Pole, Levels)"));
+    root["scene"].fail(
+        message("no prototype scene '", log.scene, "' (Polyp has ", prototypeSceneList(), ")"));
   }
   log.source = root.has("source") ? root["source"].string() : log.scene;
   // The scene's objects, to check every index against (their skeletons: no mesh is needed).
@@ -127,7 +127,6 @@ anim::Scene replayStrokeLog(const StrokeLog& log, ReplayReport* report) {
   r = {};
   anim::Scene scene = buildPrototypeScene(log.scene);
   anim::Creature& creature = scene.creatures.front();
-  auto name = [&](int object) { return creature.parts[static_cast<std::size_t>(object)].name; };
   std::size_t stroke = 0;
   for (std::size_t i = 0; i < log.actions.size(); ++i) {
     const LogAction& action = log.actions[i];
@@ -170,8 +169,8 @@ anim::Scene replayStrokeLog(const StrokeLog& log, ReplayReport* report) {
   }
   scene.loopLength = anim::fittingLoopLength(scene);
   anim::refreshDerived(scene);
-  for (int k = 0; k < static_cast<int>(creature.parts.size()); ++k) {
-    if (creature.parts[static_cast<std::size_t>(k)].motion) r.animated.push_back(name(k));
+  for (const auto& part : creature.parts) {
+    if (part.motion) r.animated.push_back(part.name);
   }
   return scene;
 }

@@ -14,6 +14,8 @@ namespace polyp::model {
 
 /// The scene names as the prototype and its logs spell them.
 const std::vector<std::string>& prototypeSceneNames();
+/// The same, for messages: "Test1, Test2, Anemone, Flower, Pole, Levels".
+std::string prototypeSceneList();
 
 /// The demo name of a prototype scene ("Test1" → "test1", "Anemone" → "anemone-study"), and back
 /// (either spelling, any case; empty when there is no such scene).
