@@ -15,6 +15,7 @@ add_library(polyp_anim STATIC
   src/stroke.cpp
   src/sync.cpp
   src/trajectory.cpp
+  src/wave.cpp
 )
 add_library(polyp::anim ALIAS polyp_anim)
 target_include_directories(polyp_anim PUBLIC include)

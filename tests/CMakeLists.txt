@@ -27,7 +27,7 @@ polyp_add_gtest(libanim_tests LABEL unit
   SOURCES libanim/bend_test.cpp libanim/trajectory_test.cpp libanim/evaluate_test.cpp libanim/skin_test.cpp
     libanim/secondary_test.cpp libanim/mass_spring_test.cpp libanim/cycles_test.cpp
     libanim/sync_test.cpp libanim/edit_test.cpp libanim/loop_test.cpp
-    libanim/group_test.cpp libanim/groups_test.cpp
+    libanim/group_test.cpp libanim/groups_test.cpp libanim/wave_test.cpp
   LIBS polyp::model nlohmann_json::nlohmann_json)
 polyp_add_gtest(libmodel_tests LABEL io
   SOURCES libmodel/anemone_test.cpp libmodel/project_file_test.cpp libmodel/stroke_file_test.cpp
@@ -38,6 +38,7 @@ polyp_add_gtest(libmodel_tests LABEL io
 polyp_add_gtest(cli_tests LABEL io
   SOURCES cli/cli_test.cpp cli/cli_group_test.cpp cli/cli_model_test.cpp cli/cli_export_test.cpp cli/cli_plugin_test.cpp
     cli/cli_assimp_test.cpp cli/cli_repaint_test.cpp cli/cli_prototype_test.cpp cli/cli_examples_test.cpp
+    cli/cli_motion_kinds_test.cpp
   LIBS polyp::model nlohmann_json::nlohmann_json)
 add_dependencies(cli_tests polyp-cli polyp_csv_tracks polyp_delayed_model polyp_wrong_api)
 

@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <chrono>
+#include <cmath>
 #include <iostream>
 #include <nlohmann/json.hpp>
 
@@ -93,10 +94,17 @@ int info(const Args& args) {
                        {"joints", p.jointCount()},
                        {"vertices", vertices[i]},
                        {"has_motion", p.motion.has_value()},
+                       {"inner", p.kind == anim::PartKind::Inner},
                        {"depth", depths[i]}});
       if (p.motion) {
         parts.back()["effector"] = p.motion->effector;
         parts.back()["cycle_seconds"] = p.motion->playedLength();
+      }
+      if (p.wave) {
+        parts.back()["wave"] = {{"amplitude_deg", p.wave->amplitude * 180.0 / M_PI},
+                                {"wavelength", p.wave->wavelength},
+                                {"period", p.wave->playedPeriod()},
+                                {"decay", p.wave->decay}};
       }
     }
   }
@@ -120,7 +128,8 @@ int info(const Args& args) {
     std::cout << std::string(2 * (1 + p["depth"].get<int>()), ' ') << p["name"].get<std::string>()
               << "  parent=" << (p["parent"].is_null() ? "-" : p["parent"].get<std::string>())
               << "  joints=" << p["joints"] << "  vertices=" << p["vertices"]
-              << (p["has_motion"].get<bool>() ? "  motion" : "") << "\n";
+              << (p["has_motion"].get<bool>() ? "  motion" : "") << (p.contains("wave") ? "  wave" : "")
+              << (p["inner"].get<bool>() ? "  inner" : "") << "\n";
   }
   return 0;
 }

@@ -5,6 +5,7 @@
 #include <filesystem>
 
 #include "args.h"
+#include "polyp/anim/types.h"
 
 namespace polyp::cli {
 
@@ -16,6 +17,7 @@ int pose(const Args& args);
 int bench(const Args& args);
 int set(const Args& args);
 int sync(const Args& args);
+int wave(const Args& args);
 int loop(const Args& args);
 int paste(const Args& args);
 int orient(const Args& args);
@@ -34,6 +36,8 @@ struct FrameRange {
   double fps = 30.0;
 };
 FrameRange frameRange(const Args& args);
+/// --NAME x,y,z, or `fallback` when absent.
+anim::Vec3 vectorOption(const Args& args, const std::string& name, const anim::Vec3& fallback);
 int plugins(const Args& args);
 int render(const Args& args);
 

@@ -73,6 +73,15 @@ Commands:
       Named groups of parts and of groups (groups of groups: e.g. one group per flower's petals,
       then a group of the flowers). --name creates or replaces a group; --remove deletes one
       (groups containing it lose it). Without --name or --remove, lists the groups.
+  wave FILE.polyp --part NAME[,NAME...] --amplitude DEG --wavelength W --period S [--decay D]
+       [--at T] [--axis x,y,z] -o OUT.polyp
+  wave FILE.polyp --part NAME[,NAME...] --off -o OUT.polyp
+      A travelling wave along each part, from its root to its tip, over what it already does (its
+      drawn motion or clip; its details ride on it): the bone starting at the fraction u of the
+      part's length turns by DEG·D^u·sin(2π(u/W − (t − T)/S)) about the axis (part frame,
+      default 0,0,1; the rest axis is +y). W in part lengths (default 1), S seconds a period, D
+      the amplitude at the tip over that at the root (default 1). The wave's period is retimed
+      with the scene loop like any cycle. --off removes it.
   loop FILE.polyp (--length SECONDS | --auto) -o OUT.polyp
       Set the scene loop: every cycle (drawn, synced, an imported clip, a mass-spring bake) is
       retimed by the least change that repeats it a whole number of times within it — a parent
@@ -150,6 +159,7 @@ int main(int argc, char** argv) {
     if (command == "bench") return bench(Args(argc, argv, 2, {}));
     if (command == "set") return set(Args(argc, argv, 2, {"all", "scene"}));
     if (command == "sync") return sync(Args(argc, argv, 2, {"off"}));
+    if (command == "wave") return wave(Args(argc, argv, 2, {"off"}));
     if (command == "loop") return loop(Args(argc, argv, 2, {"auto"}));
     if (command == "orient") return orient(Args(argc, argv, 2, {}));
     if (command == "timing") return timing(Args(argc, argv, 2, {}));

@@ -77,6 +77,18 @@ void setScene(anim::SceneSecondary& s, const std::string& key, const std::string
     throw Error(message("unknown scene setting '", key, "' (secondary, magnitude)"));
 }
 
+std::vector<int> partList(const anim::Creature& creature, const std::string& names) {
+  std::vector<int> out;
+  for (const std::string& name : commaList(names)) {
+    const int i = creature.findPart(name);
+    if (i < 0) throw Error(message("unknown part '", name, "'"));
+    out.push_back(i);
+  }
+  return out;
+}
+
+}  // namespace
+
 anim::Vec3 vectorOption(const Args& args, const std::string& name, const anim::Vec3& fallback) {
   const auto v = args.value(name);
   if (!v) return fallback;
@@ -90,18 +102,6 @@ anim::Vec3 vectorOption(const Args& args, const std::string& name, const anim::V
   }
   return out;
 }
-
-std::vector<int> partList(const anim::Creature& creature, const std::string& names) {
-  std::vector<int> out;
-  for (const std::string& name : commaList(names)) {
-    const int i = creature.findPart(name);
-    if (i < 0) throw Error(message("unknown part '", name, "'"));
-    out.push_back(i);
-  }
-  return out;
-}
-
-}  // namespace
 
 int set(const Args& args) {
   args.allow({"part", "all", "scene", "o"});

@@ -5,6 +5,7 @@
 
 #include "polyp/anim/bend.h"
 #include "polyp/anim/secondary_model.h"
+#include "polyp/anim/wave.h"
 
 namespace polyp::anim {
 
@@ -31,7 +32,8 @@ RigidTransform rootFrame(const Creature& creature, std::size_t i, const std::vec
   return attachedFrame(part, pose.rotations[j], pose.positions[j]);
 }
 
-/// Part-frame bending toward the motion's target at t, or the rest pose.
+/// Part-frame bending toward the motion's target at t, or the clip, or the rest pose; then the
+/// part's wave over it.
 void bendPart(const Part& part, double t, std::span<Vec3> positions, std::span<Quat> rotations) {
   if (part.motion && part.rigid) {
     // One turn of the whole chain: the effector onto the root→target axis.
@@ -52,6 +54,7 @@ void bendPart(const Part& part, double t, std::span<Vec3> positions, std::span<Q
     std::copy(part.restJoints.begin(), part.restJoints.end(), positions.begin());
     std::fill(rotations.begin(), rotations.end(), Quat::Identity());
   }
+  if (part.wave && !part.rigid) applyWave(*part.wave, t, part.restJoints, positions, rotations);
 }
 
 void toWorld(const RigidTransform& root, std::span<const Vec3> positions, std::span<const Quat> rotations,
@@ -71,7 +74,7 @@ void resize(CreaturePose& pose, std::size_t joints, std::size_t parts) {
 /// Index of the first ancestor of part i with a drawn motion (report Figure 38's fix), or -1.
 int firstAnimatedAncestor(const Creature& creature, int i) {
   for (int a = creature.parts[i].parent; a >= 0; a = creature.parts[a].parent) {
-    if (creature.parts[a].motion || creature.parts[a].keyframes) return a;
+    if (creature.parts[a].animated()) return a;
   }
   return -1;
 }
@@ -239,7 +242,7 @@ void posePart(const Context& x, double t, std::size_t i, CreaturePose& out) {
 void evaluateCreature(const Creature& creature, double t, CreaturePose& out,
                       const SceneSecondary& secondary) {
   bool anyMotion = false;
-  for (const auto& p : creature.parts) anyMotion = anyMotion || p.motion.has_value() || p.keyframes;
+  for (const auto& p : creature.parts) anyMotion = anyMotion || p.animated();
   if (!secondary.enabled || secondary.magnitude <= 0.0 || !anyMotion) {
     evaluateBending(creature, t, out);
     return;

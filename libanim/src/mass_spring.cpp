@@ -191,6 +191,7 @@ double bakeLoop(const Scene& scene, const Creature& creature, int part) {
     const Part& p = creature.parts[static_cast<std::size_t>(i)];
     if (p.motion) loop = std::max(loop, p.motion->playedLength());
     if (p.keyframes && !p.motion) loop = std::max(loop, p.keyframes->duration() / p.clipRate);
+    if (p.wave) loop = std::max(loop, p.wave->playedPeriod());
   }
   return loop;
 }

@@ -131,6 +131,7 @@ void refreshCreature(Creature& creature, double loop) {
   for (std::size_t i = 0; i < n; ++i) {
     Part& part = creature.parts[i];
     part.clipRate = part.keyframes ? loopRate(part.keyframes->duration(), 1, loop) : 1.0;
+    if (part.wave) part.wave->loopRate = loopRate(part.wave->period, 1, loop);
     if (!part.motion) continue;
     Motion& m = *part.motion;
     if (spans[i] == 0) {
@@ -157,6 +158,7 @@ double fittingLoopLength(const Scene& scene) {
         periods.push_back(p.motion->trajectory.period());
       else if (p.keyframes)
         periods.push_back(p.keyframes->duration());
+      if (p.wave) periods.push_back(p.wave->period);
     }
   }
   std::erase_if(periods, [](double p) { return !(p > 0.0); });

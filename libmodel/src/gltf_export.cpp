@@ -391,6 +391,7 @@ double clipLength(const anim::Scene& scene, const GltfOptions& options) {
         longest = std::max(longest, p.motion->played().period() / p.motion->loopRate);
       else if (p.keyframes)
         longest = std::max(longest, p.keyframes->duration());
+      if (p.wave) longest = std::max(longest, p.wave->playedPeriod());
     }
   }
   return longest;

@@ -110,6 +110,15 @@ Json keyframesJson(const anim::Keyframes& k) {
           {"shifts_f64x3", blob(k.shifts)}};
 }
 
+Json waveJson(const anim::TravellingWave& w) {
+  return {{"amplitude_deg", w.amplitude * 180.0 / M_PI},
+          {"wavelength", w.wavelength},
+          {"period", w.period},
+          {"decay", w.decay},
+          {"start_time", w.startTime},
+          {"axis", vec(w.axis)}};
+}
+
 Json partJson(const anim::Creature& c, const anim::Part& p) {
   Json joints = Json::array();
   for (const auto& j : p.restJoints) joints.push_back(vec(j));
@@ -127,6 +136,7 @@ Json partJson(const anim::Creature& c, const anim::Part& p) {
   if (p.paintStroke >= 0) part["paint_stroke"] = p.paintStroke;
   if (p.motion) part["motion"] = motionJson(*p.motion);
   if (p.keyframes) part["keyframes"] = keyframesJson(*p.keyframes);
+  if (p.wave) part["wave"] = waveJson(*p.wave);
   return part;
 }
 
@@ -292,6 +302,24 @@ std::shared_ptr<const anim::Keyframes> readKeyframes(const Node& n) {
   return k;
 }
 
+/// Version 8 on.
+anim::TravellingWave readWave(const Node& n) {
+  anim::TravellingWave w;
+  w.amplitude = n["amplitude_deg"].finite() * M_PI / 180.0;
+  w.wavelength = n["wavelength"].finite();
+  w.period = n["period"].finite();
+  w.decay = n["decay"].finite();
+  w.startTime = n["start_time"].finite();
+  w.axis = n["axis"].vector<3>();
+  try {
+    anim::checkWave(w);
+  } catch (const Error& e) {
+    n.fail(e.what());
+  }
+  w.axis.normalize();
+  return w;
+}
+
 anim::Part readPart(const Node& n, const anim::Creature& c, long long version) {
   anim::Part p;
   p.name = n["name"].string();
@@ -315,6 +343,7 @@ anim::Part readPart(const Node& n, const anim::Creature& c, long long version) {
   if (version >= 2) p.secondary = readSecondary(n["secondary"]);
   if (version >= 7 && n.has("paint_stroke"))
     p.paintStroke = static_cast<int>(n["paint_stroke"].integer(0, 1 << 30));
+  if (version >= 8 && n.has("wave")) p.wave = readWave(n["wave"]);
   return p;
 }
 

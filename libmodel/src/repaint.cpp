@@ -52,10 +52,11 @@ anim::Creature repaintCreature(const anim::Creature& old, const std::vector<Pain
     part.rigid = was->rigid;
     part.secondary = was->secondary;
     part.motion = carried(*was, part, report);
+    part.wave = was->wave;  // in part lengths: it fits the repainted chain as it is
     if (was->keyframes && was->keyframes->joints == part.jointCount()) part.keyframes = was->keyframes;
   }
   for (std::size_t i = 0; i < old.parts.size(); ++i) {
-    if (newIndex[i] < 0 && (old.parts[i].motion || old.parts[i].keyframes))
+    if (newIndex[i] < 0 && old.parts[i].animated())
       note(report, message(old.parts[i].name, "'s stroke is gone, and its motion with it"));
   }
   c.groups = old.groups;

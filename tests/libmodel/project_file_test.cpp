@@ -412,3 +412,43 @@ TEST(ProjectFile, Version7FixtureKeepsItsStrokesAndTheirParts) {
   EXPECT_TRUE(c.parts[1].motion.has_value());
   expectPoseAsSaved(scene, "v7_painted");
 }
+
+// Version 8 (issue 19): a part's travelling wave round-trips (same bytes) and plays the same; a
+// wave that cannot play is refused naming where.
+TEST(ProjectFile, WavesRoundTripAndBadOnesAreRefused) {
+  anim::Scene scene = animatedScene();
+  anim::TravellingWave w;
+  w.amplitude = 0.4;
+  w.wavelength = 0.6;
+  w.period = 1.25;
+  w.decay = 0.5;
+  w.startTime = 0.3;
+  w.axis = anim::Vec3(1, 0, 0);
+  scene.creatures[0].parts[1].wave = w;
+  const std::string bytes = model::serializeProject(scene);
+  const anim::Scene back = model::parseProject(bytes);
+  EXPECT_EQ(model::serializeProject(back), bytes);
+  ASSERT_TRUE(back.creatures[0].parts[1].wave.has_value());
+  EXPECT_EQ(*back.creatures[0].parts[1].wave, w);
+  EXPECT_FALSE(back.creatures[0].parts[0].wave.has_value());
+  const anim::ScenePose a = anim::evaluate(scene, 0.7), b = anim::evaluate(back, 0.7);
+  EXPECT_EQ(a.creatures[0].positions, b.creatures[0].positions);
+
+  auto doc = nlohmann::json::parse(bytes);
+  doc["scene"]["creatures"][0]["parts"][1]["wave"]["period"] = 0.0;
+  EXPECT_NE(parseError(doc.dump()).find("parts[1].wave: wave period: 0 s must be positive"),
+            std::string::npos)
+      << parseError(doc.dump());
+}
+
+// Version 8: made by `polyp-cli demo anemone --tentacles 4`, then `polyp-cli wave --part tentacle_1
+// --amplitude 30 --wavelength 0.6 --period 1.2 --decay 0.5` (tests/fixtures/make_v8.sh).
+TEST(ProjectFile, Version8FixtureKeepsItsWave) {
+  const anim::Scene scene =
+      model::loadProject(std::string(POLYP_TEST_DATA) + "/../tests/fixtures/v8_wave.polyp");
+  const auto& c = scene.creatures.at(0);
+  ASSERT_TRUE(c.parts.at(2).wave.has_value());
+  EXPECT_NEAR(c.parts[2].wave->amplitude, 30 * M_PI / 180, 1e-12);
+  EXPECT_EQ(c.parts[2].wave->period, 1.2);
+  expectPoseAsSaved(scene, "v8_wave");
+}

@@ -10,6 +10,7 @@
 #include "polyp/anim/keyframes.h"
 #include "polyp/anim/secondary.h"
 #include "polyp/anim/trajectory.h"
+#include "polyp/anim/wave.h"
 
 namespace polyp::anim {
 
@@ -74,6 +75,9 @@ struct Part {
   std::optional<Motion> motion;
   /// An imported clip (keyframes.h): plays, as made, when there is no drawn motion.
   std::shared_ptr<const Keyframes> keyframes;
+  /// A wave running along the chain (wave.h), laid over the drawn motion or the clip; a rigid
+  /// part does not wave.
+  std::optional<TravellingWave> wave;
   SecondarySettings secondary;
   /// Derived: the loop a stateful model baked (refreshBakes); never saved, rebuilt on load.
   std::shared_ptr<const BakedMotion> baked;
@@ -82,6 +86,8 @@ struct Part {
   double clipRate = 1.0;
 
   int jointCount() const { return static_cast<int>(restJoints.size()); }
+  /// Whether anything moves the part itself: a drawn motion, a clip or a wave.
+  bool animated() const { return motion.has_value() || keyframes != nullptr || (wave && !rigid); }
   /// Sum of rest bone lengths.
   double chainLength() const;
 };

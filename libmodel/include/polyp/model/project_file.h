@@ -11,8 +11,9 @@ namespace polyp::model {
 
 /// The version this build writes; every older version stays loadable.
 /// 1: scene, parts, strokes, mesh. 2: secondary-motion settings (scene and parts).
-/// 3: stroke processing gains clean path, cycle extraction and speed.
-constexpr int kProjectVersion = 7;
+/// 3: stroke processing gains clean path, cycle extraction and speed. 4: groups. 5: rigid parts
+/// and the painting. 6: clips and the camera. 7: stroke ids and widths. 8: a part's wave.
+constexpr int kProjectVersion = 8;
 
 /// The whole scene, raw strokes included; deterministic (same scene, same bytes).
 std::string serializeProject(const anim::Scene& scene);

@@ -1,0 +1,52 @@
+#pragma once
+/// Travelling waves along a part (issue 19; the report's §5: "I was not able to animate the
+/// tentacles like the ones of the euglena"): a sine of the bones' direction that runs from the
+/// root to the tip, laid over whatever else moves the part (its bend, its clip).
+
+#include <span>
+
+#include "polyp/anim/types.h"
+
+namespace polyp::anim {
+
+/// θ(u, t) = A · D^u · sin(2π (u / W − (t − t0) / T)): the angle (rad) the bone starting at the
+/// fraction u of the chain's rest length turns from where the rest of the motion puts it, about
+/// `axis`. The phase falls with t at every u, so a crest at u moves to u + W in one period: the
+/// wave runs from the root (u = 0) to the tip (u = 1) at W / T part lengths per second.
+struct TravellingWave {
+  double amplitude = 0.0;     ///< A, radians (the largest turn of a bone where D^u = 1)
+  double wavelength = 1.0;    ///< W, in part lengths (> 0)
+  double period = 1.0;        ///< T, seconds (> 0)
+  double decay = 1.0;         ///< D: the amplitude at the tip over that at the root (> 0)
+  double startTime = 0.0;     ///< t0: scene time at which the root's phase is 0
+  Vec3 axis = Vec3::UnitZ();  ///< the turn's axis in the part frame (unit, across the rest axis)
+  /// Derived from the scene loop by refreshDerived: the rate that makes the period repeat a
+  /// whole number of times within the loop (1 when there is no loop).
+  double loopRate = 1.0;
+
+  /// Seconds one played period lasts.
+  double playedPeriod() const { return period / (loopRate > 0.0 ? loopRate : 1.0); }
+  bool operator==(const TravellingWave& o) const {
+    return amplitude == o.amplitude && wavelength == o.wavelength && period == o.period && decay == o.decay &&
+           startTime == o.startTime && axis == o.axis;
+  }
+};
+
+/// θ(u, t) of the wave (see TravellingWave), at the loop rate.
+double waveAngle(const TravellingWave& wave, double u, double t);
+
+/// Throws Error naming the field when the wave cannot play: a non-finite value, W, T or D not
+/// positive, an axis of no length.
+void checkWave(const TravellingWave& wave);
+
+/// The wave laid over a posed chain: bone k, starting at the fraction u_k of the rest length,
+/// turns by θ(u_k, t) about the wave's axis (carried by the bone's posed frame) relative to the
+/// posed chain, so its turn relative to the bone before it is θ(u_k) − θ(u_{k−1}); the joints past
+/// it follow. Bone lengths never change; the root stays.
+/// @param[in]     restJoints  #J rest positions of the part's chain (part frame)
+/// @param[in,out] joints      #J posed positions (part frame)
+/// @param[in,out] rotations   #J posed joint frames from rest (part frame)
+void applyWave(const TravellingWave& wave, double t, std::span<const Vec3> restJoints, std::span<Vec3> joints,
+               std::span<Quat> rotations);
+
+}  // namespace polyp::anim

@@ -1,0 +1,93 @@
+// Motions beyond bending from outside (issue 19): polyp-cli wave lays a travelling wave over a
+// part; info shows it; the glTF export passes the Khronos validator and three.js plays it as
+// polyp-cli poses it.
+
+#include "../tools/node_tools.h"
+#include "cli_fixture.h"
+
+using namespace polyp_cli_test;
+
+namespace {
+
+double distance(const Json& p, const Json& q) {
+  const auto d = sub(p, q);
+  return std::sqrt(d[0] * d[0] + d[1] * d[1] + d[2] * d[2]);
+}
+
+}  // namespace
+
+TEST_F(Cli, WaveRunsAlongAPartAndExportsAsItPlays) {
+  ASSERT_EQ(run("demo anemone -o " + path("a.polyp").string()).code, 0);
+  const Result made = run("wave " + path("a.polyp").string() +
+                          " --part tentacle_0 --amplitude 20 --wavelength 0.5 --period 1.5 --decay 0.8 -o " +
+                          path("w.polyp").string());
+  ASSERT_EQ(made.code, 0) << made.err;
+  const Json info = Json::parse(run("info " + path("w.polyp").string() + " --json").out);
+  const Json& wave = part(info, "tentacle_0")["wave"];
+  EXPECT_DOUBLE_EQ(wave["amplitude_deg"].get<double>(), 20.0);
+  EXPECT_DOUBLE_EQ(wave["wavelength"].get<double>(), 0.5);
+  EXPECT_DOUBLE_EQ(wave["period"].get<double>(), 1.5);
+  EXPECT_FALSE(part(info, "tentacle_1").contains("wave"));
+  EXPECT_EQ(part(info, "tentacle_0")["inner"], false);
+
+  // The tentacle moves, the others stay, and the wave repeats after its period.
+  const auto poseAt = [&](const std::string& file, double t) {
+    return Json::parse(run("pose " + path(file).string() + " --time " + std::to_string(t) + " --json").out);
+  };
+  const Json rest = poseAt("a.polyp", 0.2), a = poseAt("w.polyp", 0.2), b = poseAt("w.polyp", 1.7);
+  double moved = 0.0, seam = 0.0;
+  for (std::size_t j = 0; j < part(a, "tentacle_0")["joints"].size(); ++j) {
+    const Json& joint = part(a, "tentacle_0")["joints"][j];
+    moved = std::max(moved, distance(joint, part(rest, "tentacle_0")["joints"][j]));
+    seam = std::max(seam, distance(joint, part(b, "tentacle_0")["joints"][j]));
+  }
+  EXPECT_GT(moved, 1.0);  // a tentacle of 22 units, two waves along it at 20°
+  EXPECT_LT(seam, 1e-6);
+  EXPECT_LT(distance(part(a, "tentacle_3")["joints"].back(), part(rest, "tentacle_3")["joints"].back()),
+            1e-9);
+
+  // Exported, validated and played by three.js: every joint where polyp-cli poses it.
+  ASSERT_EQ(run("export " + path("w.polyp").string() + " -o " + path("w.glb").string()).code, 0);
+  const Json report = polyp_test::validateGltf(path("w.glb"));
+  ASSERT_FALSE(report.contains("failed")) << report.dump();
+  EXPECT_EQ(report["numErrors"], 0) << report.dump();
+  const std::vector<double> times{0.0, 0.5, 1.0};
+  const Json three = polyp_test::threePose(path("w.glb"), times);
+  ASSERT_FALSE(three.contains("failed")) << three.dump();
+  const double size = three["size"].get<double>();
+  int checked = 0;
+  for (std::size_t k = 0; k < times.size(); ++k) {
+    const Json pose = poseAt("w.polyp", times[k]);
+    for (const auto& bone : three["bones"]) {
+      const std::string name = bone["name"];
+      if (name.rfind("tentacle_0_j", 0) != 0) continue;
+      const int joint = std::stoi(name.substr(12));
+      EXPECT_LT(distance(bone["at"][k], part(pose, "tentacle_0")["joints"][joint]), 1e-3 * size) << name;
+      ++checked;
+    }
+  }
+  EXPECT_EQ(checked, 3 * 21);
+}
+
+TEST_F(Cli, WaveRefusesWhatCannotPlayAndWritesNothing) {
+  ASSERT_EQ(run("demo anemone -o " + path("a.polyp").string()).code, 0);
+  const std::string base = "wave " + path("a.polyp").string() + " -o " + path("w.polyp").string();
+  const Result unknown = run(base + " --part nope --amplitude 10 --period 1");
+  EXPECT_EQ(unknown.code, 1);
+  EXPECT_NE(unknown.err.find("unknown part 'nope'"), std::string::npos) << unknown.err;
+  const Result period = run(base + " --part tentacle_0 --amplitude 10 --period 0");
+  EXPECT_EQ(period.code, 1);
+  EXPECT_NE(period.err.find("wave period: 0 s must be positive"), std::string::npos) << period.err;
+  const Result amplitude = run(base + " --part tentacle_0 --period 1");
+  EXPECT_NE(amplitude.err.find("missing option --amplitude"), std::string::npos) << amplitude.err;
+  EXPECT_FALSE(fs::exists(path("w.polyp")));
+  // --off takes a wave away again.
+  ASSERT_EQ(run(base + " --part tentacle_0,tentacle_1 --amplitude 10 --period 1").code, 0);
+  ASSERT_EQ(
+      run("wave " + path("w.polyp").string() + " --part tentacle_0 --off -o " + path("x.polyp").string())
+          .code,
+      0);
+  const Json info = Json::parse(run("info " + path("x.polyp").string() + " --json").out);
+  EXPECT_FALSE(part(info, "tentacle_0").contains("wave"));
+  EXPECT_TRUE(part(info, "tentacle_1").contains("wave"));
+}
