@@ -100,6 +100,7 @@ int info(const Args& args) {
         parts.back()["effector"] = p.motion->effector;
         parts.back()["cycle_seconds"] = p.motion->playedLength();
       }
+      if (p.travel) parts.back()["travel_seconds"] = p.travel->playedLength();
       if (p.wave) {
         parts.back()["wave"] = {{"amplitude_deg", p.wave->amplitude * 180.0 / M_PI},
                                 {"wavelength", p.wave->wavelength},
@@ -129,17 +130,20 @@ int info(const Args& args) {
               << "  parent=" << (p["parent"].is_null() ? "-" : p["parent"].get<std::string>())
               << "  joints=" << p["joints"] << "  vertices=" << p["vertices"]
               << (p["has_motion"].get<bool>() ? "  motion" : "") << (p.contains("wave") ? "  wave" : "")
-              << (p["inner"].get<bool>() ? "  inner" : "") << "\n";
+              << (p.contains("travel_seconds") ? "  travel" : "") << (p["inner"].get<bool>() ? "  inner" : "")
+              << "\n";
   }
   return 0;
 }
 
 int stroke(const Args& args) {
-  args.allow({"part", "effector", "input", "at", "clean-path", "cycles", "loop", "speed", "o"});
+  args.allow({"part", "effector", "input", "at", "clean-path", "cycles", "loop", "speed", "translate", "o"});
   const std::string input = onlyInput(args, "project file");
   const std::string partName = args.required("part");
+  const bool translate = args.flag("translate");
   const auto effector = static_cast<int>(args.integer("effector", -1, -1000000, 1000000));
-  if (!args.value("effector")) throw Error("missing option --effector");
+  if (!args.value("effector") && !translate) throw Error("missing option --effector (or --translate)");
+  if (args.value("effector") && translate) throw Error("--translate moves the root: it takes no --effector");
   const std::string strokePath = args.required("input");
   const double at = args.number("at", 0.0);
   anim::StrokeProcessing processing;
@@ -166,8 +170,11 @@ int stroke(const Args& args) {
     if (part < 0) continue;
     const model::StrokeFile file = model::loadStrokeFile(strokePath);
     anim::Stroke s = model::strokeInPartFrame(file, creature, part);
-    creature.parts[part].motion =
-        anim::makeMotion(creature.parts[part], effector, std::move(s), processing, at);
+    anim::Part& target = creature.parts[static_cast<std::size_t>(part)];
+    if (translate)
+      target.travel = anim::makeTravel(target, std::move(s), processing, at);
+    else
+      target.motion = anim::makeMotion(target, effector, std::move(s), processing, at);
     model::saveProject(scene, out);
     return 0;
   }

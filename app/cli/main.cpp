@@ -32,9 +32,12 @@ Commands:
   info FILE.polyp [--json]
       The part hierarchy (indented by depth), the parent of each, joint and vertex counts, which
       parts have motion, and the groups.
-  stroke FILE.polyp --part NAME --effector J --input STROKE.json [--at T] [--clean-path]
-         [--cycles extract|none] [--loop auto|closed|pingpong] [--speed X] -o OUT.polyp
+  stroke FILE.polyp --part NAME (--effector J | --translate) --input STROKE.json [--at T]
+         [--clean-path] [--cycles extract|none] [--loop auto|closed|pingpong] [--speed X] -o OUT.polyp
       Apply a recorded stroke to a part as if drawn; its first sample plays at scene time T (s).
+      --translate (a root part, the stroke drawn from its root joint): the whole creature travels
+      along the stroke, cyclically, and its details trail behind (velocity skinning of the
+      translation); the part's own bending motion, if any, stays.
       --clean-path drops the approach before the real motion (cut at a pause of 120 ms or more,
       else at the first turn); --cycles extract averages several drawn repetitions into one
       cycle (back-and-forth or loop, chosen by --loop auto); --speed 2 plays twice as fast.
@@ -154,7 +157,7 @@ int main(int argc, char** argv) {
     if (command == "demo") return demo(Args(argc, argv, 2, {"animated"}));
     if (command == "replay") return replay(Args(argc, argv, 2, {}));
     if (command == "info") return info(Args(argc, argv, 2, {"json"}));
-    if (command == "stroke") return stroke(Args(argc, argv, 2, {"clean-path"}));
+    if (command == "stroke") return stroke(Args(argc, argv, 2, {"clean-path", "translate"}));
     if (command == "pose") return pose(Args(argc, argv, 2, {"json"}));
     if (command == "bench") return bench(Args(argc, argv, 2, {}));
     if (command == "set") return set(Args(argc, argv, 2, {"all", "scene"}));

@@ -22,12 +22,17 @@ RigidTransform attachedFrame(const Part& part, const Quat& jointRotation, const 
   return RigidTransform{jointRotation, jointPosition} * part.attachment.offset;
 }
 
+/// A root part's frame at t: its rest frame in the world, moved along its travel.
+RigidTransform travelledFrame(const Creature& creature, const Part& root, double t) {
+  return creature.placement * root.restFrame * RigidTransform{Quat::Identity(), root.travelOffset(t)};
+}
+
 /// The frame of part i's root at this pose: its rest frame for the root, else carried by the
 /// already posed attachment joint of its parent.
 RigidTransform rootFrame(const Creature& creature, std::size_t i, const std::vector<int>& offsets,
-                         const CreaturePose& pose) {
+                         const CreaturePose& pose, double t) {
   const Part& part = creature.parts[i];
-  if (part.parent < 0) return creature.placement * part.restFrame;
+  if (part.parent < 0) return travelledFrame(creature, part, t);
   const auto j = static_cast<std::size_t>(offsets[part.parent] + part.attachment.parentJoint);
   return attachedFrame(part, pose.rotations[j], pose.positions[j]);
 }
@@ -91,7 +96,7 @@ void evaluateBending(const Creature& creature, double t, CreaturePose& out) {
     const auto count = static_cast<std::size_t>(part.jointCount());
     positions.resize(count);
     rotations.resize(count);
-    const RigidTransform root = rootFrame(creature, i, offsets, out);
+    const RigidTransform root = rootFrame(creature, i, offsets, out, t);
     out.partFrames[i] = root;
     bendPart(part, t, positions, rotations);
     toWorld(root, positions, rotations, &out.positions[offsets[i]], &out.rotations[offsets[i]]);
@@ -105,7 +110,7 @@ void bendingPoseOfPart(const Creature& creature, int i, double t, RigidTransform
   thread_local std::vector<Quat> turns;
   line.clear();
   for (int k = i; k >= 0; k = creature.parts[static_cast<std::size_t>(k)].parent) line.push_back(k);
-  root = creature.placement * creature.parts[static_cast<std::size_t>(line.back())].restFrame;
+  root = travelledFrame(creature, creature.parts[static_cast<std::size_t>(line.back())], t);
   for (std::size_t k = line.size() - 1; k > 0; --k) {  // down from the creature's root to i's parent
     const Part& parent = creature.parts[static_cast<std::size_t>(line[k])];
     const Part& child = creature.parts[static_cast<std::size_t>(line[k - 1])];
@@ -132,7 +137,7 @@ void velocityPass(const Creature& creature, double t, const std::vector<int>& of
   for (std::size_t i = 0; i < creature.parts.size(); ++i) {
     const Part& part = creature.parts[i];
     const auto count = static_cast<std::size_t>(part.jointCount());
-    const RigidTransform root = rootFrame(creature, i, offsets, out);
+    const RigidTransform root = rootFrame(creature, i, offsets, out, t);
     out.partFrames[i] = root;
     if (part.motion) {
       const Motion& m = *part.motion;
@@ -170,7 +175,7 @@ void posePart(const Context& x, double t, std::size_t i, CreaturePose& out) {
   const auto first = static_cast<std::size_t>(x.offsets[i]);
   w.positions.resize(count);
   w.rotations.resize(count);
-  const RigidTransform root = rootFrame(creature, i, x.offsets, out);
+  const RigidTransform root = rootFrame(creature, i, x.offsets, out, t);
   out.partFrames[i] = root;
   bendPart(part, t, w.positions, w.rotations);
 
@@ -225,6 +230,13 @@ void posePart(const Context& x, double t, std::size_t i, CreaturePose& out) {
       inducedDisplacement(w.targets, omega, out.partFrames[ancestor].translation, closeness, length,
                           x.lengths[static_cast<std::size_t>(ancestor)],
                           kInducedStiffness * x.secondary.magnitude * s.inducedGain, w.displaced);
+      // The creature's travel, felt as the root part's frame moving (it never turns).
+      std::size_t top = i;
+      while (creature.parts[top].parent >= 0) top = static_cast<std::size_t>(creature.parts[top].parent);
+      const Vec3 travel =
+          (x.after.partFrames[top].translation - x.before.partFrames[top].translation) / (2.0 * h);
+      trailingDisplacement(w.displaced, travel, length, x.lengths[top],
+                           kTrailStiffness * x.secondary.magnitude * s.inducedGain);
       const RigidTransform toPart = root.inverse();
       for (std::size_t k = 0; k < count; ++k) w.targets[k] = toPart * w.displaced[k];
       rescaleChain(part.restJoints, w.targets);  // report §3.3.2: rescale, then bend

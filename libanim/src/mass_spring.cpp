@@ -192,6 +192,7 @@ double bakeLoop(const Scene& scene, const Creature& creature, int part) {
     if (p.motion) loop = std::max(loop, p.motion->playedLength());
     if (p.keyframes && !p.motion) loop = std::max(loop, p.keyframes->duration() / p.clipRate);
     if (p.wave) loop = std::max(loop, p.wave->playedPeriod());
+    if (p.travel) loop = std::max(loop, p.travel->playedLength());
   }
   return loop;
 }

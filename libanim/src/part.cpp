@@ -6,6 +6,24 @@
 
 namespace polyp::anim {
 
+namespace {
+
+/// A motion from its stroke, processing and edits, the trajectory derived.
+Motion assembled(int effector, Stroke stroke, StrokeProcessing processing, double startTime,
+                 std::vector<StrokeEdit> edits) {
+  if (!std::isfinite(startTime)) throw Error("stroke start time is NaN or infinite");
+  Motion motion;
+  motion.effector = effector;
+  motion.trajectory = makeTrajectory(stroke, processing, edits);
+  motion.edits = std::move(edits);
+  motion.stroke = std::move(stroke);
+  motion.processing = processing;
+  motion.startTime = startTime;
+  return motion;
+}
+
+}  // namespace
+
 double Motion::cycleTime(double t) const {
   const double period = played().period();
   if (period <= 0.0) return 0.0;
@@ -29,21 +47,27 @@ double Part::chainLength() const {
   return length;
 }
 
+Vec3 Part::travelOffset(double t) const {
+  if (!travel) return Vec3::Zero();
+  return travel->target(t) - travel->oriented(travel->played().sample(0.0));
+}
+
 Motion makeMotion(const Part& part, int effector, Stroke stroke, StrokeProcessing processing,
                   double startTime, std::vector<StrokeEdit> edits) {
   if (effector < 1 || effector >= part.jointCount()) {
     throw Error(message("effector ", effector, " is out of range: part '", part.name, "' has joints 1..",
                         part.jointCount() - 1, " (0 is its root)"));
   }
-  if (!std::isfinite(startTime)) throw Error("stroke start time is NaN or infinite");
-  Motion motion;
-  motion.effector = effector;
-  motion.trajectory = makeTrajectory(stroke, processing, edits);
-  motion.edits = std::move(edits);
-  motion.stroke = std::move(stroke);
-  motion.processing = processing;
-  motion.startTime = startTime;
-  return motion;
+  return assembled(effector, std::move(stroke), processing, startTime, std::move(edits));
+}
+
+Motion makeTravel(const Part& part, Stroke stroke, StrokeProcessing processing, double startTime,
+                  std::vector<StrokeEdit> edits) {
+  if (part.parent >= 0) {
+    throw Error(message("part '", part.name,
+                        "' hangs on another part: only a root part travels (its details follow)"));
+  }
+  return assembled(0, std::move(stroke), processing, startTime, std::move(edits));
 }
 
 Motion withEdit(const Part& part, const Motion& motion, StrokeEdit edit) {

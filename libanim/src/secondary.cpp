@@ -74,6 +74,20 @@ void inducedDisplacement(std::span<const Vec3> carried, const Vec3& omega, const
   }
 }
 
+void trailingDisplacement(std::span<Vec3> targets, const Vec3& velocity, double detail, double rootLength,
+                          double stiffness) {
+  const double speed = velocity.norm();
+  if (speed < 1e-12 || detail <= 0.0 || rootLength <= 0.0) return;
+  for (std::size_t i = 1; i < targets.size(); ++i) {
+    const Vec3 arm = targets[i] - targets[0];
+    const Vec3 axis = velocity.cross(arm);
+    if (axis.norm() < 1e-12 * speed * std::max(arm.norm(), 1e-12)) continue;
+    // Turning arm about V × arm by a positive angle moves it against V.
+    const double theta = softClamp(stiffness * (arm.norm() / detail) * speed / rootLength, 0.45 * M_PI);
+    targets[i] = targets[0] + Eigen::AngleAxisd(theta, axis.normalized()) * arm;
+  }
+}
+
 double inducedBlend(double speed, double low, double high) {
   if (!(high > low)) return speed >= high ? 1.0 : 0.0;
   const double x = std::clamp((speed - low) / (high - low), 0.0, 1.0);

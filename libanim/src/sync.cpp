@@ -132,6 +132,7 @@ void refreshCreature(Creature& creature, double loop) {
     Part& part = creature.parts[i];
     part.clipRate = part.keyframes ? loopRate(part.keyframes->duration(), 1, loop) : 1.0;
     if (part.wave) part.wave->loopRate = loopRate(part.wave->period, 1, loop);
+    if (part.travel) part.travel->loopRate = loopRate(part.travel->trajectory.period(), 1, loop);
     if (!part.motion) continue;
     Motion& m = *part.motion;
     if (spans[i] == 0) {
@@ -159,6 +160,7 @@ double fittingLoopLength(const Scene& scene) {
       else if (p.keyframes)
         periods.push_back(p.keyframes->duration());
       if (p.wave) periods.push_back(p.wave->period);
+      if (p.travel) periods.push_back(p.travel->trajectory.period());
     }
   }
   std::erase_if(periods, [](double p) { return !(p > 0.0); });

@@ -392,6 +392,7 @@ double clipLength(const anim::Scene& scene, const GltfOptions& options) {
       else if (p.keyframes)
         longest = std::max(longest, p.keyframes->duration());
       if (p.wave) longest = std::max(longest, p.wave->playedPeriod());
+      if (p.travel) longest = std::max(longest, p.travel->playedLength());
     }
   }
   return longest;

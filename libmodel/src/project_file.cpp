@@ -137,6 +137,7 @@ Json partJson(const anim::Creature& c, const anim::Part& p) {
   if (p.motion) part["motion"] = motionJson(*p.motion);
   if (p.keyframes) part["keyframes"] = keyframesJson(*p.keyframes);
   if (p.wave) part["wave"] = waveJson(*p.wave);
+  if (p.travel) part["travel"] = motionJson(*p.travel);
   return part;
 }
 
@@ -203,7 +204,8 @@ std::vector<anim::StrokeEdit> readEdits(const Node& n) {
   return edits;
 }
 
-anim::Motion readMotion(const Node& n, const anim::Part& part, long long version) {
+/// A drawn motion, or with `travel` a travel (effector 0, version 8 on).
+anim::Motion readMotion(const Node& n, const anim::Part& part, long long version, bool travel = false) {
   anim::Stroke stroke = readSamples(n["stroke"]["samples"]);
   const Node proc = n["processing"];
   anim::StrokeProcessing processing;
@@ -219,9 +221,14 @@ anim::Motion readMotion(const Node& n, const anim::Part& part, long long version
   }
   const Node effector = n["effector"];
   try {
-    anim::Motion motion = anim::makeMotion(
-        part, static_cast<int>(effector.integer(0, 1 << 20)), std::move(stroke), processing,
-        n["start_time"].finite(), version >= 3 ? readEdits(n["edits"]) : std::vector<anim::StrokeEdit>{});
+    std::vector<anim::StrokeEdit> edits =
+        version >= 3 ? readEdits(n["edits"]) : std::vector<anim::StrokeEdit>{};
+    if (travel && effector.integer(0, 1 << 20) != 0) effector.fail("a travel's effector is the root, 0");
+    anim::Motion motion =
+        travel ? anim::makeTravel(part, std::move(stroke), processing, n["start_time"].finite(),
+                                  std::move(edits))
+               : anim::makeMotion(part, static_cast<int>(effector.integer(0, 1 << 20)), std::move(stroke),
+                                  processing, n["start_time"].finite(), std::move(edits));
     if (version >= 3) motion.syncToParent = n["sync_to_parent"].boolean();
     if (n.has("orientation")) motion.orientation = n["orientation"].finite();
     if (n.has("mirror") && !n["mirror"].value.is_null()) {
@@ -344,6 +351,7 @@ anim::Part readPart(const Node& n, const anim::Creature& c, long long version) {
   if (version >= 7 && n.has("paint_stroke"))
     p.paintStroke = static_cast<int>(n["paint_stroke"].integer(0, 1 << 30));
   if (version >= 8 && n.has("wave")) p.wave = readWave(n["wave"]);
+  if (version >= 8 && n.has("travel")) p.travel = readMotion(n["travel"], p, version, true);
   return p;
 }
 

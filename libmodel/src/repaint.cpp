@@ -53,6 +53,7 @@ anim::Creature repaintCreature(const anim::Creature& old, const std::vector<Pain
     part.secondary = was->secondary;
     part.motion = carried(*was, part, report);
     part.wave = was->wave;  // in part lengths: it fits the repainted chain as it is
+    if (part.parent < 0) part.travel = was->travel;
     if (was->keyframes && was->keyframes->joints == part.jointCount()) part.keyframes = was->keyframes;
   }
   for (std::size_t i = 0; i < old.parts.size(); ++i) {

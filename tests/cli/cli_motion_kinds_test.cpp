@@ -91,3 +91,54 @@ TEST_F(Cli, WaveRefusesWhatCannotPlayAndWritesNothing) {
   EXPECT_FALSE(part(info, "tentacle_0").contains("wave"));
   EXPECT_TRUE(part(info, "tentacle_1").contains("wave"));
 }
+
+TEST_F(Cli, TranslateMovesTheCreatureAlongItsStrokeAndExportsAsItPlays) {
+  ASSERT_EQ(run("demo anemone -o " + path("a.polyp").string()).code, 0);
+  // Out 40 units along the body's x and back, drawn from its root in 1.2 s.
+  std::string samples;
+  for (int k = 0; k <= 24; ++k)
+    samples += (k ? ", [" : "[") + std::to_string(50 * k) + ", " + std::to_string(40.0 * k / 24) + ", 0, 0]";
+  write("swim.json", R"({"polyp_stroke": 1, "frame": "part", "samples": [)" + samples + "]}");
+  const std::string base = "stroke " + path("a.polyp").string() + " --input " + path("swim.json").string();
+  const Result made = run(base + " --part body --translate --loop pingpong -o " + path("s.polyp").string());
+  ASSERT_EQ(made.code, 0) << made.err;
+  const Json info = Json::parse(run("info " + path("s.polyp").string() + " --json").out);
+  EXPECT_NEAR(part(info, "body")["travel_seconds"].get<double>(), 2.4, 0.05);  // out and back
+  EXPECT_EQ(part(info, "body")["has_motion"], false);
+
+  const auto poseAt = [&](double t) {
+    return Json::parse(
+        run("pose " + path("s.polyp").string() + " --time " + std::to_string(t) + " --json").out);
+  };
+  const Json start = poseAt(0.0), far = poseAt(1.2);
+  EXPECT_NEAR(distance(part(far, "body")["joints"][0], part(start, "body")["joints"][0]), 40.0, 1.0);
+
+  const Result tentacle = run(base + " --part tentacle_0 --translate -o " + path("t.polyp").string());
+  EXPECT_EQ(tentacle.code, 1);
+  EXPECT_NE(tentacle.err.find("only a root part travels"), std::string::npos) << tentacle.err;
+  const Result both = run(base + " --part body --translate --effector 3 -o " + path("t.polyp").string());
+  EXPECT_EQ(both.code, 1);
+  EXPECT_FALSE(fs::exists(path("t.polyp")));
+
+  ASSERT_EQ(run("export " + path("s.polyp").string() + " -o " + path("s.glb").string()).code, 0);
+  const Json report = polyp_test::validateGltf(path("s.glb"));
+  ASSERT_FALSE(report.contains("failed")) << report.dump();
+  EXPECT_EQ(report["numErrors"], 0) << report.dump();
+  const std::vector<double> times{0.0, 0.6, 1.5};
+  const Json three = polyp_test::threePose(path("s.glb"), times);
+  ASSERT_FALSE(three.contains("failed")) << three.dump();
+  const double size = three["size"].get<double>();
+  int checked = 0;
+  for (std::size_t k = 0; k < times.size(); ++k) {
+    const Json pose = poseAt(times[k]);
+    for (const auto& bone : three["bones"]) {
+      const std::string name = bone["name"];
+      const auto cut = name.rfind("_j");
+      const int joint = std::stoi(name.substr(cut + 2));
+      EXPECT_LT(distance(bone["at"][k], part(pose, name.substr(0, cut))["joints"][joint]), 1e-3 * size)
+          << name << " at " << times[k];
+      ++checked;
+    }
+  }
+  EXPECT_GT(checked, 3 * 100);
+}

@@ -78,6 +78,10 @@ struct Part {
   /// A wave running along the chain (wave.h), laid over the drawn motion or the clip; a rigid
   /// part does not wave.
   std::optional<TravellingWave> wave;
+  /// A cyclic journey of the whole creature (issue 19; the report's §5: "the objects can't be
+  /// translated"), on a root part only: the path its root joint follows, drawn from it (a motion
+  /// with effector 0, never bending). Velocity skinning feels it: the details trail.
+  std::optional<Motion> travel;
   SecondarySettings secondary;
   /// Derived: the loop a stateful model baked (refreshBakes); never saved, rebuilt on load.
   std::shared_ptr<const BakedMotion> baked;
@@ -87,7 +91,12 @@ struct Part {
 
   int jointCount() const { return static_cast<int>(restJoints.size()); }
   /// Whether anything moves the part itself: a drawn motion, a clip or a wave.
-  bool animated() const { return motion.has_value() || keyframes != nullptr || (wave && !rigid); }
+  bool animated() const {
+    return motion.has_value() || keyframes != nullptr || (wave && !rigid) || travel.has_value();
+  }
+  /// Where the travel has taken the root at scene time t, in the part frame (zero without one, and
+  /// where its cycle starts).
+  Vec3 travelOffset(double t) const;
   /// Sum of rest bone lengths.
   double chainLength() const;
 };
@@ -96,6 +105,11 @@ struct Part {
 /// (bad effector, degenerate stroke). Nothing is modified.
 Motion makeMotion(const Part& part, int effector, Stroke stroke, StrokeProcessing processing,
                   double startTime, std::vector<StrokeEdit> edits = {});
+
+/// A travel (Part::travel) from a stroke drawn from the part's root; throws Error when the part
+/// is not a root or the stroke is degenerate.
+Motion makeTravel(const Part& part, Stroke stroke, StrokeProcessing processing, double startTime,
+                  std::vector<StrokeEdit> edits = {});
 
 /// The motion with one more edit, re-derived; throws Error (leaving `motion` as it was) when
 /// the edit cannot apply.

@@ -44,6 +44,8 @@ struct SceneSecondary {
 constexpr double kOwnStiffness = 0.02;
 /// Base stiffness of induced motion, in seconds (report eq. 8, v in ancestor lengths per second).
 constexpr double kInducedStiffness = 0.03;
+/// Base stiffness of trailing behind a translation, in seconds (θ per root length per second).
+constexpr double kTrailStiffness = 0.25;
 /// Half-width of the central difference that gives velocities from the pose function (s).
 constexpr double kVelocityStep = 0.008;
 
@@ -62,6 +64,19 @@ Vec3 angularVelocity(const Quat& before, const Quat& after, double dt);
 /// @param[out]    joints      #J positions after the extra turns
 void ownVelocitySkinning(std::span<const Vec3> restJoints, int effector, std::span<const Vec3> omega,
                          double stiffness, std::span<Quat> rotations, std::span<Vec3> joints);
+
+/// Trailing behind a translation (issue 19: velocity skinning extended to translation, the
+/// report's eqs. 7–10 with the creature's linear velocity V): joint i of a detail turns about the
+/// detail's root, away from V, by θ_i = k (‖p_i − p_0‖ / L) ‖V‖ / L_r about V × (p_i − p_0),
+/// softly clamped below 90°; a joint lying along V does not turn. The caller then rescales and
+/// re-bends the chain through the displaced points, as for the induced motion.
+/// @param[in,out] targets     #J joint positions (world), displaced in place; targets[0] stays
+/// @param[in]     velocity    V, the creature's linear velocity (world, units/s)
+/// @param[in]     detail      L, chain length of the detail
+/// @param[in]     rootLength  L_r, chain length of the creature's root part
+/// @param[in]     stiffness   k (s)
+void trailingDisplacement(std::span<Vec3> targets, const Vec3& velocity, double detail, double rootLength,
+                          double stiffness);
 
 /// The motion an ancestor induces on a detail (report §3.3.2, eqs. 9–10), in world coordinates:
 /// joint i of the rigidly carried chain is turned about `pivot` by θ_i = −k ‖v_i‖ / L_a around the
