@@ -47,7 +47,10 @@ Commands:
       Secondary-motion settings. Part keys: secondary=on|off,
       model=velocity_skinning|mass_spring, own_gain=K, induced_gain=K (how floppy: 0 = stiff),
       blend_low=S, blend_high=S (attachment speeds, part lengths per second, between which the
-      induced motion takes over from the drawn one). Scene keys (--scene): secondary=on|off,
+      induced motion takes over from the drawn one), inner=on|off (the part lies inside its parent,
+      a nucleus or a seed: carried by the parent's skin deformation, every joint where the
+      parent's skinning takes it, rather than by one attachment joint; no motion of its own).
+      Scene keys (--scene): secondary=on|off,
       magnitude=X (scales every part's gains).
   sync FILE.polyp --part NAME [--off] -o OUT.polyp
       Synchronize a part's motion to its parent's: its turns are time-warped onto the parent's

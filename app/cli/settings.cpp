@@ -38,7 +38,7 @@ bool onOff(const std::string& key, const std::string& value) {
   throw Error(message(key, " expects on or off, got \"", value, "\""));
 }
 
-void setPart(anim::SecondarySettings& s, const std::string& key, const std::string& value) {
+void setSecondary(anim::SecondarySettings& s, const std::string& key, const std::string& value) {
   if (key == "secondary")
     s.enabled = onOff(key, value);
   else if (key == "own_gain")
@@ -64,8 +64,17 @@ void setPart(anim::SecondarySettings& s, const std::string& key, const std::stri
     }
   } else {
     throw Error(message("unknown part setting '", key,
-                        "' (secondary, model, own_gain, induced_gain, blend_low, blend_high)"));
+                        "' (secondary, model, own_gain, induced_gain, blend_low, blend_high, inner)"));
   }
+}
+
+/// inner=on: the part is inside its parent (a nucleus), carried by the parent's skin.
+void setPart(anim::Part& part, const std::string& key, const std::string& value) {
+  if (key != "inner") return setSecondary(part.secondary, key, value);
+  const bool inner = onOff(key, value);
+  if (inner && part.parent < 0)
+    throw Error(message("part '", part.name, "' is the root: it has no parent to be inside"));
+  part.kind = inner ? anim::PartKind::Inner : anim::PartKind::Outer;
 }
 
 void setScene(anim::SceneSecondary& s, const std::string& key, const std::string& value) {
@@ -113,21 +122,21 @@ int set(const Args& args) {
   const std::string out = args.required("o");
   anim::Scene scene = model::loadProject(words[0]);
 
-  std::vector<anim::SecondarySettings*> parts;
+  std::vector<anim::Part*> parts;
   const std::vector<std::string> names =
       args.value("part") ? commaList(*args.value("part")) : std::vector<std::string>{};
   for (const auto& name : names) {
     bool found = false;
     for (auto& creature : scene.creatures) {
       for (auto& part : creature.parts) {
-        if (part.name == name) parts.push_back(&part.secondary), found = true;
+        if (part.name == name) parts.push_back(&part), found = true;
       }
     }
     if (!found) throw Error(message("unknown part '", name, "'"));
   }
   for (auto& creature : scene.creatures) {
     for (auto& part : creature.parts) {
-      if (args.flag("all")) parts.push_back(&part.secondary);
+      if (args.flag("all")) parts.push_back(&part);
     }
   }
   for (std::size_t i = 1; i < words.size(); ++i) {
@@ -138,8 +147,8 @@ int set(const Args& args) {
     if (args.flag("scene")) setScene(scene.secondary, key, value);
     for (auto* s : parts) setPart(*s, key, value);
   }
-  for (auto* s : parts) {
-    if (s->blendHigh < s->blendLow) throw Error("blend_high must not be below blend_low");
+  for (auto* p : parts) {
+    if (p->secondary.blendHigh < p->secondary.blendLow) throw Error("blend_high must not be below blend_low");
   }
   model::saveProject(scene, out);
   return 0;

@@ -37,6 +37,54 @@ RigidTransform rootFrame(const Creature& creature, std::size_t i, const std::vec
   return attachedFrame(part, pose.rotations[j], pose.positions[j]);
 }
 
+/// An inner part (PartKind::Inner: a nucleus, a seed) carried by its parent's skin deformation
+/// rather than by one joint: each of its joints goes where the parent's skinning takes its rest
+/// position — the parent's joint transforms blended by closeness to their bones, w ∝ 1/(d² + ε²)²
+/// — and turns by their blended turn, so it stays inside however the parent bends. Reads the
+/// parent's joints from `pose`; writes part i's joints and root frame.
+void poseInner(const Creature& creature, std::size_t i, const std::vector<int>& offsets, CreaturePose& pose) {
+  const Part& part = creature.parts[i];
+  const Part& parent = creature.parts[static_cast<std::size_t>(part.parent)];
+  const auto first = static_cast<std::size_t>(offsets[part.parent]);
+  const std::size_t bones = parent.restJoints.size() - 1;
+  const Quat parentRest = parent.restFrame.rotation.conjugate();
+  const double eps = 0.1 * parent.chainLength() / static_cast<double>(std::max<std::size_t>(bones, 1));
+  thread_local std::vector<double> weights;
+  weights.resize(bones);
+  for (std::size_t k = 0; k < part.restJoints.size(); ++k) {
+    const Vec3 x = part.restFrame * part.restJoints[k];  // creature frame, at rest
+    double sum = 0.0;
+    for (std::size_t b = 0; b < bones; ++b) {
+      const Vec3 a = parent.restFrame * parent.restJoints[b],
+                 d = parent.restFrame * parent.restJoints[b + 1] - a;
+      const double f = d.squaredNorm() > 0.0 ? std::clamp((x - a).dot(d) / d.squaredNorm(), 0.0, 1.0) : 0.0;
+      const double r2 = (x - (a + f * d)).squaredNorm() + eps * eps;
+      weights[b] = 1.0 / (r2 * r2);
+      sum += weights[b];
+    }
+    Vec3 position = Vec3::Zero();
+    Eigen::Vector4d turn = Eigen::Vector4d::Zero();
+    for (std::size_t b = 0; b < bones; ++b) {
+      const double w = weights[b] / sum;
+      const Quat delta = pose.rotations[first + b] * parentRest;  // joint b's turn, creature → world
+      const Vec3 rest = parent.restFrame * parent.restJoints[b];
+      position += w * (pose.positions[first + b] + delta * (x - rest));
+      turn += (turn.dot(delta.coeffs()) < 0.0 ? -w : w) * delta.coeffs();
+    }
+    Quat q;
+    q.coeffs() = turn;
+    const auto j = static_cast<std::size_t>(offsets[i]) + k;
+    pose.positions[j] = position;
+    pose.rotations[j] = q.normalized() * part.restFrame.rotation;
+  }
+  const auto root = static_cast<std::size_t>(offsets[i]);
+  pose.partFrames[i] = RigidTransform{pose.rotations[root], pose.positions[root]};
+}
+
+bool isInner(const Part& part) {
+  return part.kind == PartKind::Inner && part.parent >= 0 && !part.restJoints.empty();
+}
+
 /// Part-frame bending toward the motion's target at t, or the clip, or the rest pose; then the
 /// part's wave over it.
 void bendPart(const Part& part, double t, std::span<Vec3> positions, std::span<Quat> rotations) {
@@ -96,6 +144,10 @@ void evaluateBending(const Creature& creature, double t, CreaturePose& out) {
     const auto count = static_cast<std::size_t>(part.jointCount());
     positions.resize(count);
     rotations.resize(count);
+    if (isInner(part)) {
+      poseInner(creature, i, offsets, out);
+      continue;
+    }
     const RigidTransform root = rootFrame(creature, i, offsets, out, t);
     out.partFrames[i] = root;
     bendPart(part, t, positions, rotations);
@@ -137,6 +189,10 @@ void velocityPass(const Creature& creature, double t, const std::vector<int>& of
   for (std::size_t i = 0; i < creature.parts.size(); ++i) {
     const Part& part = creature.parts[i];
     const auto count = static_cast<std::size_t>(part.jointCount());
+    if (isInner(part)) {
+      poseInner(creature, i, offsets, out);
+      continue;
+    }
     const RigidTransform root = rootFrame(creature, i, offsets, out, t);
     out.partFrames[i] = root;
     if (part.motion) {
@@ -173,6 +229,10 @@ void posePart(const Context& x, double t, std::size_t i, CreaturePose& out) {
   const double h = kVelocityStep;
   const auto count = static_cast<std::size_t>(part.jointCount());
   const auto first = static_cast<std::size_t>(x.offsets[i]);
+  if (isInner(part)) {  // carried by the parent's skin: no motion of its own
+    poseInner(creature, i, x.offsets, out);
+    return;
+  }
   w.positions.resize(count);
   w.rotations.resize(count);
   const RigidTransform root = rootFrame(creature, i, x.offsets, out, t);

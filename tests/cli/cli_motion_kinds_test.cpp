@@ -142,3 +142,26 @@ TEST_F(Cli, TranslateMovesTheCreatureAlongItsStrokeAndExportsAsItPlays) {
   }
   EXPECT_GT(checked, 3 * 100);
 }
+
+TEST_F(Cli, SetInnerMarksAPartCarriedByItsParentsSkin) {
+  ASSERT_EQ(run("demo coral -o " + path("c.polyp").string()).code, 0);
+  const Result made =
+      run("set " + path("c.polyp").string() + " --part branch_0 inner=on -o " + path("i.polyp").string());
+  ASSERT_EQ(made.code, 0) << made.err;
+  const Json info = Json::parse(run("info " + path("i.polyp").string() + " --json").out);
+  EXPECT_EQ(part(info, "branch_0")["inner"], true);
+  EXPECT_EQ(part(info, "branch_1")["inner"], false);
+  EXPECT_NE(run("info " + path("i.polyp").string()).out.find("inner"), std::string::npos);
+  const Result root =
+      run("set " + path("c.polyp").string() + " --part body inner=on -o " + path("r.polyp").string());
+  EXPECT_EQ(root.code, 1);
+  EXPECT_NE(root.err.find("'body' is the root"), std::string::npos) << root.err;
+  EXPECT_FALSE(fs::exists(path("r.polyp")));
+  // Back to outer, it is carried by its attachment joint again: the file says so.
+  ASSERT_EQ(
+      run("set " + path("i.polyp").string() + " --part branch_0 inner=off -o " + path("o.polyp").string())
+          .code,
+      0);
+  EXPECT_EQ(part(Json::parse(run("info " + path("o.polyp").string() + " --json").out), "branch_0")["inner"],
+            false);
+}
