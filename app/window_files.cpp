@@ -24,6 +24,7 @@
 #include "main_window.h"
 #include "polyp/model/anemone.h"
 #include "polyp/model/coral.h"
+#include "polyp/model/euglena.h"
 #include "polyp/model/project_file.h"
 #include "polyp/model/prototype_scene.h"
 #include "polyp/model/stroke_log.h"
@@ -144,6 +145,12 @@ void MainWindow::addDemoMenu(QMenu* file) {
   demos->addAction(tr("&Flowers (three on a bed)"), this, [this] {
     if (maybeSave()) newDemo("flowers");
   });
+  demos
+      ->addAction(tr("&Euglena (swims, beats, inner parts)"), this,
+                  [this] {
+                    if (maybeSave()) newDemo("euglena");
+                  })
+      ->setObjectName("demo_euglena");
   demos->addSection(tr("The report's scenes"));
   for (const auto& scene : model::prototypeSceneNames()) {
     const QString name = QString::fromStdString(model::prototypeDemoName(scene));
@@ -198,11 +205,13 @@ void MainWindow::newDemo(const QString& name) {
     scene.creatures.push_back(model::buildAnemone({}));
   } else if (name == "coral") {
     scene.creatures.push_back(model::buildCoral({}));
-  } else {  // the flower bed or one of the report's scenes, seen from their own camera
-    anim::Scene built =
-        name == "flowers" ? model::buildFlowerBed(3) : model::buildPrototypeScene(name.toStdString());
+  } else {  // the flower bed, the euglena or one of the report's scenes, seen from their own camera
+    anim::Scene built = name == "flowers"   ? model::buildFlowerBed(3)
+                        : name == "euglena" ? model::buildEuglena()
+                                            : model::buildPrototypeScene(name.toStdString());
     scene.creatures = std::move(built.creatures);
     scene.camera = built.camera;
+    scene.loopLength = built.loopLength;
   }
   document_.reset(std::move(scene), {});
 }

@@ -11,6 +11,7 @@
 #include "polyp/model/anemone.h"
 #include "polyp/model/coral.h"
 #include "polyp/model/demo_motion.h"
+#include "polyp/model/euglena.h"
 #include "polyp/model/project_file.h"
 #include "polyp/model/prototype_scene.h"
 #include "polyp/model/rig.h"
@@ -50,6 +51,9 @@ int demo(const Args& args) {
     options.polyps = static_cast<int>(args.integer("polyps", options.polyps, 0, 1000));
     options.seed = static_cast<unsigned>(args.integer("seed", options.seed, 0, 4294967295LL));
     scene.creatures.push_back(model::buildCoral(options));
+  } else if (kind == "euglena") {
+    args.allow({"o"});
+    scene = model::buildEuglena();  // animated by design: it needs every motion of issue 19
   } else if (kind == "flowers") {
     args.allow({"count", "animated", "o"});
     scene = model::buildFlowerBed(static_cast<int>(args.integer("count", 3, 1, 12)));
@@ -58,8 +62,8 @@ int demo(const Args& args) {
     scene = model::buildPrototypeScene(prototype);  // the report's scenes, as its prototype had them
   } else {
     throw Error(
-        "unknown demo; available: anemone, coral, flowers, test1, test2, anemone-study, flower, pole, "
-        "levels");
+        "unknown demo; available: anemone, coral, flowers, euglena, test1, test2, anemone-study, flower, "
+        "pole, levels");
   }
   if (args.flag("animated")) model::addDemoMotions(scene);
   model::saveProject(scene, args.required("o"));

@@ -100,7 +100,13 @@ struct CreatureActor::Job {
 
 CreatureActor::CreatureActor(const anim::Creature& creature, const std::vector<Rgb>& partColours,
                              bool levelOfDetail)
-    : skin_(std::make_shared<const anim::SkinBinding>(creature.skin)), colours_(partColours) {
+    : skin_(std::make_shared<const anim::SkinBinding>(creature.skin)),
+      colours_(partColours),
+      alpha_(creature.parts.size(), 255) {
+  for (const auto& part : creature.parts) {
+    if (part.kind == anim::PartKind::Inner && part.parent >= 0)
+      alpha_[static_cast<std::size_t>(part.parent)] = kAroundInner;
+  }
   levels_[0] = std::make_unique<Level>(*skin_, skin_->triangles, true);
   levels_[0]->vertices = skin_->restVertices;
   actor_->GetProperty()->SetSpecular(0.25);
@@ -196,7 +202,8 @@ void CreatureActor::fillColours(Level& level) {
   for (vtkIdType i = 0; i < n; ++i) {
     const auto p = static_cast<std::size_t>(skin_->vertexPart[level.skinVertex(static_cast<std::size_t>(i))]);
     const Rgb rgb = p < colours_.size() ? colours_[p] : kClay;
-    const unsigned char rgba[4] = {rgb[0], rgb[1], rgb[2], 255};
+    const unsigned char rgba[4] = {rgb[0], rgb[1], rgb[2],
+                                   p < alpha_.size() ? alpha_[p] : static_cast<unsigned char>(255)};
     colours->SetTypedTuple(i, rgba);
   }
   colours->Modified();

@@ -18,9 +18,11 @@ namespace polyp::app {
 class CreatureActor {
  public:
   using Rgb = std::array<unsigned char, 3>;
-  static constexpr Rgb kClay = {219, 204, 189};  ///< a part without a colour of its own
+  static constexpr Rgb kClay = {219, 204, 189};      ///< a part without a colour of its own
+  static constexpr unsigned char kAroundInner = 90;  ///< the opacity of a part holding inner parts
   /// The creature's mesh at rest, in the given colour for each part; with `levelOfDetail`, the
-  /// coarser levels are started beside the caller.
+  /// coarser levels are started beside the caller. A part with inner parts (a nucleus) is drawn
+  /// translucent, so they show through it.
   CreatureActor(const anim::Creature& creature, const std::vector<Rgb>& partColours, bool levelOfDetail);
   ~CreatureActor();
   CreatureActor(const CreatureActor&) = delete;
@@ -61,6 +63,7 @@ class CreatureActor {
   anim::SkinMatrices matrices_;  ///< the latest pose's
   bool posedOnce_ = false;
   std::vector<Rgb> colours_;
+  std::vector<unsigned char> alpha_;  ///< per part: a part with inner parts is translucent
   std::vector<bool> hidden_;
   std::shared_ptr<Job> job_;
 };

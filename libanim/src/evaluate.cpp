@@ -284,7 +284,10 @@ void posePart(const Context& x, double t, std::size_t i, CreaturePose& out) {
       w.targets.resize(count);
       w.displaced.resize(count);
       w.induced.resize(count);
-      for (std::size_t k = 0; k < count; ++k) w.targets[k] = root * part.restJoints[k];
+      // The chain as carried: at rest, or waving (a wave without a drawn motion keeps its shape
+      // under the induced motion, which then replaces the pose whole).
+      for (std::size_t k = 0; k < count; ++k)
+        w.targets[k] = root * (part.motion ? part.restJoints[k] : w.positions[k]);
       const Part& parent = creature.parts[part.parent];
       const double closeness = (part.attachment.parentJoint + 1.0) / parent.jointCount();
       inducedDisplacement(w.targets, omega, out.partFrames[ancestor].translation, closeness, length,

@@ -52,6 +52,27 @@ class ExamplesTest : public QObject {
     QVERIFY((camera.position - anim::Vec3(0, 0, 350)).norm() < 1e-6);
   }
 
+  // File → New Demo → Euglena (issue 19): the body drawn translucent shows the inner nucleus and
+  // eyespot through it; made outer, they are hidden inside an opaque body.
+  void theEuglenasInnerPartsShowThroughItsBody() {
+    app::MainWindow window;
+    QVERIFY(shown(window));
+    auto* action = window.findChild<QMenu*>("demoMenu")->findChild<QAction*>("demo_euglena");
+    QVERIFY(action);
+    action->trigger();
+    anim::Scene scene = window.document()->scene();
+    QCOMPARE(scene.creatures.at(0).parts.size(), std::size_t{4});
+    QCOMPARE(scene.loopLength, 4.0);
+    QCOMPARE(scene.creatures[0].parts[2].kind, anim::PartKind::Inner);
+    const QImage translucent = window.viewport()->grabFramebuffer();
+    saveArtifact(translucent, "euglena.png");
+    for (auto& part : scene.creatures[0].parts) part.kind = anim::PartKind::Outer;
+    window.document()->reset(std::move(scene), {});
+    const QImage opaque = window.viewport()->grabFramebuffer();
+    const double differing = differingFraction(translucent, opaque);
+    QVERIFY2(differing > 0.005 && differing < 0.2, qPrintable(QString::number(differing)));
+  }
+
   // File → Open Example: the report's figures, each with its picture, opened as new scenes.
   void openExampleListsTheFiguresWithPictures() {
     app::MainWindow window;

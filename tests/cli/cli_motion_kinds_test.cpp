@@ -165,3 +165,35 @@ TEST_F(Cli, SetInnerMarksAPartCarriedByItsParentsSkin) {
   EXPECT_EQ(part(Json::parse(run("info " + path("o.polyp").string() + " --json").out), "branch_0")["inner"],
             false);
 }
+
+TEST_F(Cli, TheEuglenaDemoSwimsBeatsAndExportsAsItPlays) {
+  const Result made = run("demo euglena -o " + path("e.polyp").string());
+  ASSERT_EQ(made.code, 0) << made.err;
+  const Json info = Json::parse(run("info " + path("e.polyp").string() + " --json").out);
+  EXPECT_EQ(part(info, "nucleus")["inner"], true);
+  EXPECT_EQ(part(info, "eyespot")["inner"], true);
+  EXPECT_EQ(part(info, "flagellum")["inner"], false);
+  EXPECT_TRUE(part(info, "flagellum").contains("wave"));
+  EXPECT_TRUE(part(info, "body").contains("travel_seconds"));
+  EXPECT_EQ(info["loop_seconds"], 4.0);
+  ASSERT_EQ(run("export " + path("e.polyp").string() + " -o " + path("e.glb").string()).code, 0);
+  const Json report = polyp_test::validateGltf(path("e.glb"));
+  ASSERT_FALSE(report.contains("failed")) << report.dump();
+  EXPECT_EQ(report["numErrors"], 0) << report.dump();
+  const std::vector<double> times{0.0, 1.0, 2.5};
+  const Json three = polyp_test::threePose(path("e.glb"), times);
+  ASSERT_FALSE(three.contains("failed")) << three.dump();
+  const double size = three["size"].get<double>();
+  for (std::size_t k = 0; k < times.size(); ++k) {
+    const Json pose = Json::parse(
+        run("pose " + path("e.polyp").string() + " --time " + std::to_string(times[k]) + " --json").out);
+    for (const auto& bone : three["bones"]) {
+      const std::string name = bone["name"];
+      const auto cut = name.rfind("_j");
+      EXPECT_LT(
+          distance(bone["at"][k], part(pose, name.substr(0, cut))["joints"][std::stoi(name.substr(cut + 2))]),
+          1e-3 * size)
+          << name << " at " << times[k];
+    }
+  }
+}

@@ -6,6 +6,7 @@
 
 #include "polyp/anim/evaluate.h"
 #include "polyp/model/anemone.h"
+#include "polyp/model/euglena.h"
 #include "polyp/model/skeleton.h"
 #include "polyp/model/tube.h"
 
@@ -91,4 +92,35 @@ TEST(InnerPart, AtRestItIsWhereItWasBuilt) {
                   c.parts[1].restFrame.rotation),
               1e-9);
   }
+}
+
+// The euglena demo: its nucleus and eyespot stay inside the body as it swims, sways and trails,
+// over the whole loop; the loop is seamless.
+TEST(InnerPart, TheEuglenasNucleusAndEyespotStayInsideAsItSwims) {
+  const anim::Scene scene = model::buildEuglena();
+  const anim::Creature& c = scene.creatures.at(0);
+  ASSERT_EQ(c.parts.size(), 4u);
+  EXPECT_EQ(c.parts[2].kind, anim::PartKind::Inner);
+  EXPECT_EQ(c.parts[3].kind, anim::PartKind::Inner);
+  ASSERT_TRUE(c.parts[0].travel.has_value());
+  ASSERT_TRUE(c.parts[1].wave.has_value());
+  const auto offsets = c.jointOffsets();
+  anim::Vec3 start = anim::Vec3::Zero();
+  double travelled = 0.0;
+  for (int k = 0; k < 40; ++k) {
+    const double t = scene.loopLength * k / 40.0;
+    const anim::ScenePose pose = anim::evaluate(scene, t);
+    const anim::CreaturePose& p = pose.creatures[0];
+    const model::SurfaceQueries body(bodySurface(c, p));
+    for (const std::size_t part : {2u, 3u})
+      for (int j = 0; j < c.parts[part].jointCount(); ++j)
+        EXPECT_TRUE(body.inside(p.positions[static_cast<std::size_t>(offsets[part] + j)]))
+            << c.parts[part].name << " joint " << j << " at t = " << t;
+    if (k == 0) start = p.positions[0];
+    travelled = std::max(travelled, (p.positions[0] - start).norm());
+    const anim::ScenePose later = anim::evaluate(scene, t + scene.loopLength);
+    for (std::size_t j = 0; j < p.positions.size(); ++j)
+      EXPECT_LT((later.creatures[0].positions[j] - p.positions[j]).norm(), 1e-6) << j;
+  }
+  EXPECT_GT(travelled, 40.0);  // round a loop 80 wide and 30 deep, starting at its bottom
 }

@@ -1,0 +1,106 @@
+#include "polyp/model/euglena.h"
+
+#include <cmath>
+
+#include "polyp/anim/sync.h"
+#include "polyp/model/tube.h"
+
+namespace polyp::model {
+
+using anim::Vec3;
+
+namespace {
+
+constexpr double kBody = 60.0;
+
+/// A part hung on `parent`'s joint `joint`, its frame at `root` (creature frame) turned from
+/// the parent's rest frame by `turn`.
+anim::Part detail(const anim::Creature& c, const char* name, int parent, int joint, const Vec3& root,
+                  const anim::Quat& turn, int joints, double length, anim::PartKind kind) {
+  anim::Part p;
+  p.name = name;
+  p.parent = parent;
+  p.kind = kind;
+  p.restFrame.rotation = c.parts[static_cast<std::size_t>(parent)].restFrame.rotation * turn;
+  p.restFrame.translation = root;
+  p.restJoints = straightChain(joints, length);
+  p.attachment.parentJoint = joint;
+  p.attachment.offset = c.restJointFrame(parent, joint).inverse() * p.restFrame;
+  return p;
+}
+
+/// A stroke of n + 1 samples over `seconds`, sample k at f(k / n).
+template <class F>
+anim::Stroke drawn(int n, double seconds, F f) {
+  anim::Stroke s;
+  for (int k = 0; k <= n; ++k) s.samples.push_back({seconds * k / n, f(static_cast<double>(k) / n)});
+  return s;
+}
+
+}  // namespace
+
+anim::Scene buildEuglena(int around) {
+  anim::Creature c;
+  c.name = "euglena";
+  anim::Part body;
+  body.name = "body";
+  body.restJoints = straightChain(21, kBody);
+  c.parts.push_back(body);
+  // The flagellum leaves the front (the top joint) and runs on ahead; the nucleus sits in the
+  // middle, the eyespot near the front, off the axis.
+  c.parts.push_back(detail(c, "flagellum", 0, 20, Vec3(0, kBody - 2.0, 0), anim::Quat::Identity(), 21, 50.0,
+                           anim::PartKind::Outer));
+  c.parts.push_back(
+      detail(c, "nucleus", 0, 8, Vec3(0, 22.0, 0), anim::Quat::Identity(), 3, 12.0, anim::PartKind::Inner));
+  c.parts.push_back(detail(c, "eyespot", 0, 17, Vec3(2.5, 49.0, 1.0), anim::Quat::Identity(), 2, 3.0,
+                           anim::PartKind::Inner));
+  if (around > 0) {
+    // A spindle, blunt at the front, pointed behind.
+    appendTube(c, 0, {around, 24, [](double s) {
+                        return 0.6 + 8.4 * std::pow(std::sin(M_PI * (0.06 + 0.9 * s)), 0.7);
+                      }});
+    appendTube(c, 1, {std::max(8, around / 3), 20, [](double s) { return 0.9 - 0.6 * s; }, 2.5});
+    appendTube(c, 2, {std::max(8, around / 2), 8, [](double s) {
+                        return 0.8 + 4.0 * std::sqrt(std::sin(M_PI * s));
+                      }});
+    appendTube(c, 3, {std::max(8, around / 3), 4, [](double s) {
+                        return 0.4 + 1.3 * std::sqrt(std::sin(M_PI * s));
+                      }});
+  }
+  c.validate();
+
+  anim::Part& b = c.parts[0];
+  // Swimming round a loop, 4 s: a closed stroke drawn from the body's root.
+  b.travel = anim::makeTravel(b,
+                              drawn(80, 4.0,
+                                    [](double f) {
+                                      const double a = 2.0 * M_PI * f;
+                                      return Vec3(40.0 * std::sin(a), 15.0 * (1.0 - std::cos(a)),
+                                                  10.0 * std::sin(2.0 * a));
+                                    }),
+                              {}, 0.0);
+  // The body sways gently as it goes, 2 s a cycle (back and forth).
+  anim::StrokeProcessing pingpong;
+  pingpong.loop = anim::LoopMode::PingPong;
+  b.motion = anim::makeMotion(
+      b, 20, drawn(20, 1.0, [](double f) { return Vec3(-8.0 + 16.0 * f, kBody, 0.0); }), pingpong, 0.0);
+  // The flagellum beats: a wave running to its tip, growing as it goes.
+  anim::TravellingWave wave;
+  wave.amplitude = 30.0 * M_PI / 180.0;
+  wave.wavelength = 0.6;
+  wave.period = 0.5;
+  wave.decay = 1.6;
+  c.parts[1].wave = wave;
+
+  anim::Scene scene;
+  scene.creatures.push_back(std::move(c));
+  scene.loopLength = 4.0;
+  anim::ViewCamera camera;
+  camera.position = Vec3(0.0, 55.0, 340.0);
+  camera.focalPoint = Vec3(0.0, 55.0, 0.0);
+  scene.camera = camera;
+  anim::refreshDerived(scene);
+  return scene;
+}
+
+}  // namespace polyp::model
