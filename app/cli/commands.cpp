@@ -103,6 +103,10 @@ int info(const Args& args) {
       if (p.motion) {
         parts.back()["effector"] = p.motion->effector;
         parts.back()["cycle_seconds"] = p.motion->playedLength();
+        const anim::Deform d = p.motion->deform;
+        parts.back()["deform"] = d == anim::Deform::Stretch ? "stretch"
+                                 : d == anim::Deform::Both  ? "both"
+                                                            : "bend";
       }
       if (p.travel) parts.back()["travel_seconds"] = p.travel->playedLength();
       if (p.wave) {
@@ -141,7 +145,8 @@ int info(const Args& args) {
 }
 
 int stroke(const Args& args) {
-  args.allow({"part", "effector", "input", "at", "clean-path", "cycles", "loop", "speed", "translate", "o"});
+  args.allow({"part", "effector", "input", "at", "clean-path", "cycles", "loop", "speed", "translate",
+              "deform", "o"});
   const std::string input = onlyInput(args, "project file");
   const std::string partName = args.required("part");
   const bool translate = args.flag("translate");
@@ -166,6 +171,10 @@ int stroke(const Args& args) {
   else
     throw Error("--loop expects auto, closed or pingpong, got \"" + loop + "\"");
   processing.speed = args.number("speed", 1.0);
+  const std::string deform = args.value("deform").value_or("auto");
+  if (deform != "auto" && deform != "bend" && deform != "stretch" && deform != "both")
+    throw Error("--deform expects auto, bend, stretch or both, got \"" + deform + "\"");
+  if (translate && args.value("deform")) throw Error("--translate moves the root: it takes no --deform");
   const std::string out = args.required("o");
 
   anim::Scene scene = model::loadProject(input);
@@ -177,8 +186,14 @@ int stroke(const Args& args) {
     anim::Part& target = creature.parts[static_cast<std::size_t>(part)];
     if (translate)
       target.travel = anim::makeTravel(target, std::move(s), processing, at);
-    else
+    else {
+      const anim::Deform chosen = deform == "auto"      ? anim::chooseDeform(target, effector, s)
+                                  : deform == "stretch" ? anim::Deform::Stretch
+                                  : deform == "both"    ? anim::Deform::Both
+                                                        : anim::Deform::Bend;
       target.motion = anim::makeMotion(target, effector, std::move(s), processing, at);
+      target.motion->deform = chosen;
+    }
     model::saveProject(scene, out);
     return 0;
   }

@@ -68,7 +68,8 @@ void poseInner(const Creature& creature, std::size_t i, const std::vector<int>& 
       const double w = weights[b] / sum;
       const Quat delta = pose.rotations[first + b] * parentRest;  // joint b's turn, creature → world
       const Vec3 rest = parent.restFrame * parent.restJoints[b];
-      position += w * (pose.positions[first + b] + delta * (x - rest));
+      const Vec3 arm = stretchMatrix(parent, static_cast<int>(b), pose.stretches[first + b]) * (x - rest);
+      position += w * (pose.positions[first + b] + delta * arm);
       turn += (turn.dot(delta.coeffs()) < 0.0 ? -w : w) * delta.coeffs();
     }
     Quat q;
@@ -85,9 +86,16 @@ bool isInner(const Part& part) {
   return part.kind == PartKind::Inner && part.parent >= 0 && !part.restJoints.empty();
 }
 
+/// A stretched chain: every joint s times as far from the root along the chain as it was.
+void stretchChain(double s, std::span<Vec3> positions) {
+  for (std::size_t k = 1; k < positions.size(); ++k)
+    positions[k] = positions[0] + s * (positions[k] - positions[0]);
+}
+
 /// Part-frame bending toward the motion's target at t, or the clip, or the rest pose; then the
-/// part's wave over it.
-void bendPart(const Part& part, double t, std::span<Vec3> positions, std::span<Quat> rotations) {
+/// part's wave over it; then its stretch (a contracting motion). Returns the stretch s (1: none).
+double bendPart(const Part& part, double t, std::span<Vec3> positions, std::span<Quat> rotations) {
+  double stretch = 1.0;
   if (part.motion && part.rigid) {
     // One turn of the whole chain: the effector onto the root→target axis.
     const Motion& m = *part.motion;
@@ -100,7 +108,13 @@ void bendPart(const Part& part, double t, std::span<Vec3> positions, std::span<Q
     }
   } else if (part.motion) {
     const Motion& m = *part.motion;
-    bendChain(part.restJoints, m.effector, m.target(t), positions, rotations);
+    if (m.deform == Deform::Stretch) {
+      std::copy(part.restJoints.begin(), part.restJoints.end(), positions.begin());
+      std::fill(rotations.begin(), rotations.end(), Quat::Identity());
+    } else {
+      bendChain(part.restJoints, m.effector, m.target(t), positions, rotations);
+    }
+    stretch = stretchAt(part, m, t, (positions[static_cast<std::size_t>(m.effector)] - positions[0]).norm());
   } else if (part.keyframes) {
     part.keyframes->sample(t * part.clipRate, part.restJoints, positions, rotations);
   } else {
@@ -108,6 +122,15 @@ void bendPart(const Part& part, double t, std::span<Vec3> positions, std::span<Q
     std::fill(rotations.begin(), rotations.end(), Quat::Identity());
   }
   if (part.wave && !part.rigid) applyWave(*part.wave, t, part.restJoints, positions, rotations);
+  if (stretch != 1.0) stretchChain(stretch, positions);
+  return stretch;
+}
+
+/// Part i's stretch written to its joints (they are 1 unless stretched).
+void setStretch(CreaturePose& pose, const std::vector<int>& offsets, std::size_t i, std::size_t count,
+                double s) {
+  if (s == 1.0) return;
+  std::fill_n(pose.stretches.begin() + offsets[i], count, s);
 }
 
 void toWorld(const RigidTransform& root, std::span<const Vec3> positions, std::span<const Quat> rotations,
@@ -121,6 +144,7 @@ void toWorld(const RigidTransform& root, std::span<const Vec3> positions, std::s
 void resize(CreaturePose& pose, std::size_t joints, std::size_t parts) {
   pose.positions.resize(joints);
   pose.rotations.resize(joints);
+  pose.stretches.assign(joints, 1.0);
   pose.partFrames.resize(parts);
 }
 
@@ -150,7 +174,7 @@ void evaluateBending(const Creature& creature, double t, CreaturePose& out) {
     }
     const RigidTransform root = rootFrame(creature, i, offsets, out, t);
     out.partFrames[i] = root;
-    bendPart(part, t, positions, rotations);
+    setStretch(out, offsets, i, count, bendPart(part, t, positions, rotations));
     toWorld(root, positions, rotations, &out.positions[offsets[i]], &out.rotations[offsets[i]]);
   }
 }
@@ -195,14 +219,14 @@ void velocityPass(const Creature& creature, double t, const std::vector<int>& of
     }
     const RigidTransform root = rootFrame(creature, i, offsets, out, t);
     out.partFrames[i] = root;
-    if (part.motion) {
+    if (part.motion && part.motion->deform != Deform::Stretch) {
       const Motion& m = *part.motion;
       bends[i] = bendAngle(part.restJoints, m.effector, m.target(t));
     }
     if (carries[i]) {
       positions.resize(count);
       rotations.resize(count);
-      bendPart(part, t, positions, rotations);
+      setStretch(out, offsets, i, count, bendPart(part, t, positions, rotations));
       toWorld(root, positions, rotations, &out.positions[offsets[i]], &out.rotations[offsets[i]]);
     }
   }
@@ -237,7 +261,9 @@ void posePart(const Context& x, double t, std::size_t i, CreaturePose& out) {
   w.rotations.resize(count);
   const RigidTransform root = rootFrame(creature, i, x.offsets, out, t);
   out.partFrames[i] = root;
-  bendPart(part, t, w.positions, w.rotations);
+  const double stretch = bendPart(part, t, w.positions, w.rotations);
+  setStretch(out, x.offsets, i, count, stretch);
+  bool rechained = false;  // positions made again from the rest bones: stretch them again
 
   if (part.keyframes && !part.motion) {  // an imported clip plays as it was made
     toWorld(root, w.positions, w.rotations, &out.positions[first], &out.rotations[first]);
@@ -267,6 +293,7 @@ void posePart(const Context& x, double t, std::size_t i, CreaturePose& out) {
     }
     ownVelocitySkinning(part.restJoints, part.motion->effector, w.omega,
                         kOwnStiffness * x.secondary.magnitude * s.ownGain, w.rotations, w.positions);
+    rechained = true;
   }
 
   const int ancestor = flexible && s.enabled && s.inducedGain > 0.0
@@ -307,8 +334,10 @@ void posePart(const Context& x, double t, std::size_t i, CreaturePose& out) {
       for (std::size_t k = 0; k < count; ++k)
         w.rotations[k] = blendOwnInduced(w.rotations[k], w.induced[k], alpha);
       chainFromRotations(part.restJoints, w.rotations, w.positions);
+      rechained = true;
     }
   }
+  if (rechained && stretch != 1.0) stretchChain(stretch, w.positions);
   toWorld(root, w.positions, w.rotations, &out.positions[first], &out.rotations[first]);
 }
 

@@ -1,5 +1,7 @@
 #include "polyp/anim/part.h"
 
+#include <Eigen/Eigenvalues>
+#include <algorithm>
 #include <cmath>
 
 #include "polyp/anim/message.h"
@@ -61,6 +63,32 @@ Motion makeMotion(const Part& part, int effector, Stroke stroke, StrokeProcessin
   return assembled(effector, std::move(stroke), processing, startTime, std::move(edits));
 }
 
+Deform chooseDeform(const Part& part, int effector, const Stroke& stroke) {
+  if (effector < 1 || effector >= part.jointCount() || stroke.samples.size() < 2) return Deform::Bend;
+  const Vec3 axis = part.restJoints[static_cast<std::size_t>(effector)] - part.restJoints[0];
+  Vec3 mean = Vec3::Zero();
+  for (const auto& s : stroke.samples) mean += s.p;
+  mean /= static_cast<double>(stroke.samples.size());
+  Eigen::Matrix3d spread = Eigen::Matrix3d::Zero();
+  for (const auto& s : stroke.samples) spread += (s.p - mean) * (s.p - mean).transpose();
+  const Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d> solver(spread);
+  const Vec3 main = solver.eigenvectors().col(2);  // the largest spread
+  if (!(axis.norm() > 0.0) || !main.allFinite()) return Deform::Bend;
+  const double c = std::abs(main.dot(axis.normalized()));
+  return c > std::cos(M_PI / 6.0) ? Deform::Stretch : c < std::cos(M_PI / 3.0) ? Deform::Bend : Deform::Both;
+}
+
+double stretchAt(const Part& part, const Motion& motion, double t, double bentReach) {
+  if (motion.deform == Deform::Bend) return 1.0;
+  const Vec3 rest = part.restJoints[static_cast<std::size_t>(motion.effector)] - part.restJoints[0];
+  const double reach = rest.norm();
+  if (!(reach > 0.0)) return 1.0;
+  const Vec3 to = motion.target(t) - part.restJoints[0];
+  const double s = motion.deform == Deform::Stretch ? to.dot(rest) / (reach * reach)
+                                                    : to.norm() / (bentReach > 0.0 ? bentReach : reach);
+  return std::isfinite(s) ? std::clamp(s, 0.25, 4.0) : 1.0;
+}
+
 Motion makeTravel(const Part& part, Stroke stroke, StrokeProcessing processing, double startTime,
                   std::vector<StrokeEdit> edits) {
   if (part.parent >= 0) {
@@ -78,6 +106,7 @@ Motion withEdit(const Part& part, const Motion& motion, StrokeEdit edit) {
   edited.syncToParent = motion.syncToParent;
   edited.orientation = motion.orientation;
   edited.mirror = motion.mirror;
+  edited.deform = motion.deform;
   return edited;
 }
 

@@ -1,18 +1,34 @@
 #include <algorithm>
 #include <cassert>
+#include <cmath>
 
 #include "polyp/anim/evaluate.h"
 
 namespace polyp::anim {
 
+Eigen::Matrix3d stretchMatrix(const Part& part, int joint, double s) {
+  if (s == 1.0 || part.restJoints.size() < 2) return Eigen::Matrix3d::Identity();
+  const auto k = static_cast<std::size_t>(std::min(joint, part.jointCount() - 2));
+  const Vec3 bone = part.restFrame.rotation * (part.restJoints[k + 1] - part.restJoints[k]);
+  if (!(bone.norm() > 0.0)) return Eigen::Matrix3d::Identity();
+  const Vec3 d = bone.normalized();
+  const double across = 1.0 / std::sqrt(s);
+  return across * Eigen::Matrix3d::Identity() + (s - across) * d * d.transpose();
+}
+
 void skinMatrices(const Creature& creature, const CreaturePose& pose, SkinMatrices& out) {
   out.transforms.resize(pose.positions.size());
   std::size_t j = 0;
+  const bool stretched = pose.stretches.size() == pose.positions.size();
   for (const Part& part : creature.parts) {
     const Quat restInverse = part.restFrame.rotation.conjugate();
-    for (const Vec3& rest : part.restJoints) {
-      // x ↦ p_j + W_j R_rest⁻¹ (x − q_j): the joint's motion from its rest frame, creature → world.
-      const Eigen::Matrix3d a = (pose.rotations[j] * restInverse).toRotationMatrix();
+    for (std::size_t k = 0; k < part.restJoints.size(); ++k) {
+      const Vec3& rest = part.restJoints[k];
+      // x ↦ p_j + W_j R_rest⁻¹ S_j (x − q_j): the joint's motion from its rest frame, creature →
+      // world, S_j its stretch (identity unless stretched).
+      Eigen::Matrix3d a = (pose.rotations[j] * restInverse).toRotationMatrix();
+      if (stretched && pose.stretches[j] != 1.0)
+        a = a * stretchMatrix(part, static_cast<int>(k), pose.stretches[j]);
       const Vec3 b = pose.positions[j] - a * (part.restFrame * rest);
       out.transforms[j].leftCols<3>() = a.cast<float>();
       out.transforms[j].col(3) = b.cast<float>();

@@ -79,11 +79,19 @@ anim::Scene buildEuglena(int around) {
                                                   10.0 * std::sin(2.0 * a));
                                     }),
                               {}, 0.0);
-  // The body sways gently as it goes, 2 s a cycle (back and forth).
-  anim::StrokeProcessing pingpong;
-  pingpong.loop = anim::LoopMode::PingPong;
-  b.motion = anim::makeMotion(
-      b, 20, drawn(20, 1.0, [](double f) { return Vec3(-8.0 + 16.0 * f, kBody, 0.0); }), pingpong, 0.0);
+  // The body sways as it goes and contracts and dilates twice a sway (a loop drawn round its front,
+  // nearer and farther: bend and stretch both), 2 s a cycle.
+  anim::StrokeProcessing closed;
+  closed.loop = anim::LoopMode::Closed;
+  b.motion = anim::makeMotion(b, 20,
+                              drawn(80, 2.0,
+                                    [](double f) {
+                                      const double squeeze = std::sin(2.0 * M_PI * f);
+                                      return Vec3(8.0 * std::sin(2.0 * M_PI * f),
+                                                  kBody * (1.0 - 0.12 * squeeze * squeeze), 0.0);
+                                    }),
+                              closed, 0.0);
+  b.motion->deform = anim::Deform::Both;
   // The flagellum beats: a wave running to its tip, growing as it goes.
   anim::TravellingWave wave;
   wave.amplitude = 30.0 * M_PI / 180.0;

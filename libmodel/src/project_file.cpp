@@ -66,6 +66,9 @@ Json motionJson(const anim::Motion& m) {
                      {"samples", samplesJson(e.stroke)}});
   }
   return {{"effector", m.effector},
+          {"deform", m.deform == anim::Deform::Stretch ? "stretch"
+                     : m.deform == anim::Deform::Both  ? "both"
+                                                       : "bend"},
           {"start_time", m.startTime},
           {"processing",
            {{"smoothing", m.processing.smoothing},
@@ -230,6 +233,14 @@ anim::Motion readMotion(const Node& n, const anim::Part& part, long long version
                : anim::makeMotion(part, static_cast<int>(effector.integer(0, 1 << 20)), std::move(stroke),
                                   processing, n["start_time"].finite(), std::move(edits));
     if (version >= 3) motion.syncToParent = n["sync_to_parent"].boolean();
+    if (version >= 8 && n.has("deform")) {
+      const std::string& deform = n["deform"].string();
+      if (deform != "bend" && deform != "stretch" && deform != "both")
+        n["deform"].fail("expected \"bend\", \"stretch\" or \"both\"");
+      motion.deform = deform == "stretch" ? anim::Deform::Stretch
+                      : deform == "both"  ? anim::Deform::Both
+                                          : anim::Deform::Bend;
+    }
     if (n.has("orientation")) motion.orientation = n["orientation"].finite();
     if (n.has("mirror") && !n["mirror"].value.is_null()) {
       const Eigen::Vector4d plane = n["mirror"].vector<4>();

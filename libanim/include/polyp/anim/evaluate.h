@@ -13,6 +13,9 @@ struct CreaturePose {
   std::vector<Vec3> positions;             ///< #J world positions
   std::vector<Quat> rotations;             ///< #J world orientations of the joint frames
   std::vector<RigidTransform> partFrames;  ///< #P world frame of each part's root (its stroke frame)
+  /// #J the length scale s of each joint's bone (a stretching motion, issue 19; 1: none): the
+  /// skin around it scales by s along the rest bone and by 1/√s across.
+  std::vector<double> stretches;
 };
 
 struct ScenePose {
@@ -43,6 +46,10 @@ void bendingPoseOfPart(const Creature& creature, int part, double t, RigidTransf
 
 /// The pose of every creature at scene time t.
 ScenePose evaluate(const Scene& scene, double t);
+
+/// The skin's scale round joint `joint` of `part` for a stretch s: s along its rest bone (in the
+/// creature frame; the last joint takes the bone before it), 1/√s across, so volume is kept.
+Eigen::Matrix3d stretchMatrix(const Part& part, int joint, double s);
 
 /// Per-joint skinning matrices: x ↦ A x + b maps a rest vertex (creature frame) to the world.
 struct SkinMatrices {

@@ -23,6 +23,11 @@ struct Attachment {
   bool operator==(const Attachment&) const = default;
 };
 
+/// What a drawn motion does to its part (issue 19): bend toward the stroke (the report's law),
+/// stretch and shorten along its rest axis (contraction–dilatation: the length scales by s, the
+/// section by 1/√s, so the volume is kept), or both (bend toward the target and reach it).
+enum class Deform { Bend, Stretch, Both };
+
 /// A drawn motion: the raw stroke, how it was processed, and the trajectory derived from both.
 struct Motion {
   int effector = 1;  ///< joint number, root = 0
@@ -38,6 +43,7 @@ struct Motion {
   /// A mirror plane in the part frame (unit normal, offset: n·p = offset), applied before the
   /// orientation; absent when not mirrored.
   std::optional<Eigen::Vector4d> mirror;
+  Deform deform = Deform::Bend;
   /// Derived by refreshDerived when syncToParent: the warped cycle and the scene time it starts.
   std::shared_ptr<const Trajectory> synced;
   double syncedStart = 0.0;
@@ -105,6 +111,17 @@ struct Part {
 /// (bad effector, degenerate stroke). Nothing is modified.
 Motion makeMotion(const Part& part, int effector, Stroke stroke, StrokeProcessing processing,
                   double startTime, std::vector<StrokeEdit> edits = {});
+
+/// The deformation a stroke asks for when the user leaves it to the stroke (`--deform auto`):
+/// the stroke's main direction (of its samples' spread) against the part's root→effector axis —
+/// within 30° of it: Stretch; beyond 60°: Bend; between: Both.
+Deform chooseDeform(const Part& part, int effector, const Stroke& stroke);
+
+/// The length scale s of a stretching motion at scene time t, within [0.25, 4]: the target's
+/// reach along the rest axis over the effector's rest distance (Stretch), or the target's
+/// distance over the effector's distance in the bent chain, `bentReach` (Both: the effector lands
+/// on the target); 1 for a bending motion.
+double stretchAt(const Part& part, const Motion& motion, double t, double bentReach = 0.0);
 
 /// A travel (Part::travel) from a stroke drawn from the part's root; throws Error when the part
 /// is not a root or the stroke is degenerate.

@@ -1,0 +1,104 @@
+// Contraction–dilatation (issue 19): a stroke along a part stretches and shortens it, the skin's
+// section scaling by 1/√s so the volume is kept; a diagonal stroke bends and stretches; the rule
+// that reads a stroke's direction; details ride on the stretched parent.
+
+#include <gtest/gtest.h>
+
+#include "polyp/anim/evaluate.h"
+#include "polyp/model/anemone.h"
+#include "polyp/model/tube.h"
+
+using namespace polyp;
+using anim::Vec3;
+
+namespace {
+
+/// One straight part, 21 joints over 60 units along +y, in a capped tube of radius 6.
+anim::Creature tube() {
+  anim::Creature c;
+  c.name = "tube";
+  anim::Part p;
+  p.name = "tube";
+  p.restJoints = model::straightChain(21, 60.0);
+  c.parts.push_back(p);
+  model::appendTube(c, 0, {32, 40, [](double) { return 6.0; }});
+  return c;
+}
+
+/// A stroke from `from` to `to` in one second.
+anim::Stroke line(const Vec3& from, const Vec3& to) {
+  anim::Stroke s;
+  for (int k = 0; k <= 20; ++k) s.samples.push_back({k / 20.0, from + (to - from) * (k / 20.0)});
+  return s;
+}
+
+double volume(const anim::Creature& c, const anim::CreaturePose& pose) {
+  std::vector<Eigen::Vector3f> v(c.skin.vertexCount());
+  anim::skin(c, pose, v);
+  double sum = 0.0;
+  for (const auto& t : c.skin.triangles)
+    sum += v[t[0]].cast<double>().dot(v[t[1]].cast<double>().cross(v[t[2]].cast<double>())) / 6.0;
+  return sum;
+}
+
+}  // namespace
+
+TEST(Stretch, TheVolumeIsKeptWhileTheLengthChangesBy30Percent) {
+  anim::Creature c = tube();
+  anim::CreaturePose pose;
+  anim::evaluateCreature(c, 0.0, pose);
+  const double rest = volume(c, pose);
+  for (const double s : {1.3, 0.7}) {
+    anim::Part& p = c.parts[0];
+    p.motion = anim::makeMotion(p, 20, line(Vec3(0, 60, 0), Vec3(0, 60 * s, 0)), {}, 0.0);
+    p.motion->deform = anim::Deform::Stretch;
+    anim::evaluateCreature(c, 0.999, pose);  // the stroke's end
+    const double length = (pose.positions[20] - pose.positions[0]).norm();
+    EXPECT_NEAR(length / 60.0, s, 0.01);
+    EXPECT_NEAR(volume(c, pose) / rest, 1.0, 0.02) << "s = " << s;
+    // The section narrows by 1/√s: a vertex at mid-length is that far from the axis.
+    std::vector<Eigen::Vector3f> v(c.skin.vertexCount());
+    anim::skin(c, pose, v);
+    double widest = 0.0;
+    for (const auto& x : v)
+      if (std::abs(x.y() - 30.0 * s) < 2.0)
+        widest = std::max(widest, std::hypot(double(x.x()), double(x.z())));
+    EXPECT_NEAR(widest, 6.0 / std::sqrt(s), 0.05) << "s = " << s;
+  }
+}
+
+TEST(Stretch, ADiagonalStrokeBendsAndReachesItsTarget) {
+  anim::Creature c = tube();
+  anim::Part& p = c.parts[0];
+  const Vec3 target(25, 70, 5);
+  p.motion = anim::makeMotion(p, 20, line(Vec3(0, 60, 0), target), {}, 0.0);
+  p.motion->deform = anim::Deform::Both;
+  anim::CreaturePose pose;
+  anim::evaluateBending(c, 0.999, pose);
+  const Vec3 played = p.motion->target(0.999);
+  EXPECT_LT((pose.positions[20] - played).norm(), 1e-6 * 60);  // on the target, not only its ray
+  EXPECT_GT((played - Vec3(0, 60, 0)).norm(), 20.0);
+}
+
+TEST(Stretch, AutoReadsTheStrokesDirection) {
+  const anim::Creature c = tube();
+  const anim::Part& p = c.parts[0];
+  EXPECT_EQ(anim::chooseDeform(p, 20, line(Vec3(0, 50, 0), Vec3(2, 70, 0))), anim::Deform::Stretch);
+  EXPECT_EQ(anim::chooseDeform(p, 20, line(Vec3(-15, 60, 0), Vec3(15, 58, 3))), anim::Deform::Bend);
+  EXPECT_EQ(anim::chooseDeform(p, 20, line(Vec3(0, 60, 0), Vec3(15, 75, 0))), anim::Deform::Both);
+}
+
+TEST(Stretch, DetailsRideOnTheStretchedParent) {
+  anim::Creature c = model::buildAnemone({.tentacles = 4});
+  anim::Part& body = c.parts[0];
+  body.motion = anim::makeMotion(body, 20, line(Vec3(0, 75, 0), Vec3(0, 97.5, 0)), {}, 0.0);
+  body.motion->deform = anim::Deform::Stretch;
+  anim::CreaturePose pose;
+  anim::evaluateCreature(c, 0.999, pose);
+  const auto offsets = c.jointOffsets();
+  const int top = offsets[0] + 20;
+  EXPECT_NEAR(pose.positions[top].y(), 97.5, 0.5);
+  const anim::RigidTransform frame{pose.rotations[top], pose.positions[top]};
+  for (std::size_t i = 1; i < c.parts.size(); ++i)
+    EXPECT_LT((pose.positions[offsets[i]] - (frame * c.parts[i].attachment.offset).translation).norm(), 1e-9);
+}
