@@ -320,6 +320,12 @@ void MainWindow::applyStroke(int creature, int part, int effector, const anim::S
       return;
     }
     anim::Motion motion = anim::makeMotion(p, effector, stroke, {}, startTime);
+    // Along the part as seen stretches it, across bends it: the view's direction in the part frame.
+    const anim::ViewCamera camera = viewport_->camera();
+    const anim::Creature& c = document_.scene().creatures[static_cast<std::size_t>(creature)];
+    const anim::Vec3 view =
+        (c.placement.rotation * p.restFrame.rotation).conjugate() * (camera.focalPoint - camera.position);
+    motion.deform = anim::chooseDeform(p, effector, motion.stroke, view);
     document_.undoStack()->push(new SetMotionCommand(&document_, creature, part, std::move(motion)));
     document_.setTime(startTime);
     document_.setPlaying(true);

@@ -28,6 +28,14 @@ MotionPanel::MotionPanel(Document* document, QWidget* parent) : QWidget(parent),
   loop_->addItem(tr("Automatic"), static_cast<int>(anim::LoopMode::Auto));
   loop_->addItem(tr("Closed loop (as drawn)"), static_cast<int>(anim::LoopMode::Closed));
   loop_->addItem(tr("Back and forth (mirrored)"), static_cast<int>(anim::LoopMode::PingPong));
+  deform_ = new QComboBox(this);
+  deform_->setObjectName("deform");
+  deform_->addItem(tr("Bend"), static_cast<int>(anim::Deform::Bend));
+  deform_->addItem(tr("Stretch (contract and dilate)"), static_cast<int>(anim::Deform::Stretch));
+  deform_->addItem(tr("Bend and stretch"), static_cast<int>(anim::Deform::Both));
+  deform_->setToolTip(
+      tr("What the stroke does to the part: a stroke drawn along it stretches it, one drawn "
+         "across bends it, a diagonal one does both (the volume is kept)"));
   speed_ = new QDoubleSpinBox(this);
   speed_->setObjectName("strokeSpeed");
   speed_->setRange(0.1, 10.0);
@@ -41,11 +49,13 @@ MotionPanel::MotionPanel(Document* document, QWidget* parent) : QWidget(parent),
   form->addRow(cleanPath_);
   form->addRow(extract_);
   form->addRow(tr("Loop"), loop_);
+  form->addRow(tr("Deform"), deform_);
   form->addRow(tr("Speed"), speed_);
   form->addRow(sync_);
   for (QCheckBox* box : {cleanPath_, extract_, sync_})
     connect(box, &QCheckBox::toggled, this, &MotionPanel::commit);
   connect(loop_, &QComboBox::currentIndexChanged, this, &MotionPanel::commit);
+  connect(deform_, &QComboBox::currentIndexChanged, this, &MotionPanel::commit);
   connect(speed_, &QDoubleSpinBox::valueChanged, this, &MotionPanel::commit);
   connect(document_, &Document::motionChanged, this, &MotionPanel::refresh);
   connect(document_, &Document::sceneReset, this, [this] { setPart(-1, -1); });
@@ -67,7 +77,7 @@ void MotionPanel::refresh() {
                                ? &scene.creatures[creature_].parts[part_]
                                : nullptr;
   const bool has = part && part->motion;
-  for (QWidget* w : std::initializer_list<QWidget*>{cleanPath_, extract_, loop_, speed_, sync_})
+  for (QWidget* w : std::initializer_list<QWidget*>{cleanPath_, extract_, loop_, deform_, speed_, sync_})
     w->setEnabled(has);
   title_->setText(
       !part ? tr("<b>Motion</b>: click a joint")
@@ -78,6 +88,7 @@ void MotionPanel::refresh() {
     cleanPath_->setChecked(m.processing.cleanPath);
     extract_->setChecked(m.processing.cycles == anim::CycleMode::Extract);
     loop_->setCurrentIndex(loop_->findData(static_cast<int>(m.processing.loop)));
+    deform_->setCurrentIndex(deform_->findData(static_cast<int>(m.deform)));
     speed_->setValue(m.processing.speed);
     sync_->setChecked(m.syncToParent);
     sync_->setEnabled(part->parent >= 0 && scene.creatures[creature_].parts[part->parent].motion.has_value());
@@ -100,6 +111,7 @@ void MotionPanel::commit() {
     motion.syncToParent = sync_->isChecked();
     motion.orientation = old.orientation;
     motion.mirror = old.mirror;
+    motion.deform = static_cast<anim::Deform>(deform_->currentData().toInt());
     if (motion.syncToParent) {
       const anim::Part& parent = document_->scene().creatures[creature_].parts.at(part.parent);
       (void)anim::syncToParent(motion, *parent.motion);  // refuse here, with its reason

@@ -35,6 +35,7 @@ class MotionPanel : public QWidget {
   QCheckBox* cleanPath_;
   QCheckBox* extract_;
   QComboBox* loop_;
+  QComboBox* deform_;
   QDoubleSpinBox* speed_;
   QCheckBox* sync_;
 };

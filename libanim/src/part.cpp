@@ -63,9 +63,10 @@ Motion makeMotion(const Part& part, int effector, Stroke stroke, StrokeProcessin
   return assembled(effector, std::move(stroke), processing, startTime, std::move(edits));
 }
 
-Deform chooseDeform(const Part& part, int effector, const Stroke& stroke) {
+Deform chooseDeform(const Part& part, int effector, const Stroke& stroke, const Vec3& view) {
   if (effector < 1 || effector >= part.jointCount() || stroke.samples.size() < 2) return Deform::Bend;
-  const Vec3 axis = part.restJoints[static_cast<std::size_t>(effector)] - part.restJoints[0];
+  Vec3 axis = part.restJoints[static_cast<std::size_t>(effector)] - part.restJoints[0];
+  if (view.norm() > 0.0) axis -= axis.dot(view.normalized()) * view.normalized();  // as seen
   Vec3 mean = Vec3::Zero();
   for (const auto& s : stroke.samples) mean += s.p;
   mean /= static_cast<double>(stroke.samples.size());

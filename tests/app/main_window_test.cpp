@@ -2,6 +2,7 @@
 // draws a motion, time runs, the tentacle moves on screen, undo takes it back.
 
 #include <QCheckBox>
+#include <QComboBox>
 #include <QDir>
 #include <QDoubleSpinBox>
 #include <QSlider>
@@ -188,6 +189,32 @@ class MainWindowTest : public QObject {
     document->undoStack()->undo();
     QCOMPARE(motion().processing.cycles, anim::CycleMode::None);
     QCOMPARE(motion().trajectory.period(), drawnPeriod);
+  }
+
+  // A stroke drawn along a part stretches it, one across bends it (issue 19); the Motion panel
+  // shows the choice and changes it, undoably.
+  void aStrokeAlongThePartStretchesItAndThePanelChangesIt() {
+    app::MainWindow window;
+    QVERIFY(shown(window));
+    app::Document* document = window.document();
+    app::Viewport* viewport = window.viewport();
+    const auto& motion = [&]() -> const anim::Motion& {
+      return *document->scene().creatures[0].parts[0].motion;
+    };
+    drag(viewport, viewport->jointScreenPosition(0, 15), QPointF(0.3, -4.0), 12);  // up the body
+    QVERIFY(document->scene().creatures[0].parts[0].motion.has_value());
+    QCOMPARE(motion().deform, anim::Deform::Stretch);
+    auto* deform = window.findChild<QComboBox*>("deform");
+    QVERIFY(deform && deform->isEnabled());
+    QCOMPARE(deform->currentData().toInt(), static_cast<int>(anim::Deform::Stretch));
+    deform->setCurrentIndex(deform->findData(static_cast<int>(anim::Deform::Bend)));
+    QCOMPARE(motion().deform, anim::Deform::Bend);
+    document->undoStack()->undo();
+    QCOMPARE(motion().deform, anim::Deform::Stretch);
+    QCOMPARE(deform->currentData().toInt(), static_cast<int>(anim::Deform::Stretch));
+    // Across the body: a bend.
+    drag(viewport, viewport->jointScreenPosition(0, 15), QPointF(5.0, 0.2), 12);
+    QCOMPARE(motion().deform, anim::Deform::Bend);
   }
 
   // Fixing a stroke is a gesture: Ctrl-drag from the joint continues the motion, undoably.

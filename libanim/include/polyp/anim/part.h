@@ -114,8 +114,9 @@ Motion makeMotion(const Part& part, int effector, Stroke stroke, StrokeProcessin
 
 /// The deformation a stroke asks for when the user leaves it to the stroke (`--deform auto`):
 /// the stroke's main direction (of its samples' spread) against the part's root→effector axis —
-/// within 30° of it: Stretch; beyond 60°: Bend; between: Both.
-Deform chooseDeform(const Part& part, int effector, const Stroke& stroke);
+/// within 30° of it: Stretch; beyond 60°: Bend; between: Both. Given the direction the stroke was
+/// drawn along (the view's, in the part frame), both are compared as seen, in the drawing plane.
+Deform chooseDeform(const Part& part, int effector, const Stroke& stroke, const Vec3& view = Vec3::Zero());
 
 /// The length scale s of a stretching motion at scene time t, within [0.25, 4]: the target's
 /// reach along the rest axis over the effector's rest distance (Stretch), or the target's
