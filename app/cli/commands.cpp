@@ -52,8 +52,8 @@ int demo(const Args& args) {
     options.seed = static_cast<unsigned>(args.integer("seed", options.seed, 0, 4294967295LL));
     scene.creatures.push_back(model::buildCoral(options));
   } else if (kind == "euglena") {
-    args.allow({"o"});
-    scene = model::buildEuglena();  // animated by design: it needs every motion of issue 19
+    args.allow({"animated", "o"});
+    scene = model::buildEuglena(32, args.flag("animated"));
   } else if (kind == "flowers") {
     args.allow({"count", "animated", "o"});
     scene = model::buildFlowerBed(static_cast<int>(args.integer("count", 3, 1, 12)));
@@ -65,7 +65,7 @@ int demo(const Args& args) {
         "unknown demo; available: anemone, coral, flowers, euglena, test1, test2, anemone-study, flower, "
         "pole, levels");
   }
-  if (args.flag("animated")) model::addDemoMotions(scene);
+  if (args.flag("animated") && kind != "euglena") model::addDemoMotions(scene);
   model::saveProject(scene, args.required("o"));
   return 0;
 }

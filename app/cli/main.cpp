@@ -21,10 +21,10 @@ Commands:
   demo test1|test2|anemone-study|flower|pole|levels [--animated] -o FILE.polyp
       The report's prototype scenes, in its world coordinates and object order (part k is its
       object k): Levels has three levels, Flower petals on a stem.
-  demo euglena -o FILE.polyp
-      The euglena the report could not animate (§5): a spindle body swimming round a loop and
-      swaying, an inner nucleus and eyespot carried by its skin, a flagellum beating with a
-      travelling wave; a 4 s loop.
+  demo euglena [--animated] -o FILE.polyp
+      The euglena the report could not animate (§5): a spindle body with an inner nucleus and
+      eyespot (carried by its skin) and a flagellum. --animated: it swims round a loop, sways and
+      contracts, the flagellum beating with a travelling wave; a 4 s loop.
   demo flowers [--count N] -o FILE.polyp
       N of the prototype's flowers (default 3) on a bed: stem_i, petal_i_1..petal_i_10.
   replay LOG.json [-o OUT.polyp]

@@ -39,7 +39,7 @@ anim::Stroke drawn(int n, double seconds, F f) {
 
 }  // namespace
 
-anim::Scene buildEuglena(int around) {
+anim::Scene buildEuglena(int around, bool animated) {
   anim::Creature c;
   c.name = "euglena";
   anim::Part body;
@@ -68,6 +68,15 @@ anim::Scene buildEuglena(int around) {
                       }});
   }
   c.validate();
+  anim::Scene scene;
+  anim::ViewCamera camera;
+  camera.position = Vec3(0.0, 55.0, 340.0);
+  camera.focalPoint = Vec3(0.0, 55.0, 0.0);
+  scene.camera = camera;
+  if (!animated) {
+    scene.creatures.push_back(std::move(c));
+    return scene;
+  }
 
   anim::Part& b = c.parts[0];
   // Swimming round a loop, 4 s: a closed stroke drawn from the body's root.
@@ -100,13 +109,8 @@ anim::Scene buildEuglena(int around) {
   wave.decay = 1.6;
   c.parts[1].wave = wave;
 
-  anim::Scene scene;
   scene.creatures.push_back(std::move(c));
   scene.loopLength = 4.0;
-  anim::ViewCamera camera;
-  camera.position = Vec3(0.0, 55.0, 340.0);
-  camera.focalPoint = Vec3(0.0, 55.0, 0.0);
-  scene.camera = camera;
   anim::refreshDerived(scene);
   return scene;
 }

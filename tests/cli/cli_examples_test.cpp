@@ -128,3 +128,24 @@ TEST_F(Example, AJiggleDrawnSeveralTimesIsOneExtractedCycle) {
   EXPECT_LT(m.trajectory.period(), drawn / 3.0);
   EXPECT_GT(m.trajectory.period(), drawn / 8.0);
 }
+
+// Issue 19: the euglena swims round its loop, its body sways and contracts, its flagellum waves,
+// and its nucleus and eyespot are inner parts; the loop is seamless.
+TEST_F(Example, TheEuglenaSwimsContractsAndBeats) {
+  const anim::Scene scene = make("euglena");
+  const anim::Creature& c = scene.creatures[0];
+  ASSERT_TRUE(c.parts[0].travel && c.parts[0].motion && c.parts[1].wave);
+  EXPECT_EQ(c.parts[0].motion->deform, anim::Deform::Both);
+  EXPECT_EQ(c.parts[2].kind, anim::PartKind::Inner);
+  EXPECT_EQ(c.parts[3].kind, anim::PartKind::Inner);
+  EXPECT_EQ(scene.loopLength, 4.0);
+  double shortest = 1e9, longest = 0.0;
+  for (int k = 0; k < 40; ++k) {
+    const anim::ScenePose pose = anim::evaluate(scene, 0.1 * k);
+    const auto& p = pose.creatures[0].positions;
+    const double length = (p[20] - p[0]).norm();
+    shortest = std::min(shortest, length), longest = std::max(longest, length);
+  }
+  EXPECT_LT(shortest / longest, 0.92);  // it contracts
+  EXPECT_LT(seam(scene, 0.37), 1e-6);
+}

@@ -167,7 +167,7 @@ TEST_F(Cli, SetInnerMarksAPartCarriedByItsParentsSkin) {
 }
 
 TEST_F(Cli, TheEuglenaDemoSwimsBeatsAndExportsAsItPlays) {
-  const Result made = run("demo euglena -o " + path("e.polyp").string());
+  const Result made = run("demo euglena --animated -o " + path("e.polyp").string());
   ASSERT_EQ(made.code, 0) << made.err;
   const Json info = Json::parse(run("info " + path("e.polyp").string() + " --json").out);
   EXPECT_EQ(part(info, "nucleus")["inner"], true);

@@ -10,6 +10,8 @@ namespace polyp::model {
 /// (PartKind::Inner, carried by the body's skin), and a flagellum from its front beating with a travelling
 /// wave that grows toward its tip; a 4 s scene loop. `around`: segments round each tube (0: the skeleton
 /// alone).
-anim::Scene buildEuglena(int around = 32);
+/// With `animated` false, the same euglena at rest (its inner parts marked, no motion): what the
+/// example's strokes animate.
+anim::Scene buildEuglena(int around = 32, bool animated = true);
 
 }  // namespace polyp::model
