@@ -16,7 +16,43 @@ double distance(const Json& p, const Json& q) {
 
 }  // namespace
 
-TEST_F(Cli, WaveRunsAlongAPartAndExportsAsItPlays) {
+class MotionKinds : public Cli {
+ protected:
+  Json poseAt(const std::string& file, double t) {
+    return Json::parse(run("pose " + path(file).string() + " --time " + std::to_string(t) + " --json").out);
+  }
+  /// Exports `file` to a .glb that the Khronos validator must pass with no error, plays it in
+  /// three.js at `times`, and checks every bone whose name starts with `prefix` against polyp-cli's
+  /// pose (within 1e-3 of the model's size); returns how many were checked.
+  int playsAsPosed(const std::string& file, const std::vector<double>& times,
+                   const std::string& prefix = "") {
+    const fs::path glb = path(file + ".glb");
+    EXPECT_EQ(run("export " + path(file).string() + " -o " + glb.string()).code, 0);
+    const Json report = polyp_test::validateGltf(glb);
+    EXPECT_FALSE(report.contains("failed")) << report.dump();
+    if (report.contains("failed")) return 0;
+    EXPECT_EQ(report["numErrors"], 0) << report.dump();
+    const Json three = polyp_test::threePose(glb, times);
+    EXPECT_FALSE(three.contains("failed")) << three.dump();
+    if (three.contains("failed")) return 0;
+    const double size = three["size"].get<double>();
+    int checked = 0;
+    for (std::size_t k = 0; k < times.size(); ++k) {
+      const Json pose = poseAt(file, times[k]);
+      for (const auto& bone : three["bones"]) {
+        const std::string name = bone["name"];
+        if (name.rfind(prefix, 0) != 0) continue;
+        const auto cut = name.rfind("_j");
+        const Json& joint = part(pose, name.substr(0, cut))["joints"][std::stoi(name.substr(cut + 2))];
+        EXPECT_LT(distance(bone["at"][k], joint), 1e-3 * size) << name << " at " << times[k];
+        ++checked;
+      }
+    }
+    return checked;
+  }
+};
+
+TEST_F(MotionKinds, WaveRunsAlongAPartAndExportsAsItPlays) {
   ASSERT_EQ(run("demo anemone -o " + path("a.polyp").string()).code, 0);
   const Result made = run("wave " + path("a.polyp").string() +
                           " --part tentacle_0 --amplitude 20 --wavelength 0.5 --period 1.5 --decay 0.8 -o " +
@@ -31,9 +67,6 @@ TEST_F(Cli, WaveRunsAlongAPartAndExportsAsItPlays) {
   EXPECT_EQ(part(info, "tentacle_0")["inner"], false);
 
   // The tentacle moves, the others stay, and the wave repeats after its period.
-  const auto poseAt = [&](const std::string& file, double t) {
-    return Json::parse(run("pose " + path(file).string() + " --time " + std::to_string(t) + " --json").out);
-  };
   const Json rest = poseAt("a.polyp", 0.2), a = poseAt("w.polyp", 0.2), b = poseAt("w.polyp", 1.7);
   double moved = 0.0, seam = 0.0;
   for (std::size_t j = 0; j < part(a, "tentacle_0")["joints"].size(); ++j) {
@@ -47,29 +80,10 @@ TEST_F(Cli, WaveRunsAlongAPartAndExportsAsItPlays) {
             1e-9);
 
   // Exported, validated and played by three.js: every joint where polyp-cli poses it.
-  ASSERT_EQ(run("export " + path("w.polyp").string() + " -o " + path("w.glb").string()).code, 0);
-  const Json report = polyp_test::validateGltf(path("w.glb"));
-  ASSERT_FALSE(report.contains("failed")) << report.dump();
-  EXPECT_EQ(report["numErrors"], 0) << report.dump();
-  const std::vector<double> times{0.0, 0.5, 1.0};
-  const Json three = polyp_test::threePose(path("w.glb"), times);
-  ASSERT_FALSE(three.contains("failed")) << three.dump();
-  const double size = three["size"].get<double>();
-  int checked = 0;
-  for (std::size_t k = 0; k < times.size(); ++k) {
-    const Json pose = poseAt("w.polyp", times[k]);
-    for (const auto& bone : three["bones"]) {
-      const std::string name = bone["name"];
-      if (name.rfind("tentacle_0_j", 0) != 0) continue;
-      const int joint = std::stoi(name.substr(12));
-      EXPECT_LT(distance(bone["at"][k], part(pose, "tentacle_0")["joints"][joint]), 1e-3 * size) << name;
-      ++checked;
-    }
-  }
-  EXPECT_EQ(checked, 3 * 21);
+  EXPECT_EQ(playsAsPosed("w.polyp", {0.0, 0.5, 1.0}, "tentacle_0_j"), 3 * 21);
 }
 
-TEST_F(Cli, WaveRefusesWhatCannotPlayAndWritesNothing) {
+TEST_F(MotionKinds, WaveRefusesWhatCannotPlayAndWritesNothing) {
   ASSERT_EQ(run("demo anemone -o " + path("a.polyp").string()).code, 0);
   const std::string base = "wave " + path("a.polyp").string() + " -o " + path("w.polyp").string();
   const Result unknown = run(base + " --part nope --amplitude 10 --period 1");
@@ -92,7 +106,7 @@ TEST_F(Cli, WaveRefusesWhatCannotPlayAndWritesNothing) {
   EXPECT_TRUE(part(info, "tentacle_1").contains("wave"));
 }
 
-TEST_F(Cli, TranslateMovesTheCreatureAlongItsStrokeAndExportsAsItPlays) {
+TEST_F(MotionKinds, TranslateMovesTheCreatureAlongItsStrokeAndExportsAsItPlays) {
   ASSERT_EQ(run("demo anemone -o " + path("a.polyp").string()).code, 0);
   // Out 40 units along the body's x and back, drawn from its root in 1.2 s.
   std::string samples;
@@ -120,30 +134,10 @@ TEST_F(Cli, TranslateMovesTheCreatureAlongItsStrokeAndExportsAsItPlays) {
   EXPECT_EQ(both.code, 1);
   EXPECT_FALSE(fs::exists(path("t.polyp")));
 
-  ASSERT_EQ(run("export " + path("s.polyp").string() + " -o " + path("s.glb").string()).code, 0);
-  const Json report = polyp_test::validateGltf(path("s.glb"));
-  ASSERT_FALSE(report.contains("failed")) << report.dump();
-  EXPECT_EQ(report["numErrors"], 0) << report.dump();
-  const std::vector<double> times{0.0, 0.6, 1.5};
-  const Json three = polyp_test::threePose(path("s.glb"), times);
-  ASSERT_FALSE(three.contains("failed")) << three.dump();
-  const double size = three["size"].get<double>();
-  int checked = 0;
-  for (std::size_t k = 0; k < times.size(); ++k) {
-    const Json pose = poseAt(times[k]);
-    for (const auto& bone : three["bones"]) {
-      const std::string name = bone["name"];
-      const auto cut = name.rfind("_j");
-      const int joint = std::stoi(name.substr(cut + 2));
-      EXPECT_LT(distance(bone["at"][k], part(pose, name.substr(0, cut))["joints"][joint]), 1e-3 * size)
-          << name << " at " << times[k];
-      ++checked;
-    }
-  }
-  EXPECT_GT(checked, 3 * 100);
+  EXPECT_GT(playsAsPosed("s.polyp", {0.0, 0.6, 1.5}), 3 * 100);
 }
 
-TEST_F(Cli, SetInnerMarksAPartCarriedByItsParentsSkin) {
+TEST_F(MotionKinds, SetInnerMarksAPartCarriedByItsParentsSkin) {
   ASSERT_EQ(run("demo coral -o " + path("c.polyp").string()).code, 0);
   const Result made =
       run("set " + path("c.polyp").string() + " --part branch_0 inner=on -o " + path("i.polyp").string());
@@ -166,7 +160,7 @@ TEST_F(Cli, SetInnerMarksAPartCarriedByItsParentsSkin) {
             false);
 }
 
-TEST_F(Cli, TheEuglenaDemoSwimsBeatsAndExportsAsItPlays) {
+TEST_F(MotionKinds, TheEuglenaDemoSwimsBeatsAndExportsAsItPlays) {
   const Result made = run("demo euglena --animated -o " + path("e.polyp").string());
   ASSERT_EQ(made.code, 0) << made.err;
   const Json info = Json::parse(run("info " + path("e.polyp").string() + " --json").out);
@@ -176,24 +170,5 @@ TEST_F(Cli, TheEuglenaDemoSwimsBeatsAndExportsAsItPlays) {
   EXPECT_TRUE(part(info, "flagellum").contains("wave"));
   EXPECT_TRUE(part(info, "body").contains("travel_seconds"));
   EXPECT_EQ(info["loop_seconds"], 4.0);
-  ASSERT_EQ(run("export " + path("e.polyp").string() + " -o " + path("e.glb").string()).code, 0);
-  const Json report = polyp_test::validateGltf(path("e.glb"));
-  ASSERT_FALSE(report.contains("failed")) << report.dump();
-  EXPECT_EQ(report["numErrors"], 0) << report.dump();
-  const std::vector<double> times{0.0, 1.0, 2.5};
-  const Json three = polyp_test::threePose(path("e.glb"), times);
-  ASSERT_FALSE(three.contains("failed")) << three.dump();
-  const double size = three["size"].get<double>();
-  for (std::size_t k = 0; k < times.size(); ++k) {
-    const Json pose = Json::parse(
-        run("pose " + path("e.polyp").string() + " --time " + std::to_string(times[k]) + " --json").out);
-    for (const auto& bone : three["bones"]) {
-      const std::string name = bone["name"];
-      const auto cut = name.rfind("_j");
-      EXPECT_LT(
-          distance(bone["at"][k], part(pose, name.substr(0, cut))["joints"][std::stoi(name.substr(cut + 2))]),
-          1e-3 * size)
-          << name << " at " << times[k];
-    }
-  }
+  EXPECT_EQ(playsAsPosed("e.polyp", {0.0, 1.0, 2.5}), 3 * 47);
 }
