@@ -24,10 +24,10 @@
 #include "main_window.h"
 #include "polyp/model/anemone.h"
 #include "polyp/model/coral.h"
-#include "polyp/model/euglena.h"
 #include "polyp/model/project_file.h"
 #include "polyp/model/prototype_scene.h"
 #include "polyp/model/stroke_log.h"
+#include "polyp/model/swimmers.h"
 #include "polyp/plugin/registry.h"
 #include "viewport.h"
 
@@ -145,12 +145,14 @@ void MainWindow::addDemoMenu(QMenu* file) {
   demos->addAction(tr("&Flowers (three on a bed)"), this, [this] {
     if (maybeSave()) newDemo("flowers");
   });
-  demos
-      ->addAction(tr("&Euglena (swims, beats, inner parts)"), this,
-                  [this] {
-                    if (maybeSave()) newDemo("euglena");
-                  })
-      ->setObjectName("demo_euglena");
+  const std::pair<const char*, QString> swimmers[] = {{"euglena", tr("&Euglena (swims, beats, inner parts)")},
+                                                      {"jellyfish", tr("&Jellyfish (pulses as it swims)")}};
+  for (const auto& [name, title] : swimmers) {
+    QAction* a = demos->addAction(title, this, [this, demo = QString(name)] {
+      if (maybeSave()) newDemo(demo);
+    });
+    a->setObjectName(QString("demo_") + name);
+  }
   demos->addSection(tr("The report's scenes"));
   for (const auto& scene : model::prototypeSceneNames()) {
     const QString name = QString::fromStdString(model::prototypeDemoName(scene));
@@ -205,10 +207,11 @@ void MainWindow::newDemo(const QString& name) {
     scene.creatures.push_back(model::buildAnemone({}));
   } else if (name == "coral") {
     scene.creatures.push_back(model::buildCoral({}));
-  } else {  // the flower bed, the euglena or one of the report's scenes, seen from their own camera
-    anim::Scene built = name == "flowers"   ? model::buildFlowerBed(3)
-                        : name == "euglena" ? model::buildEuglena()
-                                            : model::buildPrototypeScene(name.toStdString());
+  } else {  // the flower bed, a swimmer or one of the report's scenes, seen from their own camera
+    anim::Scene built = name == "flowers"     ? model::buildFlowerBed(3)
+                        : name == "euglena"   ? model::buildEuglena()
+                        : name == "jellyfish" ? model::buildJellyfish()
+                                              : model::buildPrototypeScene(name.toStdString());
     scene.creatures = std::move(built.creatures);
     scene.camera = built.camera;
     scene.loopLength = built.loopLength;

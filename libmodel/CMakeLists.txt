@@ -11,7 +11,7 @@ add_library(polyp_model STATIC
   src/bone_heat.cpp
   src/coral.cpp
   src/demo_motion.cpp
-  src/euglena.cpp
+  src/swimmers.cpp
   src/frames.cpp
   src/gltf_export.cpp
   src/gltf_import.cpp

@@ -34,7 +34,7 @@ polyp_add_gtest(libmodel_tests LABEL io
   SOURCES libmodel/anemone_test.cpp libmodel/project_file_test.cpp libmodel/stroke_file_test.cpp
     libmodel/mesh_repair_test.cpp libmodel/rig_test.cpp libmodel/implicit_test.cpp
     libmodel/paint_test.cpp libmodel/rig_edit_test.cpp libmodel/gltf_test.cpp libmodel/foreign_rig_test.cpp libmodel/stroke_rig_test.cpp
-    libmodel/inner_part_test.cpp libmodel/stretch_test.cpp
+    libmodel/inner_part_test.cpp libmodel/stretch_test.cpp libmodel/swimmers_test.cpp
     libmodel/level_of_detail_test.cpp libmodel/prototype_test.cpp
   LIBS polyp::model nlohmann_json::nlohmann_json)
 polyp_add_gtest(cli_tests LABEL io

@@ -11,12 +11,12 @@
 #include "polyp/model/anemone.h"
 #include "polyp/model/coral.h"
 #include "polyp/model/demo_motion.h"
-#include "polyp/model/euglena.h"
 #include "polyp/model/project_file.h"
 #include "polyp/model/prototype_scene.h"
 #include "polyp/model/rig.h"
 #include "polyp/model/stroke_file.h"
 #include "polyp/model/stroke_log.h"
+#include "polyp/model/swimmers.h"
 
 namespace polyp::cli {
 
@@ -51,9 +51,10 @@ int demo(const Args& args) {
     options.polyps = static_cast<int>(args.integer("polyps", options.polyps, 0, 1000));
     options.seed = static_cast<unsigned>(args.integer("seed", options.seed, 0, 4294967295LL));
     scene.creatures.push_back(model::buildCoral(options));
-  } else if (kind == "euglena") {
+  } else if (kind == "euglena" || kind == "jellyfish") {
     args.allow({"animated", "o"});
-    scene = model::buildEuglena(32, args.flag("animated"));
+    scene = kind == "euglena" ? model::buildEuglena(32, args.flag("animated"))
+                              : model::buildJellyfish(32, args.flag("animated"));
   } else if (kind == "flowers") {
     args.allow({"count", "animated", "o"});
     scene = model::buildFlowerBed(static_cast<int>(args.integer("count", 3, 1, 12)));
@@ -62,10 +63,10 @@ int demo(const Args& args) {
     scene = model::buildPrototypeScene(prototype);  // the report's scenes, as its prototype had them
   } else {
     throw Error(
-        "unknown demo; available: anemone, coral, flowers, euglena, test1, test2, anemone-study, flower, "
-        "pole, levels");
+        "unknown demo; available: anemone, coral, flowers, euglena, jellyfish, test1, test2, anemone-study, "
+        "flower, pole, levels");
   }
-  if (args.flag("animated") && kind != "euglena") model::addDemoMotions(scene);
+  if (args.flag("animated") && kind != "euglena" && kind != "jellyfish") model::addDemoMotions(scene);
   model::saveProject(scene, args.required("o"));
   return 0;
 }

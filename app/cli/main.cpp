@@ -25,6 +25,9 @@ Commands:
       The euglena the report could not animate (§5): a spindle body with an inner nucleus and
       eyespot (carried by its skin) and a flagellum. --animated: it swims round a loop, sways and
       contracts, the flagellum beating with a travelling wave; a 4 s loop.
+  demo jellyfish [--animated] -o FILE.polyp
+      A bell with eight tentacles. --animated: the bell contracts and dilates (a stretch, the
+      volume kept) as it swims up and sinks, drifting; the tentacles undulate and trail; 4 s.
   demo flowers [--count N] -o FILE.polyp
       N of the prototype's flowers (default 3) on a bed: stem_i, petal_i_1..petal_i_10.
   replay LOG.json [-o OUT.polyp]

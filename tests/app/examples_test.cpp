@@ -64,6 +64,11 @@ class ExamplesTest : public QObject {
     QCOMPARE(scene.creatures.at(0).parts.size(), std::size_t{4});
     QCOMPARE(scene.loopLength, 4.0);
     QCOMPARE(scene.creatures[0].parts[2].kind, anim::PartKind::Inner);
+    auto* jellyfish = window.findChild<QMenu*>("demoMenu")->findChild<QAction*>("demo_jellyfish");
+    QVERIFY(jellyfish);
+    jellyfish->trigger();
+    QCOMPARE(window.document()->scene().creatures.at(0).parts.size(), std::size_t{9});
+    action->trigger();
     const QImage translucent = window.viewport()->grabFramebuffer();
     saveArtifact(translucent, "euglena.png");
     for (auto& part : scene.creatures[0].parts) part.kind = anim::PartKind::Outer;
@@ -81,7 +86,8 @@ class ExamplesTest : public QObject {
     QVERIFY(menu);
     QVERIFY2(!app::MainWindow::examplesFolder().isEmpty(), "the build made no examples");
     int shown = 0;
-    for (const char* name : {"current", "parent_skinning", "flowers", "mass_spring", "jiggle", "euglena"}) {
+    for (const char* name :
+         {"current", "parent_skinning", "flowers", "mass_spring", "jiggle", "euglena", "jellyfish"}) {
       QAction* a = menu->findChild<QAction*>(QString("example_") + name);
       QVERIFY2(a && a->isEnabled(), name);
       QVERIFY2(!a->icon().pixmap(64, 48).isNull(), name);  // the example's picture

@@ -149,3 +149,20 @@ TEST_F(Example, TheEuglenaSwimsContractsAndBeats) {
   EXPECT_LT(shortest / longest, 0.92);  // it contracts
   EXPECT_LT(seam(scene, 0.37), 1e-6);
 }
+
+// Issue 19: the jellyfish's bell stretches (read from its stroke along the axis) as it swims.
+TEST_F(Example, TheJellyfishPulsesAsItSwims) {
+  const anim::Scene scene = make("jellyfish");
+  const anim::Creature& c = scene.creatures[0];
+  ASSERT_TRUE(c.parts[0].travel && c.parts[0].motion);
+  EXPECT_EQ(c.parts[0].motion->deform, anim::Deform::Stretch);
+  for (std::size_t i = 1; i < c.parts.size(); ++i)
+    EXPECT_TRUE(c.parts[i].wave.has_value()) << c.parts[i].name;
+  double shortest = 1e9, longest = 0.0;
+  for (int k = 0; k < 40; ++k) {
+    const auto& p = anim::evaluate(scene, 0.1 * k).creatures[0].positions;
+    const double height = (p[20] - p[0]).norm();
+    shortest = std::min(shortest, height), longest = std::max(longest, height);
+  }
+  EXPECT_GT(longest / shortest, 1.3);
+}

@@ -26,10 +26,10 @@ TEST_F(Cli, DemoBuildsEachPrototypeSceneInItsObjectOrder) {
   EXPECT_EQ(levels["parts"][7]["depth"], 2);
   const Result unknown = run("demo reef -o " + path("r.polyp").string());
   EXPECT_EQ(unknown.code, 1);
-  EXPECT_NE(
-      unknown.err.find(
-          "available: anemone, coral, flowers, euglena, test1, test2, anemone-study, flower, pole, levels"),
-      std::string::npos)
+  EXPECT_NE(unknown.err.find("available: anemone, coral, flowers, euglena, jellyfish, test1, test2, "
+                             "anemone-study, flower, pole, "
+                             "levels"),
+            std::string::npos)
       << unknown.err;
 }
 

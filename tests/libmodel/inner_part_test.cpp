@@ -6,8 +6,8 @@
 
 #include "polyp/anim/evaluate.h"
 #include "polyp/model/anemone.h"
-#include "polyp/model/euglena.h"
 #include "polyp/model/skeleton.h"
+#include "polyp/model/swimmers.h"
 #include "polyp/model/tube.h"
 
 using namespace polyp;

@@ -1,6 +1,8 @@
-#include "polyp/model/euglena.h"
+#include "polyp/model/swimmers.h"
 
+#include <algorithm>
 #include <cmath>
+#include <string>
 
 #include "polyp/anim/sync.h"
 #include "polyp/model/tube.h"
@@ -109,6 +111,73 @@ anim::Scene buildEuglena(int around, bool animated) {
   wave.decay = 1.6;
   c.parts[1].wave = wave;
 
+  scene.creatures.push_back(std::move(c));
+  scene.loopLength = 4.0;
+  anim::refreshDerived(scene);
+  return scene;
+}
+
+anim::Scene buildJellyfish(int around, bool animated) {
+  constexpr double kBell = 20.0, kRim = 15.0;
+  anim::Creature c;
+  c.name = "jellyfish";
+  anim::Part bell;
+  bell.name = "bell";
+  bell.restJoints = straightChain(21, kBell);
+  c.parts.push_back(bell);
+  constexpr int kTentacles = 8;
+  const anim::Quat down(Eigen::AngleAxisd(M_PI, Vec3::UnitZ()));
+  for (int k = 0; k < kTentacles; ++k) {
+    const double a = 2.0 * M_PI * (k + 0.5) / kTentacles;
+    const std::string name = "tentacle_" + std::to_string(k);
+    c.parts.push_back(detail(c, name.c_str(), 0, 1, Vec3(kRim * std::cos(a), 1.5, kRim * std::sin(a)), down,
+                             21, 45.0 + 5.0 * std::sin(3.0 * a), anim::PartKind::Outer));
+  }
+  if (around > 0) {
+    // A dome: full width at the rim, closing over the top.
+    appendTube(c, 0,
+               {around, 24, [](double s) { return 1.0 + 18.0 * std::sqrt(std::max(0.0, 1.0 - s * s)); }});
+    for (int k = 1; k <= kTentacles; ++k)
+      appendTube(c, k, {std::max(8, around / 3), 20, [](double s) { return 1.1 - 0.8 * s; }, 2.0});
+  }
+  c.validate();
+  anim::Scene scene;
+  anim::ViewCamera camera;
+  camera.position = Vec3(0.0, 10.0, 300.0);
+  camera.focalPoint = Vec3(0.0, 10.0, 0.0);
+  scene.camera = camera;
+  if (!animated) {
+    scene.creatures.push_back(std::move(c));
+    return scene;
+  }
+  anim::Part& b = c.parts[0];
+  // The bell contracts (taller, narrower: the push) and dilates, twice a swim: a stroke drawn up
+  // and down its axis from the top, 2 s a cycle.
+  anim::StrokeProcessing pingpong;
+  pingpong.loop = anim::LoopMode::PingPong;
+  b.motion = anim::makeMotion(
+      b, 20, drawn(20, 1.0, [&](double f) { return Vec3(0.0, kBell * (0.85 + 0.4 * f), 0.0); }), pingpong,
+      0.0);
+  b.motion->deform = anim::Deform::Stretch;
+  // Up quickly while drifting, then sinking back: a closed loop drawn from the bell's root, 4 s.
+  b.travel = anim::makeTravel(b,
+                              drawn(80, 4.0,
+                                    [](double f) {
+                                      const double a = 2.0 * M_PI * f;
+                                      return Vec3(20.0 * std::sin(a), 18.0 * (1.0 - std::cos(a)),
+                                                  6.0 * std::sin(2.0 * a));
+                                    }),
+                              {}, 0.0);
+  // The tentacles undulate, slowly, each a little later than the one before.
+  for (int k = 1; k <= kTentacles; ++k) {
+    anim::TravellingWave wave;
+    wave.amplitude = 10.0 * M_PI / 180.0;
+    wave.wavelength = 0.8;
+    wave.period = 2.0;
+    wave.startTime = 0.25 * k;
+    wave.axis = Vec3(std::sin(2.0 * M_PI * k / kTentacles), 0.0, std::cos(2.0 * M_PI * k / kTentacles));
+    c.parts[static_cast<std::size_t>(k)].wave = wave;
+  }
   scene.creatures.push_back(std::move(c));
   scene.loopLength = 4.0;
   anim::refreshDerived(scene);

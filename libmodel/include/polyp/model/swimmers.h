@@ -14,4 +14,10 @@ namespace polyp::model {
 /// example's strokes animate.
 anim::Scene buildEuglena(int around = 32, bool animated = true);
 
+/// A jellyfish: a bell ("bell", a dome 20 tall on a 21-joint axis) that contracts and dilates
+/// (a stretch along its axis: narrower when taller, the volume kept) as it swims up and sinks,
+/// drifting side to side (its travel), and eight tentacles from its rim, undulating with a slow
+/// wave and trailing behind the swim; a 4 s loop. With `animated` false, the same at rest.
+anim::Scene buildJellyfish(int around = 32, bool animated = true);
+
 }  // namespace polyp::model
