@@ -160,7 +160,8 @@ TEST_F(Example, TheJellyfishPulsesAsItSwims) {
     EXPECT_TRUE(c.parts[i].wave.has_value()) << c.parts[i].name;
   double shortest = 1e9, longest = 0.0;
   for (int k = 0; k < 40; ++k) {
-    const auto& p = anim::evaluate(scene, 0.1 * k).creatures[0].positions;
+    const anim::ScenePose pose = anim::evaluate(scene, 0.1 * k);
+    const auto& p = pose.creatures[0].positions;
     const double height = (p[20] - p[0]).norm();
     shortest = std::min(shortest, height), longest = std::max(longest, height);
   }
