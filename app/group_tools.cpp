@@ -72,6 +72,12 @@ void GroupTools::buildMenus(QMenuBar* bar, QMenu* edit) {
   });
 
   QMenu* animate = bar->addMenu(tr("&Animate"));
+  QAction* wave = add(
+      animate, tr("Draw a &Wave"), "waveTool", [] {}, Qt::Key_W);
+  wave->setCheckable(true);
+  wave->setToolTip(
+      tr("The next stroke drawn from a part's joint, along it and side to side, makes a wave that runs "
+         "from its root to its tip: as wide, as long and as fast as drawn"));
   QMenu* orientation = animate->addMenu(tr("&Orientation"));
   add(orientation, tr("&Local (as drawn)"), "orientLocal", [this] { orient(anim::OrientationMode::Local); });
   add(orientation, tr("&Random"), "orientRandom", [this] { orient(anim::OrientationMode::Random); });

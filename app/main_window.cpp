@@ -22,6 +22,7 @@
 #include "groups_panel.h"
 #include "modes.h"
 #include "outliner.h"
+#include "polyp/anim/wave.h"
 #include "polyp/model/paint.h"
 #include "polyp/plugin/registry.h"
 #include "preferences.h"
@@ -319,6 +320,10 @@ void MainWindow::applyStroke(int creature, int part, int effector, const anim::S
       document_.setPlaying(true);
       return;
     }
+    if (const QAction* wave = findChild<QAction*>("waveTool"); wave && wave->isChecked()) {
+      applyWave(creature, part, stroke, startTime);
+      return;
+    }
     anim::Motion motion = anim::makeMotion(p, effector, stroke, {}, startTime);
     // Along the part as seen stretches it, across bends it: the view's direction in the part frame.
     const anim::ViewCamera camera = viewport_->camera();
@@ -333,6 +338,24 @@ void MainWindow::applyStroke(int creature, int part, int effector, const anim::S
   } catch (const anim::Error& e) {
     strokeRefused(QString::fromStdString(e.what()));
   }
+}
+
+void MainWindow::applyWave(int creature, int part, const anim::Stroke& stroke, double startTime) {
+  anim::Creature changed = document_.scene().creatures.at(creature);
+  anim::Part& p = changed.parts.at(part);
+  if (p.rigid) throw anim::Error(p.name + " is rigid: it cannot wave");
+  const anim::TravellingWave& w = p.wave.emplace(anim::waveFromStroke(p.restJoints, stroke, startTime));
+  const QString name = QString::fromStdString(p.name);
+  const QString message = tr("A wave along %1: %2°, %3 part lengths long, %4 s a period")
+                              .arg(name)
+                              .arg(w.amplitude * 180.0 / M_PI, 0, 'f', 0)
+                              .arg(w.wavelength, 0, 'f', 2)
+                              .arg(w.period, 0, 'f', 2);
+  document_.undoStack()->push(
+      new SetCreatureCommand(&document_, creature, std::move(changed), tr("Wave along %1").arg(name)));
+  document_.setTime(startTime);
+  document_.setPlaying(true);
+  statusBar()->showMessage(message);
 }
 
 void MainWindow::strokeRefused(const QString& reason) {

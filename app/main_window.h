@@ -96,6 +96,8 @@ class MainWindow : public QMainWindow {
   void rigFailed(const QString& reason, bool cancelled);
   /// A stroke that cannot be used: the reason in a message box that does not block, and the
   /// status bar; the scene is unchanged.
+  /// The Wave tool's stroke: a travelling wave along the part, read from the stroke (undoable).
+  void applyWave(int creature, int part, const anim::Stroke& stroke, double startTime);
   void strokeRefused(const QString& reason);
   QToolBar* buildModelBar();
   /// The painting changed (a stroke painted, removed): the shape rebuilt and, for a creature

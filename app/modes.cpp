@@ -55,9 +55,9 @@ Modes::Modes(QMainWindow* window, Viewport* viewport, QToolBar* modelBar)
       barOf(tr("Rig"), "rigToolBar",
             {"importMesh", "rigPainted", nullptr, "splitPart", "mergePart", "rerootPart", "toggleRigid"});
   bars_[2] = barOf(tr("Animate"), "animateToolBar",
-                   {"lassoTool", "copyMotion", "pasteMotion", "pasteToSiblings", nullptr, "orientRandom",
-                    "orientTarget", "mirrorSagittal", nullptr, "timingSame", "timingRandom", "timingStroke",
-                    "timingAnchor", nullptr, "groupSelection"});
+                   {"lassoTool", "waveTool", "copyMotion", "pasteMotion", "pasteToSiblings", nullptr,
+                    "orientRandom", "orientTarget", "mirrorSagittal", nullptr, "timingSame", "timingRandom",
+                    "timingStroke", "timingAnchor", nullptr, "groupSelection"});
   // Short names on the toolbars (the menus keep the long ones), so each bar fits the window.
   const std::initializer_list<std::pair<const char*, QString>> shortNames = {
       {"importMesh", tr("Import")},
@@ -66,6 +66,7 @@ Modes::Modes(QMainWindow* window, Viewport* viewport, QToolBar* modelBar)
       {"mergePart", tr("Merge")},
       {"rerootPart", tr("Make Root")},
       {"toggleRigid", tr("Rigid")},
+      {"waveTool", tr("Wavy")},
       {"copyMotion", tr("Copy")},
       {"pasteMotion", tr("Paste")},
       {"pasteToSiblings", tr("To Siblings")},

@@ -6,6 +6,7 @@
 #include <QDir>
 #include <QDoubleSpinBox>
 #include <QSlider>
+#include <QStatusBar>
 #include <QSurfaceFormat>
 #include <QUndoStack>
 #include <QtTest>
@@ -215,6 +216,47 @@ class MainWindowTest : public QObject {
     // Across the body: a bend.
     drag(viewport, viewport->jointScreenPosition(0, 15), QPointF(5.0, 0.2), 12);
     QCOMPARE(motion().deform, anim::Deform::Bend);
+  }
+
+  // The Wave tool (W): a wavy stroke drawn along a tentacle makes a wave that runs along it, as
+  // long and as fast as drawn; one undo step takes it away.
+  void theWaveToolTurnsAWavyStrokeIntoAWave() {
+    app::MainWindow window;
+    QVERIFY(shown(window));
+    app::Document* document = window.document();
+    app::Viewport* viewport = window.viewport();
+    auto* tool = window.findChild<QAction*>("waveTool");
+    QVERIFY(tool && tool->isCheckable());
+    tool->setChecked(true);
+    const anim::Creature& c = document->scene().creatures.at(0);
+    int part = 1;  // the tentacle seen longest on screen
+    const auto seen = [&](int i) {
+      const QPointF d = viewport->jointScreenPosition(0, c.jointOffsets()[i] + 20) -
+                        viewport->jointScreenPosition(0, c.jointOffsets()[i] + 1);
+      return std::hypot(d.x(), d.y());
+    };
+    for (int i = 2; i < static_cast<int>(c.parts.size()); ++i)
+      if (seen(i) > seen(part)) part = i;
+    QVERIFY2(seen(part) > 60.0, qPrintable(QString::number(seen(part))));
+    const int first = c.jointOffsets()[part];
+    const QPointF root = viewport->jointScreenPosition(0, first + 1),
+                  tip = viewport->jointScreenPosition(0, first + 20);
+    const QPointF along = tip - root, side(-along.y() / std::hypot(along.x(), along.y()),
+                                           along.x() / std::hypot(along.x(), along.y()));
+    QTest::mousePress(viewport, Qt::LeftButton, {}, root.toPoint());
+    for (int k = 1; k <= 40; ++k) {  // three side-to-side waves along the tentacle in 0.8 s
+      QTest::qWait(20);
+      const double f = k / 40.0;
+      QTest::mouseMove(viewport, (root + f * along + 8.0 * std::sin(2 * M_PI * 3 * f) * side).toPoint(), 20);
+    }
+    QTest::mouseRelease(viewport, Qt::LeftButton, {}, tip.toPoint());
+    const auto& wave = document->scene().creatures[0].parts[part].wave;
+    QVERIFY2(wave.has_value(), qPrintable(window.statusBar()->currentMessage()));
+    QVERIFY2(wave->wavelength > 0.15 && wave->wavelength < 0.6,
+             qPrintable(QString::number(wave->wavelength)));
+    QVERIFY(!document->scene().creatures[0].parts[part].motion.has_value());  // a wave, not a motion
+    document->undoStack()->undo();
+    QVERIFY(!document->scene().creatures[0].parts[part].wave.has_value());
   }
 
   // Fixing a stroke is a gesture: Ctrl-drag from the joint continues the motion, undoably.

@@ -156,3 +156,24 @@ TEST(Wave, RefusesWhatCannotPlay) {
   refused(w, "axis");
   EXPECT_NO_THROW(checkWave(wave(10, 1.0, 1.0)));
 }
+
+// The Wave tool: a wavy stroke drawn along a part gives its amplitude, wavelength and speed.
+TEST(Wave, AWavyStrokeAlongThePartGivesItsWave) {
+  const Creature c = chain();  // 20 units along +y
+  Stroke s;
+  const double W = 0.4, Y = 0.05;  // in part lengths
+  for (int k = 0; k <= 200; ++k) {
+    const double x = k / 200.0;
+    s.samples.push_back({2.0 * x, Vec3(20.0 * Y * std::sin(2 * M_PI * x / W), 20.0 * x, 0.0)});
+  }
+  const TravellingWave w = waveFromStroke(c.parts[0].restJoints, s, 0.5);
+  EXPECT_NEAR(w.wavelength, W, 0.1 * W);
+  EXPECT_NEAR(w.amplitude, std::atan(2 * M_PI * Y / W), 0.1 * std::atan(2 * M_PI * Y / W));
+  EXPECT_NEAR(w.period, W / 0.5, 0.1 * W / 0.5);  // drawn at half a part length a second
+  EXPECT_NEAR(std::abs(w.axis.z()), 1.0, 1e-9);   // it waves in the x–y plane
+  EXPECT_EQ(w.startTime, 0.5);
+  // A straight stroke does not wave.
+  Stroke straight;
+  for (int k = 0; k <= 20; ++k) straight.samples.push_back({k * 0.05, Vec3(0.01 * k, k, 0)});
+  EXPECT_THROW((void)waveFromStroke(c.parts[0].restJoints, straight), Error);
+}

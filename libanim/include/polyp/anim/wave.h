@@ -5,6 +5,7 @@
 
 #include <span>
 
+#include "polyp/anim/stroke.h"
 #include "polyp/anim/types.h"
 
 namespace polyp::anim {
@@ -38,6 +39,16 @@ double waveAngle(const TravellingWave& wave, double u, double t);
 /// Throws Error naming the field when the wave cannot play: a non-finite value, W, T or D not
 /// positive, an axis of no length.
 void checkWave(const TravellingWave& wave);
+
+/// The wave a wavy stroke drawn along a part asks for (the Animate bar's Wave tool), its samples
+/// measured along the part's rest axis (root → tip, in part lengths) and across it, toward the side
+/// it waves to: the wavelength from how often it crosses its mean line (twice a wavelength), the
+/// amplitude from its steepest slope (a path y = Y sin(2πx/W) gives atan(2πY/W)), the turn's axis
+/// normal to the part and to that side, and the period from how fast it was drawn along the part
+/// (the wave runs as fast as the hand: T = W / v). Starts at `startTime`. Throws Error for a stroke
+/// that does not wave (fewer than two crossings) or does not go along the part.
+/// @param restJoints  the part's rest chain (part frame); the stroke is in the same frame
+TravellingWave waveFromStroke(std::span<const Vec3> restJoints, const Stroke& stroke, double startTime = 0.0);
 
 /// The wave laid over a posed chain: bone k, starting at the fraction u_k of the rest length,
 /// turns by θ(u_k, t) about the wave's axis (carried by the bone's posed frame) relative to the
