@@ -66,7 +66,7 @@ Modes::Modes(QMainWindow* window, Viewport* viewport, QToolBar* modelBar)
       {"mergePart", tr("Merge")},
       {"rerootPart", tr("Make Root")},
       {"toggleRigid", tr("Rigid")},
-      {"waveTool", tr("Wavy")},
+      {"waveTool", tr("Draw Wave")},
       {"copyMotion", tr("Copy")},
       {"pasteMotion", tr("Paste")},
       {"pasteToSiblings", tr("To Siblings")},
@@ -75,7 +75,7 @@ Modes::Modes(QMainWindow* window, Viewport* viewport, QToolBar* modelBar)
       {"mirrorSagittal", tr("Mirror")},
       {"timingSame", tr("Same Time")},
       {"timingRandom", tr("Random Time")},
-      {"timingStroke", tr("Wave")},
+      {"timingStroke", tr("Time Stroke")},
       {"timingAnchor", tr("Start Now")},
       {"groupSelection", tr("Group")}};
   for (const auto& [id, text] : shortNames) {
