@@ -60,24 +60,15 @@ Modes::Modes(QMainWindow* window, Viewport* viewport, QToolBar* modelBar)
                     "timingStroke", "timingAnchor", nullptr, "groupSelection"});
   // Short names on the toolbars (the menus keep the long ones), so each bar fits the window.
   const std::initializer_list<std::pair<const char*, QString>> shortNames = {
-      {"importMesh", tr("Import")},
-      {"rigPainted", tr("Rig")},
-      {"splitPart", tr("Split")},
-      {"mergePart", tr("Merge")},
-      {"rerootPart", tr("Make Root")},
-      {"toggleRigid", tr("Rigid")},
-      {"waveTool", tr("Draw Wave")},
-      {"copyMotion", tr("Copy")},
-      {"pasteMotion", tr("Paste")},
-      {"pasteToSiblings", tr("To Siblings")},
-      {"orientRandom", tr("Random Turn")},
-      {"orientTarget", tr("Target")},
-      {"mirrorSagittal", tr("Mirror")},
-      {"timingSame", tr("Same Time")},
-      {"timingRandom", tr("Random Time")},
-      {"timingStroke", tr("Time Stroke")},
-      {"timingAnchor", tr("Start Now")},
-      {"groupSelection", tr("Group")}};
+      {"importMesh", tr("Import")},        {"rigPainted", tr("Rig")},
+      {"splitPart", tr("Split")},          {"mergePart", tr("Merge")},
+      {"rerootPart", tr("Make Root")},     {"toggleRigid", tr("Rigid")},
+      {"waveTool", tr("Draw Wave")},       {"copyMotion", tr("Copy")},
+      {"pasteMotion", tr("Paste")},        {"pasteToSiblings", tr("To Siblings")},
+      {"orientRandom", tr("Random Turn")}, {"orientTarget", tr("Target")},
+      {"mirrorSagittal", tr("Mirror")},    {"timingSame", tr("Same Time")},
+      {"timingRandom", tr("Random Time")}, {"timingStroke", tr("Time Stroke")},
+      {"timingAnchor", tr("Start Now")},   {"groupSelection", tr("Group")}};
   for (const auto& [id, text] : shortNames) {
     QAction* a = window->findChild<QAction*>(id);
     if (!a) continue;
