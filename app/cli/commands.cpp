@@ -104,10 +104,7 @@ int info(const Args& args) {
       if (p.motion) {
         parts.back()["effector"] = p.motion->effector;
         parts.back()["cycle_seconds"] = p.motion->playedLength();
-        const anim::Deform d = p.motion->deform;
-        parts.back()["deform"] = d == anim::Deform::Stretch ? "stretch"
-                                 : d == anim::Deform::Both  ? "both"
-                                                            : "bend";
+        parts.back()["deform"] = anim::deformName(p.motion->deform);
       }
       if (p.travel) parts.back()["travel_seconds"] = p.travel->playedLength();
       if (p.wave) {
@@ -173,7 +170,8 @@ int stroke(const Args& args) {
     throw Error("--loop expects auto, closed or pingpong, got \"" + loop + "\"");
   processing.speed = args.number("speed", 1.0);
   const std::string deform = args.value("deform").value_or("auto");
-  if (deform != "auto" && deform != "bend" && deform != "stretch" && deform != "both")
+  const std::optional<anim::Deform> named = anim::deformNamed(deform);  // none: auto
+  if (deform != "auto" && !named)
     throw Error("--deform expects auto, bend, stretch or both, got \"" + deform + "\"");
   if (translate && args.value("deform")) throw Error("--translate moves the root: it takes no --deform");
   const std::string out = args.required("o");
@@ -188,10 +186,7 @@ int stroke(const Args& args) {
     if (translate)
       target.travel = anim::makeTravel(target, std::move(s), processing, at);
     else {
-      const anim::Deform chosen = deform == "auto"      ? anim::chooseDeform(target, effector, s)
-                                  : deform == "stretch" ? anim::Deform::Stretch
-                                  : deform == "both"    ? anim::Deform::Both
-                                                        : anim::Deform::Bend;
+      const anim::Deform chosen = named ? *named : anim::chooseDeform(target, effector, s);
       target.motion = anim::makeMotion(target, effector, std::move(s), processing, at);
       target.motion->deform = chosen;
     }

@@ -63,6 +63,16 @@ Motion makeMotion(const Part& part, int effector, Stroke stroke, StrokeProcessin
   return assembled(effector, std::move(stroke), processing, startTime, std::move(edits));
 }
 
+const char* deformName(Deform deform) {
+  return deform == Deform::Stretch ? "stretch" : deform == Deform::Both ? "both" : "bend";
+}
+
+std::optional<Deform> deformNamed(std::string_view name) {
+  for (const Deform d : {Deform::Bend, Deform::Stretch, Deform::Both})
+    if (name == deformName(d)) return d;
+  return std::nullopt;
+}
+
 Deform chooseDeform(const Part& part, int effector, const Stroke& stroke, const Vec3& view) {
   if (effector < 1 || effector >= part.jointCount() || stroke.samples.size() < 2) return Deform::Bend;
   Vec3 axis = part.restJoints[static_cast<std::size_t>(effector)] - part.restJoints[0];

@@ -66,9 +66,7 @@ Json motionJson(const anim::Motion& m) {
                      {"samples", samplesJson(e.stroke)}});
   }
   return {{"effector", m.effector},
-          {"deform", m.deform == anim::Deform::Stretch ? "stretch"
-                     : m.deform == anim::Deform::Both  ? "both"
-                                                       : "bend"},
+          {"deform", anim::deformName(m.deform)},
           {"start_time", m.startTime},
           {"processing",
            {{"smoothing", m.processing.smoothing},
@@ -234,12 +232,9 @@ anim::Motion readMotion(const Node& n, const anim::Part& part, long long version
                                   processing, n["start_time"].finite(), std::move(edits));
     if (version >= 3) motion.syncToParent = n["sync_to_parent"].boolean();
     if (version >= 8 && n.has("deform")) {
-      const std::string& deform = n["deform"].string();
-      if (deform != "bend" && deform != "stretch" && deform != "both")
-        n["deform"].fail("expected \"bend\", \"stretch\" or \"both\"");
-      motion.deform = deform == "stretch" ? anim::Deform::Stretch
-                      : deform == "both"  ? anim::Deform::Both
-                                          : anim::Deform::Bend;
+      const std::optional<anim::Deform> deform = anim::deformNamed(n["deform"].string());
+      if (!deform) n["deform"].fail("expected \"bend\", \"stretch\" or \"both\"");
+      motion.deform = *deform;
     }
     if (n.has("orientation")) motion.orientation = n["orientation"].finite();
     if (n.has("mirror") && !n["mirror"].value.is_null()) {

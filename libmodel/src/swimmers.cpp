@@ -39,6 +39,22 @@ anim::Stroke drawn(int n, double seconds, F f) {
   return s;
 }
 
+/// The scene of one creature seen from `eye` toward `focus`; animated, with its 4 s loop and what
+/// derives from its motions.
+anim::Scene sceneOf(anim::Creature c, const Vec3& eye, const Vec3& focus, bool animated) {
+  anim::Scene scene;
+  anim::ViewCamera camera;
+  camera.position = eye;
+  camera.focalPoint = focus;
+  scene.camera = camera;
+  scene.creatures.push_back(std::move(c));
+  if (animated) {
+    scene.loopLength = 4.0;
+    anim::refreshDerived(scene);
+  }
+  return scene;
+}
+
 }  // namespace
 
 anim::Scene buildEuglena(int around, bool animated) {
@@ -70,15 +86,8 @@ anim::Scene buildEuglena(int around, bool animated) {
                       }});
   }
   c.validate();
-  anim::Scene scene;
-  anim::ViewCamera camera;
-  camera.position = Vec3(0.0, 55.0, 340.0);
-  camera.focalPoint = Vec3(0.0, 55.0, 0.0);
-  scene.camera = camera;
-  if (!animated) {
-    scene.creatures.push_back(std::move(c));
-    return scene;
-  }
+  const Vec3 eye(0.0, 55.0, 340.0), focus(0.0, 55.0, 0.0);
+  if (!animated) return sceneOf(std::move(c), eye, focus, false);
 
   anim::Part& b = c.parts[0];
   // Swimming round a loop, 4 s: a closed stroke drawn from the body's root.
@@ -111,10 +120,7 @@ anim::Scene buildEuglena(int around, bool animated) {
   wave.decay = 1.6;
   c.parts[1].wave = wave;
 
-  scene.creatures.push_back(std::move(c));
-  scene.loopLength = 4.0;
-  anim::refreshDerived(scene);
-  return scene;
+  return sceneOf(std::move(c), eye, focus, true);
 }
 
 anim::Scene buildJellyfish(int around, bool animated) {
@@ -141,15 +147,8 @@ anim::Scene buildJellyfish(int around, bool animated) {
       appendTube(c, k, {std::max(8, around / 3), 20, [](double s) { return 1.1 - 0.8 * s; }, 2.0});
   }
   c.validate();
-  anim::Scene scene;
-  anim::ViewCamera camera;
-  camera.position = Vec3(0.0, 10.0, 300.0);
-  camera.focalPoint = Vec3(0.0, 10.0, 0.0);
-  scene.camera = camera;
-  if (!animated) {
-    scene.creatures.push_back(std::move(c));
-    return scene;
-  }
+  const Vec3 eye(0.0, 10.0, 300.0), focus(0.0, 10.0, 0.0);
+  if (!animated) return sceneOf(std::move(c), eye, focus, false);
   anim::Part& b = c.parts[0];
   // The bell contracts (taller, narrower: the push) and dilates, twice a swim: a stroke drawn up
   // and down its axis from the top, 2 s a cycle.
@@ -178,10 +177,7 @@ anim::Scene buildJellyfish(int around, bool animated) {
     wave.axis = Vec3(std::sin(2.0 * M_PI * k / kTentacles), 0.0, std::cos(2.0 * M_PI * k / kTentacles));
     c.parts[static_cast<std::size_t>(k)].wave = wave;
   }
-  scene.creatures.push_back(std::move(c));
-  scene.loopLength = 4.0;
-  anim::refreshDerived(scene);
-  return scene;
+  return sceneOf(std::move(c), eye, focus, true);
 }
 
 }  // namespace polyp::model

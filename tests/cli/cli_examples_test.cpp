@@ -35,6 +35,18 @@ anim::Vec3 tip(const anim::Scene& scene, const std::string& part, double t, bool
   return pose.positions[static_cast<std::size_t>(c.jointOffsets()[p] + c.parts[p].jointCount() - 1)];
 }
 
+/// The root part's longest root→tip length over its shortest, at 40 times 0.1 s apart.
+double lengthChange(const anim::Scene& scene) {
+  double shortest = 1e9, longest = 0.0;
+  for (int k = 0; k < 40; ++k) {
+    const anim::ScenePose pose = anim::evaluate(scene, 0.1 * k);
+    const auto& p = pose.creatures[0].positions;
+    const double length = (p[20] - p[0]).norm();
+    shortest = std::min(shortest, length), longest = std::max(longest, length);
+  }
+  return longest / shortest;
+}
+
 }  // namespace
 
 class Example : public Cli {
@@ -139,14 +151,7 @@ TEST_F(Example, TheEuglenaSwimsContractsAndBeats) {
   EXPECT_EQ(c.parts[2].kind, anim::PartKind::Inner);
   EXPECT_EQ(c.parts[3].kind, anim::PartKind::Inner);
   EXPECT_EQ(scene.loopLength, 4.0);
-  double shortest = 1e9, longest = 0.0;
-  for (int k = 0; k < 40; ++k) {
-    const anim::ScenePose pose = anim::evaluate(scene, 0.1 * k);
-    const auto& p = pose.creatures[0].positions;
-    const double length = (p[20] - p[0]).norm();
-    shortest = std::min(shortest, length), longest = std::max(longest, length);
-  }
-  EXPECT_LT(shortest / longest, 0.92);  // it contracts
+  EXPECT_LT(1.0 / lengthChange(scene), 0.92);  // it contracts
   EXPECT_LT(seam(scene, 0.37), 1e-6);
 }
 
@@ -158,12 +163,5 @@ TEST_F(Example, TheJellyfishPulsesAsItSwims) {
   EXPECT_EQ(c.parts[0].motion->deform, anim::Deform::Stretch);
   for (std::size_t i = 1; i < c.parts.size(); ++i)
     EXPECT_TRUE(c.parts[i].wave.has_value()) << c.parts[i].name;
-  double shortest = 1e9, longest = 0.0;
-  for (int k = 0; k < 40; ++k) {
-    const anim::ScenePose pose = anim::evaluate(scene, 0.1 * k);
-    const auto& p = pose.creatures[0].positions;
-    const double height = (p[20] - p[0]).norm();
-    shortest = std::min(shortest, height), longest = std::max(longest, height);
-  }
-  EXPECT_GT(longest / shortest, 1.3);
+  EXPECT_GT(lengthChange(scene), 1.3);
 }

@@ -5,6 +5,7 @@
 #include <memory>
 #include <optional>
 #include <string>
+#include <string_view>
 #include <vector>
 
 #include "polyp/anim/keyframes.h"
@@ -27,6 +28,11 @@ struct Attachment {
 /// stretch and shorten along its rest axis (contraction–dilatation: the length scales by s, the
 /// section by 1/√s, so the volume is kept), or both (bend toward the target and reach it).
 enum class Deform { Bend, Stretch, Both };
+
+/// "bend", "stretch" or "both": a deformation's name in files and on the command line.
+const char* deformName(Deform deform);
+/// The deformation of that name, or none for another word.
+std::optional<Deform> deformNamed(std::string_view name);
 
 /// A drawn motion: the raw stroke, how it was processed, and the trajectory derived from both.
 struct Motion {
