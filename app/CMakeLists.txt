@@ -30,6 +30,7 @@ add_library(polyp_app_lib STATIC
   viewport_input.cpp
   window_files.cpp
   window_model.cpp
+  window_motions.cpp
   window_menus.cpp
 )
 target_include_directories(polyp_app_lib PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})

@@ -22,7 +22,7 @@
 #include "groups_panel.h"
 #include "modes.h"
 #include "outliner.h"
-#include "polyp/anim/wave.h"
+#include "polyp/anim/joint_motion.h"
 #include "polyp/model/paint.h"
 #include "polyp/plugin/registry.h"
 #include "preferences.h"
@@ -179,11 +179,7 @@ void MainWindow::buildActions() {
   edit->addAction(undo);
   edit->addAction(redo);
   edit->addSeparator();
-  QAction* clear = edit->addAction(tr("&Clear Motion of Picked Part"), this, [this] {
-    const Viewport::Pick pick = viewport_->picked();
-    if (pick.part < 0 || !document_.scene().creatures[pick.creature].parts[pick.part].motion) return;
-    document_.undoStack()->push(new SetMotionCommand(&document_, pick.creature, pick.part, std::nullopt));
-  });
+  QAction* clear = edit->addAction(tr("&Clear Motion of Picked Part"), this, [this] { clearPickedMotion(); });
   clear->setShortcut(QKeySequence::Delete);
   tools_->buildMenus(menuBar(), edit);
   QAction* group = edit->addAction(tr("&Group Selected Parts"), this, [this] { groups_->groupSelection(); });
@@ -324,6 +320,14 @@ void MainWindow::applyStroke(int creature, int part, int effector, const anim::S
       applyWave(creature, part, stroke, startTime);
       return;
     }
+    if (effector == 0) {  // drawn from the root joint: the whole creature travels along it
+      applyTravel(creature, part, stroke, startTime);
+      return;
+    }
+    if (const int pivot = anim::pivotFor(p, effector); pivot > 0 && edit < 0) {
+      applyJointMotion(creature, part, pivot, effector, stroke, startTime);
+      return;
+    }
     anim::Motion motion = anim::makeMotion(p, effector, stroke, {}, startTime);
     // Along the part as seen stretches it, across bends it: the view's direction in the part frame.
     const anim::ViewCamera camera = viewport_->camera();
@@ -338,24 +342,6 @@ void MainWindow::applyStroke(int creature, int part, int effector, const anim::S
   } catch (const anim::Error& e) {
     strokeRefused(QString::fromStdString(e.what()));
   }
-}
-
-void MainWindow::applyWave(int creature, int part, const anim::Stroke& stroke, double startTime) {
-  anim::Creature changed = document_.scene().creatures.at(creature);
-  anim::Part& p = changed.parts.at(part);
-  if (p.rigid) throw anim::Error(p.name + " is rigid: it cannot wave");
-  const anim::TravellingWave& w = p.wave.emplace(anim::waveFromStroke(p.restJoints, stroke, startTime));
-  const QString name = QString::fromStdString(p.name);
-  const QString message = tr("A wave along %1: %2°, %3 part lengths long, %4 s a period")
-                              .arg(name)
-                              .arg(w.amplitude * 180.0 / M_PI, 0, 'f', 0)
-                              .arg(w.wavelength, 0, 'f', 2)
-                              .arg(w.period, 0, 'f', 2);
-  document_.undoStack()->push(
-      new SetCreatureCommand(&document_, creature, std::move(changed), tr("Wave along %1").arg(name)));
-  document_.setTime(startTime);
-  document_.setPlaying(true);
-  statusBar()->showMessage(message);
 }
 
 void MainWindow::strokeRefused(const QString& reason) {

@@ -94,10 +94,20 @@ class MainWindow : public QMainWindow {
   void openFailed(const QString& title, const anim::Error& error, bool interactive);
   void rigFinished(const anim::Scene& scene, const QString& path, const QStringList& notes);
   void rigFailed(const QString& reason, bool cancelled);
+  /// The Wave tool's stroke: a travelling wave along the part, read from the stroke (undoable;
+  /// window_motions.cpp, like the three below).
+  void applyWave(int creature, int part, const anim::Stroke& stroke, double startTime);
+  /// A stroke drawn from a root part's root joint: the creature travels along it.
+  void applyTravel(int creature, int part, const anim::Stroke& stroke, double startTime);
+  /// A stroke drawn from a joint past the part's effector: that joint's own trajectory,
+  /// pivoting on the effector nearer the root (joint_motion.h).
+  void applyJointMotion(int creature, int part, int pivot, int effector, const anim::Stroke& stroke,
+                        double startTime);
+  /// Edit → Clear Motion: the picked joint's own per-joint motion if it has one, else everything
+  /// that moves the picked part (its motion, per-joint motions, wave, travel), one undo step.
+  void clearPickedMotion();
   /// A stroke that cannot be used: the reason in a message box that does not block, and the
   /// status bar; the scene is unchanged.
-  /// The Wave tool's stroke: a travelling wave along the part, read from the stroke (undoable).
-  void applyWave(int creature, int part, const anim::Stroke& stroke, double startTime);
   void strokeRefused(const QString& reason);
   QToolBar* buildModelBar();
   /// The painting changed (a stroke painted, removed): the shape rebuilt and, for a creature

@@ -30,8 +30,15 @@ PropertiesPanel::PropertiesPanel(Document* document, QWidget* parent) : QWidget(
   partInfo_->setWordWrap(true);
   rigid_ = new QCheckBox(tr("Rigid (turns as one piece, never bends)"), partBox_);
   rigid_->setObjectName("propertiesRigid");
+  inner_ = new QCheckBox(tr("Inner (inside its parent: carried by the parent's skin)"), partBox_);
+  inner_->setObjectName("propertiesInner");
+  moves_ = new QLabel(partBox_);
+  moves_->setObjectName("partMoves");
+  moves_->setWordWrap(true);
   partForm->addRow(partInfo_);
   partForm->addRow(rigid_);
+  partForm->addRow(inner_);
+  partForm->addRow(moves_);
   layout->addWidget(partBox_);
 
   timingBox_ = new QGroupBox(tr("Timing"), this);
@@ -92,6 +99,7 @@ PropertiesPanel::PropertiesPanel(Document* document, QWidget* parent) : QWidget(
   connect(angle_, &QDoubleSpinBox::editingFinished, this, newSession);
   connect(document_, &Document::selectionChanged, this, newSession);
   connect(rigid_, &QCheckBox::toggled, this, &PropertiesPanel::commitRigid);
+  connect(inner_, &QCheckBox::toggled, this, &PropertiesPanel::commitInner);
   for (const auto signal : {&Document::selectionChanged, &Document::sceneReset, &Document::creatureChanged,
                             &Document::loopChanged, &Document::groupsChanged})
     connect(document_, signal, this, &PropertiesPanel::refresh);
@@ -148,9 +156,14 @@ void PropertiesPanel::refresh() {
                   .arg(QString::fromStdString(creature->parts[static_cast<std::size_t>(part->parent)].name));
     partInfo_->setText(tr("%1, %2 joints").arg(parent).arg(part->restJoints.size()));
     rigid_->setChecked(part->rigid);
+    inner_->setChecked(part->kind == anim::PartKind::Inner);
+    inner_->setEnabled(part->parent >= 0);
+    moves_->setText(movesText(*part));
   } else {
     partInfo_->clear();
     rigid_->setChecked(false);
+    inner_->setChecked(false);
+    moves_->clear();
   }
   const bool animated = part && part->motion;
   timingBox_->setEnabled(animated);
@@ -169,6 +182,44 @@ void PropertiesPanel::refresh() {
     mirror_->clear();
   }
   refreshing_ = false;
+}
+
+QString PropertiesPanel::movesText(const anim::Part& part) {
+  QStringList lines;
+  if (part.motion && part.motion->deform != anim::Deform::Bend)
+    lines << tr("Drawn motion: %1")
+                 .arg(part.motion->deform == anim::Deform::Stretch ? tr("stretches")
+                                                                   : tr("bends and stretches"));
+  if (part.wave) {
+    lines << tr("Wave: %1°, %2 part lengths long, %3 s a period")
+                 .arg(part.wave->amplitude * 180.0 / std::numbers::pi, 0, 'f', 0)
+                 .arg(part.wave->wavelength, 0, 'f', 2)
+                 .arg(part.wave->playedPeriod(), 0, 'f', 2);
+  }
+  if (part.travel)
+    lines << tr("Travels: %1 s a cycle (its details trail)").arg(part.travel->playedLength(), 0, 'f', 2);
+  for (const anim::Motion& m : part.jointMotions) {
+    lines << tr("Joint %1: its own stroke, pivoting on joint %2, %3 s a cycle")
+                 .arg(m.effector)
+                 .arg(m.from)
+                 .arg(m.playedLength(), 0, 'f', 2);
+  }
+  return lines.join("\n");
+}
+
+void PropertiesPanel::commitInner(bool inner) {
+  if (refreshing_) return;
+  const Selection s = document_->selection();
+  if (s.active < 0) return;
+  anim::Creature changed = document_->scene().creatures.at(static_cast<std::size_t>(s.creature));
+  anim::Part& p = changed.parts.at(static_cast<std::size_t>(s.active));
+  if ((p.kind == anim::PartKind::Inner) == inner) return;
+  p.kind = inner ? anim::PartKind::Inner : anim::PartKind::Outer;
+  const QString text =
+      (inner ? tr("Make %1 inner") : tr("Make %1 outer")).arg(QString::fromStdString(p.name));
+  document_->undoStack()->push(new SetCreatureCommand(document_, s.creature, std::move(changed), text));
+  document_->setSelection(s);  // a creature change clears the selection; the part is still there
+  emit statusMessage(text);
 }
 
 void PropertiesPanel::commitTiming() {

@@ -36,6 +36,9 @@ class PropertiesPanel : public QWidget {
   void commitTiming();
   void commitOrientation();
   void commitRigid(bool rigid);
+  void commitInner(bool inner);
+  /// What moves the part beyond bending: its deformation, wave, travel, per-joint motions.
+  static QString movesText(const anim::Part& part);
 
   Document* document_;
   bool refreshing_ = false;
@@ -43,6 +46,8 @@ class PropertiesPanel : public QWidget {
   QGroupBox* partBox_;
   QLabel* partInfo_;
   QCheckBox* rigid_;
+  QCheckBox* inner_;
+  QLabel* moves_;  ///< what moves the part beyond its drawn motion: wave, travel, per-joint motions
   QGroupBox* timingBox_;
   QDoubleSpinBox* start_;
   QLabel* cycle_;

@@ -330,6 +330,9 @@ void Viewport::poseScene() {
         for (auto& part : still.parts) {
           part.motion.reset();
           part.keyframes.reset();
+          part.jointMotions.clear();
+          part.wave.reset();
+          part.travel.reset();
         }
         rest.creatures.emplace_back();
         anim::evaluateCreature(still, 0.0, rest.creatures.back(), {});

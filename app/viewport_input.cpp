@@ -23,14 +23,18 @@ double strokeTime(quint64 timestamp, quint64 pressedAt, const QElapsedTimer& clo
 }  // namespace
 
 Viewport::Pick Viewport::pickAt(const QPointF& position) {
-  // A joint under the pointer, else the nearest joint of the part under it.
+  // A joint under the pointer, else the nearest joint of the part under it. A detail's root is its
+  // parent's to move; a root part's root joint is picked (a stroke from it makes the creature travel).
   const anim::Scene& scene = document_->scene();
+  const auto firstPickable = [&](std::size_t c, std::size_t i) {
+    return scene.creatures[c].parts[i].parent < 0 ? 0 : 1;
+  };
   Pick best;
   double bestDistance = kJointPickPixels;
   for (std::size_t c = 0; c < scene.creatures.size(); ++c) {
     const auto offsets = scene.creatures[c].jointOffsets();
     for (std::size_t i = 0; i < scene.creatures[c].parts.size(); ++i) {
-      for (int j = 1; j < scene.creatures[c].parts[i].jointCount(); ++j) {
+      for (int j = firstPickable(c, i); j < scene.creatures[c].parts[i].jointCount(); ++j) {
         const QPointF s = jointScreenPosition(static_cast<int>(c), offsets[i] + j);
         const double distance = std::hypot(s.x() - position.x(), s.y() - position.y());
         if (distance < bestDistance) {
@@ -48,7 +52,8 @@ Viewport::Pick Viewport::pickAt(const QPointF& position) {
   const Vec3 hit = Eigen::Map<const Vec3>(d_->picker->GetPickPosition());
   const auto offset = scene.creatures[creature].jointOffsets()[part];
   double nearest = INFINITY;
-  for (int j = 1; j < scene.creatures[creature].parts[part].jointCount(); ++j) {
+  for (int j = firstPickable(static_cast<std::size_t>(creature), static_cast<std::size_t>(part));
+       j < scene.creatures[creature].parts[part].jointCount(); ++j) {
     const double distance = (d_->pose.creatures[creature].positions[offset + j] - hit).norm();
     if (distance < nearest) {
       nearest = distance;

@@ -5,6 +5,7 @@ add_library(polyp_anim STATIC
   src/cycles.cpp
   src/evaluate.cpp
   src/group.cpp
+  src/joint_motion.cpp
   src/keyframes.cpp
   src/groups.cpp
   src/tools.cpp

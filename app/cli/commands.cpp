@@ -7,6 +7,7 @@
 #include <nlohmann/json.hpp>
 
 #include "polyp/anim/evaluate.h"
+#include "polyp/anim/joint_motion.h"
 #include "polyp/anim/message.h"
 #include "polyp/model/anemone.h"
 #include "polyp/model/coral.h"
@@ -107,6 +108,12 @@ int info(const Args& args) {
         parts.back()["deform"] = anim::deformName(p.motion->deform);
       }
       if (p.travel) parts.back()["travel_seconds"] = p.travel->playedLength();
+      if (!p.jointMotions.empty()) {
+        Json list = Json::array();
+        for (const anim::Motion& m : p.jointMotions)
+          list.push_back({{"pivot", m.from}, {"effector", m.effector}, {"cycle_seconds", m.playedLength()}});
+        parts.back()["joint_motions"] = list;
+      }
       if (p.wave) {
         parts.back()["wave"] = {{"amplitude_deg", p.wave->amplitude * 180.0 / M_PI},
                                 {"wavelength", p.wave->wavelength},
@@ -137,14 +144,16 @@ int info(const Args& args) {
               << "  joints=" << p["joints"] << "  vertices=" << p["vertices"]
               << (p["has_motion"].get<bool>() ? "  motion" : "") << (p.contains("wave") ? "  wave" : "")
               << (p.contains("travel_seconds") ? "  travel" : "") << (p["inner"].get<bool>() ? "  inner" : "")
+              << (p.contains("joint_motions") ? "  joint-motions=" + std::to_string(p["joint_motions"].size())
+                                              : "")
               << "\n";
   }
   return 0;
 }
 
 int stroke(const Args& args) {
-  args.allow({"part", "effector", "input", "at", "clean-path", "cycles", "loop", "speed", "translate",
-              "deform", "o"});
+  args.allow({"part", "effector", "pivot", "input", "at", "clean-path", "cycles", "loop", "speed",
+              "translate", "deform", "o"});
   const std::string input = onlyInput(args, "project file");
   const std::string partName = args.required("part");
   const bool translate = args.flag("translate");
@@ -174,6 +183,9 @@ int stroke(const Args& args) {
   if (deform != "auto" && !named)
     throw Error("--deform expects auto, bend, stretch or both, got \"" + deform + "\"");
   if (translate && args.value("deform")) throw Error("--translate moves the root: it takes no --deform");
+  const auto pivot = static_cast<int>(args.integer("pivot", 0, 0, 1000000));
+  if (pivot > 0 && translate) throw Error("--translate moves the root: it takes no --pivot");
+  if (pivot > 0 && named && *named != anim::Deform::Bend) throw Error("a per-joint motion (--pivot) bends");
   const std::string out = args.required("o");
 
   anim::Scene scene = model::loadProject(input);
@@ -185,6 +197,9 @@ int stroke(const Args& args) {
     anim::Part& target = creature.parts[static_cast<std::size_t>(part)];
     if (translate)
       target.travel = anim::makeTravel(target, std::move(s), processing, at);
+    else if (pivot > 0)
+      anim::setJointMotion(target,
+                           anim::makeJointMotion(target, pivot, effector, std::move(s), processing, at));
     else {
       const anim::Deform chosen = named ? *named : anim::chooseDeform(target, effector, s);
       target.motion = anim::makeMotion(target, effector, std::move(s), processing, at);

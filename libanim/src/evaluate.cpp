@@ -4,6 +4,7 @@
 #include <span>
 
 #include "polyp/anim/bend.h"
+#include "polyp/anim/joint_motion.h"
 #include "polyp/anim/secondary_model.h"
 #include "polyp/anim/wave.h"
 
@@ -92,9 +93,10 @@ void stretchChain(double s, std::span<Vec3> positions) {
     positions[k] = positions[0] + s * (positions[k] - positions[0]);
 }
 
-/// Part-frame bending toward the motion's target at t, or the clip, or the rest pose; then the
-/// part's wave over it; then its stretch (a contracting motion). Returns the stretch s (1: none).
-double bendPart(const Part& part, double t, std::span<Vec3> positions, std::span<Quat> rotations) {
+}  // namespace
+
+double partMotionPose(const Part& part, double t, std::span<Vec3> positions, std::span<Quat> rotations,
+                      int beforePivot) {
   double stretch = 1.0;
   if (part.motion && part.rigid) {
     // One turn of the whole chain: the effector onto the root→target axis.
@@ -106,7 +108,9 @@ double bendPart(const Part& part, double t, std::span<Vec3> positions, std::span
       positions[k] = part.restJoints[0] + q * (part.restJoints[k] - part.restJoints[0]);
       rotations[k] = q;
     }
-  } else if (part.motion) {
+    return stretch;
+  }
+  if (part.motion) {
     const Motion& m = *part.motion;
     if (m.deform == Deform::Stretch) {
       std::copy(part.restJoints.begin(), part.restJoints.end(), positions.begin());
@@ -121,6 +125,16 @@ double bendPart(const Part& part, double t, std::span<Vec3> positions, std::span
     std::copy(part.restJoints.begin(), part.restJoints.end(), positions.begin());
     std::fill(rotations.begin(), rotations.end(), Quat::Identity());
   }
+  applyJointMotions(part, t, positions, rotations, beforePivot);
+  return stretch;
+}
+
+namespace {
+
+/// Part-frame pose at t: its motion, clip or rest, its per-joint motions (partMotionPose), then
+/// its wave over them, then its stretch (a contracting motion). Returns the stretch s (1: none).
+double bendPart(const Part& part, double t, std::span<Vec3> positions, std::span<Quat> rotations) {
+  const double stretch = partMotionPose(part, t, positions, rotations);
   if (part.wave && !part.rigid) applyWave(*part.wave, t, part.restJoints, positions, rotations);
   if (stretch != 1.0) stretchChain(stretch, positions);
   return stretch;

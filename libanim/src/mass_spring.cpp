@@ -188,11 +188,7 @@ double bakeLoop(const Scene& scene, const Creature& creature, int part) {
   if (scene.loopLength > 0.0) return scene.loopLength;
   double loop = 0.0;
   for (int i = part; i >= 0; i = creature.parts[static_cast<std::size_t>(i)].parent) {
-    const Part& p = creature.parts[static_cast<std::size_t>(i)];
-    if (p.motion) loop = std::max(loop, p.motion->playedLength());
-    if (p.keyframes && !p.motion) loop = std::max(loop, p.keyframes->duration() / p.clipRate);
-    if (p.wave) loop = std::max(loop, p.wave->playedPeriod());
-    if (p.travel) loop = std::max(loop, p.travel->playedLength());
+    loop = std::max(loop, creature.parts[static_cast<std::size_t>(i)].longestCycle());
   }
   return loop;
 }

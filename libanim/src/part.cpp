@@ -49,6 +49,26 @@ double Part::chainLength() const {
   return length;
 }
 
+double Part::longestCycle() const {
+  double longest = 0.0;
+  if (motion) longest = motion->playedLength();
+  if (keyframes && !motion) longest = std::max(longest, keyframes->duration() / clipRate);
+  if (wave) longest = std::max(longest, wave->playedPeriod());
+  if (travel) longest = std::max(longest, travel->playedLength());
+  for (const Motion& m : jointMotions) longest = std::max(longest, m.playedLength());
+  return longest;
+}
+
+void Part::madePeriods(std::vector<double>& out) const {
+  if (motion)
+    out.push_back(motion->trajectory.period());
+  else if (keyframes)
+    out.push_back(keyframes->duration());
+  if (wave) out.push_back(wave->period);
+  if (travel) out.push_back(travel->trajectory.period());
+  for (const Motion& m : jointMotions) out.push_back(m.trajectory.period());
+}
+
 Vec3 Part::travelOffset(double t) const {
   if (!travel) return Vec3::Zero();
   return travel->target(t) - travel->oriented(travel->played().sample(0.0));
@@ -118,6 +138,7 @@ Motion withEdit(const Part& part, const Motion& motion, StrokeEdit edit) {
   edited.orientation = motion.orientation;
   edited.mirror = motion.mirror;
   edited.deform = motion.deform;
+  edited.from = motion.from;
   return edited;
 }
 

@@ -133,6 +133,7 @@ void refreshCreature(Creature& creature, double loop) {
     part.clipRate = part.keyframes ? loopRate(part.keyframes->duration(), 1, loop) : 1.0;
     if (part.wave) part.wave->loopRate = loopRate(part.wave->period, 1, loop);
     if (part.travel) part.travel->loopRate = loopRate(part.travel->trajectory.period(), 1, loop);
+    for (Motion& m : part.jointMotions) m.loopRate = loopRate(m.trajectory.period(), 1, loop);
     if (!part.motion) continue;
     Motion& m = *part.motion;
     if (spans[i] == 0) {
@@ -154,14 +155,7 @@ void refreshCreature(Creature& creature, double loop) {
 double fittingLoopLength(const Scene& scene) {
   std::vector<double> periods;
   for (const auto& c : scene.creatures) {
-    for (const auto& p : c.parts) {
-      if (p.motion)
-        periods.push_back(p.motion->trajectory.period());
-      else if (p.keyframes)
-        periods.push_back(p.keyframes->duration());
-      if (p.wave) periods.push_back(p.wave->period);
-      if (p.travel) periods.push_back(p.travel->trajectory.period());
-    }
+    for (const auto& p : c.parts) p.madePeriods(periods);
   }
   std::erase_if(periods, [](double p) { return !(p > 0.0); });
   if (periods.empty()) return 0.0;

@@ -386,14 +386,7 @@ double clipLength(const anim::Scene& scene, const GltfOptions& options) {
   if (scene.loopLength > 0.0) return scene.loopLength;
   double longest = 0.0;
   for (const auto& c : scene.creatures) {
-    for (const auto& p : c.parts) {
-      if (p.motion)
-        longest = std::max(longest, p.motion->played().period() / p.motion->loopRate);
-      else if (p.keyframes)
-        longest = std::max(longest, p.keyframes->duration());
-      if (p.wave) longest = std::max(longest, p.wave->playedPeriod());
-      if (p.travel) longest = std::max(longest, p.travel->playedLength());
-    }
+    for (const auto& p : c.parts) longest = std::max(longest, p.longestCycle());
   }
   return longest;
 }

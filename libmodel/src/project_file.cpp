@@ -7,6 +7,7 @@
 
 #include "base64.h"
 #include "json_read.h"
+#include "polyp/anim/joint_motion.h"
 #include "polyp/anim/sync.h"
 #include "polyp/model/atomic_file.h"
 #include "polyp/model/paint.h"
@@ -139,6 +140,14 @@ Json partJson(const anim::Creature& c, const anim::Part& p) {
   if (p.keyframes) part["keyframes"] = keyframesJson(*p.keyframes);
   if (p.wave) part["wave"] = waveJson(*p.wave);
   if (p.travel) part["travel"] = motionJson(*p.travel);
+  if (!p.jointMotions.empty()) {
+    Json list = Json::array();
+    for (const anim::Motion& m : p.jointMotions) {
+      list.push_back(motionJson(m));
+      list.back()["pivot"] = m.from;
+    }
+    part["joint_motions"] = list;
+  }
   return part;
 }
 
@@ -205,8 +214,12 @@ std::vector<anim::StrokeEdit> readEdits(const Node& n) {
   return edits;
 }
 
-/// A drawn motion, or with `travel` a travel (effector 0, version 8 on).
-anim::Motion readMotion(const Node& n, const anim::Part& part, long long version, bool travel = false) {
+/// What a motion read does: the part's own, its travel (effector 0, version 8 on) or a per-joint
+/// one (on a pivot, version 9 on).
+enum class Role { Own, Travel, Joint };
+
+/// A drawn motion of that role.
+anim::Motion readMotion(const Node& n, const anim::Part& part, long long version, Role role = Role::Own) {
   anim::Stroke stroke = readSamples(n["stroke"]["samples"]);
   const Node proc = n["processing"];
   anim::StrokeProcessing processing;
@@ -224,17 +237,24 @@ anim::Motion readMotion(const Node& n, const anim::Part& part, long long version
   try {
     std::vector<anim::StrokeEdit> edits =
         version >= 3 ? readEdits(n["edits"]) : std::vector<anim::StrokeEdit>{};
+    const bool travel = role == Role::Travel;
     if (travel && effector.integer(0, 1 << 20) != 0) effector.fail("a travel's effector is the root, 0");
+    const double start = n["start_time"].finite();
+    const auto e = static_cast<int>(effector.integer(0, 1 << 20));
     anim::Motion motion =
-        travel ? anim::makeTravel(part, std::move(stroke), processing, n["start_time"].finite(),
-                                  std::move(edits))
-               : anim::makeMotion(part, static_cast<int>(effector.integer(0, 1 << 20)), std::move(stroke),
-                                  processing, n["start_time"].finite(), std::move(edits));
+        travel ? anim::makeTravel(part, std::move(stroke), processing, start, std::move(edits))
+        : role == Role::Joint
+            ? anim::makeJointMotion(part, static_cast<int>(n["pivot"].integer(0, 1 << 20)), e,
+                                    std::move(stroke), processing, start, std::move(edits))
+            : anim::makeMotion(part, e, std::move(stroke), processing, start, std::move(edits));
     if (version >= 3) motion.syncToParent = n["sync_to_parent"].boolean();
+    if (role == Role::Joint && motion.syncToParent)
+      n["sync_to_parent"].fail("a per-joint motion is not synced");
     if (version >= 8 && n.has("deform")) {
       const std::optional<anim::Deform> deform = anim::deformNamed(n["deform"].string());
       if (!deform) n["deform"].fail("expected \"bend\", \"stretch\" or \"both\"");
       motion.deform = *deform;
+      if (role == Role::Joint && *deform != anim::Deform::Bend) n["deform"].fail("a per-joint motion bends");
     }
     if (n.has("orientation")) motion.orientation = n["orientation"].finite();
     if (n.has("mirror") && !n["mirror"].value.is_null()) {
@@ -357,7 +377,17 @@ anim::Part readPart(const Node& n, const anim::Creature& c, long long version) {
   if (version >= 7 && n.has("paint_stroke"))
     p.paintStroke = static_cast<int>(n["paint_stroke"].integer(0, 1 << 30));
   if (version >= 8 && n.has("wave")) p.wave = readWave(n["wave"]);
-  if (version >= 8 && n.has("travel")) p.travel = readMotion(n["travel"], p, version, true);
+  if (version >= 8 && n.has("travel")) p.travel = readMotion(n["travel"], p, version, Role::Travel);
+  if (version >= 9 && n.has("joint_motions")) {
+    const Node list = n["joint_motions"];
+    for (std::size_t i = 0; i < list.size(); ++i) {
+      anim::Motion m = readMotion(list.item(i), p, version, Role::Joint);
+      if (std::any_of(p.jointMotions.begin(), p.jointMotions.end(),
+                      [&](const anim::Motion& o) { return o.effector == m.effector; }))
+        list.item(i)["effector"].fail("another per-joint motion moves this joint");
+      anim::setJointMotion(p, std::move(m));
+    }
+  }
   return p;
 }
 

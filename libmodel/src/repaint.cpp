@@ -27,6 +27,7 @@ std::optional<anim::Motion> carried(const anim::Part& from, const anim::Part& to
     again.syncToParent = m.syncToParent;
     again.orientation = m.orientation;
     again.mirror = m.mirror;
+    again.deform = m.deform;
     return again;
   } catch (const Error& e) {
     note(report, message("the motion of ", from.name, " does not fit its repainted stroke: ", e.what()));
@@ -54,6 +55,10 @@ anim::Creature repaintCreature(const anim::Creature& old, const std::vector<Pain
     part.motion = carried(*was, part, report);
     part.wave = was->wave;  // in part lengths: it fits the repainted chain as it is
     if (part.parent < 0) part.travel = was->travel;
+    if (was->restJoints == part.restJoints)
+      part.jointMotions = was->jointMotions;
+    else if (!was->jointMotions.empty())
+      note(report, message(was->name, "'s chain changed: its per-joint motions are gone (draw them again)"));
     if (was->keyframes && was->keyframes->joints == part.jointCount()) part.keyframes = was->keyframes;
   }
   for (std::size_t i = 0; i < old.parts.size(); ++i) {

@@ -5,6 +5,7 @@
 #include <QComboBox>
 #include <QDir>
 #include <QDoubleSpinBox>
+#include <QLabel>
 #include <QSlider>
 #include <QStatusBar>
 #include <QSurfaceFormat>
@@ -257,6 +258,45 @@ class MainWindowTest : public QObject {
     QVERIFY(!document->scene().creatures[0].parts[part].motion.has_value());  // a wave, not a motion
     document->undoStack()->undo();
     QVERIFY(!document->scene().creatures[0].parts[part].wave.has_value());
+  }
+
+  // Issue 19: a second stroke from a joint past the effector is that joint's own trajectory,
+  // pivoting on the effector (one undo step; the Properties panel says so); one from a root part's
+  // root joint makes the whole creature travel.
+  void aStrokeFromAFurtherJointIsItsOwnTrajectory() {
+    app::MainWindow window;
+    QVERIFY(shown(window));
+    app::Viewport* viewport = window.viewport();
+    app::Document* document = window.document();
+    const anim::Creature& anemone = document->scene().creatures.at(0);
+    const int part = anemone.findPart("tentacle_5");
+    const int first = anemone.jointOffsets()[part];
+    drag(viewport, viewport->jointScreenPosition(0, first + 10), QPointF(8, -2), 8);
+    document->setPlaying(false);
+    QVERIFY(document->scene().creatures[0].parts[part].motion.has_value());
+    QCOMPARE(document->scene().creatures[0].parts[part].motion->effector, 10);
+    drag(viewport, viewport->jointScreenPosition(0, first + 20), QPointF(-3, 7), 10);
+    document->setPlaying(false);
+    const anim::Part& p = document->scene().creatures[0].parts[part];
+    QVERIFY2(p.jointMotions.size() == 1, qPrintable(window.statusBar()->currentMessage()));
+    QCOMPARE(p.jointMotions[0].from, 10);
+    QCOMPARE(p.jointMotions[0].effector, 20);
+    QCOMPARE(p.motion->effector, 10);  // the part's own motion stays
+    document->setSelection({0, {part}, part, -1});
+    auto* moves = window.findChild<QLabel*>("partMoves");
+    QVERIFY(moves);
+    QVERIFY2(moves->text().contains("Joint 20") && moves->text().contains("pivoting on joint 10"),
+             qPrintable(moves->text()));
+    document->undoStack()->undo();
+    QVERIFY(document->scene().creatures[0].parts[part].jointMotions.empty());
+    QVERIFY(document->scene().creatures[0].parts[part].motion.has_value());
+
+    const int body = anemone.findPart("body");
+    drag(viewport, viewport->jointScreenPosition(0, anemone.jointOffsets()[body]), QPointF(6, 1), 12);
+    document->setPlaying(false);
+    QVERIFY2(document->scene().creatures[0].parts[body].travel.has_value(),
+             qPrintable(window.statusBar()->currentMessage()));
+    QVERIFY(!document->scene().creatures[0].parts[body].motion.has_value());
   }
 
   // Fixing a stroke is a gesture: Ctrl-drag from the joint continues the motion, undoably.

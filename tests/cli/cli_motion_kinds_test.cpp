@@ -172,3 +172,62 @@ TEST_F(MotionKinds, TheEuglenaDemoSwimsBeatsAndExportsAsItPlays) {
   EXPECT_EQ(info["loop_seconds"], 4.0);
   EXPECT_EQ(playsAsPosed("e.polyp", {0.0, 1.0, 2.5}), 3 * 47);
 }
+
+TEST_F(MotionKinds, APerJointStrokeMovesTheJointsPastItsPivotAndExportsAsItPlays) {
+  ASSERT_EQ(run("demo anemone -o " + path("a.polyp").string()).code, 0);
+  const Json rest = poseAt("a.polyp", 0.0);
+  const Json& tentacle = part(rest, "tentacle_0")["joints"];
+  // World strokes round the rest chain: joint 10 sways along x in 1 s; the tip circles in 0.8 s.
+  const auto strokeAround = [&](const std::string& file, const Json& at, double seconds, bool circle) {
+    std::string samples;
+    for (int k = 0; k <= 24; ++k) {
+      const double a = 2 * M_PI * k / 24.0;
+      const double x = circle ? 3 * std::sin(a) : 4.0 * k / 24.0, z = circle ? 3 * (1 - std::cos(a)) : 0.0;
+      samples += std::string(k ? ", [" : "[") + std::to_string(1000 * seconds * k / 24) + ", " +
+                 std::to_string(at[0].get<double>() + x) + ", " + std::to_string(at[1].get<double>()) + ", " +
+                 std::to_string(at[2].get<double>() + z) + "]";
+    }
+    write(file, R"({"polyp_stroke": 1, "frame": "world", "samples": [)" + samples + "]}");
+  };
+  strokeAround("sway.json", tentacle[10], 1.0, false);
+  strokeAround("tip.json", tentacle[20], 0.8, true);
+  const auto stroke = [&](const std::string& in, const std::string& options, const std::string& input,
+                          const std::string& out) {
+    return run("stroke " + path(in).string() + " --part tentacle_0 " + options + " --input " +
+               path(input).string() + " -o " + path(out).string());
+  };
+  ASSERT_EQ(stroke("a.polyp", "--effector 10", "sway.json", "s.polyp").code, 0);
+  const Result made = stroke("s.polyp", "--effector 20 --pivot 10", "tip.json", "j.polyp");
+  ASSERT_EQ(made.code, 0) << made.err;
+  const Json info = Json::parse(run("info " + path("j.polyp").string() + " --json").out);
+  const Json& list = part(info, "tentacle_0")["joint_motions"];
+  ASSERT_EQ(list.size(), 1u);
+  EXPECT_EQ(list[0]["pivot"], 10);
+  EXPECT_EQ(list[0]["effector"], 20);
+  EXPECT_EQ(part(info, "tentacle_0")["effector"], 10);
+  EXPECT_NE(run("info " + path("j.polyp").string()).out.find("joint-motions=1"), std::string::npos);
+
+  // Up to the pivot the tentacle moves as its own motion alone does; past it, the tip goes its way.
+  double inner = 0.0, tip = 0.0;
+  for (const double t : {0.1, 0.35, 0.6}) {
+    const Json own = poseAt("s.polyp", t), both = poseAt("j.polyp", t);
+    for (int j = 0; j <= 10; ++j)
+      inner = std::max(inner,
+                       distance(part(own, "tentacle_0")["joints"][j], part(both, "tentacle_0")["joints"][j]));
+    tip = std::max(tip,
+                   distance(part(own, "tentacle_0")["joints"][20], part(both, "tentacle_0")["joints"][20]));
+  }
+  EXPECT_LT(inner, 1e-6);
+  EXPECT_GT(tip, 1.0);
+
+  // Refused, naming why, and nothing written.
+  const Result past = stroke("s.polyp", "--effector 10 --pivot 12", "tip.json", "x.polyp");
+  EXPECT_EQ(past.code, 1);
+  EXPECT_NE(past.err.find("effector 10 does not lie past pivot joint 12"), std::string::npos) << past.err;
+  const Result stretch =
+      stroke("s.polyp", "--effector 20 --pivot 10 --deform stretch", "tip.json", "x.polyp");
+  EXPECT_NE(stretch.err.find("a per-joint motion (--pivot) bends"), std::string::npos) << stretch.err;
+  EXPECT_FALSE(fs::exists(path("x.polyp")));
+
+  EXPECT_EQ(playsAsPosed("j.polyp", {0.0, 0.3, 0.7}, "tentacle_0_j"), 3 * 21);
+}

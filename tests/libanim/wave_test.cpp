@@ -11,6 +11,7 @@
 #include "polyp/anim/evaluate.h"
 #include "polyp/anim/sync.h"
 #include "polyp/model/anemone.h"
+#include "straight_chain.h"
 
 using namespace polyp::anim;
 
@@ -20,13 +21,7 @@ constexpr double kDeg = M_PI / 180.0;
 
 /// A straight 21-joint chain of unit bones along +y, alone in its creature.
 Creature chain() {
-  Creature c;
-  c.name = "eel";
-  Part p;
-  p.name = "eel";
-  for (int k = 0; k <= 20; ++k) p.restJoints.push_back(Vec3(0, k, 0));
-  c.parts.push_back(p);
-  return c;
+  return polyp_anim_test::straightChain("eel");
 }
 
 TravellingWave wave(double amplitudeDeg, double wavelength, double period, double decay = 1.0) {

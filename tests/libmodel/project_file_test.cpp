@@ -8,6 +8,7 @@
 #include <nlohmann/json.hpp>
 
 #include "polyp/anim/evaluate.h"
+#include "polyp/anim/joint_motion.h"
 #include "polyp/model/anemone.h"
 #include "polyp/model/atomic_file.h"
 
@@ -82,8 +83,10 @@ TEST(ProjectFile, RefusesForeignTruncatedAndCorruptFiles) {
   EXPECT_NE(parseError("").find("not valid JSON"), std::string::npos);
 
   std::string newer = good;
-  newer.replace(newer.find("\"version\": " + std::to_string(model::kProjectVersion)), 12, "\"version\": 9");
-  EXPECT_EQ(parseError(newer), "version 9 was written by a newer Polyp; this one reads up to " +
+  const std::string next = std::to_string(model::kProjectVersion + 1);
+  newer.replace(newer.find("\"version\": " + std::to_string(model::kProjectVersion)), 12,
+                "\"version\": " + next);
+  EXPECT_EQ(parseError(newer), "version " + next + " was written by a newer Polyp; this one reads up to " +
                                    std::to_string(model::kProjectVersion));
 
   std::string badEffector = good;
@@ -451,4 +454,45 @@ TEST(ProjectFile, Version8FixtureKeepsItsWave) {
   EXPECT_NEAR(c.parts[2].wave->amplitude, 30 * M_PI / 180, 1e-12);
   EXPECT_EQ(c.parts[2].wave->period, 1.2);
   expectPoseAsSaved(scene, "v8_wave");
+}
+
+// Version 9 (issue 19): per-joint motions round-trip (same bytes) and play the same; one that
+// cannot be (a pivot past its effector, two on one joint, one that stretches) is refused naming where.
+TEST(ProjectFile, JointMotionsRoundTripAndBadOnesAreRefused) {
+  anim::Scene scene = animatedScene();
+  anim::Part& t = scene.creatures[0].parts[2];
+  anim::Stroke s;
+  for (int k = 0; k <= 20; ++k)
+    s.samples.push_back(
+        {k * 0.03, t.restJoints[18] + anim::Vec3(3 * std::sin(k * 0.3), 0, 3 * std::cos(k * 0.3))});
+  anim::setJointMotion(t, anim::makeJointMotion(t, 14, 18, s, {}, 0.2));
+  const std::string bytes = model::serializeProject(scene);
+  const anim::Scene back = model::parseProject(bytes);
+  EXPECT_EQ(model::serializeProject(back), bytes);
+  ASSERT_EQ(back.creatures[0].parts[2].jointMotions.size(), 1u);
+  EXPECT_EQ(back.creatures[0].parts[2].jointMotions[0].from, 14);
+  EXPECT_EQ(back.creatures[0].parts[2].jointMotions[0].effector, 18);
+  const anim::ScenePose a = anim::evaluate(scene, 0.7), b = anim::evaluate(back, 0.7);
+  EXPECT_EQ(a.creatures[0].positions, b.creatures[0].positions);
+
+  const auto doc = nlohmann::json::parse(bytes);
+  const auto refusal = [&](const std::string& key, const nlohmann::json& value) {
+    auto bad = doc;
+    bad["scene"]["creatures"][0]["parts"][2]["joint_motions"][0][key] = value;
+    return parseError(bad.dump());
+  };
+  EXPECT_NE(
+      refusal("pivot", 18).find("parts[2].joint_motions[0]: effector 18 does not lie past pivot joint 18"),
+      std::string::npos)
+      << refusal("pivot", 18);
+  EXPECT_NE(refusal("deform", "stretch").find("joint_motions[0].deform: a per-joint motion bends"),
+            std::string::npos)
+      << refusal("deform", "stretch");
+  auto twice = doc;
+  auto& list = twice["scene"]["creatures"][0]["parts"][2]["joint_motions"];
+  list.push_back(list[0]);
+  EXPECT_NE(
+      parseError(twice.dump()).find("joint_motions[1].effector: another per-joint motion moves this joint"),
+      std::string::npos)
+      << parseError(twice.dump());
 }

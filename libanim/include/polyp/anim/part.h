@@ -37,7 +37,10 @@ std::optional<Deform> deformNamed(std::string_view name);
 /// A drawn motion: the raw stroke, how it was processed, and the trajectory derived from both.
 struct Motion {
   int effector = 1;  ///< joint number, root = 0
-  Stroke stroke;     ///< as drawn, part rest frame; never modified
+  /// The joint it pivots on: 0 (the root) for the part's own motion; for a per-joint motion
+  /// (joint_motion.h) the effector nearer the root whose frame carries it.
+  int from = 0;
+  Stroke stroke;  ///< as drawn, part rest frame; never modified
   StrokeProcessing processing;
   std::vector<StrokeEdit> edits;  ///< fixes drawn over it, in order (redraw a window, continue)
   double startTime = 0.0;         ///< scene time (s) at which the trajectory's first point plays
@@ -94,6 +97,9 @@ struct Part {
   /// translated"), on a root part only: the path its root joint follows, drawn from it (a motion
   /// with effector 0, never bending). Velocity skinning feels it: the details trail.
   std::optional<Motion> travel;
+  /// Per-joint motions (joint_motion.h): strokes drawn from joints further out, each bending the
+  /// joints past its pivot on top of the motion nearer the root; in pivot order. Never on a rigid part.
+  std::vector<Motion> jointMotions;
   SecondarySettings secondary;
   /// Derived: the loop a stateful model baked (refreshBakes); never saved, rebuilt on load.
   std::shared_ptr<const BakedMotion> baked;
@@ -102,10 +108,16 @@ struct Part {
   double clipRate = 1.0;
 
   int jointCount() const { return static_cast<int>(restJoints.size()); }
-  /// Whether anything moves the part itself: a drawn motion, a clip or a wave.
+  /// Whether anything moves the part itself: a drawn motion, a clip, a wave, a travel.
   bool animated() const {
-    return motion.has_value() || keyframes != nullptr || (wave && !rigid) || travel.has_value();
+    return motion.has_value() || keyframes != nullptr || (wave && !rigid) || travel.has_value() ||
+           !jointMotions.empty();
   }
+  /// Scene seconds the longest of its cycles lasts as it plays (motions, clip, wave, travel); 0
+  /// with none.
+  double longestCycle() const;
+  /// The periods of its cycles as made, before a scene loop retimes them.
+  void madePeriods(std::vector<double>& out) const;
   /// Where the travel has taken the root at scene time t, in the part frame (zero without one, and
   /// where its cycle starts).
   Vec3 travelOffset(double t) const;

@@ -13,7 +13,7 @@ namespace polyp::model {
 /// 1: scene, parts, strokes, mesh. 2: secondary-motion settings (scene and parts).
 /// 3: stroke processing gains clean path, cycle extraction and speed. 4: groups. 5: rigid parts
 /// and the painting. 6: clips and the camera. 7: stroke ids and widths. 8: a part's wave.
-constexpr int kProjectVersion = 8;
+constexpr int kProjectVersion = 9;
 
 /// The whole scene, raw strokes included; deterministic (same scene, same bytes).
 std::string serializeProject(const anim::Scene& scene);
