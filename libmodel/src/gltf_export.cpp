@@ -95,9 +95,16 @@ std::vector<RigidTransform> locals(const std::vector<RigidTransform>& world, con
   return out;
 }
 
+/// Whether a part's motion stretches it (its skin scales along and across its bones).
+bool stretches(const anim::Part& p) {
+  return p.motion && p.motion->deform != anim::Deform::Bend && !p.rigid;
+}
+
 struct CreatureNodes {
-  std::vector<int> joints;  ///< node index of each joint
-  std::vector<int> parent;  ///< parent joint of each joint
+  std::vector<int> joints;    ///< node index of each joint
+  std::vector<int> sections;  ///< node of each joint's section (a stretching part's), or -1
+  std::vector<double> reach;  ///< per joint: its part's chain length (for the section's tolerance)
+  std::vector<int> parent;    ///< parent joint of each joint
   std::vector<RigidTransform> restLocal;
   double size = 1.0;  ///< the rest mesh's diagonal, for tolerances
 };
@@ -136,22 +143,55 @@ CreatureNodes addCreature(tinygltf::Model& model, BufferWriter& buffer, const an
   // The skin: inverse bind matrices map the creature frame (where the vertices are) into each
   // joint's rest frame, so joint world · IBM is exactly Polyp's skinning matrix.
   std::vector<float> ibm;
+  const auto addBind = [&ibm](const RigidTransform& frame) {
+    const RigidTransform inv = frame.inverse();
+    Eigen::Matrix4d m = Eigen::Matrix4d::Identity();
+    m.topLeftCorner<3, 3>() = inv.rotation.toRotationMatrix();
+    m.topRightCorner<3, 1>() = inv.translation;
+    for (int col = 0; col < 4; ++col)
+      for (int row = 0; row < 4; ++row) ibm.push_back(static_cast<float>(m(row, col)));
+  };
   for (std::size_t p = 0; p < c.parts.size(); ++p) {
-    for (int k = 0; k < c.parts[p].jointCount(); ++k) {
-      const RigidTransform inv = c.restJointFrame(static_cast<int>(p), k).inverse();
-      Eigen::Matrix4d m = Eigen::Matrix4d::Identity();
-      m.topLeftCorner<3, 3>() = inv.rotation.toRotationMatrix();
-      m.topRightCorner<3, 1>() = inv.translation;
-      for (int col = 0; col < 4; ++col)
-        for (int row = 0; row < 4; ++row) ibm.push_back(static_cast<float>(m(row, col)));
-    }
+    for (int k = 0; k < c.parts[p].jointCount(); ++k) addBind(c.restJointFrame(static_cast<int>(p), k));
   }
   tinygltf::Skin s;
   s.name = c.name;
   s.joints = out.joints;
+  // A stretching part's skin scales along each rest bone and across it (anim::stretchMatrix), which
+  // a joint's own scale cannot carry without shearing the joints below it: each of its joints gets
+  // a section node, a leaf child turned so its +y runs along the bone, whose scale (1/√s, s, 1/√s)
+  // is what the skin follows (skin joint J + h for the h-th section).
+  std::vector<int> skinJoint(out.joints.size());
+  for (std::size_t j = 0; j < skinJoint.size(); ++j) skinJoint[j] = static_cast<int>(j);
+  out.sections.assign(out.joints.size(), -1);
+  out.reach.assign(out.joints.size(), 0.0);
+  for (std::size_t p = 0, j = 0; p < c.parts.size(); ++p) {
+    const anim::Part& part = c.parts[p];
+    for (int k = 0; k < part.jointCount(); ++k, ++j) {
+      out.reach[j] = part.chainLength();
+      if (!stretches(part)) continue;
+      const auto b = static_cast<std::size_t>(std::min(k, part.jointCount() - 2));
+      const Vec3 bone = part.restJoints[b + 1] - part.restJoints[b];
+      const anim::Quat turn =
+          bone.norm() > 0.0 ? anim::Quat::FromTwoVectors(Vec3::UnitY(), bone) : anim::Quat::Identity();
+      tinygltf::Node section;
+      section.name = gltfJointName(c, static_cast<int>(p), k, prefix) + kGltfSectionSuffix;
+      setTransform(section, {turn, Vec3::Zero()});
+      out.sections[j] = static_cast<int>(model.nodes.size());
+      model.nodes[static_cast<std::size_t>(out.joints[j])].children.push_back(out.sections[j]);
+      model.nodes.push_back(std::move(section));
+      skinJoint[j] = static_cast<int>(s.joints.size());
+      s.joints.push_back(out.sections[j]);
+      addBind(c.restJointFrame(static_cast<int>(p), k) * RigidTransform{turn, Vec3::Zero()});
+    }
+  }
+  if (s.joints.size() > 65535) {
+    throw Error(message("creature '", c.name, "' needs ", s.joints.size(),
+                        " skin joints with its stretching parts' sections: glTF skins hold at most 65,535"));
+  }
   s.skeleton = out.joints[0];
-  s.inverseBindMatrices =
-      buffer.accessor(ibm, TINYGLTF_COMPONENT_TYPE_FLOAT, TINYGLTF_TYPE_MAT4, c.jointCount());
+  s.inverseBindMatrices = buffer.accessor(ibm, TINYGLTF_COMPONENT_TYPE_FLOAT, TINYGLTF_TYPE_MAT4,
+                                          static_cast<int>(s.joints.size()));
   model.skins.push_back(s);
   // The mesh: positions, normals, joints, weights (renormalized over the 4 kept), indices.
   const std::size_t n = skin.vertexCount();
@@ -170,7 +210,7 @@ CreatureNodes addCreature(tinygltf::Model& model, BufferWriter& buffer, const an
     for (std::size_t k = 0; k < 4; ++k) {
       const float w = sum > 0.0f ? skin.weights[v][k] / sum : (k == 0 ? 1.0f : 0.0f);
       weights.push_back(w);
-      joints.push_back(w > 0.0f ? static_cast<std::uint16_t>(skin.joints[v][k]) : 0);
+      joints.push_back(w > 0.0f ? static_cast<std::uint16_t>(skinJoint[skin.joints[v][k]]) : 0);
     }
   }
   std::vector<std::uint32_t> indices;
@@ -313,6 +353,7 @@ void addClip(tinygltf::Model& model, BufferWriter& buffer, const anim::Scene& sc
     const CreatureNodes& cn = nodes[c];
     const std::size_t J = cn.joints.size();
     std::vector<std::vector<RigidTransform>> local(static_cast<std::size_t>(samples));
+    std::vector<std::vector<double>> stretchOf(static_cast<std::size_t>(samples));
     anim::CreaturePose pose;
     std::vector<RigidTransform> world(J);
     ChannelTolerances tolerances;
@@ -320,6 +361,7 @@ void addClip(tinygltf::Model& model, BufferWriter& buffer, const anim::Scene& sc
       anim::evaluateCreature(creature, times[static_cast<std::size_t>(i)], pose, scene.secondary);
       for (std::size_t j = 0; j < J; ++j) world[j] = {pose.rotations[j], pose.positions[j]};
       local[static_cast<std::size_t>(i)] = locals(world, cn.parent);
+      stretchOf[static_cast<std::size_t>(i)] = pose.stretches;
       if (i == 0) tolerances = channelTolerances(world, cn.parent, options.tolerance * cn.size);
     }
     for (std::size_t j = 0; j < J; ++j) {
@@ -329,7 +371,7 @@ void addClip(tinygltf::Model& model, BufferWriter& buffer, const anim::Scene& sc
         move = std::max(move, (l[j].translation - cn.restLocal[j].translation).norm());
       }
       const auto channel = [&](const std::vector<int>& kept, const std::vector<float>& values, int type,
-                               const char* path) {
+                               const char* path, int node = -1) {
         tinygltf::AnimationSampler sampler;
         sampler.input = input(kept);
         sampler.output =
@@ -338,7 +380,7 @@ void addClip(tinygltf::Model& model, BufferWriter& buffer, const anim::Scene& sc
         clip.samplers.push_back(sampler);
         tinygltf::AnimationChannel ch;
         ch.sampler = static_cast<int>(clip.samplers.size()) - 1;
-        ch.target_node = cn.joints[j];
+        ch.target_node = node >= 0 ? node : cn.joints[j];
         ch.target_path = path;
         clip.channels.push_back(ch);
       };
@@ -373,6 +415,20 @@ void addClip(tinygltf::Model& model, BufferWriter& buffer, const anim::Scene& sc
           for (int a = 0; a < 3; ++a) t.push_back(static_cast<float>(at(i)[a]));
         }
         channel(kept, t, TINYGLTF_TYPE_VEC3, "translation");
+      }
+      if (cn.sections[j] >= 0) {
+        const auto stretch = [&](int i) { return stretchOf[static_cast<std::size_t>(i)][j]; };
+        const auto kept =
+            keptSamples(samples, tolerances.move / std::max(cn.reach[j], 1e-9), [&](int a, int b, int i) {
+              return std::abs(stretch(a) + u(a, b, i) * (stretch(b) - stretch(a)) - stretch(i));
+            });
+        std::vector<float> scale;
+        for (const int i : kept) {
+          const double across = 1.0 / std::sqrt(stretch(i));
+          scale.insert(scale.end(), {static_cast<float>(across), static_cast<float>(stretch(i)),
+                                     static_cast<float>(across)});
+        }
+        channel(kept, scale, TINYGLTF_TYPE_VEC3, "scale", cn.sections[j]);
       }
     }
   }

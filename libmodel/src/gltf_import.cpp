@@ -157,6 +157,18 @@ Skeleton readSkeleton(const tinygltf::Model& m, const tinygltf::Skin& skin, cons
     else
       k.jointChildren[static_cast<std::size_t>(k.jointOf[static_cast<std::size_t>(a)])].push_back(j);
   }
+  // Polyp's section nodes are no bones of their own: their weights go to the joint they hang on.
+  k.sectionOf.assign(J, -1);
+  for (std::size_t j = 0; j < J; ++j) {
+    const int p = k.jointParent[j];
+    const std::string& name = m.nodes[static_cast<std::size_t>(skin.joints[j])].name;
+    if (p < 0 || !k.jointChildren[j].empty() ||
+        name != m.nodes[static_cast<std::size_t>(skin.joints[static_cast<std::size_t>(p)])].name +
+                    kGltfSectionSuffix)
+      continue;
+    k.sectionOf[j] = p;
+    std::erase(k.jointChildren[static_cast<std::size_t>(p)], static_cast<int>(j));
+  }
   // What lies above the skeleton and is not in its bind matrices (an armature node moved, turned
   // or scaled after binding, as Assimp writes FBX's unit scale and axes): the map from the bind
   // space to the world at rest, taken at the root joint and applied to every bind frame and vertex.
@@ -389,7 +401,11 @@ anim::Creature creatureOfSkin(const tinygltf::Model& m, const NodeTree& tree, in
   const std::string& first = m.nodes[static_cast<std::size_t>(meshNodes.front())].name;
   c.name = first.empty() || meshNodes.size() > 1 ? name : first;
   addParts(chains, skeleton, c);
-  const JointMap map = jointMap(c, chains, skin.joints.size());
+  JointMap map = jointMap(c, chains, skin.joints.size());
+  for (std::size_t j = 0; j < skin.joints.size(); ++j) {
+    if (skeleton.sectionOf[j] >= 0)
+      map.creatureJoint[j] = map.creatureJoint[static_cast<std::size_t>(skeleton.sectionOf[j])];
+  }
   for (const int n : meshNodes)
     readSkinnedMesh(m, m.meshes[static_cast<std::size_t>(m.nodes[static_cast<std::size_t>(n)].mesh)], map,
                     skeleton.bindToWorld, c.skin, notes);

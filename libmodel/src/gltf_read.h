@@ -140,6 +140,9 @@ struct Skeleton {
   std::vector<int> jointParent;
   std::vector<std::vector<int>> jointChildren;
   std::vector<int> roots;
+  /// Per skin joint: the joint whose section it is (Polyp's own leaf `<joint>_section`, which
+  /// scales a stretching part's skin: read as that joint), or −1.
+  std::vector<int> sectionOf;
 };
 
 /// A chain's joint entry as a skin joint (negative entries are copies of the parent's joint).

@@ -41,7 +41,7 @@ class MotionKinds : public Cli {
       const Json pose = poseAt(file, times[k]);
       for (const auto& bone : three["bones"]) {
         const std::string name = bone["name"];
-        if (name.rfind(prefix, 0) != 0) continue;
+        if (name.rfind(prefix, 0) != 0 || name.ends_with("_section")) continue;  // a joint's, not a joint
         const auto cut = name.rfind("_j");
         const Json& joint = part(pose, name.substr(0, cut))["joints"][std::stoi(name.substr(cut + 2))];
         EXPECT_LT(distance(bone["at"][k], joint), 1e-3 * size) << name << " at " << times[k];
@@ -196,7 +196,7 @@ TEST_F(MotionKinds, APerJointStrokeMovesTheJointsPastItsPivotAndExportsAsItPlays
     return run("stroke " + path(in).string() + " --part tentacle_0 " + options + " --input " +
                path(input).string() + " -o " + path(out).string());
   };
-  ASSERT_EQ(stroke("a.polyp", "--effector 10", "sway.json", "s.polyp").code, 0);
+  ASSERT_EQ(stroke("a.polyp", "--effector 10 --deform bend", "sway.json", "s.polyp").code, 0);
   const Result made = stroke("s.polyp", "--effector 20 --pivot 10", "tip.json", "j.polyp");
   ASSERT_EQ(made.code, 0) << made.err;
   const Json info = Json::parse(run("info " + path("j.polyp").string() + " --json").out);

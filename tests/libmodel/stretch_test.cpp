@@ -4,8 +4,15 @@
 
 #include <gtest/gtest.h>
 
+#include <filesystem>
+#include <iostream>
+
+#include "../tools/node_tools.h"
+
 #include "polyp/anim/evaluate.h"
 #include "polyp/model/anemone.h"
+#include "polyp/model/gltf.h"
+#include "polyp/model/swimmers.h"
 #include "polyp/model/tube.h"
 
 using namespace polyp;
@@ -101,4 +108,65 @@ TEST(Stretch, DetailsRideOnTheStretchedParent) {
   const anim::RigidTransform frame{pose.rotations[top], pose.positions[top]};
   for (std::size_t i = 1; i < c.parts.size(); ++i)
     EXPECT_LT((pose.positions[offsets[i]] - (frame * c.parts[i].attachment.offset).translation).norm(), 1e-9);
+}
+
+// glTF carries the stretch whole (issue 19: "scale on joints for stretch"): the jellyfish's bell,
+// contracting and dilating, exported, passes the Khronos validator, and three.js skins it where
+// Polyp does — its section scaled by 1/√s as well as its joints moved apart — and a re-import
+// reads the sections back as the joints they belong to.
+TEST(Stretch, TheSkinsStretchExportsToGltfAsItPlays) {
+  const anim::Scene scene = model::buildJellyfish(16, true);
+  const anim::Creature& c = scene.creatures.at(0);
+  const auto dir = std::filesystem::temp_directory_path() / "polyp_stretch_gltf";
+  std::filesystem::create_directories(dir);
+  const auto file = dir / "jellyfish.glb";
+  model::exportGltf(scene, file);
+  const auto report = polyp_test::validateGltf(file);
+  ASSERT_FALSE(report.contains("failed")) << report.dump();
+  EXPECT_EQ(report["numErrors"], 0) << report.dump();
+  EXPECT_EQ(report["numWarnings"], 0) << report.dump();
+  const std::vector<double> times{0.3, 1.1, 2.0, 3.3};
+  const auto three = polyp_test::threePose(file, times);
+  ASSERT_FALSE(three.contains("failed")) << three.dump();
+  const double size = three["size"].get<double>();
+  std::vector<std::size_t> vertexOf;
+  for (const auto& v : three["vertices"]) {
+    const Vec3 rest(v["rest"][0].get<double>(), v["rest"][1].get<double>(), v["rest"][2].get<double>());
+    std::size_t best = 0;
+    for (std::size_t i = 1; i < c.skin.vertexCount(); ++i)
+      if ((c.skin.restVertices[i].cast<double>() - rest).squaredNorm() <
+          (c.skin.restVertices[best].cast<double>() - rest).squaredNorm())
+        best = i;
+    ASSERT_LT((c.skin.restVertices[best].cast<double>() - rest).norm(), 1e-6 * size);
+    vertexOf.push_back(best);
+  }
+  double worst = 0.0, unscaled = 0.0, stretch = 1.0;
+  for (std::size_t k = 0; k < times.size(); ++k) {
+    anim::CreaturePose pose;
+    anim::evaluateCreature(c, times[k], pose, scene.secondary);
+    std::vector<Eigen::Vector3f> skinned(c.skin.vertexCount()), joints(c.skin.vertexCount());
+    anim::skin(c, pose, skinned);
+    for (const double s : pose.stretches) stretch = std::abs(s - 1.0) > std::abs(stretch - 1.0) ? s : stretch;
+    std::fill(pose.stretches.begin(), pose.stretches.end(), 1.0);  // the joints moved apart, no section scale
+    anim::skin(c, pose, joints);
+    for (std::size_t v = 0; v < vertexOf.size(); ++v) {
+      const auto& at = three["vertices"][v]["at"][k];
+      const Vec3 got(at[0].get<double>(), at[1].get<double>(), at[2].get<double>());
+      worst = std::max(worst, (skinned[vertexOf[v]].cast<double>() - got).norm() / size);
+      unscaled = std::max(unscaled, (joints[vertexOf[v]].cast<double>() - got).norm() / size);
+    }
+  }
+  RecordProperty("worst_vertex_error", std::to_string(worst));
+  std::cout << "three.js vs Polyp: every sampled vertex within " << worst
+            << " of the size (without the section scale: " << unscaled << "; stretch up to " << stretch
+            << ")\n";
+  EXPECT_GT(std::abs(stretch - 1.0), 0.15);  // the bell really contracts and dilates
+  EXPECT_LT(worst, 1e-3);
+  EXPECT_GT(unscaled, 10 * worst);  // the section's scale is what three.js follows
+
+  const anim::Scene back = model::importGltf(file);
+  ASSERT_EQ(back.creatures.size(), 1u);
+  EXPECT_EQ(back.creatures[0].parts.size(), c.parts.size());
+  EXPECT_EQ(back.creatures[0].jointCount(), c.jointCount());
+  std::filesystem::remove_all(dir);
 }

@@ -31,6 +31,10 @@ struct GltfOptions {
 /// cycle as it plays (0 when nothing moves).
 double clipLength(const anim::Scene& scene, const GltfOptions& options = {});
 
+/// The name ending of a joint's section node in Polyp's glTF: a leaf child of a stretching part's
+/// joint whose scale carries the skin's stretch along the bone and across it (gltfJointName + this).
+inline constexpr const char* kGltfSectionSuffix = "_section";
+
 /// Name of a joint node: `<part>_j<joint>`, prefixed by `<creature>/` when `prefix`.
 std::string gltfJointName(const anim::Creature& creature, int part, int joint, bool prefix = false);
 
