@@ -121,6 +121,7 @@ double partMotionPose(const Part& part, double t, std::span<Vec3> positions, std
     stretch = stretchAt(part, m, t, (positions[static_cast<std::size_t>(m.effector)] - positions[0]).norm());
   } else if (part.keyframes) {
     part.keyframes->sample(t * part.clipRate, part.restJoints, positions, rotations);
+    stretch = part.keyframes->stretchAt(t * part.clipRate);
   } else {
     std::copy(part.restJoints.begin(), part.restJoints.end(), positions.begin());
     std::fill(rotations.begin(), rotations.end(), Quat::Identity());

@@ -95,7 +95,7 @@ std::vector<RigidTransform> locals(const std::vector<RigidTransform>& world, con
   return out;
 }
 
-/// Whether a part's motion stretches it (its skin scales along and across its bones).
+/// Whether a part's motion (or clip) stretches it (its skin scales along and across its bones).
 bool stretches(const anim::Part& p) {
   return p.motion && p.motion->deform != anim::Deform::Bend && !p.rigid;
 }

@@ -148,10 +148,20 @@ class Clip {
   std::vector<Track> tracks_;
 };
 
-/// Each part's joint turns and root shift at one clip time (the poses Polyp would compute), read
-/// from the posed glTF joints, parents first.
+/// The length scale of a chain as posed: its joints' path over its rest length (1 for one that
+/// keeps its length, within what float keys carry).
+double chainStretch(const std::vector<Vec3>& posed, double restLength) {
+  double length = 0.0;
+  for (std::size_t k = 1; k < posed.size(); ++k) length += (posed[k] - posed[k - 1]).norm();
+  const double s = restLength > 0.0 ? length / restLength : 1.0;
+  return std::abs(s - 1.0) > 1e-4 && std::isfinite(s) ? std::clamp(s, 0.25, 4.0) : 1.0;
+}
+
+/// Each part's joint turns, root shift and stretch at one clip time (the poses Polyp would
+/// compute), read from the posed glTF joints, parents first.
 void poseAt(const ClipContext& x, const Clip& clip, double t, const anim::Creature& c,
-            std::vector<std::vector<Quat>>& rotations, std::vector<std::vector<Vec3>>& shifts) {
+            std::vector<std::vector<Quat>>& rotations, std::vector<std::vector<Vec3>>& shifts,
+            std::vector<std::vector<double>>& stretches) {
   const std::vector<int> offsets = c.jointOffsets();
   std::vector<Trs> local = x.skeleton.rest;
   clip.apply(t, local);
@@ -183,12 +193,25 @@ void poseAt(const ClipContext& x, const Clip& clip, double t, const anim::Creatu
     const Vec3 at =
         rigid(world[static_cast<std::size_t>(x.skin.joints[static_cast<std::size_t>(first)])]).translation;
     const Vec3 shift = root.inverse() * at;
+    // A chain whose joints moved apart (Polyp's stretch: its bones' translations scaled).
+    double stretch = 1.0;
+    if (chain.size() == count) {
+      std::vector<Vec3> joints;
+      for (const int j : chain)
+        joints.push_back(
+            world[static_cast<std::size_t>(x.skin.joints[static_cast<std::size_t>(realJoint(j))])]
+                .translation());
+      stretch = chainStretch(joints, p.chainLength());
+    }
     positions.resize(count);
     anim::chainFromRotations(p.restJoints, turns, positions);
+    for (std::size_t k = 1; k < count; ++k)
+      positions[k] = positions[0] + stretch * (positions[k] - positions[0]);
     for (std::size_t k = 0; k < count; ++k)
       posed[static_cast<std::size_t>(offsets[i]) + k] = root * RigidTransform{turns[k], positions[k] + shift};
     rotations[i].insert(rotations[i].end(), turns.begin(), turns.end());
     shifts[i].push_back(shift);
+    stretches[i].push_back(stretch);
   }
 }
 
@@ -206,17 +229,21 @@ void readClip(const tinygltf::Model& m, const ClipContext& x, anim::Creature& c,
     const double t0 = times.front();
     std::vector<std::vector<Quat>> rotations(c.parts.size());
     std::vector<std::vector<Vec3>> shifts(c.parts.size());
-    for (const double t : times) poseAt(x, clip, t, c, rotations, shifts);
+    std::vector<std::vector<double>> stretches(c.parts.size());
+    for (const double t : times) poseAt(x, clip, t, c, rotations, shifts, stretches);
     for (std::size_t i = 0; i < c.parts.size(); ++i) {
       auto k = std::make_shared<anim::Keyframes>();
       k->joints = c.parts[i].jointCount();
       for (const double t : times) k->times.push_back(t - t0);
       k->rotations = std::move(rotations[i]);
       k->shifts = std::move(shifts[i]);
+      if (std::any_of(stretches[i].begin(), stretches[i].end(), [](double s) { return s != 1.0; }))
+        k->stretches = std::move(stretches[i]);
       if (k->times.size() == 1) {  // one key: a still pose, held
         k->times.push_back(1.0);
         k->rotations.insert(k->rotations.end(), k->rotations.begin(), k->rotations.end());
         k->shifts.push_back(k->shifts[0]);
+        if (!k->stretches.empty()) k->stretches.push_back(k->stretches[0]);
       }
       c.parts[i].keyframes = std::move(k);
     }

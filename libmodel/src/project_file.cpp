@@ -104,12 +104,14 @@ Json cameraJson(const anim::ViewCamera& c) {
 Json keyframesJson(const anim::Keyframes& k) {
   std::vector<Eigen::Vector4d> rotations;
   for (const auto& q : k.rotations) rotations.push_back(q.coeffs());
-  return {{"joints", k.joints},
-          {"sample_count", k.times.size()},
-          {"encoding", "base64 little-endian"},
-          {"times_f64", blob(k.times)},
-          {"rotations_f64x4_xyzw", blob(rotations)},
-          {"shifts_f64x3", blob(k.shifts)}};
+  Json j = {{"joints", k.joints},
+            {"sample_count", k.times.size()},
+            {"encoding", "base64 little-endian"},
+            {"times_f64", blob(k.times)},
+            {"rotations_f64x4_xyzw", blob(rotations)},
+            {"shifts_f64x3", blob(k.shifts)}};
+  if (!k.stretches.empty()) j["stretches_f64"] = blob(k.stretches);  // version 9 on
+  return j;
 }
 
 Json waveJson(const anim::TravellingWave& w) {
@@ -327,6 +329,7 @@ std::shared_ptr<const anim::Keyframes> readKeyframes(const Node& n) {
        readBlob<Eigen::Vector4d>(n["rotations_f64x4_xyzw"], count * static_cast<std::size_t>(k->joints)))
     k->rotations.emplace_back(q[3], q[0], q[1], q[2]);
   k->shifts = readBlob<anim::Vec3>(n["shifts_f64x3"], count);
+  if (n.has("stretches_f64")) k->stretches = readBlob<double>(n["stretches_f64"], count);
   try {
     k->validate();
   } catch (const Error& e) {

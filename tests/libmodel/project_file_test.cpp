@@ -496,3 +496,34 @@ TEST(ProjectFile, JointMotionsRoundTripAndBadOnesAreRefused) {
       std::string::npos)
       << parseError(twice.dump());
 }
+
+// Version 9: a stretching clip (imported from a stretching export) keeps its stretches, which
+// scale the chain as they play; one outside [0.25, 4] is refused naming where.
+TEST(ProjectFile, ClipStretchesRoundTripAndPlay) {
+  anim::Scene scene = animatedScene();
+  anim::Part& t = scene.creatures[0].parts[1];
+  auto k = std::make_shared<anim::Keyframes>();
+  k->joints = t.jointCount();
+  k->times = {0.0, 1.0};
+  k->rotations.assign(2 * static_cast<std::size_t>(k->joints), anim::Quat::Identity());
+  k->shifts.assign(2, anim::Vec3::Zero());
+  k->stretches = {1.0, 1.5};
+  t.keyframes = k;
+  const std::string bytes = model::serializeProject(scene);
+  const anim::Scene back = model::parseProject(bytes);
+  EXPECT_EQ(model::serializeProject(back), bytes);
+  ASSERT_TRUE(back.creatures[0].parts[1].keyframes);
+  EXPECT_EQ(back.creatures[0].parts[1].keyframes->stretches, k->stretches);
+  anim::CreaturePose pose;
+  anim::evaluateBending(back.creatures[0], 0.5, pose);  // halfway: s = 1.25
+  const int first = back.creatures[0].jointOffsets()[1];
+  const double reach = (pose.positions[first + t.jointCount() - 1] - pose.positions[first]).norm();
+  EXPECT_NEAR(reach, 1.25 * (t.restJoints.back() - t.restJoints.front()).norm(), 1e-9);
+  EXPECT_DOUBLE_EQ(pose.stretches[static_cast<std::size_t>(first)], 1.25);
+
+  k->stretches = {1.0, 5.0};
+  const std::string bad = model::serializeProject(scene);
+  EXPECT_NE(parseError(bad).find("parts[1].keyframes: a keyframe stretch of 5 is outside [0.25, 4]"),
+            std::string::npos)
+      << parseError(bad);
+}

@@ -168,5 +168,23 @@ TEST(Stretch, TheSkinsStretchExportsToGltfAsItPlays) {
   ASSERT_EQ(back.creatures.size(), 1u);
   EXPECT_EQ(back.creatures[0].parts.size(), c.parts.size());
   EXPECT_EQ(back.creatures[0].jointCount(), c.jointCount());
+  // The clip read back plays the stretch: joints and skin where they played.
+  double joints = 0.0, vertices = 0.0;
+  for (const double t : times) {
+    anim::CreaturePose a, b;
+    anim::evaluateCreature(c, t, a, scene.secondary);
+    anim::evaluateCreature(back.creatures[0], t, b, back.secondary);
+    for (std::size_t j = 0; j < a.positions.size(); ++j)
+      joints = std::max(joints, (a.positions[j] - b.positions[j]).norm() / size);
+    std::vector<Eigen::Vector3f> va(c.skin.vertexCount()), vb(back.creatures[0].skin.vertexCount());
+    anim::skin(c, a, va);
+    anim::skin(back.creatures[0], b, vb);
+    for (const std::size_t v : vertexOf)  // the file keeps the vertices in order
+      vertices = std::max(vertices, static_cast<double>((va[v] - vb[v]).norm()) / size);
+  }
+  std::cout << "re-imported: every joint within " << joints << ", every sampled vertex within " << vertices
+            << " of the size\n";
+  EXPECT_LT(joints, 1e-5);
+  EXPECT_LT(vertices, 1e-5);
   std::filesystem::remove_all(dir);
 }
