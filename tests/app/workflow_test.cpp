@@ -9,6 +9,7 @@
 #include <QSignalSpy>
 #include <QStatusBar>
 #include <QTemporaryDir>
+#include <QToolBar>
 #include <QTreeWidget>
 #include <QUndoStack>
 #include <QtTest>
@@ -141,6 +142,78 @@ class WorkflowTest : public QObject {
     const auto& samples = c().parts[tentacle].motion->stroke.samples;
     QVERIFY2(samples.size() >= kMoves - 2,
              qPrintable(QString("%1 of %2 moves").arg(samples.size()).arg(kMoves)));
+  }
+
+  // issue 19 under real X input: a stroke from a joint past a tentacle's effector is that joint's
+  // own trajectory; the Draw Wave button (clicked) turns a wavy stroke along a tentacle into a
+  // wave; a stroke from the body's root joint makes the anemone travel.
+  void motionsBeyondBendingUnderRealInput() {
+    app::MainWindow window;
+    const int tentacle = 2;
+    QVERIFY(!showDemoToDrawOn(window, tentacle).isNull());
+    const auto& c = [&]() -> const anim::Creature& { return window.document()->scene().creatures.at(0); };
+    const auto joint = [&](int part, int k) {
+      return window.viewport()->mapToGlobal(
+          window.viewport()->jointScreenPosition(0, c().jointOffsets()[part] + k).toPoint());
+    };
+    const auto line = [](QPoint from, QPoint by, int moves) {
+      std::vector<QPoint> path;
+      for (int k = 1; k <= moves; ++k) path.push_back(from + by * k / moves);
+      return path;
+    };
+    // The tentacle's own motion from joint 10, then the tip's own trajectory on top.
+    QVERIFY(xdotool(strokeThrough(joint(tentacle, 10), line(joint(tentacle, 10), {24, -8}, 16), "0.02")));
+    window.document()->setPlaying(false);
+    QVERIFY(c().parts[tentacle].motion.has_value());
+    QCOMPARE(c().parts[tentacle].motion->effector, 10);
+    QTest::qWait(100);
+    const QPoint tip = joint(tentacle, 20);
+    std::vector<QPoint> loop;
+    for (int k = 1; k <= 30; ++k) {
+      const double a = 2.0 * M_PI * k / 30.0;
+      loop.push_back(tip + QPoint(static_cast<int>(std::lround(15.0 * std::sin(a))),
+                                  static_cast<int>(std::lround(15.0 * (1.0 - std::cos(a))))));
+    }
+    QVERIFY(xdotool(strokeThrough(tip, loop, "0.02")));
+    window.document()->setPlaying(false);
+    QVERIFY2(c().parts[tentacle].jointMotions.size() == 1, qPrintable(window.statusBar()->currentMessage()));
+    QCOMPARE(c().parts[tentacle].jointMotions[0].from, 10);
+    QCOMPARE(c().parts[tentacle].jointMotions[0].effector, 20);
+
+    // The Draw Wave button, clicked, then three side-to-side wiggles along another tentacle.
+    const int waving = 4;
+    QAction* waveTool = window.findChild<QAction*>("waveTool");
+    QWidget* button = nullptr;
+    for (QToolBar* bar : window.findChildren<QToolBar*>())
+      if (QWidget* w = bar->widgetForAction(waveTool); w && w->isVisible()) button = w;
+    QVERIFY(button);
+    const QPoint centre = button->mapToGlobal(button->rect().center());
+    QVERIFY(xdotool({"mousemove", QString::number(centre.x()), QString::number(centre.y()), "sleep", "0.1",
+                     "click", "1"}));
+    QVERIFY(waveTool->isChecked());
+    const QPoint from = joint(waving, 1), to = joint(waving, 20);
+    const QPoint along = to - from;
+    const double length = std::hypot(along.x(), along.y());
+    QVERIFY2(length > 60.0, qPrintable(QString::number(length)));
+    std::vector<QPoint> wiggle;
+    for (int k = 1; k <= 45; ++k) {
+      const double f = k / 45.0, side = 8.0 * std::sin(2 * M_PI * 3 * f);
+      wiggle.push_back(from +
+                       QPoint(static_cast<int>(std::lround(f * along.x() - side * along.y() / length)),
+                              static_cast<int>(std::lround(f * along.y() + side * along.x() / length))));
+    }
+    QVERIFY(xdotool(strokeThrough(from, wiggle, "0.02")));
+    window.document()->setPlaying(false);
+    QVERIFY2(c().parts[waving].wave.has_value(), qPrintable(window.statusBar()->currentMessage()));
+    QVERIFY(!c().parts[waving].motion.has_value());
+    waveTool->setChecked(false);
+
+    // From the body's root joint: the whole anemone travels along the stroke.
+    const int body = c().findPart("body");
+    const QPoint base = joint(body, 0);
+    QVERIFY(xdotool(strokeThrough(base, line(base, {40, 0}, 20), "0.02")));
+    window.document()->setPlaying(false);
+    QVERIFY2(c().parts[body].travel.has_value(), qPrintable(window.statusBar()->currentMessage()));
   }
 
   // A first-time user's whole path: paint a body and two tentacles, rig, draw a motion on one
