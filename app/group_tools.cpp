@@ -180,6 +180,16 @@ void GroupTools::pasteAll(const anim::Part& reference, const anim::MotionChanges
   const int creature = document_->selection().creature;
   document_->undoStack()->beginMacro(text);
   push(changes, text);
+  if (!reference.jointMotions.empty()) {  // its joints' own trajectories come along
+    const Selection keep = document_->selection();
+    anim::Creature changed = document_->scene().creatures.at(static_cast<std::size_t>(creature));
+    for (const auto& change : changes) {
+      anim::Part& target = changed.parts.at(static_cast<std::size_t>(change.first));
+      target.jointMotions = anim::pasteJointMotions(reference, target);
+    }
+    document_->undoStack()->push(new SetCreatureCommand(document_, creature, std::move(changed), text));
+    document_->setSelection(keep);
+  }
   if (withSecondary_) {  // report §3.4.1: optionally the secondary-motion settings too
     for (const auto& change : changes) {
       document_->undoStack()->push(

@@ -216,6 +216,7 @@ int paste(const Args& args) {
     for (const int i : to) {
       anim::Part& target = creature.parts[static_cast<std::size_t>(i)];
       target.motion = anim::pasteMotion(ref, target);
+      target.jointMotions = anim::pasteJointMotions(ref, target);
       if (args.flag("with-secondary")) target.secondary = ref.secondary;
     }
     anim::refreshDerived(scene);

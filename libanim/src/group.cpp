@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 
+#include "polyp/anim/joint_motion.h"
 #include "polyp/anim/message.h"
 
 namespace polyp::anim {
@@ -38,6 +39,23 @@ Motion pasteMotion(const Part& reference, const Part& target, int effector) {
   pasted.syncToParent = m.syncToParent;
   pasted.orientation = m.orientation;  // local space: the same orientation in the target's frame
   return pasted;
+}
+
+std::vector<Motion> pasteJointMotions(const Part& reference, const Part& target) {
+  std::vector<Motion> out;
+  if (target.rigid) return out;
+  const double scale = target.chainLength() / reference.chainLength();
+  for (const Motion& m : reference.jointMotions) {
+    const int pivot = retargetedEffector(reference, m.from, target, scale);
+    const int effector = retargetedEffector(reference, m.effector, target, scale);
+    if (!(pivot < effector) || effector >= target.jointCount()) continue;
+    Stroke stroke = m.stroke;
+    for (auto& sample : stroke.samples) sample.p *= scale;
+    Motion pasted = makeJointMotion(target, pivot, effector, std::move(stroke), m.processing, m.startTime);
+    pasted.orientation = m.orientation;
+    out.push_back(std::move(pasted));
+  }
+  return out;
 }
 
 std::vector<int> siblingsOf(const Creature& creature, int reference) {

@@ -287,6 +287,16 @@ class MainWindowTest : public QObject {
     QVERIFY(moves);
     QVERIFY2(moves->text().contains("Joint 20") && moves->text().contains("pivoting on joint 10"),
              qPrintable(moves->text()));
+    // Pasted to its siblings, its joint's own trajectory comes along, in the same undo step.
+    auto* paste = window.findChild<QAction*>("pasteToSiblings");
+    QVERIFY(paste);
+    paste->trigger();
+    const int sibling = anemone.findPart("tentacle_4");
+    QCOMPARE(document->scene().creatures[0].parts[sibling].jointMotions.size(), std::size_t(1));
+    QCOMPARE(document->scene().creatures[0].parts[sibling].jointMotions[0].from, 10);
+    document->undoStack()->undo();
+    QVERIFY(document->scene().creatures[0].parts[sibling].jointMotions.empty());
+    QVERIFY(!document->scene().creatures[0].parts[sibling].motion.has_value());
     document->undoStack()->undo();
     QVERIFY(document->scene().creatures[0].parts[part].jointMotions.empty());
     QVERIFY(document->scene().creatures[0].parts[part].motion.has_value());

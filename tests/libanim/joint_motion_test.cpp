@@ -10,6 +10,7 @@
 #include <cmath>
 
 #include "polyp/anim/evaluate.h"
+#include "polyp/anim/group.h"
 #include "polyp/anim/sync.h"
 #include "straight_chain.h"
 
@@ -172,4 +173,26 @@ TEST(JointMotion, RefusesAPivotOrEffectorOutOfPlaceAndARigidPart) {
   } catch (const Error& e) {
     EXPECT_NE(std::string(e.what()).find("rigid"), std::string::npos) << e.what();
   }
+}
+
+// report §3.4.1 for per-joint motions: pasted onto a chain of half the length and half the joints,
+// the pivot and effector land at the same fraction of the chain, the stroke scaled by 1/2.
+TEST(JointMotion, PastesOntoASmallerChainAtTheSameFractions) {
+  Creature c = chain();
+  Part& p = c.parts[0];
+  p.motion = sway(p);
+  setJointMotion(p, makeJointMotion(p, 8, 20, circle(8, 12, 4), {}, 0.3));
+  Part small = polyp_anim_test::straightChain("small", 10).parts[0];  // 10 unit bones: half the length
+  const std::vector<Motion> pasted = pasteJointMotions(p, small);
+  ASSERT_EQ(pasted.size(), 1u);
+  EXPECT_EQ(pasted[0].from, 4);
+  EXPECT_EQ(pasted[0].effector, 10);
+  EXPECT_DOUBLE_EQ(pasted[0].startTime, 0.3);
+  for (std::size_t k = 0; k < pasted[0].stroke.samples.size(); ++k)
+    EXPECT_NEAR((pasted[0].stroke.samples[k].p - 0.5 * p.jointMotions[0].stroke.samples[k].p).norm(), 0.0,
+                1e-12);
+  // A chain too short for the pivot and effector to differ takes none; a rigid one none.
+  EXPECT_TRUE(pasteJointMotions(p, polyp_anim_test::straightChain("stub", 1).parts[0]).empty());
+  small.rigid = true;
+  EXPECT_TRUE(pasteJointMotions(p, small).empty());
 }

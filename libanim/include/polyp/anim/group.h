@@ -21,6 +21,12 @@ int retargetedEffector(const Part& reference, int effector, const Part& target, 
 /// given). Works across joint counts and sizes. Throws Error when the reference has no motion.
 Motion pasteMotion(const Part& reference, const Part& target, int effector = -1);
 
+/// The reference's per-joint motions (joint_motion.h) put on the target as pasteMotion puts its
+/// motion: strokes scaled by the ratio of chain lengths, pivot and effector at the same scaled
+/// distances along the chain; one whose pivot and effector fall on one joint of the target is
+/// left out. Empty when the reference has none.
+std::vector<Motion> pasteJointMotions(const Part& reference, const Part& target);
+
 /// Parts sharing the reference's parent (not the reference itself).
 std::vector<int> siblingsOf(const Creature& creature, int reference);
 
