@@ -11,7 +11,7 @@ work=$(mktemp -d)
 trap 'rm -rf "$work"' EXIT
 render() { xvfb-run -a -s "-screen 0 1600x1000x24" "$cli" render "$@"; }
 mkdir -p docs/images/examples
-for example in current parent_skinning flowers mass_spring jiggle euglena jellyfish; do
+for example in current parent_skinning flowers mass_spring jiggle euglena jellyfish curl; do
   project=$build/examples/$example.polyp
   # Up to 4 s of the loop, 12 frames a second, small enough to read on a page.
   render "$project" -o "docs/images/examples/$example.gif" --size 320x240 --fps 12 --frames 0:47

@@ -5,7 +5,7 @@ polyp_target_warnings(polyp-cli)
 
 # The example projects (data/examples: the report's figures), built by their own scripts with this
 # polyp-cli into <build>/examples, where File → Open Example finds them.
-set(POLYP_EXAMPLES current parent_skinning flowers mass_spring jiggle euglena jellyfish)
+set(POLYP_EXAMPLES current parent_skinning flowers mass_spring jiggle euglena jellyfish curl)
 file(GLOB POLYP_EXAMPLE_STROKES CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/data/examples/strokes/*.json)
 set(POLYP_EXAMPLE_OUTPUTS)
 foreach(example ${POLYP_EXAMPLES})

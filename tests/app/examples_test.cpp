@@ -87,7 +87,7 @@ class ExamplesTest : public QObject {
     QVERIFY2(!app::MainWindow::examplesFolder().isEmpty(), "the build made no examples");
     int shown = 0;
     for (const char* name :
-         {"current", "parent_skinning", "flowers", "mass_spring", "jiggle", "euglena", "jellyfish"}) {
+         {"current", "parent_skinning", "flowers", "mass_spring", "jiggle", "euglena", "jellyfish", "curl"}) {
       QAction* a = menu->findChild<QAction*>(QString("example_") + name);
       QVERIFY2(a && a->isEnabled(), name);
       QVERIFY2(!a->icon().pixmap(64, 48).isNull(), name);  // the example's picture

@@ -2,6 +2,7 @@
 // as a user would run it, with this build's polyp-cli, and its result checked against what the
 // figure shows.
 
+#include <iostream>
 #include <set>
 
 #include "cli_fixture.h"
@@ -164,4 +165,43 @@ TEST_F(Example, TheJellyfishPulsesAsItSwims) {
   for (std::size_t i = 1; i < c.parts.size(); ++i)
     EXPECT_TRUE(c.parts[i].wave.has_value()) << c.parts[i].name;
   EXPECT_GT(lengthChange(scene), 1.3);
+}
+
+// Issue 19: one trajectory per joint — each tentacle sways from joint 10 and its tip curls on its
+// own, pivoting on joint 10: up to the pivot it moves as the sway alone, past it the tip leaves
+// the plane the sway keeps it in; the loop is seamless.
+TEST_F(Example, TheTipsCurlAsTheTentaclesSway) {
+  const anim::Scene scene = make("curl");
+  anim::Creature swayOnly = scene.creatures[0];
+  for (std::size_t i = 1; i < swayOnly.parts.size(); ++i) {
+    const anim::Part& p = scene.creatures[0].parts[i];
+    ASSERT_TRUE(p.motion.has_value()) << p.name;
+    ASSERT_EQ(p.jointMotions.size(), 1u) << p.name;
+    EXPECT_EQ(p.jointMotions[0].from, p.motion->effector) << p.name;
+    swayOnly.parts[i].jointMotions.clear();
+  }
+  double inner = 0.0, tip = 0.0;
+  for (int k = 0; k < 12; ++k) {
+    const double t = 0.25 * k;
+    anim::CreaturePose a, b;
+    anim::evaluateBending(scene.creatures[0], t, a);
+    anim::evaluateBending(swayOnly, t, b);
+    const auto offsets = swayOnly.jointOffsets();
+    for (std::size_t i = 1; i < swayOnly.parts.size(); ++i) {
+      const auto first = static_cast<std::size_t>(offsets[i]);
+      for (int j = 0; j <= swayOnly.parts[i].motion->effector; ++j)
+        inner = std::max(inner, (a.positions[first + j] - b.positions[first + j]).norm());
+      // The sway bends the tentacle in its plane through the rest axis: the tip's distance from it.
+      const anim::Vec3 normal =
+          (b.positions[first + 20] - b.positions[first]).cross(b.positions[first + 10] - b.positions[first]);
+      if (normal.norm() > 1e-6)
+        tip =
+            std::max(tip, std::abs((a.positions[first + 20] - b.positions[first]).dot(normal.normalized())));
+    }
+  }
+  std::cout << "curl: up to the pivot within " << inner << " of the sway alone; the tip " << tip
+            << " out of the sway's plane\n";
+  EXPECT_LT(inner, 1e-9);
+  EXPECT_GT(tip, 3.0);  // of a 30-unit tentacle, the curl 10 units wide
+  EXPECT_LT(seam(scene, 0.41), 1e-6);
 }
