@@ -527,3 +527,14 @@ TEST(ProjectFile, ClipStretchesRoundTripAndPlay) {
             std::string::npos)
       << parseError(bad);
 }
+
+// Version 9: made by tests/fixtures/make_v9.sh (`polyp-cli stroke --pivot`).
+TEST(ProjectFile, Version9FixtureKeepsItsJointMotion) {
+  const anim::Scene scene =
+      model::loadProject(std::string(POLYP_TEST_DATA) + "/../tests/fixtures/v9_joint_motion.polyp");
+  const auto& c = scene.creatures.at(0);
+  ASSERT_EQ(c.parts.at(2).jointMotions.size(), 1u);
+  EXPECT_EQ(c.parts[2].jointMotions[0].from, 10);
+  EXPECT_EQ(c.parts[2].jointMotions[0].effector, 20);
+  expectPoseAsSaved(scene, "v9_joint_motion");
+}
