@@ -84,6 +84,16 @@ void SetMotionsCommand::undo() {
   document_->setMotions(creature_, before_);
 }
 
+SetPartMotionsCommand::SetPartMotionsCommand(Document* document, int creature,
+                                             std::vector<std::pair<int, PartMotions>> after,
+                                             const QString& text)
+    : document_(document), creature_(creature), after_(std::move(after)) {
+  const auto& parts = document->scene().creatures.at(creature).parts;
+  for (const auto& change : after_)
+    before_.emplace_back(change.first, PartMotions::of(parts.at(change.first)));
+  setText(text);
+}
+
 SetCreatureCommand* rigidCommand(Document* document, int creature, int part, bool rigid) {
   anim::Creature changed = document->scene().creatures.at(static_cast<std::size_t>(creature));
   anim::Part& p = changed.parts.at(static_cast<std::size_t>(part));

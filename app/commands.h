@@ -24,6 +24,20 @@ class SetMotionCommand : public QUndoCommand {
   std::optional<anim::Motion> after_;
 };
 
+/// Changes what moves some parts (their motions, per-joint motions, waves, travels): one step.
+class SetPartMotionsCommand : public QUndoCommand {
+ public:
+  SetPartMotionsCommand(Document* document, int creature, std::vector<std::pair<int, PartMotions>> after,
+                        const QString& text);
+  void redo() override { document_->setPartMotions(creature_, after_); }
+  void undo() override { document_->setPartMotions(creature_, before_); }
+
+ private:
+  Document* document_;
+  int creature_;
+  std::vector<std::pair<int, PartMotions>> before_, after_;
+};
+
 }  // namespace polyp::app
 
 namespace polyp::app {

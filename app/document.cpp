@@ -64,6 +64,13 @@ void Document::setMotions(int creature,
   for (const auto& change : motions) emit motionChanged(creature, change.first);
 }
 
+void Document::setPartMotions(int creature, const std::vector<std::pair<int, PartMotions>>& changes) {
+  auto& parts = scene_.creatures.at(creature).parts;
+  for (const auto& [part, motions] : changes) motions.applyTo(parts.at(part));
+  refreshBakes();
+  for (const auto& change : changes) emit motionChanged(creature, change.first);
+}
+
 void Document::setGroups(int creature, std::vector<anim::Group> groups) {
   scene_.creatures.at(creature).groups = std::move(groups);
   if (selection_.group >= static_cast<int>(scene_.creatures[creature].groups.size())) selection_.group = -1;

@@ -16,6 +16,24 @@ namespace polyp::app {
 /// What the group tools apply to: some parts of one creature, the active one (the reference of
 /// copy, global orientation and anchor), and the group they were selected as (-1: none), so a
 /// group of groups is treated per sub-group.
+/// Everything that moves one part on its own (its drawn motion, per-joint motions, wave and
+/// travel): what a motion edit replaces, leaving the rig, the selection and the view alone.
+struct PartMotions {
+  std::optional<anim::Motion> motion;
+  std::vector<anim::Motion> jointMotions;
+  std::optional<anim::TravellingWave> wave;
+  std::optional<anim::Motion> travel;
+  static PartMotions of(const anim::Part& part) {
+    return {part.motion, part.jointMotions, part.wave, part.travel};
+  }
+  void applyTo(anim::Part& part) const {
+    part.motion = motion;
+    part.jointMotions = jointMotions;
+    part.wave = wave;
+    part.travel = travel;
+  }
+};
+
 struct Selection {
   int creature = 0;
   std::vector<int> parts;  ///< sorted, each once
@@ -57,6 +75,8 @@ class Document : public QObject {
   void setLoopLength(double seconds);
   /// Only for commands: sets several motions at once (one refresh).
   void setMotions(int creature, const std::vector<std::pair<int, std::optional<anim::Motion>>>& motions);
+  /// Only for commands: what moves each of these parts (one refresh).
+  void setPartMotions(int creature, const std::vector<std::pair<int, PartMotions>>& changes);
   /// Only for commands: a creature's groups.
   void setGroups(int creature, std::vector<anim::Group> groups);
   /// Only for commands: replaces a creature (a rig correction); the selection is cleared.

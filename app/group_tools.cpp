@@ -181,14 +181,14 @@ void GroupTools::pasteAll(const anim::Part& reference, const anim::MotionChanges
   document_->undoStack()->beginMacro(text);
   push(changes, text);
   if (!reference.jointMotions.empty()) {  // its joints' own trajectories come along
-    const Selection keep = document_->selection();
-    anim::Creature changed = document_->scene().creatures.at(static_cast<std::size_t>(creature));
+    std::vector<std::pair<int, PartMotions>> joints;
     for (const auto& change : changes) {
-      anim::Part& target = changed.parts.at(static_cast<std::size_t>(change.first));
-      target.jointMotions = anim::pasteJointMotions(reference, target);
+      const anim::Part& target = document_->scene().creatures.at(creature).parts.at(change.first);
+      PartMotions m = PartMotions::of(target);
+      m.jointMotions = anim::pasteJointMotions(reference, target);
+      joints.emplace_back(change.first, std::move(m));
     }
-    document_->undoStack()->push(new SetCreatureCommand(document_, creature, std::move(changed), text));
-    document_->setSelection(keep);
+    document_->undoStack()->push(new SetPartMotionsCommand(document_, creature, std::move(joints), text));
   }
   if (withSecondary_) {  // report §3.4.1: optionally the secondary-motion settings too
     for (const auto& change : changes) {

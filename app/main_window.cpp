@@ -180,6 +180,7 @@ void MainWindow::buildActions() {
   edit->addAction(redo);
   edit->addSeparator();
   QAction* clear = edit->addAction(tr("&Clear Motion of Picked Part"), this, [this] { clearPickedMotion(); });
+  clear->setObjectName("clearMotion");
   clear->setShortcut(QKeySequence::Delete);
   tools_->buildMenus(menuBar(), edit);
   QAction* group = edit->addAction(tr("&Group Selected Parts"), this, [this] { groups_->groupSelection(); });

@@ -13,9 +13,18 @@
 
 namespace polyp::app {
 
+namespace {
+
+/// What now moves `changed` (a copy of part `part`, edited), as one undo step.
+void pushMotions(Document& document, int creature, int part, const anim::Part& changed, const QString& text) {
+  document.undoStack()->push(
+      new SetPartMotionsCommand(&document, creature, {{part, PartMotions::of(changed)}}, text));
+}
+
+}  // namespace
+
 void MainWindow::applyWave(int creature, int part, const anim::Stroke& stroke, double startTime) {
-  anim::Creature changed = document_.scene().creatures.at(creature);
-  anim::Part& p = changed.parts.at(part);
+  anim::Part p = document_.scene().creatures.at(creature).parts.at(part);
   if (p.rigid) throw anim::Error(p.name + " is rigid: it cannot wave");
   const anim::TravellingWave& w = p.wave.emplace(anim::waveFromStroke(p.restJoints, stroke, startTime));
   const QString name = QString::fromStdString(p.name);
@@ -24,23 +33,21 @@ void MainWindow::applyWave(int creature, int part, const anim::Stroke& stroke, d
                               .arg(w.amplitude * 180.0 / M_PI, 0, 'f', 0)
                               .arg(w.wavelength, 0, 'f', 2)
                               .arg(w.period, 0, 'f', 2);
-  document_.undoStack()->push(
-      new SetCreatureCommand(&document_, creature, std::move(changed), tr("Wave along %1").arg(name)));
+  pushMotions(document_, creature, part, p, tr("Wave along %1").arg(name));
   document_.setTime(startTime);
   document_.setPlaying(true);
   statusBar()->showMessage(message);
 }
 
 void MainWindow::applyTravel(int creature, int part, const anim::Stroke& stroke, double startTime) {
-  anim::Creature changed = document_.scene().creatures.at(creature);
-  anim::Part& p = changed.parts.at(part);
+  anim::Part p = document_.scene().creatures.at(creature).parts.at(part);
   p.travel = anim::makeTravel(p, stroke, {}, startTime);
-  const QString name = QString::fromStdString(changed.name.empty() ? p.name : changed.name);
+  const std::string& creatureName = document_.scene().creatures.at(creature).name;
+  const QString name = QString::fromStdString(creatureName.empty() ? p.name : creatureName);
   const QString message = tr("%1 travels along the stroke: %2 s a cycle; its details trail behind")
                               .arg(name)
                               .arg(p.travel->trajectory.period(), 0, 'f', 2);
-  document_.undoStack()->push(
-      new SetCreatureCommand(&document_, creature, std::move(changed), tr("Travel of %1").arg(name)));
+  pushMotions(document_, creature, part, p, tr("Travel of %1").arg(name));
   document_.setTime(startTime);
   document_.setPlaying(true);
   statusBar()->showMessage(message);
@@ -48,15 +55,13 @@ void MainWindow::applyTravel(int creature, int part, const anim::Stroke& stroke,
 
 void MainWindow::applyJointMotion(int creature, int part, int pivot, int effector, const anim::Stroke& stroke,
                                   double startTime) {
-  anim::Creature changed = document_.scene().creatures.at(creature);
-  anim::Part& p = changed.parts.at(part);
+  anim::Part p = document_.scene().creatures.at(creature).parts.at(part);
   // Drawn on the part as posed now: kept in the pivot's terms, so it plays where it was drawn.
   anim::setJointMotion(
       p, anim::makeJointMotion(p, pivot, effector, anim::pivotStroke(p, pivot, startTime, stroke), {},
                                startTime));
   const QString name = QString::fromStdString(p.name);
-  document_.undoStack()->push(new SetCreatureCommand(&document_, creature, std::move(changed),
-                                                     tr("Motion of %1, joint %2").arg(name).arg(effector)));
+  pushMotions(document_, creature, part, p, tr("Motion of %1, joint %2").arg(name).arg(effector));
   document_.setTime(startTime);
   document_.setPlaying(true);
   statusBar()->showMessage(tr("Joint %1 of %2 follows its own stroke, pivoting on joint %3 (Ctrl+Z undoes)")
@@ -68,8 +73,7 @@ void MainWindow::applyJointMotion(int creature, int part, int pivot, int effecto
 void MainWindow::clearPickedMotion() {
   const Viewport::Pick pick = viewport_->picked();
   if (pick.part < 0) return;
-  anim::Creature changed = document_.scene().creatures.at(pick.creature);
-  anim::Part& p = changed.parts.at(pick.part);
+  anim::Part p = document_.scene().creatures.at(pick.creature).parts.at(pick.part);
   if (!p.animated() || (p.keyframes && !p.motion && p.jointMotions.empty() && !p.wave && !p.travel)) return;
   const QString name = QString::fromStdString(p.name);
   QString what = tr("Clear motion of %1").arg(name);
@@ -81,7 +85,7 @@ void MainWindow::clearPickedMotion() {
     p.wave.reset();
     p.travel.reset();
   }
-  document_.undoStack()->push(new SetCreatureCommand(&document_, pick.creature, std::move(changed), what));
+  pushMotions(document_, pick.creature, pick.part, p, what);
   statusBar()->showMessage(what);
 }
 

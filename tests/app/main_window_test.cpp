@@ -287,6 +287,12 @@ class MainWindowTest : public QObject {
     QVERIFY(moves);
     QVERIFY2(moves->text().contains("Joint 20") && moves->text().contains("pivoting on joint 10"),
              qPrintable(moves->text()));
+    // Clear Motion on the tip (the joint last drawn from) takes its own trajectory only.
+    window.findChild<QAction*>("clearMotion")->trigger();
+    QVERIFY(document->scene().creatures[0].parts[part].jointMotions.empty());
+    QVERIFY(document->scene().creatures[0].parts[part].motion.has_value());
+    document->undoStack()->undo();
+    QCOMPARE(document->scene().creatures[0].parts[part].jointMotions.size(), std::size_t(1));
     // Pasted to its siblings, its joint's own trajectory comes along, in the same undo step.
     auto* paste = window.findChild<QAction*>("pasteToSiblings");
     QVERIFY(paste);
