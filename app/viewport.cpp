@@ -20,6 +20,7 @@
 #include <optional>
 
 #include "aids.h"
+#include "polyp/anim/joint_motion.h"
 #include "scene_actors.h"
 #include "scene_style.h"
 #include "steady_index_mapper.h"
@@ -351,10 +352,22 @@ void Viewport::poseScene() {
     anim::Creature preview;
     preview.placement = scene.creatures[dr.on.creature].placement;
     preview.parts = scene.creatures[dr.on.creature].parts;
+    anim::Part& part = preview.parts[dr.on.part];
     anim::Motion follow;
     follow.effector = dr.on.joint;
     follow.trajectory.points = {dr.stroke.samples.back().p};
-    preview.parts[dr.on.part].motion = follow;
+    // As the stroke will be used: from a joint past the effector, that joint's own trajectory on
+    // top of the part's motion; from the root joint, a travel (the stroke shows it: no bend).
+    const int pivot = dr.edit < 0 ? anim::pivotFor(part, dr.on.joint) : 0;
+    if (pivot > 0 && !part.rigid) {
+      follow.from = pivot;
+      anim::Stroke last;
+      last.samples = {dr.stroke.samples.back()};
+      follow.trajectory.points = {anim::pivotStroke(part, pivot, dr.startTime, last).samples[0].p};
+      anim::setJointMotion(part, follow);
+    } else if (dr.on.joint > 0) {
+      part.motion = follow;
+    }
     anim::evaluateCreature(preview, document_->time(), d_->pose.creatures[dr.on.creature]);
   }
   Clock::time_point start = Clock::now();

@@ -287,6 +287,28 @@ class MainWindowTest : public QObject {
     QVERIFY(moves);
     QVERIFY2(moves->text().contains("Joint 20") && moves->text().contains("pivoting on joint 10"),
              qPrintable(moves->text()));
+    // While a further joint's stroke is drawn, the part previews it so: up to the pivot as its
+    // own motion poses it, the tip following the pointer.
+    document->undoStack()->undo();
+    {
+      const QPointF from = viewport->jointScreenPosition(0, first + 20);
+      QTest::mousePress(viewport, Qt::LeftButton, {}, from.toPoint());
+      for (int k = 1; k <= 6; ++k) {
+        QTest::qWait(20);
+        QTest::mouseMove(viewport, (from + k * QPointF(-3, 7)).toPoint(), 20);
+      }
+      anim::CreaturePose own;
+      anim::evaluateCreature(document->scene().creatures[0], viewport->pose().time, own, {});
+      const auto& preview = viewport->pose().creatures[0].positions;
+      double inner = 0.0;
+      for (int j = 0; j <= 10; ++j)
+        inner = std::max(inner, (preview[first + j] - own.positions[first + j]).norm());
+      QVERIFY2(inner < 1e-9, qPrintable(QString::number(inner)));
+      QVERIFY((preview[first + 20] - own.positions[first + 20]).norm() > 0.5);
+      QTest::mouseRelease(viewport, Qt::LeftButton, {}, (from + 6 * QPointF(-3, 7)).toPoint());
+      document->setPlaying(false);
+      QCOMPARE(document->scene().creatures[0].parts[part].jointMotions.size(), std::size_t(1));
+    }
     // Clear Motion on the tip (the joint last drawn from) takes its own trajectory only.
     window.findChild<QAction*>("clearMotion")->trigger();
     QVERIFY(document->scene().creatures[0].parts[part].jointMotions.empty());
