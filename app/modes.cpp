@@ -23,8 +23,9 @@ QString Modes::hint(Mode mode) {
       break;
   }
   return tr(
-      "Animate: drag from a joint to draw a motion · click: select (Shift adds) · L: lasso · Ctrl+C / "
-      "Ctrl+V: copy / paste a motion · drag: orbit · wheel: zoom · Space: play");
+      "Animate: drag from a joint to draw a motion (from one past the effector: that joint's own; from "
+      "the base joint: swim) · click: select (Shift adds) · L: lasso · Ctrl+C / Ctrl+V: copy / paste a "
+      "motion · drag: orbit · wheel: zoom · Space: play");
 }
 
 Modes::Modes(QMainWindow* window, Viewport* viewport, QToolBar* modelBar)

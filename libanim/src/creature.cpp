@@ -74,6 +74,11 @@ void Creature::validate() const {
     if (p.motion && (p.motion->effector < 1 || p.motion->effector >= p.jointCount())) {
       throw Error(where + message(": effector ", p.motion->effector, " does not exist"));
     }
+    for (const Motion& m : p.jointMotions) {
+      if (m.from < 1 || m.from >= m.effector || m.effector >= p.jointCount())
+        throw Error(where +
+                    message(": a per-joint motion from joint ", m.from, " to ", m.effector, " does not fit"));
+    }
   }
   validateGroups(*this);
   const auto& s = skin;

@@ -314,8 +314,11 @@ anim::Part readPart(const Node& n, const anim::Creature& c, long long version) {
   if (version >= 8 && n.has("travel")) p.travel = readMotion(n["travel"], p, version, Role::Travel);
   if (version >= 9 && n.has("joint_motions")) {
     const Node list = n["joint_motions"];
+    // Kept on a part made rigid after they were drawn (they do not play while it is rigid).
+    anim::Part flexible = p;
+    flexible.rigid = false;
     for (std::size_t i = 0; i < list.size(); ++i) {
-      anim::Motion m = readMotion(list.item(i), p, version, Role::Joint);
+      anim::Motion m = readMotion(list.item(i), flexible, version, Role::Joint);
       if (std::any_of(p.jointMotions.begin(), p.jointMotions.end(),
                       [&](const anim::Motion& o) { return o.effector == m.effector; }))
         list.item(i)["effector"].fail("another per-joint motion moves this joint");

@@ -58,6 +58,7 @@ anim::Creature splitPart(const anim::Creature& creature, int part, int joint) {
   anim::Part head = p, tip;
   head.restJoints.resize(static_cast<std::size_t>(joint) + 1);
   head.motion.reset();
+  head.jointMotions.clear();  // their joints are split between two parts now
   tip.name = p.name + "_tip";
   tip.parent = part;
   tip.kind = p.kind;
@@ -115,6 +116,7 @@ anim::Creature mergeIntoParent(const anim::Creature& creature, int child) {
   const int base = merged.jointCount();
   for (const auto& w : worldJoints(d)) merged.restJoints.push_back(merged.restFrame.inverse() * w);
   merged.motion.reset();
+  merged.jointMotions.clear();
   c.parts.erase(c.parts.begin() + child);
   for (std::size_t i = static_cast<std::size_t>(child); i < c.parts.size(); ++i) {
     anim::Part& g = c.parts[i];
@@ -263,6 +265,7 @@ anim::Creature rerootAt(const anim::Creature& creature, int part) {
       for (const int k : s.joints) p.restJoints.push_back(p.restFrame.inverse() * at(world, k));
       p.restJoints.front() = Vec3::Zero();
       p.motion.reset();
+      p.jointMotions.clear();
     }
     c.parts.push_back(std::move(p));
   }

@@ -475,6 +475,12 @@ TEST(ProjectFile, JointMotionsRoundTripAndBadOnesAreRefused) {
   const anim::ScenePose a = anim::evaluate(scene, 0.7), b = anim::evaluate(back, 0.7);
   EXPECT_EQ(a.creatures[0].positions, b.creatures[0].positions);
 
+  // Made rigid afterwards (Properties → Rigid), the part keeps them in the file; they do not play.
+  anim::Scene rigid = scene;
+  rigid.creatures[0].parts[2].rigid = true;
+  const anim::Scene rigidBack = model::parseProject(model::serializeProject(rigid));
+  EXPECT_EQ(rigidBack.creatures[0].parts[2].jointMotions.size(), 1u);
+
   const auto doc = nlohmann::json::parse(bytes);
   const auto refusal = [&](const std::string& key, const nlohmann::json& value) {
     auto bad = doc;

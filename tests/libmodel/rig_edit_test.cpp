@@ -6,6 +6,7 @@
 #include <gtest/gtest.h>
 
 #include "polyp/anim/evaluate.h"
+#include "polyp/anim/joint_motion.h"
 #include "polyp/model/anemone.h"
 
 using namespace polyp;
@@ -179,4 +180,25 @@ TEST(RigEdit, RerootAtAMidChainDetailCutsTheParent) {
   const anim::Creature back = model::rerootAt(r, top);
   EXPECT_EQ(back.parts[0].name, "body");
   EXPECT_NO_THROW(back.validate());
+}
+
+// A part split or merged loses the per-joint motions its chain no longer has (issue 19): the
+// corrected creature validates and poses, never reading past a chain's end.
+TEST(RigEdit, SplitAndMergeDropPerJointMotionsTheirChainsLost) {
+  anim::Creature c = model::buildAnemone({.tentacles = 3});
+  const int t1 = c.findPart("tentacle_1");
+  anim::Part& p = c.parts[static_cast<std::size_t>(t1)];
+  anim::Stroke s;
+  for (int k = 0; k <= 10; ++k) s.samples.push_back({0.05 * k, p.restJoints[18] + Vec3(0.3 * k, 0, 0)});
+  anim::setJointMotion(p, anim::makeJointMotion(p, 10, 18, s, {}, 0.0));
+  c.validate();
+  const anim::Creature split = model::splitPart(c, t1, 12);
+  EXPECT_TRUE(split.parts[static_cast<std::size_t>(t1)].jointMotions.empty());
+  split.validate();
+  anim::CreaturePose pose;
+  anim::evaluateCreature(split, 0.3, pose);
+  for (const auto& q : pose.positions) ASSERT_TRUE(q.allFinite());
+  const anim::Creature merged = model::mergeIntoParent(split, t1 + 1);
+  EXPECT_TRUE(merged.parts[static_cast<std::size_t>(t1)].jointMotions.empty());
+  merged.validate();
 }
