@@ -13,6 +13,7 @@
 #include <QStatusBar>
 #include <QStyle>
 #include <QToolBar>
+#include <algorithm>
 #include <cmath>
 
 #include "autosave.h"
@@ -304,15 +305,28 @@ void MainWindow::applyStroke(int creature, int part, int effector, const anim::S
   }
   try {
     const anim::Part& p = document_.scene().creatures.at(creature).parts.at(part);
-    if (edit >= 0 && p.motion) {
-      // A fix over the existing motion: continue it, or redraw it from where it was in its cycle.
-      const anim::Motion& old = *p.motion;
+    // A fix over an existing motion: continue it, or redraw it from where it was in its cycle —
+    // the joint's own trajectory when it has one (the stroke in its pivot's terms), else the part's.
+    const auto own = std::find_if(p.jointMotions.begin(), p.jointMotions.end(),
+                                  [effector](const anim::Motion& m) { return m.effector == effector; });
+    if (edit >= 0 && (p.motion || own != p.jointMotions.end())) {
+      const bool joint = own != p.jointMotions.end();
+      const anim::Motion& old = joint ? *own : *p.motion;
       const double drawnLength =
           old.trajectory.closed ? old.trajectory.period() : 0.5 * old.trajectory.period();
       const double from = std::min(old.cycleTime(startTime), drawnLength - anim::Trajectory::kStep);
+      const anim::Stroke drawn = joint ? anim::pivotStroke(p, old.from, startTime, stroke) : stroke;
       anim::Motion fixed =
-          anim::withEdit(p, old, {static_cast<anim::StrokeEdit::Kind>(edit), stroke, std::max(0.0, from)});
-      document_.undoStack()->push(new SetMotionCommand(&document_, creature, part, std::move(fixed)));
+          anim::withEdit(p, old, {static_cast<anim::StrokeEdit::Kind>(edit), drawn, std::max(0.0, from)});
+      if (joint) {
+        anim::Part changed = p;
+        anim::setJointMotion(changed, std::move(fixed));
+        document_.undoStack()->push(new SetPartMotionsCommand(
+            &document_, creature, {{part, PartMotions::of(changed)}},
+            tr("Fix motion of %1, joint %2").arg(QString::fromStdString(p.name)).arg(effector)));
+      } else {
+        document_.undoStack()->push(new SetMotionCommand(&document_, creature, part, std::move(fixed)));
+      }
       document_.setTime(startTime);
       document_.setPlaying(true);
       return;

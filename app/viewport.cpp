@@ -358,7 +358,9 @@ void Viewport::poseScene() {
     follow.trajectory.points = {dr.stroke.samples.back().p};
     // As the stroke will be used: from a joint past the effector, that joint's own trajectory on
     // top of the part's motion; from the root joint, a travel (the stroke shows it: no bend).
-    const int pivot = dr.edit < 0 ? anim::pivotFor(part, dr.on.joint) : 0;
+    int pivot = dr.edit < 0 ? anim::pivotFor(part, dr.on.joint) : 0;
+    for (const anim::Motion& m : part.jointMotions)  // a fix of the joint's own trajectory
+      if (dr.edit >= 0 && m.effector == dr.on.joint) pivot = m.from;
     if (pivot > 0 && !part.rigid) {
       follow.from = pivot;
       anim::Stroke last;

@@ -309,6 +309,15 @@ class MainWindowTest : public QObject {
       document->setPlaying(false);
       QCOMPARE(document->scene().creatures[0].parts[part].jointMotions.size(), std::size_t(1));
     }
+    // Ctrl-drag from the tip fixes the tip's own trajectory (continues it), one undo step.
+    document->setTime(0.0);
+    QTest::qWait(50);
+    drag(viewport, viewport->jointScreenPosition(0, first + 20), QPointF(4, 4), 8, Qt::ControlModifier);
+    document->setPlaying(false);
+    QCOMPARE(document->scene().creatures[0].parts[part].jointMotions.at(0).edits.size(), std::size_t(1));
+    QVERIFY(document->scene().creatures[0].parts[part].motion->edits.empty());  // the sway untouched
+    document->undoStack()->undo();
+    QVERIFY(document->scene().creatures[0].parts[part].jointMotions.at(0).edits.empty());
     // Clear Motion on the tip (the joint last drawn from) takes its own trajectory only.
     window.findChild<QAction*>("clearMotion")->trigger();
     QVERIFY(document->scene().creatures[0].parts[part].jointMotions.empty());

@@ -196,3 +196,23 @@ TEST(JointMotion, PastesOntoASmallerChainAtTheSameFractions) {
   small.rigid = true;
   EXPECT_TRUE(pasteJointMotions(p, small).empty());
 }
+
+// A fix drawn over a joint's own trajectory (Ctrl-drag: continue, redraw) keeps it a per-joint
+// motion on the same pivot, its cycle longer by what was added.
+TEST(JointMotion, AFixKeepsItsPivot) {
+  Creature c = chain();
+  Part& p = c.parts[0];
+  p.motion = sway(p);
+  StrokeProcessing once;
+  once.loop = LoopMode::PingPong;
+  Stroke out;
+  for (int k = 0; k <= 10; ++k) out.samples.push_back({0.03 * k, Vec3(0.4 * k, 20, 0)});
+  setJointMotion(p, makeJointMotion(p, 8, 20, out, once, 0.0));
+  Stroke more;
+  for (int k = 0; k <= 10; ++k) more.samples.push_back({0.03 * k, Vec3(4, 20, 0.4 * k)});
+  const Motion fixed = withEdit(p, p.jointMotions[0], {StrokeEdit::Kind::Continue, more, 0.0});
+  EXPECT_EQ(fixed.from, 8);
+  EXPECT_EQ(fixed.effector, 20);
+  EXPECT_EQ(fixed.edits.size(), 1u);
+  EXPECT_GT(fixed.trajectory.period(), p.jointMotions[0].trajectory.period() * 1.5);
+}
