@@ -141,7 +141,7 @@ double Document::timelineLength() const {
   double longest = 2.0;
   for (const auto& c : scene_.creatures) {
     for (const auto& p : c.parts) {
-      if (p.motion) longest = std::max(longest, p.motion->startTime + p.motion->played().period());
+      longest = std::max(longest, (p.motion ? p.motion->startTime : 0.0) + p.longestCycle());
     }
   }
   return longest;

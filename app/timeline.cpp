@@ -49,6 +49,14 @@ void Timeline::rebuildRows() {
       } else if (parts[p].keyframes && parts[p].keyframes->duration() > 0.0) {
         row.cycle = parts[p].keyframes->duration();
         row.keyframed = true;
+      } else if (parts[p].animated()) {  // a wave, a travel or per-joint motions alone (issue 19)
+        const anim::Part& part = parts[p];
+        row.start = part.wave                   ? part.wave->startTime
+                    : part.travel               ? part.travel->startTime
+                    : part.jointMotions.empty() ? 0.0
+                                                : part.jointMotions.front().startTime;
+        row.cycle = part.longestCycle();
+        row.keyframed = true;
       } else {
         continue;
       }

@@ -24,6 +24,8 @@ class Timeline : public QWidget {
     QString name;
     double start = 0.0;  ///< scene time a cycle starts (any one of them)
     double cycle = 0.0;  ///< scene seconds per cycle, as it plays
+    /// Not a drawn motion (a clip, a wave, a travel, per-joint motions only): drawn in the clip's
+    /// colour, and not shifted by dragging.
     bool keyframed = false;
   };
   const std::vector<Row>& rows() const { return rows_; }

@@ -11,6 +11,7 @@
 
 #include "gui_helpers.h"
 #include "main_window.h"
+#include "timeline.h"
 #include "viewport.h"
 
 using namespace polyp;
@@ -68,6 +69,8 @@ class ExamplesTest : public QObject {
     QVERIFY(jellyfish);
     jellyfish->trigger();
     QCOMPARE(window.document()->scene().creatures.at(0).parts.size(), std::size_t{9});
+    // Its tentacles move by their waves alone: each has its row in the timeline.
+    QCOMPARE(window.timeline()->rows().size(), std::size_t{9});
     action->trigger();
     const QImage translucent = window.viewport()->grabFramebuffer();
     saveArtifact(translucent, "euglena.png");
