@@ -97,7 +97,8 @@ std::vector<RigidTransform> locals(const std::vector<RigidTransform>& world, con
 
 /// Whether a part's motion (or clip) stretches it (its skin scales along and across its bones).
 bool stretches(const anim::Part& p) {
-  return p.motion && p.motion->deform != anim::Deform::Bend && !p.rigid;
+  if (p.rigid) return false;
+  return p.motion ? p.motion->deform != anim::Deform::Bend : p.keyframes && !p.keyframes->stretches.empty();
 }
 
 struct CreatureNodes {

@@ -186,5 +186,8 @@ TEST(Stretch, TheSkinsStretchExportsToGltfAsItPlays) {
             << " of the size\n";
   EXPECT_LT(joints, 1e-5);
   EXPECT_LT(vertices, 1e-5);
+  // Exported again, the stretching clip keeps its sections.
+  EXPECT_NE(model::gltfBytes(back, false).find(std::string("bell_j3") + model::kGltfSectionSuffix),
+            std::string::npos);
   std::filesystem::remove_all(dir);
 }
