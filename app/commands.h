@@ -38,6 +38,12 @@ class SetPartMotionsCommand : public QUndoCommand {
   std::vector<std::pair<int, PartMotions>> before_, after_;
 };
 
+/// What now moves one part: `changed` is a copy of part `part`, edited.
+inline SetPartMotionsCommand* partMotionsCommand(Document* document, int creature, int part,
+                                                 const anim::Part& changed, const QString& text) {
+  return new SetPartMotionsCommand(document, creature, {{part, PartMotions::of(changed)}}, text);
+}
+
 }  // namespace polyp::app
 
 namespace polyp::app {

@@ -321,8 +321,8 @@ void MainWindow::applyStroke(int creature, int part, int effector, const anim::S
       if (joint) {
         anim::Part changed = p;
         anim::setJointMotion(changed, std::move(fixed));
-        document_.undoStack()->push(new SetPartMotionsCommand(
-            &document_, creature, {{part, PartMotions::of(changed)}},
+        document_.undoStack()->push(partMotionsCommand(
+            &document_, creature, part, changed,
             tr("Fix motion of %1, joint %2").arg(QString::fromStdString(p.name)).arg(effector)));
       } else {
         document_.undoStack()->push(new SetMotionCommand(&document_, creature, part, std::move(fixed)));

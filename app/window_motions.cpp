@@ -13,16 +13,6 @@
 
 namespace polyp::app {
 
-namespace {
-
-/// What now moves `changed` (a copy of part `part`, edited), as one undo step.
-void pushMotions(Document& document, int creature, int part, const anim::Part& changed, const QString& text) {
-  document.undoStack()->push(
-      new SetPartMotionsCommand(&document, creature, {{part, PartMotions::of(changed)}}, text));
-}
-
-}  // namespace
-
 void MainWindow::applyWave(int creature, int part, const anim::Stroke& stroke, double startTime) {
   anim::Part p = document_.scene().creatures.at(creature).parts.at(part);
   if (p.rigid) throw anim::Error(p.name + " is rigid: it cannot wave");
@@ -33,7 +23,8 @@ void MainWindow::applyWave(int creature, int part, const anim::Stroke& stroke, d
                               .arg(w.amplitude * 180.0 / M_PI, 0, 'f', 0)
                               .arg(w.wavelength, 0, 'f', 2)
                               .arg(w.period, 0, 'f', 2);
-  pushMotions(document_, creature, part, p, tr("Wave along %1").arg(name));
+  document_.undoStack()->push(
+      partMotionsCommand(&document_, creature, part, p, tr("Wave along %1").arg(name)));
   document_.setTime(startTime);
   document_.setPlaying(true);
   statusBar()->showMessage(message);
@@ -47,7 +38,8 @@ void MainWindow::applyTravel(int creature, int part, const anim::Stroke& stroke,
   const QString message = tr("%1 travels along the stroke: %2 s a cycle; its details trail behind")
                               .arg(name)
                               .arg(p.travel->trajectory.period(), 0, 'f', 2);
-  pushMotions(document_, creature, part, p, tr("Travel of %1").arg(name));
+  document_.undoStack()->push(
+      partMotionsCommand(&document_, creature, part, p, tr("Travel of %1").arg(name)));
   document_.setTime(startTime);
   document_.setPlaying(true);
   statusBar()->showMessage(message);
@@ -61,7 +53,8 @@ void MainWindow::applyJointMotion(int creature, int part, int pivot, int effecto
       p, anim::makeJointMotion(p, pivot, effector, anim::pivotStroke(p, pivot, startTime, stroke), {},
                                startTime));
   const QString name = QString::fromStdString(p.name);
-  pushMotions(document_, creature, part, p, tr("Motion of %1, joint %2").arg(name).arg(effector));
+  document_.undoStack()->push(partMotionsCommand(&document_, creature, part, p,
+                                                 tr("Motion of %1, joint %2").arg(name).arg(effector)));
   document_.setTime(startTime);
   document_.setPlaying(true);
   statusBar()->showMessage(tr("Joint %1 of %2 follows its own stroke, pivoting on joint %3 (Ctrl+Z undoes)")
@@ -74,18 +67,15 @@ void MainWindow::clearPickedMotion() {
   const Viewport::Pick pick = viewport_->picked();
   if (pick.part < 0) return;
   anim::Part p = document_.scene().creatures.at(pick.creature).parts.at(pick.part);
-  if (!p.animated() || (p.keyframes && !p.motion && p.jointMotions.empty() && !p.wave && !p.travel)) return;
+  if (!p.motion && p.jointMotions.empty() && !p.wave && !p.travel) return;  // nothing drawn to clear
   const QString name = QString::fromStdString(p.name);
   QString what = tr("Clear motion of %1").arg(name);
   if (anim::removeJointMotion(p, pick.joint)) {
     what = tr("Clear motion of %1, joint %2").arg(name).arg(pick.joint);
   } else {
-    p.motion.reset();
-    p.jointMotions.clear();
-    p.wave.reset();
-    p.travel.reset();
+    PartMotions{}.applyTo(p);
   }
-  pushMotions(document_, pick.creature, pick.part, p, what);
+  document_.undoStack()->push(partMotionsCommand(&document_, pick.creature, pick.part, p, what));
   statusBar()->showMessage(what);
 }
 
