@@ -1,23 +1,38 @@
 #include "commands.h"
 
+#include "polyp/anim/motion/drawn.h"
+
 namespace polyp::app {
 
-SetMotionCommand::SetMotionCommand(Document* document, int creature, int part,
-                                   std::optional<anim::Motion> motion)
-    : document_(document),
-      creature_(creature),
-      part_(part),
-      before_(document->scene().creatures.at(creature).parts.at(part).motion),
-      after_(std::move(motion)) {
-  const QString name = QString::fromStdString(document->scene().creatures[creature].parts[part].name);
-  setText(after_ ? QObject::tr("Draw motion on %1").arg(name) : QObject::tr("Clear motion of %1").arg(name));
+SetMotionsCommand::SetMotionsCommand(Document* document, int creature, anim::MotionChanges after,
+                                     const QString& text, int dragSession)
+    : document_(document), creature_(creature), after_(std::move(after)), session_(dragSession) {
+  const auto& parts = document->scene().creatures.at(creature).parts;
+  for (const auto& change : after_) before_.emplace_back(change.first, parts.at(change.first).layers);
+  setText(text);
 }
 
-void SetMotionCommand::redo() {
-  document_->setMotion(creature_, part_, after_);
+bool SetMotionsCommand::mergeWith(const QUndoCommand* other) {
+  const auto* o = static_cast<const SetMotionsCommand*>(other);
+  if (o->session_ != session_ || o->creature_ != creature_ || o->after_.size() != after_.size()) return false;
+  for (std::size_t i = 0; i < after_.size(); ++i) {
+    if (o->after_[i].first != after_[i].first) return false;
+  }
+  after_ = o->after_;
+  return true;
 }
-void SetMotionCommand::undo() {
-  document_->setMotion(creature_, part_, before_);
+
+SetMotionsCommand* ownMotionCommand(Document* document, int creature, int part,
+                                    std::optional<anim::Motion> motion) {
+  anim::Part p = document->scene().creatures.at(creature).parts.at(part);
+  const QString name = QString::fromStdString(p.name);
+  if (motion)
+    anim::setOwnMotion(p, std::move(*motion));
+  else
+    anim::removeOwnMotion(p);
+  return layersCommand(
+      document, creature, part, std::move(p.layers),
+      motion ? QObject::tr("Draw motion on %1").arg(name) : QObject::tr("Clear motion of %1").arg(name));
 }
 
 }  // namespace polyp::app
@@ -66,34 +81,6 @@ bool SetSecondaryCommand::mergeWith(const QUndoCommand* other) {
 
 namespace polyp::app {
 
-SetMotionsCommand::SetMotionsCommand(Document* document, int creature, const anim::MotionChanges& changes,
-                                     const QString& text, int dragSession)
-    : document_(document), creature_(creature), session_(dragSession) {
-  const auto& parts = document->scene().creatures.at(creature).parts;
-  for (const auto& [part, motion] : changes) {
-    before_.emplace_back(part, parts.at(part).motion);
-    after_.emplace_back(part, motion);
-  }
-  setText(text);
-}
-
-void SetMotionsCommand::redo() {
-  document_->setMotions(creature_, after_);
-}
-void SetMotionsCommand::undo() {
-  document_->setMotions(creature_, before_);
-}
-
-SetPartMotionsCommand::SetPartMotionsCommand(Document* document, int creature,
-                                             std::vector<std::pair<int, PartMotions>> after,
-                                             const QString& text)
-    : document_(document), creature_(creature), after_(std::move(after)) {
-  const auto& parts = document->scene().creatures.at(creature).parts;
-  for (const auto& change : after_)
-    before_.emplace_back(change.first, PartMotions::of(parts.at(change.first)));
-  setText(text);
-}
-
 SetCreatureCommand* rigidCommand(Document* document, int creature, int part, bool rigid) {
   anim::Creature changed = document->scene().creatures.at(static_cast<std::size_t>(creature));
   anim::Part& p = changed.parts.at(static_cast<std::size_t>(part));
@@ -102,16 +89,6 @@ SetCreatureCommand* rigidCommand(Document* document, int creature, int part, boo
   return new SetCreatureCommand(
       document, creature, std::move(changed),
       (rigid ? QObject::tr("Make %1 rigid") : QObject::tr("Make %1 flexible")).arg(name));
-}
-
-bool SetMotionsCommand::mergeWith(const QUndoCommand* other) {
-  const auto* o = static_cast<const SetMotionsCommand*>(other);
-  if (o->session_ != session_ || o->creature_ != creature_ || o->after_.size() != after_.size()) return false;
-  for (std::size_t i = 0; i < after_.size(); ++i) {
-    if (o->after_[i].first != after_[i].first) return false;
-  }
-  after_ = o->after_;
-  return true;
 }
 
 }  // namespace polyp::app

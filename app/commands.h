@@ -9,40 +9,34 @@
 
 namespace polyp::app {
 
-/// Gives a part a new motion (a drawn stroke), or clears it.
-class SetMotionCommand : public QUndoCommand {
+/// Changes what moves some parts of one creature — their motion layers: a stroke, a fix, a tool
+/// (paste, orientation, timing), Clear Motion — as one undo step. Commands of the same
+/// non-negative drag session on the same parts merge, so a whole drag is one step.
+class SetMotionsCommand : public QUndoCommand {
  public:
-  SetMotionCommand(Document* document, int creature, int part, std::optional<anim::Motion> motion);
-  void redo() override;
-  void undo() override;
+  SetMotionsCommand(Document* document, int creature, anim::MotionChanges after, const QString& text,
+                    int dragSession = -1);
+  void redo() override { document_->setLayers(creature_, after_); }
+  void undo() override { document_->setLayers(creature_, before_); }
+  int id() const override { return session_ >= 0 ? 2 : -1; }
+  bool mergeWith(const QUndoCommand* other) override;
 
  private:
   Document* document_;
   int creature_;
-  int part_;
-  std::optional<anim::Motion> before_;
-  std::optional<anim::Motion> after_;
+  anim::MotionChanges before_, after_;
+  int session_;
 };
 
-/// Changes what moves some parts (their motions, per-joint motions, waves, travels): one step.
-class SetPartMotionsCommand : public QUndoCommand {
- public:
-  SetPartMotionsCommand(Document* document, int creature, std::vector<std::pair<int, PartMotions>> after,
-                        const QString& text);
-  void redo() override { document_->setPartMotions(creature_, after_); }
-  void undo() override { document_->setPartMotions(creature_, before_); }
-
- private:
-  Document* document_;
-  int creature_;
-  std::vector<std::pair<int, PartMotions>> before_, after_;
-};
-
-/// What now moves one part: `changed` is a copy of part `part`, edited.
-inline SetPartMotionsCommand* partMotionsCommand(Document* document, int creature, int part,
-                                                 const anim::Part& changed, const QString& text) {
-  return new SetPartMotionsCommand(document, creature, {{part, PartMotions::of(changed)}}, text);
+/// What now moves one part: its new layers.
+inline SetMotionsCommand* layersCommand(Document* document, int creature, int part, anim::MotionStack layers,
+                                        const QString& text) {
+  return new SetMotionsCommand(document, creature, {{part, std::move(layers)}}, text);
 }
+
+/// Gives a part its own drawn motion (its other layers stay), or, with none, takes it away.
+SetMotionsCommand* ownMotionCommand(Document* document, int creature, int part,
+                                    std::optional<anim::Motion> motion);
 
 }  // namespace polyp::app
 
@@ -89,25 +83,6 @@ class SetLoopCommand : public QUndoCommand {
 }  // namespace polyp::app
 
 namespace polyp::app {
-
-/// Gives several parts of one creature new motions at once (a tool: paste, orientation, timing),
-/// as one undo step. Commands of the same non-negative drag session on the same parts merge, so
-/// a whole target-handle drag is one step.
-class SetMotionsCommand : public QUndoCommand {
- public:
-  SetMotionsCommand(Document* document, int creature, const anim::MotionChanges& changes, const QString& text,
-                    int dragSession = -1);
-  void redo() override;
-  void undo() override;
-  int id() const override { return session_ >= 0 ? 2 : -1; }
-  bool mergeWith(const QUndoCommand* other) override;
-
- private:
-  Document* document_;
-  int creature_;
-  std::vector<std::pair<int, std::optional<anim::Motion>>> before_, after_;
-  int session_;
-};
 
 /// Replaces a creature's groups (create, rename, delete, group groups).
 class SetGroupsCommand : public QUndoCommand {

@@ -32,12 +32,6 @@ void Document::reset(anim::Scene scene, const QString& path) {
   emit timeChanged(time_);
 }
 
-void Document::setMotion(int creature, int part, std::optional<anim::Motion> motion) {
-  scene_.creatures.at(creature).parts.at(part).motion = std::move(motion);
-  refreshBakes();
-  emit motionChanged(creature, part);
-}
-
 void Document::setSecondary(int creature, int part, const anim::SecondarySettings& settings) {
   scene_.creatures.at(creature).parts.at(part).secondary = settings;
   refreshBakes();
@@ -56,17 +50,9 @@ void Document::setLoopLength(double seconds) {
   emit loopChanged();
 }
 
-void Document::setMotions(int creature,
-                          const std::vector<std::pair<int, std::optional<anim::Motion>>>& motions) {
+void Document::setLayers(int creature, const anim::MotionChanges& changes) {
   auto& parts = scene_.creatures.at(creature).parts;
-  for (const auto& [part, motion] : motions) parts.at(part).motion = motion;
-  refreshBakes();
-  for (const auto& change : motions) emit motionChanged(creature, change.first);
-}
-
-void Document::setPartMotions(int creature, const std::vector<std::pair<int, PartMotions>>& changes) {
-  auto& parts = scene_.creatures.at(creature).parts;
-  for (const auto& [part, motions] : changes) motions.applyTo(parts.at(part));
+  for (const auto& [part, layers] : changes) parts.at(part).layers = layers;
   refreshBakes();
   for (const auto& change : changes) emit motionChanged(creature, change.first);
 }
@@ -141,7 +127,8 @@ double Document::timelineLength() const {
   double longest = 2.0;
   for (const auto& c : scene_.creatures) {
     for (const auto& p : c.parts) {
-      longest = std::max(longest, (p.motion ? p.motion->startTime : 0.0) + p.longestCycle());
+      const anim::MotionLayer* lead = p.layers.lead();
+      longest = std::max(longest, (lead ? lead->start() : 0.0) + p.layers.longestCycle());
     }
   }
   return longest;

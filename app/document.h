@@ -9,6 +9,7 @@
 #include <optional>
 
 #include "polyp/anim/scene.h"
+#include "polyp/anim/tools.h"
 #include "polyp/model/mesh.h"
 
 namespace polyp::app {
@@ -16,24 +17,6 @@ namespace polyp::app {
 /// What the group tools apply to: some parts of one creature, the active one (the reference of
 /// copy, global orientation and anchor), and the group they were selected as (-1: none), so a
 /// group of groups is treated per sub-group.
-/// Everything that moves one part on its own (its drawn motion, per-joint motions, wave and
-/// travel): what a motion edit replaces, leaving the rig, the selection and the view alone.
-struct PartMotions {
-  std::optional<anim::Motion> motion;
-  std::vector<anim::Motion> jointMotions;
-  std::optional<anim::TravellingWave> wave;
-  std::optional<anim::Motion> travel;
-  static PartMotions of(const anim::Part& part) {
-    return {part.motion, part.jointMotions, part.wave, part.travel};
-  }
-  void applyTo(anim::Part& part) const {
-    part.motion = motion;
-    part.jointMotions = jointMotions;
-    part.wave = wave;
-    part.travel = travel;
-  }
-};
-
 struct Selection {
   int creature = 0;
   std::vector<int> parts;  ///< sorted, each once
@@ -65,18 +48,15 @@ class Document : public QObject {
   void refreshBakes();
   void setPath(const QString& path) { path_ = path; }
 
-  /// Only for commands: sets or clears a part's motion.
-  void setMotion(int creature, int part, std::optional<anim::Motion> motion);
   /// Only for commands: a part's secondary-motion settings.
   void setSecondary(int creature, int part, const anim::SecondarySettings& settings);
   /// Only for commands: the scene-wide secondary-motion settings.
   void setSceneSecondary(const anim::SceneSecondary& settings);
   /// Only for commands: the scene loop length (0: none).
   void setLoopLength(double seconds);
-  /// Only for commands: sets several motions at once (one refresh).
-  void setMotions(int creature, const std::vector<std::pair<int, std::optional<anim::Motion>>>& motions);
-  /// Only for commands: what moves each of these parts (one refresh).
-  void setPartMotions(int creature, const std::vector<std::pair<int, PartMotions>>& changes);
+  /// Only for commands: what moves each of these parts, their motion layers (one refresh); the
+  /// rig, the selection and the view stay.
+  void setLayers(int creature, const anim::MotionChanges& changes);
   /// Only for commands: a creature's groups.
   void setGroups(int creature, std::vector<anim::Group> groups);
   /// Only for commands: replaces a creature (a rig correction); the selection is cleared.

@@ -75,6 +75,7 @@ void GroupTools::buildMenus(QMenuBar* bar, QMenu* edit) {
   QAction* wave = add(
       animate, tr("Draw a &Wave"), "waveTool", [] {}, Qt::Key_W);
   wave->setCheckable(true);
+  connect(wave, &QAction::toggled, viewport_, &Viewport::setDrawsWaves);
   wave->setToolTip(
       tr("The next stroke drawn from a part's joint, along it and side to side, makes a wave that runs "
          "from its root to its tip: as wide, as long and as fast as drawn"));
@@ -136,7 +137,7 @@ std::vector<std::vector<int>> GroupTools::animatedUnits() {
   }
   const anim::Creature& c = document_->scene().creatures.at(s.creature);
   auto units = s.group >= 0 ? anim::groupUnits(c, s.group) : anim::singleUnits(s.parts);
-  for (auto& unit : units) std::erase_if(unit, [&c](int p) { return !c.parts[p].motion; });
+  for (auto& unit : units) std::erase_if(unit, [&c](int p) { return c.parts[p].layers.empty(); });
   std::erase_if(units, [](const auto& unit) { return unit.empty(); });
   if (units.empty())
     emit statusMessage(tr("None of the selected parts has a motion: draw or paste one first"));
@@ -151,7 +152,7 @@ void GroupTools::push(const anim::MotionChanges& changes, const QString& text, i
 
 void GroupTools::copyMotion() {
   const Selection& s = document_->selection();
-  if (s.active < 0 || !document_->scene().creatures[s.creature].parts[s.active].motion) {
+  if (s.active < 0 || document_->scene().creatures[s.creature].parts[s.active].layers.empty()) {
     emit statusMessage(tr("Select a part with a motion to copy"));
     return;
   }
@@ -165,31 +166,35 @@ void GroupTools::pasteMotion() {
     emit statusMessage(tr("Copy a motion first (Ctrl+C on a part with a motion)"));
     return;
   }
-  anim::MotionChanges changes;
+  std::vector<int> targets;
   const auto& parts = document_->scene().creatures[s.creature].parts;
-  for (const int i : s.parts) {
-    if (parts[i].name != copied_->name) changes.emplace_back(i, anim::pasteMotion(*copied_, parts[i]));
-  }
-  pasteAll(*copied_, changes);
+  for (const int i : s.parts)
+    if (parts[i].name != copied_->name) targets.push_back(i);
+  pasteAll(*copied_, targets);
 }
 
-void GroupTools::pasteAll(const anim::Part& reference, const anim::MotionChanges& changes) {
+void GroupTools::pasteAll(const anim::Part& reference, const std::vector<int>& targets) {
+  const int creature = document_->selection().creature;
+  const auto& parts = document_->scene().creatures.at(creature).parts;
+  anim::MotionChanges changes;
+  QStringList refused;
+  for (const int i : targets) {
+    std::vector<std::string> left;  // the layers of the reference that cannot go onto this part
+    try {
+      changes.emplace_back(i, reference.layers.carriedTo(reference, parts[i], &left));
+    } catch (const anim::Error&) {
+    }
+    for (const auto& why : left) refused << QString::fromStdString(why);
+  }
   const QString text =
       tr("Paste motion of %1 to %2 parts").arg(QString::fromStdString(reference.name)).arg(changes.size());
-  if (changes.empty()) return;
-  const int creature = document_->selection().creature;
+  if (changes.empty()) {
+    emit statusMessage(refused.isEmpty() ? tr("No part to paste onto")
+                                         : tr("Not pasted: %1").arg(refused.join("; ")));
+    return;
+  }
   document_->undoStack()->beginMacro(text);
   push(changes, text);
-  if (!reference.jointMotions.empty()) {  // its joints' own trajectories come along
-    std::vector<std::pair<int, PartMotions>> joints;
-    for (const auto& change : changes) {
-      const anim::Part& target = document_->scene().creatures.at(creature).parts.at(change.first);
-      PartMotions m = PartMotions::of(target);
-      m.jointMotions = anim::pasteJointMotions(reference, target);
-      joints.emplace_back(change.first, std::move(m));
-    }
-    document_->undoStack()->push(new SetPartMotionsCommand(document_, creature, std::move(joints), text));
-  }
   if (withSecondary_) {  // report §3.4.1: optionally the secondary-motion settings too
     for (const auto& change : changes) {
       document_->undoStack()->push(
@@ -197,7 +202,8 @@ void GroupTools::pasteAll(const anim::Part& reference, const anim::MotionChanges
     }
   }
   document_->undoStack()->endMacro();
-  emit statusMessage(text + (withSecondary_ ? tr(", with its secondary-motion settings") : QString()));
+  emit statusMessage(text + (withSecondary_ ? tr(", with its secondary-motion settings") : QString()) +
+                     (refused.isEmpty() ? QString() : tr(" — left out: %1").arg(refused.join("; "))));
 }
 
 void GroupTools::pasteTo(bool siblings) {
@@ -207,16 +213,12 @@ void GroupTools::pasteTo(bool siblings) {
     return;
   }
   const anim::Creature& c = document_->scene().creatures[s.creature];
-  const anim::Part& reference = c.parts[s.active];
-  if (!reference.motion) {
+  const anim::Part reference = c.parts[s.active];
+  if (reference.layers.empty()) {
     emit statusMessage(tr("%1 has no motion to copy").arg(QString::fromStdString(reference.name)));
     return;
   }
-  anim::MotionChanges changes;
-  for (const int i : siblings ? anim::siblingsOf(c, s.active) : anim::similarTo(c, s.active)) {
-    changes.emplace_back(i, anim::pasteMotion(reference, c.parts[i]));
-  }
-  pasteAll(reference, changes);
+  pasteAll(reference, siblings ? anim::siblingsOf(c, s.active) : anim::similarTo(c, s.active));
 }
 
 void GroupTools::selectSiblings() {
@@ -260,7 +262,7 @@ void GroupTools::orient(anim::OrientationMode mode, const anim::Vec3& mirrorNorm
   tool.normal = mirrorNormal;
   tool.point = mirrorPoint.value_or(c.placement.translation);
   try {
-    if (mode == anim::OrientationMode::Global && (s.active < 0 || !c.parts[s.active].motion))
+    if (mode == anim::OrientationMode::Global && (s.active < 0 || c.parts[s.active].layers.empty()))
       throw anim::Error("global orientation aligns to the active part: make an animated part active");
     const QString names[] = {tr("Local orientation"), tr("Random orientation (seed %1)").arg(tool.seed),
                              tr("Orient toward target"), tr("Global orientation"), tr("Mirror motions")};
@@ -284,7 +286,9 @@ void GroupTools::orientTowardTarget() {
     for (const int p : unit) {
       const anim::Part& part = c.parts[p];
       handle.parts.push_back(p);
-      handle.position += c.placement * (part.restFrame * part.restJoints[part.motion->effector]);
+      const int led = part.layers.lead()->info().effector;  // where its motion drives it, else its tip
+      const int effector = led >= 1 ? led : part.jointCount() - 1;
+      handle.position += c.placement * (part.restFrame * part.restJoints[static_cast<std::size_t>(effector)]);
       length += part.chainLength();
     }
   }
@@ -309,7 +313,7 @@ void GroupTools::moveHandle(const anim::Vec3& position) {
   tool.target = position;
   std::vector<std::vector<int>> units;
   for (const int p : handle->parts) {
-    if (c.parts.at(p).motion) units.push_back({p});
+    if (!c.parts.at(p).layers.empty()) units.push_back({p});
   }
   try {
     const auto changes = anim::applyOrientation(c, units, tool);
@@ -333,8 +337,9 @@ void GroupTools::timing(anim::TimingMode mode) {
   const Selection& s = document_->selection();
   anim::TimingTool tool;
   tool.mode = mode;
-  tool.reference =
-      s.active >= 0 && document_->scene().creatures[s.creature].parts[s.active].motion ? s.active : -1;
+  tool.reference = s.active >= 0 && !document_->scene().creatures[s.creature].parts[s.active].layers.empty()
+                       ? s.active
+                       : -1;
   tool.seed = ++seed_;
   tool.at = document_->time();
   try {
@@ -355,8 +360,9 @@ void GroupTools::applyGradient(const anim::Stroke& worldStroke) {
   anim::TimingTool tool;
   tool.mode = anim::TimingMode::Stroke;
   tool.stroke = worldStroke;
-  tool.reference =
-      s.active >= 0 && document_->scene().creatures[s.creature].parts[s.active].motion ? s.active : -1;
+  tool.reference = s.active >= 0 && !document_->scene().creatures[s.creature].parts[s.active].layers.empty()
+                       ? s.active
+                       : -1;
   try {
     push(anim::applyTiming(document_->scene().creatures[s.creature], units, tool), tr("Stroke timing"));
     emit statusMessage(tr("Timing along the stroke: a wave runs from its start to its end"));

@@ -52,12 +52,13 @@ class GroupTools : public QObject {
   void statusMessage(const QString& text);
 
  private:
-  /// The selection's units, keeping only parts with a motion; empty with a message when none.
+  /// The selection's units, keeping only parts that something moves; empty with a message when none.
   std::vector<std::vector<int>> animatedUnits();
   void push(const anim::MotionChanges& changes, const QString& text, int dragSession = -1);
   void applyPlugin(const plugin::GroupTool& tool);
   void moveHandle(const anim::Vec3& position);
-  void pasteAll(const anim::Part& reference, const anim::MotionChanges& changes);
+  /// The reference's layers onto each target, one undo step (what cannot go there is left out, said).
+  void pasteAll(const anim::Part& reference, const std::vector<int>& targets);
   void applyGradient(const anim::Stroke& worldStroke);
 
   Document* document_;

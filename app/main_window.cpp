@@ -23,7 +23,7 @@
 #include "groups_panel.h"
 #include "modes.h"
 #include "outliner.h"
-#include "polyp/anim/joint_motion.h"
+#include "polyp/anim/motion/joint.h"
 #include "polyp/model/paint.h"
 #include "polyp/plugin/registry.h"
 #include "preferences.h"
@@ -295,68 +295,6 @@ void MainWindow::syncSlider() {
   slider_->setRange(0, static_cast<int>(document_.timelineLength() * kSliderTicksPerSecond));
   slider_->setValue(static_cast<int>(document_.time() * kSliderTicksPerSecond));
   timeLabel_->setText(tr("%1 s").arg(document_.time(), 0, 'f', 2));
-}
-
-void MainWindow::applyStroke(int creature, int part, int effector, const anim::Stroke& stroke,
-                             double startTime, int edit) {
-  if (stroke.samples.size() < 2) {
-    statusBar()->showMessage(tr("Joint picked: drag beside it to draw a motion"));
-    return;
-  }
-  try {
-    const anim::Part& p = document_.scene().creatures.at(creature).parts.at(part);
-    // A fix over an existing motion: continue it, or redraw it from where it was in its cycle —
-    // the joint's own trajectory when it has one (the stroke in its pivot's terms), else the part's.
-    const auto own = std::find_if(p.jointMotions.begin(), p.jointMotions.end(),
-                                  [effector](const anim::Motion& m) { return m.effector == effector; });
-    if (edit >= 0 && (p.motion || own != p.jointMotions.end())) {
-      const bool joint = own != p.jointMotions.end();
-      const anim::Motion& old = joint ? *own : *p.motion;
-      const double drawnLength =
-          old.trajectory.closed ? old.trajectory.period() : 0.5 * old.trajectory.period();
-      const double from = std::min(old.cycleTime(startTime), drawnLength - anim::Trajectory::kStep);
-      const anim::Stroke drawn = joint ? anim::pivotStroke(p, old.from, startTime, stroke) : stroke;
-      anim::Motion fixed =
-          anim::withEdit(p, old, {static_cast<anim::StrokeEdit::Kind>(edit), drawn, std::max(0.0, from)});
-      if (joint) {
-        anim::Part changed = p;
-        anim::setJointMotion(changed, std::move(fixed));
-        document_.undoStack()->push(partMotionsCommand(
-            &document_, creature, part, changed,
-            tr("Fix motion of %1, joint %2").arg(QString::fromStdString(p.name)).arg(effector)));
-      } else {
-        document_.undoStack()->push(new SetMotionCommand(&document_, creature, part, std::move(fixed)));
-      }
-      document_.setTime(startTime);
-      document_.setPlaying(true);
-      return;
-    }
-    if (const QAction* wave = findChild<QAction*>("waveTool"); wave && wave->isChecked()) {
-      applyWave(creature, part, stroke, startTime);
-      return;
-    }
-    if (effector == 0) {  // drawn from the root joint: the whole creature travels along it
-      applyTravel(creature, part, stroke, startTime);
-      return;
-    }
-    if (const int pivot = anim::pivotFor(p, effector); pivot > 0 && edit < 0) {
-      applyJointMotion(creature, part, pivot, effector, stroke, startTime);
-      return;
-    }
-    anim::Motion motion = anim::makeMotion(p, effector, stroke, {}, startTime);
-    // Along the part as seen stretches it, across bends it: the view's direction in the part frame.
-    const anim::ViewCamera camera = viewport_->camera();
-    const anim::Creature& c = document_.scene().creatures[static_cast<std::size_t>(creature)];
-    const anim::Vec3 view =
-        (c.placement.rotation * p.restFrame.rotation).conjugate() * (camera.focalPoint - camera.position);
-    motion.deform = anim::chooseDeform(p, effector, motion.stroke, view);
-    document_.undoStack()->push(new SetMotionCommand(&document_, creature, part, std::move(motion)));
-    document_.setTime(startTime);
-    document_.setPlaying(true);
-    statusBar()->showMessage(Modes::hint(Mode::Animate));
-  } catch (const anim::Error& e) {
-    strokeRefused(QString::fromStdString(e.what()));
-  }
 }
 
 void MainWindow::strokeRefused(const QString& reason) {

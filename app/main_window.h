@@ -94,17 +94,18 @@ class MainWindow : public QMainWindow {
   void openFailed(const QString& title, const anim::Error& error, bool interactive);
   void rigFinished(const anim::Scene& scene, const QString& path, const QStringList& notes);
   void rigFailed(const QString& reason, bool cancelled);
-  /// The Wave tool's stroke: a travelling wave along the part, read from the stroke (undoable;
-  /// window_motions.cpp, like the three below).
-  void applyWave(int creature, int part, const anim::Stroke& stroke, double startTime);
-  /// A stroke drawn from a root part's root joint: the creature travels along it.
-  void applyTravel(int creature, int part, const anim::Stroke& stroke, double startTime);
-  /// A stroke drawn from a joint past the part's effector: that joint's own trajectory,
-  /// pivoting on the effector nearer the root (joint_motion.h).
-  void applyJointMotion(int creature, int part, int pivot, int effector, const anim::Stroke& stroke,
-                        double startTime);
+  /// A stroke drawn from a joint (window_motions.cpp, like the two below): the layer it makes
+  /// (motion/from_stroke.h: the part's own motion bending, stretching or both, a joint's own
+  /// trajectory, a travel from the root joint, a wave with the Wave tool), one undo step; with
+  /// `edit` ≥ 0 a fix (StrokeEdit::Kind) of the motion the joint drives.
+  void applyStroke(int creature, int part, int effector, const anim::Stroke& stroke, double startTime,
+                   int edit);
+  /// A fix drawn over the motion a joint drives (its own trajectory, else the part's own motion):
+  /// false when there is none to fix.
+  bool fixMotion(int creature, int part, int effector, const anim::Stroke& stroke, double startTime,
+                 int edit);
   /// Edit → Clear Motion: the picked joint's own per-joint motion if it has one, else everything
-  /// that moves the picked part (its motion, per-joint motions, wave, travel), one undo step.
+  /// that moves the picked part (all its layers), one undo step.
   void clearPickedMotion();
   /// A stroke that cannot be used: the reason in a message box that does not block, and the
   /// status bar; the scene is unchanged.
@@ -120,8 +121,6 @@ class MainWindow : public QMainWindow {
   void buildHelpMenu();
   void buildPlaybackBar();
   void tick();
-  void applyStroke(int creature, int part, int effector, const anim::Stroke& stroke, double startTime,
-                   int edit);
   bool saveAs();
   bool maybeSave();
   void updateTitle();

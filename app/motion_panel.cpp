@@ -8,6 +8,7 @@
 #include <QUndoStack>
 
 #include "commands.h"
+#include "polyp/anim/motion/drawn.h"
 #include "polyp/anim/sync.h"
 
 namespace polyp::app {
@@ -76,7 +77,8 @@ void MotionPanel::refresh() {
                                    part_ < static_cast<int>(scene.creatures[creature_].parts.size())
                                ? &scene.creatures[creature_].parts[part_]
                                : nullptr;
-  const bool has = part && part->motion;
+  const anim::Motion* own = part ? anim::ownMotion(*part) : nullptr;  // its own stroke, processed
+  const bool has = own != nullptr;
   for (QWidget* w : std::initializer_list<QWidget*>{cleanPath_, extract_, loop_, deform_, speed_, sync_})
     w->setEnabled(has);
   title_->setText(
@@ -84,14 +86,14 @@ void MotionPanel::refresh() {
       : has ? tr("<b>Motion of %1</b>").arg(QString::fromStdString(part->name))
             : tr("<b>%1</b> has no motion: drag from a joint").arg(QString::fromStdString(part->name)));
   if (has) {
-    const anim::Motion& m = *part->motion;
+    const anim::Motion& m = *own;
     cleanPath_->setChecked(m.processing.cleanPath);
     extract_->setChecked(m.processing.cycles == anim::CycleMode::Extract);
     loop_->setCurrentIndex(loop_->findData(static_cast<int>(m.processing.loop)));
     deform_->setCurrentIndex(deform_->findData(static_cast<int>(m.deform)));
     speed_->setValue(m.processing.speed);
     sync_->setChecked(m.syncToParent);
-    sync_->setEnabled(part->parent >= 0 && scene.creatures[creature_].parts[part->parent].motion.has_value());
+    sync_->setEnabled(part->parent >= 0 && anim::ownMotion(scene.creatures[creature_].parts[part->parent]));
   }
   refreshing_ = false;
 }
@@ -99,8 +101,9 @@ void MotionPanel::refresh() {
 void MotionPanel::commit() {
   if (refreshing_ || part_ < 0) return;
   const anim::Part& part = document_->scene().creatures.at(creature_).parts.at(part_);
-  if (!part.motion) return;
-  const anim::Motion& old = *part.motion;
+  const anim::Motion* own = anim::ownMotion(part);
+  if (!own) return;
+  const anim::Motion& old = *own;
   anim::StrokeProcessing p = old.processing;
   p.cleanPath = cleanPath_->isChecked();
   p.cycles = extract_->isChecked() ? anim::CycleMode::Extract : anim::CycleMode::None;
@@ -114,9 +117,11 @@ void MotionPanel::commit() {
     motion.deform = static_cast<anim::Deform>(deform_->currentData().toInt());
     if (motion.syncToParent) {
       const anim::Part& parent = document_->scene().creatures[creature_].parts.at(part.parent);
-      (void)anim::syncToParent(motion, *parent.motion);  // refuse here, with its reason
+      const anim::Motion* lead = anim::ownMotion(parent);
+      if (!lead) throw anim::Error("its parent has no drawn motion to synchronize with");
+      (void)anim::syncToParent(motion, *lead);  // refuse here, with its reason
     }
-    document_->undoStack()->push(new SetMotionCommand(document_, creature_, part_, std::move(motion)));
+    document_->undoStack()->push(ownMotionCommand(document_, creature_, part_, std::move(motion)));
   } catch (const anim::Error& e) {
     emit statusMessage(tr("Motion of %1 unchanged: %2")
                            .arg(QString::fromStdString(part.name), QString::fromStdString(e.what())));

@@ -78,11 +78,11 @@ void Outliner::rebuild() {
       item->setFlags(Qt::ItemIsEnabled | Qt::ItemIsSelectable | Qt::ItemIsEditable | Qt::ItemIsUserCheckable);
       item->setCheckState(
           1, viewport_->partHidden(static_cast<int>(c), static_cast<int>(i)) ? Qt::Unchecked : Qt::Checked);
+      QStringList moves;  // what moves it, layer by layer
+      for (const anim::MotionLayer& layer : p.layers) moves << QString::fromStdString(layer.info().kind);
       item->setToolTip(0, tr("%1 joints%2%3")
                               .arg(p.jointCount())
-                              .arg(p.motion      ? tr(", animated")
-                                   : p.keyframes ? tr(", imported clip")
-                                                 : QString())
+                              .arg(moves.isEmpty() ? QString() : tr(", moves: %1").arg(moves.join(", ")))
                               .arg(p.rigid ? tr(", rigid") : QString()));
       items[i] = item;
     }

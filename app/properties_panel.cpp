@@ -117,9 +117,10 @@ std::vector<int> PropertiesPanel::animatedSelection() const {
   std::vector<int> parts;
   if (s.creature < 0 || s.creature >= static_cast<int>(document_->scene().creatures.size())) return parts;
   const auto& creature = document_->scene().creatures[static_cast<std::size_t>(s.creature)];
-  if (s.active >= 0 && creature.parts[static_cast<std::size_t>(s.active)].motion) parts.push_back(s.active);
+  const auto moves = [&](int p) { return !creature.parts[static_cast<std::size_t>(p)].layers.empty(); };
+  if (s.active >= 0 && moves(s.active)) parts.push_back(s.active);
   for (const int p : s.parts) {
-    if (p != s.active && creature.parts[static_cast<std::size_t>(p)].motion) parts.push_back(p);
+    if (p != s.active && moves(p)) parts.push_back(p);
   }
   return parts;
 }
@@ -165,18 +166,19 @@ void PropertiesPanel::refresh() {
     inner_->setChecked(false);
     moves_->clear();
   }
-  const bool animated = part && part->motion;
-  timingBox_->setEnabled(animated);
-  orientationBox_->setEnabled(animated);
-  if (animated) {
-    const anim::Motion& m = *part->motion;
-    start_->setValue(m.startTime);
-    cycle_->setText(m.playedLength() == m.played().period() ? tr("%1 s").arg(m.played().period(), 0, 'f', 2)
-                                                            : tr("%1 s (drawn %2 s, retimed to the loop)")
-                                                                  .arg(m.playedLength(), 0, 'f', 2)
-                                                                  .arg(m.played().period(), 0, 'f', 2));
-    angle_->setValue(m.orientation * 180.0 / std::numbers::pi);
-    mirror_->setText(m.mirror ? tr("Mirrored (Animate → Orientation → Local to undo)") : tr("Not mirrored"));
+  const anim::MotionLayer* lead = part ? part->layers.lead() : nullptr;  // whose start and turn they show
+  timingBox_->setEnabled(lead != nullptr);
+  orientationBox_->setEnabled(lead != nullptr);
+  if (lead) {
+    const anim::LayerInfo info = lead->info();
+    start_->setValue(lead->start());
+    cycle_->setText(std::abs(info.cycle - info.made) < 1e-9 ? tr("%1 s").arg(info.cycle, 0, 'f', 2)
+                                                            : tr("%1 s (made %2 s, retimed to the loop)")
+                                                                  .arg(info.cycle, 0, 'f', 2)
+                                                                  .arg(info.made, 0, 'f', 2));
+    angle_->setValue(lead->turn().angle * 180.0 / std::numbers::pi);
+    mirror_->setText(lead->turn().mirror ? tr("Mirrored (mirror it again across the same plane to undo)")
+                                         : tr("Not mirrored"));
   } else {
     cycle_->setText(part ? tr("no motion: draw one from a joint") : QString());
     mirror_->clear();
@@ -186,23 +188,12 @@ void PropertiesPanel::refresh() {
 
 QString PropertiesPanel::movesText(const anim::Part& part) {
   QStringList lines;
-  if (part.motion && part.motion->deform != anim::Deform::Bend)
-    lines << tr("Drawn motion: %1")
-                 .arg(part.motion->deform == anim::Deform::Stretch ? tr("stretches")
-                                                                   : tr("bends and stretches"));
-  if (part.wave) {
-    lines << tr("Wave: %1°, %2 part lengths long, %3 s a period")
-                 .arg(part.wave->amplitude * 180.0 / std::numbers::pi, 0, 'f', 0)
-                 .arg(part.wave->wavelength, 0, 'f', 2)
-                 .arg(part.wave->playedPeriod(), 0, 'f', 2);
-  }
-  if (part.travel)
-    lines << tr("Travels: %1 s a cycle (its details trail)").arg(part.travel->playedLength(), 0, 'f', 2);
-  for (const anim::Motion& m : part.jointMotions) {
-    lines << tr("Joint %1: its own stroke, pivoting on joint %2, %3 s a cycle")
-                 .arg(m.effector)
-                 .arg(m.from)
-                 .arg(m.playedLength(), 0, 'f', 2);
+  for (const anim::MotionLayer& layer : part.layers) {
+    const anim::LayerInfo info = layer.info();
+    lines << tr("%1, %2 s a cycle%3")
+                 .arg(QString::fromStdString(info.summary))
+                 .arg(info.cycle, 0, 'f', 2)
+                 .arg(layer.plays(part) ? QString() : tr(" (does not play: the part is rigid)"));
   }
   return lines.join("\n");
 }
@@ -229,12 +220,11 @@ void PropertiesPanel::commitTiming() {
   const auto& creature =
       document_->scene().creatures[static_cast<std::size_t>(document_->selection().creature)];
   const double shift =
-      start_->value() - creature.parts[static_cast<std::size_t>(parts.front())].motion->startTime;
+      start_->value() - creature.parts[static_cast<std::size_t>(parts.front())].layers.lead()->start();
   anim::MotionChanges changes;
-  for (const int p : parts) {
-    anim::Motion m = *creature.parts[static_cast<std::size_t>(p)].motion;
-    m.startTime += shift;  // the group keeps its offsets
-    changes.emplace_back(p, std::move(m));
+  for (const int p : parts) {  // the group keeps its offsets
+    const anim::MotionStack& layers = creature.parts[static_cast<std::size_t>(p)].layers;
+    changes.emplace_back(p, layers.startingAt(layers.lead()->start() + shift));
   }
   document_->undoStack()->push(new SetMotionsCommand(document_, document_->selection().creature, changes,
                                                      tr("Cycle start %1 s").arg(start_->value()),
@@ -249,11 +239,8 @@ void PropertiesPanel::commitOrientation() {
       document_->scene().creatures[static_cast<std::size_t>(document_->selection().creature)];
   const double angle = angle_->value() * std::numbers::pi / 180.0;
   anim::MotionChanges changes;
-  for (const int p : parts) {
-    anim::Motion m = *creature.parts[static_cast<std::size_t>(p)].motion;
-    m.orientation = angle;
-    changes.emplace_back(p, std::move(m));
-  }
+  for (const int p : parts)
+    changes.emplace_back(p, creature.parts[static_cast<std::size_t>(p)].layers.turnedTo(angle));
   document_->undoStack()->push(new SetMotionsCommand(document_, document_->selection().creature, changes,
                                                      tr("Turn motion by %1°").arg(angle_->value()),
                                                      angleSession_));

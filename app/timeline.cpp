@@ -43,23 +43,12 @@ void Timeline::rebuildRows() {
     const auto& parts = scene.creatures[c].parts;
     for (std::size_t p = 0; p < parts.size(); ++p) {
       Row row{static_cast<int>(c), static_cast<int>(p), QString::fromStdString(parts[p].name)};
-      if (const auto& m = parts[p].motion) {
-        row.start = m->synced ? m->syncedStart : m->startTime;
-        row.cycle = m->playedLength();
-      } else if (parts[p].keyframes && parts[p].keyframes->duration() > 0.0) {
-        row.cycle = parts[p].keyframes->duration();
-        row.keyframed = true;
-      } else if (parts[p].animated()) {  // a wave, a travel or per-joint motions alone (issue 19)
-        const anim::Part& part = parts[p];
-        row.start = part.wave                   ? part.wave->startTime
-                    : part.travel               ? part.travel->startTime
-                    : part.jointMotions.empty() ? 0.0
-                                                : part.jointMotions.front().startTime;
-        row.cycle = part.longestCycle();
-        row.keyframed = true;
-      } else {
-        continue;
-      }
+      // The lead layer's cycles, as they play (retimed by the scene loop).
+      const anim::MotionLayer* lead = parts[p].layers.lead();
+      if (!lead || !parts[p].animated()) continue;
+      row.start = lead->playedStart();
+      row.cycle = lead->playedPeriod();
+      row.keyframed = !lead->ownStroke();
       if (row.cycle > 0.0) rows_.push_back(row);
     }
   }
@@ -167,13 +156,13 @@ void Timeline::mousePressEvent(QMouseEvent* event) {
     s.active = row.part;
     document_->setSelection(s);
   }
-  if (p.x() < kLabel || row.keyframed) return;
+  if (p.x() < kLabel) return;
   // Dragging the bars shifts the selected animated parts' cycles.
   Shift shift{row.creature, {}, timeAt(p.x()), document_->nextDragSession()};
   const auto& parts = document_->scene().creatures[static_cast<std::size_t>(row.creature)].parts;
   for (const int part : document_->selection().parts) {
-    if (const auto& m = parts[static_cast<std::size_t>(part)].motion)
-      shift.starts.emplace_back(part, m->startTime);
+    if (const anim::MotionLayer* lead = parts[static_cast<std::size_t>(part)].layers.lead())
+      shift.starts.emplace_back(part, lead->start());
   }
   if (!shift.starts.empty()) shift_ = std::move(shift);
 }
@@ -196,11 +185,9 @@ void Timeline::mouseMoveEvent(QMouseEvent* event) {
   const auto& parts = document_->scene().creatures[static_cast<std::size_t>(shift_->creature)].parts;
   anim::MotionChanges changes;
   for (const auto& [part, start] : shift_->starts) {
-    const auto& motion = parts[static_cast<std::size_t>(part)].motion;
-    if (!motion) return;  // changed under the drag
-    anim::Motion m = *motion;
-    m.startTime = start + dt;
-    changes.emplace_back(part, std::move(m));
+    const anim::MotionStack& layers = parts[static_cast<std::size_t>(part)].layers;
+    if (layers.empty()) return;  // changed under the drag
+    changes.emplace_back(part, layers.startingAt(start + dt));
   }
   document_->undoStack()->push(new SetMotionsCommand(
       document_, shift_->creature, changes, tr("Shift cycles by %1 s").arg(dt, 0, 'f', 2), shift_->session));

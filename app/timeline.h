@@ -24,8 +24,8 @@ class Timeline : public QWidget {
     QString name;
     double start = 0.0;  ///< scene time a cycle starts (any one of them)
     double cycle = 0.0;  ///< scene seconds per cycle, as it plays
-    /// Not a drawn motion (a clip, a wave, a travel, per-joint motions only): drawn in the clip's
-    /// colour, and not shifted by dragging.
+    /// Not led by the part's own drawn stroke (a clip, a wave, a travel, per-joint motions only):
+    /// drawn in the clip's colour.
     bool keyframed = false;
   };
   const std::vector<Row>& rows() const { return rows_; }
@@ -60,7 +60,8 @@ class Timeline : public QWidget {
   bool scrubbing_ = false;
   double cursorX_ = -1.0;
   QRect lastPainted_;
-  /// A drag of a row's bars: the parts it shifts, their start times at the press, where it began.
+  /// A drag of a row's bars: the parts it shifts (every layer of each, as a timing tool does), their
+  /// leads' start times at the press, where it began.
   struct Shift {
     int creature = 0;
     std::vector<std::pair<int, double>> starts;

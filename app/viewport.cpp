@@ -20,7 +20,7 @@
 #include <optional>
 
 #include "aids.h"
-#include "polyp/anim/joint_motion.h"
+#include "polyp/anim/motion/from_stroke.h"
 #include "scene_actors.h"
 #include "scene_style.h"
 #include "steady_index_mapper.h"
@@ -322,24 +322,7 @@ void Viewport::poseScene() {
   posePending_ = false;
   const anim::Scene& scene = document_->scene();
   if (aids_.restPose) {
-    if (!d_->rest) {  // every part straight, as rigged: evaluated without motions
-      anim::ScenePose rest;
-      for (const auto& c : scene.creatures) {
-        anim::Creature still;
-        still.placement = c.placement;
-        still.parts = c.parts;
-        for (auto& part : still.parts) {
-          part.motion.reset();
-          part.keyframes.reset();
-          part.jointMotions.clear();
-          part.wave.reset();
-          part.travel.reset();
-        }
-        rest.creatures.emplace_back();
-        anim::evaluateCreature(still, 0.0, rest.creatures.back(), {});
-      }
-      d_->rest = std::move(rest);
-    }
+    if (!d_->rest) d_->rest = anim::evaluateRest(scene);  // every part straight, as rigged
     d_->pose = *d_->rest;
   } else {
     const Clock::time_point start = Clock::now();
@@ -353,23 +336,14 @@ void Viewport::poseScene() {
     preview.placement = scene.creatures[dr.on.creature].placement;
     preview.parts = scene.creatures[dr.on.creature].parts;
     anim::Part& part = preview.parts[dr.on.part];
-    anim::Motion follow;
-    follow.effector = dr.on.joint;
-    follow.trajectory.points = {dr.stroke.samples.back().p};
-    // As the stroke will be used: from a joint past the effector, that joint's own trajectory on
-    // top of the part's motion; from the root joint, a travel (the stroke shows it: no bend).
-    int pivot = dr.edit < 0 ? anim::pivotFor(part, dr.on.joint) : 0;
-    for (const anim::Motion& m : part.jointMotions)  // a fix of the joint's own trajectory
-      if (dr.edit >= 0 && m.effector == dr.on.joint) pivot = m.from;
-    if (pivot > 0 && !part.rigid) {
-      follow.from = pivot;
-      anim::Stroke last;
-      last.samples = {dr.stroke.samples.back()};
-      follow.trajectory.points = {anim::pivotStroke(part, pivot, dr.startTime, last).samples[0].p};
-      anim::setJointMotion(part, follow);
-    } else if (dr.on.joint > 0) {
-      part.motion = follow;
-    }
+    // As the stroke will be used (motion/from_stroke.h): the part's own motion, or from a joint past
+    // its effector that joint's own trajectory on top; a travel or a wave shows as the stroke.
+    anim::StrokeRequest request;
+    request.joint = dr.on.joint;
+    request.wave = drawsWaves_;
+    const anim::StrokeChoice choice =
+        dr.edit >= 0 ? anim::fixedStrokeKind(part, dr.on.joint) : anim::chooseStrokeKind(part, request);
+    anim::previewStroke(part, choice, dr.on.joint, dr.stroke.samples.back().p, dr.startTime);
     anim::evaluateCreature(preview, document_->time(), d_->pose.creatures[dr.on.creature]);
   }
   Clock::time_point start = Clock::now();

@@ -107,6 +107,8 @@ class Viewport : public QWidget {
   /// Paint closed outlines (the region inside each loop) instead of brush strokes.
   void setPaintOutline(bool outline) { paintOutline_ = outline; }
   bool paintOutline() const { return paintOutline_; }
+  /// Strokes drawn from joints make waves (the Wave tool): the drawing preview shows what plays.
+  void setDrawsWaves(bool waves) { drawsWaves_ = waves; }
   /// Where a world point appears, in widget coordinates.
   QPointF screenPosition(const anim::Vec3& world) const;
   /// The camera's right direction and focal point (world).
@@ -171,6 +173,7 @@ class Viewport : public QWidget {
   double brushWidth_ = 12.0;
   double brushTaper_ = 1.0;
   bool paintOutline_ = false;
+  bool drawsWaves_ = false;
   Aids aids_;
   std::vector<std::vector<bool>> hidden_;  ///< per creature, per part
   FrameStages stages_;

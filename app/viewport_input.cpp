@@ -184,13 +184,13 @@ void Viewport::beginDrawing(const Pick& best, bool shift, bool ctrl) {
   // The parent's ghost: its effector's path over its cycle, so the new motion can be drawn in
   // step with it (the scene runs on while drawing).
   const anim::Part& drawnPart = scene.creatures[best.creature].parts[best.part];
-  if (drawnPart.parent >= 0 && scene.creatures[best.creature].parts[drawnPart.parent].motion) {
-    const anim::Part& parent = scene.creatures[best.creature].parts[drawnPart.parent];
-    const int effector =
-        scene.creatures[best.creature].jointOffsets()[drawnPart.parent] + parent.motion->effector;
+  const anim::Part* parent =
+      drawnPart.parent >= 0 ? &scene.creatures[best.creature].parts[drawnPart.parent] : nullptr;
+  if (const anim::MotionLayer* lead = parent ? parent->layers.ownStroke(*parent) : nullptr) {
+    const int effector = scene.creatures[best.creature].jointOffsets()[drawnPart.parent] + lead->effector();
     std::vector<Vec3> ghost;
     anim::CreaturePose pose;
-    const double period = parent.motion->playedLength();  // as it plays, retimed by the scene loop
+    const double period = lead->playedPeriod();  // as it plays, retimed by the scene loop
     for (int k = 0; k <= 48; ++k) {
       anim::evaluateCreature(scene.creatures[best.creature], dr.startTime + period * k / 48.0, pose,
                              scene.secondary);

@@ -1,81 +1,97 @@
-// The window's motions beyond the part's own drawn one (issue 19): waves, travels and per-joint
-// motions from strokes, and clearing what moves a part; each one undo step.
+// The window's motions from strokes (motion/from_stroke.h decides which layer a stroke makes), fixes
+// drawn over them, and clearing what moves a part; each one undo step.
 
+#include <QAction>
 #include <QStatusBar>
 #include <cmath>
 
 #include "commands.h"
 #include "main_window.h"
 #include "modes.h"
-#include "polyp/anim/joint_motion.h"
-#include "polyp/anim/wave.h"
+#include "polyp/anim/motion/drawn.h"
+#include "polyp/anim/motion/from_stroke.h"
+#include "polyp/anim/motion/joint.h"
 #include "viewport.h"
 
 namespace polyp::app {
 
-void MainWindow::applyWave(int creature, int part, const anim::Stroke& stroke, double startTime) {
-  anim::Part p = document_.scene().creatures.at(creature).parts.at(part);
-  if (p.rigid) throw anim::Error(p.name + " is rigid: it cannot wave");
-  const anim::TravellingWave& w = p.wave.emplace(anim::waveFromStroke(p.restJoints, stroke, startTime));
-  const QString name = QString::fromStdString(p.name);
-  const QString message = tr("A wave along %1: %2°, %3 part lengths long, %4 s a period")
-                              .arg(name)
-                              .arg(w.amplitude * 180.0 / M_PI, 0, 'f', 0)
-                              .arg(w.wavelength, 0, 'f', 2)
-                              .arg(w.period, 0, 'f', 2);
-  document_.undoStack()->push(
-      partMotionsCommand(&document_, creature, part, p, tr("Wave along %1").arg(name)));
-  document_.setTime(startTime);
-  document_.setPlaying(true);
-  statusBar()->showMessage(message);
+void MainWindow::applyStroke(int creature, int part, int effector, const anim::Stroke& stroke,
+                             double startTime, int edit) {
+  if (stroke.samples.size() < 2) {
+    statusBar()->showMessage(tr("Joint picked: drag beside it to draw a motion"));
+    return;
+  }
+  try {
+    if (edit >= 0 && fixMotion(creature, part, effector, stroke, startTime, edit)) return;
+    anim::Part p = document_.scene().creatures.at(creature).parts.at(part);
+    anim::StrokeRequest request;
+    request.joint = effector;
+    request.startTime = startTime;
+    const QAction* wave = findChild<QAction*>("waveTool");
+    request.wave = wave && wave->isChecked();
+    if (edit >= 0) request.pivot = 0;  // a fix with nothing to fix: the part's own motion
+    // Along the part as seen stretches it, across bends it: the view's direction in the part frame.
+    const anim::ViewCamera camera = viewport_->camera();
+    const anim::Creature& c = document_.scene().creatures[static_cast<std::size_t>(creature)];
+    request.view =
+        (c.placement.rotation * p.restFrame.rotation).conjugate() * (camera.focalPoint - camera.position);
+    request.onPosedPart = true;  // a joint's own stroke is kept in its pivot's terms
+    std::unique_ptr<anim::MotionLayer> layer = anim::layerFromStroke(p, stroke, request);
+    const anim::LayerInfo info = layer->info();
+    p.layers.set(std::move(layer));
+    const QString name = QString::fromStdString(p.name);
+    document_.undoStack()->push(
+        layersCommand(&document_, creature, part, std::move(p.layers),
+                      tr("Draw %1 on %2").arg(QString::fromStdString(info.name), name)));
+    document_.setTime(startTime);
+    document_.setPlaying(true);
+    statusBar()->showMessage(tr("%1 — %2, %3 s a cycle (Ctrl+Z undoes)")
+                                 .arg(name, QString::fromStdString(info.summary))
+                                 .arg(info.made, 0, 'f', 2));
+  } catch (const anim::Error& e) {
+    strokeRefused(QString::fromStdString(e.what()));
+  }
 }
 
-void MainWindow::applyTravel(int creature, int part, const anim::Stroke& stroke, double startTime) {
+bool MainWindow::fixMotion(int creature, int part, int effector, const anim::Stroke& stroke, double startTime,
+                           int edit) {
   anim::Part p = document_.scene().creatures.at(creature).parts.at(part);
-  p.travel = anim::makeTravel(p, stroke, {}, startTime);
-  const std::string& creatureName = document_.scene().creatures.at(creature).name;
-  const QString name = QString::fromStdString(creatureName.empty() ? p.name : creatureName);
-  const QString message = tr("%1 travels along the stroke: %2 s a cycle; its details trail behind")
-                              .arg(name)
-                              .arg(p.travel->trajectory.period(), 0, 'f', 2);
-  document_.undoStack()->push(
-      partMotionsCommand(&document_, creature, part, p, tr("Travel of %1").arg(name)));
-  document_.setTime(startTime);
-  document_.setPlaying(true);
-  statusBar()->showMessage(message);
-}
-
-void MainWindow::applyJointMotion(int creature, int part, int pivot, int effector, const anim::Stroke& stroke,
-                                  double startTime) {
-  anim::Part p = document_.scene().creatures.at(creature).parts.at(part);
-  // Drawn on the part as posed now: kept in the pivot's terms, so it plays where it was drawn.
-  anim::setJointMotion(
-      p, anim::makeJointMotion(p, pivot, effector, anim::pivotStroke(p, pivot, startTime, stroke), {},
-                               startTime));
+  // Continue it, or redraw it from where it was in its cycle — the joint's own trajectory when it
+  // has one (the stroke in its pivot's terms), else the part's own motion.
+  const anim::StrokeChoice fix = anim::fixedStrokeKind(p, effector);
+  const bool joint = fix.kind == anim::StrokeKind::Joint;
+  const anim::MotionLayer* layer = joint ? p.layers.find(anim::Stage::Joint, effector) : p.layers.base();
+  const anim::Motion* old = layer ? layer->stroke() : nullptr;
+  if (!old) return false;
+  const double drawnLength =
+      old->trajectory.closed ? old->trajectory.period() : 0.5 * old->trajectory.period();
+  const double from = std::min(old->cycleTime(startTime), drawnLength - anim::Trajectory::kStep);
+  const anim::Stroke drawn = joint ? anim::pivotStroke(p, old->from, startTime, stroke) : stroke;
+  anim::Motion fixed =
+      anim::withEdit(*old, {static_cast<anim::StrokeEdit::Kind>(edit), drawn, std::max(0.0, from)});
+  p.layers.set(layer->withStroke(p, std::move(fixed)));
   const QString name = QString::fromStdString(p.name);
-  document_.undoStack()->push(partMotionsCommand(&document_, creature, part, p,
-                                                 tr("Motion of %1, joint %2").arg(name).arg(effector)));
+  document_.undoStack()->push(layersCommand(
+      &document_, creature, part, std::move(p.layers),
+      joint ? tr("Fix motion of %1, joint %2").arg(name).arg(effector) : tr("Fix motion of %1").arg(name)));
   document_.setTime(startTime);
   document_.setPlaying(true);
-  statusBar()->showMessage(tr("Joint %1 of %2 follows its own stroke, pivoting on joint %3 (Ctrl+Z undoes)")
-                               .arg(effector)
-                               .arg(name)
-                               .arg(pivot));
+  return true;
 }
 
 void MainWindow::clearPickedMotion() {
   const Viewport::Pick pick = viewport_->picked();
   if (pick.part < 0) return;
   anim::Part p = document_.scene().creatures.at(pick.creature).parts.at(pick.part);
-  if (!p.motion && p.jointMotions.empty() && !p.wave && !p.travel) return;  // nothing drawn to clear
+  if (p.layers.empty()) return;  // nothing to clear
   const QString name = QString::fromStdString(p.name);
   QString what = tr("Clear motion of %1").arg(name);
   if (anim::removeJointMotion(p, pick.joint)) {
     what = tr("Clear motion of %1, joint %2").arg(name).arg(pick.joint);
   } else {
-    PartMotions{}.applyTo(p);
+    p.layers.clear();
   }
-  document_.undoStack()->push(partMotionsCommand(&document_, pick.creature, pick.part, p, what));
+  document_.undoStack()->push(layersCommand(&document_, pick.creature, pick.part, std::move(p.layers), what));
   statusBar()->showMessage(what);
 }
 

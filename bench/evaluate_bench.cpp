@@ -7,6 +7,7 @@
 #include <map>
 
 #include "polyp/anim/evaluate.h"
+#include "polyp/anim/motion/drawn.h"
 #include "polyp/model/anemone.h"
 #include "polyp/model/coral.h"
 
@@ -27,7 +28,7 @@ const anim::Creature& animatedAnemone(int tentacles) {
       s.samples.push_back(
           {k * 0.025, anim::Vec3(0.4 * length * std::sin(k * 0.08), 0.75 * length, 0.2 * length * k / 40.0)});
     }
-    part.motion = anim::makeMotion(part, part.jointCount() * 3 / 4, s, {}, 0.0);
+    setOwnMotion(part, anim::makeMotion(part, part.jointCount() * 3 / 4, s, {}, 0.0));
   }
   return cache.emplace(tentacles, std::move(c)).first->second;
 }
@@ -44,7 +45,7 @@ const anim::Creature& animatedCoral() {
         s.samples.push_back(
             {k * 0.025, anim::Vec3(0.4 * length * std::sin(k * 0.08), 0.75 * length, 0.1 * length)});
       }
-      part.motion = anim::makeMotion(part, part.jointCount() * 3 / 4, s, {}, 0.0);
+      setOwnMotion(part, anim::makeMotion(part, part.jointCount() * 3 / 4, s, {}, 0.0));
     }
     return c;
   }();

@@ -13,6 +13,7 @@
 #include <thread>
 
 #include "aids.h"
+#include "polyp/anim/motion/drawn.h"
 #include "polyp/model/anemone.h"
 #include "scene_actors.h"
 #include "scene_style.h"
@@ -31,7 +32,7 @@ anim::Scene animatedScene(int tentacles) {
       s.samples.push_back({k * 0.025, anim::Vec3(0.4 * length * std::sin(k * 0.16), 0.75 * length,
                                                  0.4 * length * std::cos(k * 0.16))});
     }
-    part.motion = anim::makeMotion(part, part.jointCount() * 3 / 4, s, {}, 0.0);
+    setOwnMotion(part, anim::makeMotion(part, part.jointCount() * 3 / 4, s, {}, 0.0));
   }
   scene.creatures.push_back(std::move(c));
   return scene;

@@ -5,8 +5,6 @@ add_library(polyp_anim STATIC
   src/cycles.cpp
   src/evaluate.cpp
   src/group.cpp
-  src/joint_motion.cpp
-  src/keyframes.cpp
   src/groups.cpp
   src/tools.cpp
   src/mass_spring.cpp
@@ -16,7 +14,17 @@ add_library(polyp_anim STATIC
   src/stroke.cpp
   src/sync.cpp
   src/trajectory.cpp
-  src/wave.cpp
+  # Motion layers (motion/layer.h): the stack, and one file a kind.
+  src/motion/layer.cpp
+  src/motion/stack.cpp
+  src/motion/motion.cpp
+  src/motion/stroke_layer.cpp
+  src/motion/drawn.cpp
+  src/motion/joint.cpp
+  src/motion/travel.cpp
+  src/motion/wave.cpp
+  src/motion/clip.cpp
+  src/motion/from_stroke.cpp
 )
 add_library(polyp::anim ALIAS polyp_anim)
 target_include_directories(polyp_anim PUBLIC include)

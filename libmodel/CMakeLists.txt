@@ -26,6 +26,7 @@ add_library(polyp_model STATIC
   src/skeleton.cpp
   src/project_file.cpp
   src/project_part.cpp
+  src/project_layers.cpp
   src/prototype_scene.cpp
   ${CMAKE_CURRENT_BINARY_DIR}/prototype_scenes_data.cpp
   src/regions_file.cpp

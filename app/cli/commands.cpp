@@ -7,8 +7,8 @@
 #include <nlohmann/json.hpp>
 
 #include "polyp/anim/evaluate.h"
-#include "polyp/anim/joint_motion.h"
 #include "polyp/anim/message.h"
+#include "polyp/anim/motion/from_stroke.h"
 #include "polyp/model/anemone.h"
 #include "polyp/model/coral.h"
 #include "polyp/model/demo_motion.h"
@@ -85,6 +85,21 @@ int replay(const Args& args) {
   return 0;
 }
 
+namespace {
+
+/// A layer in info --json: its kind, its cycle, the joints it drives and what else it tells.
+Json layerJson(const anim::LayerInfo& info) {
+  Json j = {
+      {"kind", info.kind}, {"start", info.start}, {"cycle_seconds", info.cycle}, {"made_seconds", info.made}};
+  if (info.effector >= 0) j["effector"] = info.effector;
+  if (info.pivot >= 0) j["pivot"] = info.pivot;
+  for (const auto& [name, value] : info.values) j[name] = value;
+  j["summary"] = info.summary;
+  return j;
+}
+
+}  // namespace
+
 int info(const Args& args) {
   args.allow({"json"});
   const anim::Scene scene = model::loadProject(onlyInput(args, "project file"));
@@ -95,30 +110,21 @@ int info(const Args& args) {
     const std::vector<int> depths = model::partDepths(c);
     for (std::size_t i = 0; i < c.parts.size(); ++i) {
       const auto& p = c.parts[i];
+      Json layers = Json::array();
+      for (const anim::MotionLayer& layer : p.layers) layers.push_back(layerJson(layer.info()));
       parts.push_back({{"name", p.name},
                        {"parent", p.parent < 0 ? Json(nullptr) : Json(c.parts[p.parent].name)},
                        {"joints", p.jointCount()},
                        {"vertices", vertices[i]},
-                       {"has_motion", p.motion.has_value()},
+                       {"has_motion", p.animated()},
                        {"inner", p.kind == anim::PartKind::Inner},
-                       {"depth", depths[i]}});
-      if (p.motion) {
-        parts.back()["effector"] = p.motion->effector;
-        parts.back()["cycle_seconds"] = p.motion->playedLength();
-        parts.back()["deform"] = anim::deformName(p.motion->deform);
-      }
-      if (p.travel) parts.back()["travel_seconds"] = p.travel->playedLength();
-      if (!p.jointMotions.empty()) {
-        Json list = Json::array();
-        for (const anim::Motion& m : p.jointMotions)
-          list.push_back({{"pivot", m.from}, {"effector", m.effector}, {"cycle_seconds", m.playedLength()}});
-        parts.back()["joint_motions"] = list;
-      }
-      if (p.wave) {
-        parts.back()["wave"] = {{"amplitude_deg", p.wave->amplitude * 180.0 / M_PI},
-                                {"wavelength", p.wave->wavelength},
-                                {"period", p.wave->playedPeriod()},
-                                {"decay", p.wave->decay}};
+                       {"depth", depths[i]},
+                       {"layers", layers}});
+      if (const anim::MotionLayer* lead = p.layers.lead()) {  // what speaks for the part in the tools
+        const anim::LayerInfo info = lead->info();
+        parts.back()["start"] = info.start;
+        parts.back()["cycle_seconds"] = info.cycle;
+        if (info.effector >= 0) parts.back()["effector"] = info.effector;
       }
     }
   }
@@ -142,50 +148,54 @@ int info(const Args& args) {
     std::cout << std::string(2 * (1 + p["depth"].get<int>()), ' ') << p["name"].get<std::string>()
               << "  parent=" << (p["parent"].is_null() ? "-" : p["parent"].get<std::string>())
               << "  joints=" << p["joints"] << "  vertices=" << p["vertices"]
-              << (p["has_motion"].get<bool>() ? "  motion" : "") << (p.contains("wave") ? "  wave" : "")
-              << (p.contains("travel_seconds") ? "  travel" : "") << (p["inner"].get<bool>() ? "  inner" : "")
-              << (p.contains("joint_motions") ? "  joint-motions=" + std::to_string(p["joint_motions"].size())
-                                              : "")
-              << "\n";
+              << (p["inner"].get<bool>() ? "  inner" : "");
+    std::string kinds;
+    for (const auto& layer : p["layers"])
+      kinds += (kinds.empty() ? "" : "+") + layer["kind"].get<std::string>();
+    std::cout << (kinds.empty() ? "" : "  moves: " + kinds) << "\n";
   }
   return 0;
 }
 
 int stroke(const Args& args) {
   args.allow({"part", "effector", "pivot", "input", "at", "clean-path", "cycles", "loop", "speed",
-              "translate", "deform", "o"});
+              "translate", "wave", "deform", "o"});
   const std::string input = onlyInput(args, "project file");
   const std::string partName = args.required("part");
   const bool translate = args.flag("translate");
-  const auto effector = static_cast<int>(args.integer("effector", -1, -1000000, 1000000));
   if (!args.value("effector") && !translate) throw Error("missing option --effector (or --translate)");
   if (args.value("effector") && translate) throw Error("--translate moves the root: it takes no --effector");
+  anim::StrokeRequest request;
+  request.joint = translate ? 0 : static_cast<int>(args.integer("effector", -1, -1000000, 1000000));
+  request.wave = args.flag("wave");
   const std::string strokePath = args.required("input");
-  const double at = args.number("at", 0.0);
-  anim::StrokeProcessing processing;
-  processing.cleanPath = args.flag("clean-path");
+  request.startTime = args.number("at", 0.0);
+  request.processing.cleanPath = args.flag("clean-path");
   const std::string cycles = args.value("cycles").value_or("none");
   if (cycles != "none" && cycles != "extract")
     throw Error("--cycles expects extract or none, got \"" + cycles + "\"");
-  processing.cycles = cycles == "extract" ? anim::CycleMode::Extract : anim::CycleMode::None;
+  request.processing.cycles = cycles == "extract" ? anim::CycleMode::Extract : anim::CycleMode::None;
   const std::string loop = args.value("loop").value_or("auto");
   if (loop == "auto")
-    processing.loop = anim::LoopMode::Auto;
+    request.processing.loop = anim::LoopMode::Auto;
   else if (loop == "closed")
-    processing.loop = anim::LoopMode::Closed;
+    request.processing.loop = anim::LoopMode::Closed;
   else if (loop == "pingpong")
-    processing.loop = anim::LoopMode::PingPong;
+    request.processing.loop = anim::LoopMode::PingPong;
   else
     throw Error("--loop expects auto, closed or pingpong, got \"" + loop + "\"");
-  processing.speed = args.number("speed", 1.0);
+  request.processing.speed = args.number("speed", 1.0);
   const std::string deform = args.value("deform").value_or("auto");
-  const std::optional<anim::Deform> named = anim::deformNamed(deform);  // none: auto
-  if (deform != "auto" && !named)
+  request.deform = anim::deformNamed(deform);  // none: auto
+  if (deform != "auto" && !request.deform)
     throw Error("--deform expects auto, bend, stretch or both, got \"" + deform + "\"");
   if (translate && args.value("deform")) throw Error("--translate moves the root: it takes no --deform");
-  const auto pivot = static_cast<int>(args.integer("pivot", 0, 0, 1000000));
-  if (pivot > 0 && translate) throw Error("--translate moves the root: it takes no --pivot");
-  if (pivot > 0 && named && *named != anim::Deform::Bend) throw Error("a per-joint motion (--pivot) bends");
+  if (args.value("pivot")) {  // else as the window decides (motion/from_stroke.h); 0: the part's own
+    request.pivot = static_cast<int>(args.integer("pivot", 0, 0, 1000000));
+    if (translate) throw Error("--translate moves the root: it takes no --pivot");
+  }
+  if (request.wave && (translate || args.value("pivot") || args.value("deform")))
+    throw Error("--wave makes a wave along the part: it takes no --translate, --pivot or --deform");
   const std::string out = args.required("o");
 
   anim::Scene scene = model::loadProject(input);
@@ -193,18 +203,9 @@ int stroke(const Args& args) {
     const int part = creature.findPart(partName);
     if (part < 0) continue;
     const model::StrokeFile file = model::loadStrokeFile(strokePath);
-    anim::Stroke s = model::strokeInPartFrame(file, creature, part);
+    const anim::Stroke s = model::strokeInPartFrame(file, creature, part);
     anim::Part& target = creature.parts[static_cast<std::size_t>(part)];
-    if (translate)
-      target.travel = anim::makeTravel(target, std::move(s), processing, at);
-    else if (pivot > 0)
-      anim::setJointMotion(target,
-                           anim::makeJointMotion(target, pivot, effector, std::move(s), processing, at));
-    else {
-      const anim::Deform chosen = named ? *named : anim::chooseDeform(target, effector, s);
-      target.motion = anim::makeMotion(target, effector, std::move(s), processing, at);
-      target.motion->deform = chosen;
-    }
+    target.layers.set(anim::layerFromStroke(target, s, request));
     model::saveProject(scene, out);
     return 0;
   }

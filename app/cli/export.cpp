@@ -6,6 +6,7 @@
 
 #include "commands.h"
 #include "polyp/anim/message.h"
+#include "polyp/anim/sync.h"
 #include "polyp/model/gltf.h"
 #include "polyp/model/project_file.h"
 #include "polyp/plugin/registry.h"
@@ -48,7 +49,7 @@ int exportScene(const Args& args) {
                   .first = frames.first,
                   .last = frames.last,
                   .tolerance = tolerance});
-  const double length = model::clipLength(scene);
+  const double length = anim::sceneLength(scene);
   std::cerr << message(
       "exported ", out.string(), " (", exporter.description(), "): ", scene.jointCount(), " joints; ",
       frames.range   ? message("frames ", frames.first, " to ", frames.last, " at ", frames.fps, " fps")

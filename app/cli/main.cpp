@@ -37,12 +37,16 @@ Commands:
       loop is set so the result plays seamlessly. A log naming a scene or object that does not
       exist is refused with what is missing.
   info FILE.polyp [--json]
-      The part hierarchy (indented by depth), the parent of each, joint and vertex counts, which
-      parts have motion, and the groups.
-  stroke FILE.polyp --part NAME (--effector J [--pivot K] | --translate) --input STROKE.json
+      The part hierarchy (indented by depth), the parent of each, joint and vertex counts, what
+      moves each part (its motion layers: bend, stretch, both, per-joint, wave, travel, clip —
+      with --json each layer's kind, start, cycle and what it drives), and the groups.
+  stroke FILE.polyp --part NAME (--effector J [--pivot K] [--wave] | --translate) --input STROKE.json
          [--at T] [--clean-path] [--cycles extract|none] [--loop auto|closed|pingpong]
          [--speed X] [--deform auto|bend|stretch|both] -o OUT.polyp
-      Apply a recorded stroke to a part as if drawn; its first sample plays at scene time T (s).
+      Apply a recorded stroke to a part as if drawn in the window; its first sample plays at
+      scene time T (s). The stroke makes what the window's would: from a joint past the part's
+      effector, that joint's own trajectory (a per-joint motion, as with --pivot); else the
+      part's own motion; with --wave a wave along the part (the Animate bar's Draw Wave).
       --deform: bend toward the stroke (the report's law), stretch (the part lengthens and
       shortens with the stroke's reach along its axis, its section by 1/√s: volume kept), or
       both; auto (the default) reads the stroke: along the part (within 30°) stretches, across
@@ -50,7 +54,7 @@ Commands:
       --pivot K (0 < K < J): a per-joint motion, on top of the part's own: joint K's frame, as
       the motions nearer the root pose it, carries the stroke, and the joints past K bend so that
       joint J follows it (one stroke per joint; another from J replaces it). The stroke is given
-      as if the chain were at rest up to K.
+      as if the chain were at rest up to K. --pivot 0: the part's own motion, whatever the joint.
       --translate (a root part, the stroke drawn from its root joint): the whole creature travels
       along the stroke, cyclically, and its details trail behind (velocity skinning of the
       translation); the part's own bending motion, if any, stays.

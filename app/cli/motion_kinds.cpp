@@ -6,8 +6,8 @@
 
 #include "commands.h"
 #include "polyp/anim/message.h"
+#include "polyp/anim/motion/wave.h"
 #include "polyp/anim/sync.h"
-#include "polyp/anim/wave.h"
 #include "polyp/model/project_file.h"
 
 namespace polyp::cli {
@@ -43,7 +43,10 @@ int wave(const Args& args) {
       if (i < 0) continue;
       anim::Part& part = creature.parts[static_cast<std::size_t>(i)];
       if (wave && part.rigid) throw Error(message("part '", name, "' is rigid: it cannot wave"));
-      part.wave = wave;
+      if (wave)
+        part.layers.set(anim::waveLayer(*wave));
+      else
+        part.layers.remove(anim::Stage::Wave);
       found = true;
     }
     if (!found) throw Error(message("unknown part '", name, "'"));

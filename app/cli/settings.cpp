@@ -10,6 +10,7 @@
 #include "polyp/anim/group.h"
 #include "polyp/anim/groups.h"
 #include "polyp/anim/message.h"
+#include "polyp/anim/motion/drawn.h"
 #include "polyp/anim/secondary_model.h"
 #include "polyp/anim/sync.h"
 #include "polyp/anim/tools.h"
@@ -164,14 +165,18 @@ int sync(const Args& args) {
     const int i = creature.findPart(name);
     if (i < 0) continue;
     anim::Part& part = creature.parts[static_cast<std::size_t>(i)];
-    if (!part.motion) throw Error(message("part '", name, "' has no motion to synchronize"));
-    part.motion->syncToParent = !args.flag("off");
-    if (part.motion->syncToParent) {
-      if (part.parent < 0 || !creature.parts[static_cast<std::size_t>(part.parent)].motion) {
-        throw Error(message("part '", name, "' has no animated parent to synchronize with"));
+    const anim::MotionLayer* base = part.layers.base();
+    if (!base) throw Error(message("part '", name, "' has no motion to synchronize"));
+    const bool on = !args.flag("off");
+    part.layers.set(base->synced(on));
+    if (on) {
+      const anim::Part* parent =
+          part.parent >= 0 ? &creature.parts[static_cast<std::size_t>(part.parent)] : nullptr;
+      if (!parent || !anim::ownMotion(*parent)) {
+        throw Error(message("part '", name, "' has no parent with a drawn motion to synchronize with"));
       }
       anim::refreshDerived(scene);  // parents first, so the parent's own sync is in place
-      (void)anim::syncToParent(*part.motion, *creature.parts[static_cast<std::size_t>(part.parent)].motion);
+      (void)anim::syncToParent(*anim::ownMotion(part), *anim::ownMotion(*parent));
     }
     model::saveProject(scene, out);
     return 0;
@@ -212,11 +217,13 @@ int paste(const Args& args) {
     if (args.flag("to-siblings")) to = anim::siblingsOf(creature, reference);
     if (args.flag("to-similar")) to = anim::similarTo(creature, reference);
     if (const auto names = args.value("to")) to = partList(creature, *names);
-    const anim::Part& ref = creature.parts[static_cast<std::size_t>(reference)];
+    const anim::Part ref = creature.parts[static_cast<std::size_t>(reference)];
     for (const int i : to) {
+      if (i == reference) continue;
       anim::Part& target = creature.parts[static_cast<std::size_t>(i)];
-      target.motion = anim::pasteMotion(ref, target);
-      target.jointMotions = anim::pasteJointMotions(ref, target);
+      std::vector<std::string> refused;
+      target.layers = ref.layers.carriedTo(ref, target, &refused);
+      for (const auto& why : refused) std::cerr << "not pasted: " << why << "\n";
       if (args.flag("with-secondary")) target.secondary = ref.secondary;
     }
     anim::refreshDerived(scene);
@@ -248,8 +255,8 @@ std::uint64_t seedOption(const Args& args) {
 }
 
 void applyChanges(anim::Scene& scene, const anim::MotionChanges& changes, const std::string& out) {
-  for (const auto& [part, motion] : changes)
-    scene.creatures[0].parts[static_cast<std::size_t>(part)].motion = motion;
+  for (const auto& [part, layers] : changes)
+    scene.creatures[0].parts[static_cast<std::size_t>(part)].layers = layers;
   anim::refreshDerived(scene);
   model::saveProject(scene, out);
 }

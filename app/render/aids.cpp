@@ -8,7 +8,7 @@ void aidGeometry(const anim::Scene& scene, const anim::ScenePose& pose, double t
                  bool effectors, AidGeometry& out) {
   std::size_t line = 0, animated = 0;
   for (const anim::Creature& creature : scene.creatures)
-    for (const anim::Part& part : creature.parts) animated += part.motion ? 1 : 0;
+    for (const anim::Part& part : creature.parts) animated += part.layers.ownStroke(part) ? 1 : 0;
   // At most kPointBudget points over every trajectory (a thousand animated parts draw 16 each,
   // a few parts their 64): a crowd of loops is read by its shape, not by its samples.
   constexpr std::size_t kPointBudget = 16384;
@@ -21,7 +21,10 @@ void aidGeometry(const anim::Scene& scene, const anim::ScenePose& pose, double t
     const anim::CreaturePose& posed = pose.creatures[c];
     const auto offsets = creature.jointOffsets();
     for (std::size_t p = 0; p < creature.parts.size(); ++p) {
-      const auto& motion = creature.parts[p].motion;
+      // The part's own stroke: its trajectory, its effector and target (report Fig. 25).
+      const anim::Part& part = creature.parts[p];
+      const anim::MotionLayer* own = part.layers.ownStroke(part);
+      const anim::Motion* motion = own ? own->stroke() : nullptr;
       if (!motion) continue;
       const anim::RigidTransform& frame = posed.partFrames[p];
       if (trajectories) {

@@ -11,7 +11,7 @@
 #include <cstdlib>
 
 #include "polyp/anim/message.h"
-#include "polyp/model/gltf.h"
+#include "polyp/anim/sync.h"
 #include "polyp/model/progress.h"
 #include "scene_actors.h"
 #include "scene_style.h"
@@ -23,7 +23,7 @@ using anim::message;
 
 std::pair<int, int> renderedFrames(const anim::Scene& scene, const RenderOptions& options) {
   if (options.frameRange) return {options.first, options.last};
-  const double loop = model::clipLength(scene);
+  const double loop = anim::sceneLength(scene);
   return {0, loop > 0.0 ? std::max(0, static_cast<int>(std::lround(loop * options.fps)) - 1) : 0};
 }
 
@@ -49,14 +49,7 @@ std::vector<std::filesystem::path> renderFrames(const anim::Scene& scene, const 
   actors.rebuild(scene);
   actors.setJointsVisible(false);
   // Framed on the rest shape, so the whole loop stays around the middle of the picture.
-  anim::Scene still = scene;
-  for (auto& c : still.creatures) {
-    for (auto& p : c.parts) {
-      p.motion.reset();
-      p.keyframes.reset();
-    }
-  }
-  actors.update(still, anim::evaluate(still, 0.0));
+  actors.update(scene, anim::evaluateRest(scene));
   if (options.view)
     frameCamera(renderer, *options.view);
   else if (scene.camera)

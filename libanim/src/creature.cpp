@@ -61,23 +61,10 @@ void Creature::validate() const {
         (p.attachment.parentJoint < 0 || p.attachment.parentJoint >= parts[p.parent].jointCount())) {
       throw Error(where + message(": attachment joint ", p.attachment.parentJoint, " does not exist"));
     }
-    if (p.keyframes) {
-      try {
-        p.keyframes->validate();
-      } catch (const Error& e) {
-        throw Error(where + ": " + e.what());
-      }
-      if (p.keyframes->joints != p.jointCount())
-        throw Error(where + message(": keyframes for ", p.keyframes->joints, " joints on a chain of ",
-                                    p.jointCount()));
-    }
-    if (p.motion && (p.motion->effector < 1 || p.motion->effector >= p.jointCount())) {
-      throw Error(where + message(": effector ", p.motion->effector, " does not exist"));
-    }
-    for (const Motion& m : p.jointMotions) {
-      if (m.from < 1 || m.from >= m.effector || m.effector >= p.jointCount())
-        throw Error(where +
-                    message(": a per-joint motion from joint ", m.from, " to ", m.effector, " does not fit"));
+    try {
+      p.layers.validate(p);
+    } catch (const Error& e) {
+      throw Error(where + ": " + e.what());
     }
   }
   validateGroups(*this);

@@ -4,9 +4,7 @@
 #include <span>
 
 #include "polyp/anim/bend.h"
-#include "polyp/anim/joint_motion.h"
 #include "polyp/anim/secondary_model.h"
-#include "polyp/anim/wave.h"
 
 namespace polyp::anim {
 
@@ -25,7 +23,7 @@ RigidTransform attachedFrame(const Part& part, const Quat& jointRotation, const 
 
 /// A root part's frame at t: its rest frame in the world, moved along its travel.
 RigidTransform travelledFrame(const Creature& creature, const Part& root, double t) {
-  return creature.placement * root.restFrame * RigidTransform{Quat::Identity(), root.travelOffset(t)};
+  return creature.placement * root.restFrame * RigidTransform{Quat::Identity(), root.layers.rootShift(t)};
 }
 
 /// The frame of part i's root at this pose: its rest frame for the root, else carried by the
@@ -97,48 +95,20 @@ void stretchChain(double s, std::span<Vec3> positions) {
 
 double partMotionPose(const Part& part, double t, std::span<Vec3> positions, std::span<Quat> rotations,
                       int beforePivot) {
-  double stretch = 1.0;
-  if (part.motion && part.rigid) {
-    // One turn of the whole chain: the effector onto the root→target axis.
-    const Motion& m = *part.motion;
-    const Vec3 from = part.restJoints[static_cast<std::size_t>(m.effector)] - part.restJoints[0];
-    const Vec3 to = m.target(t) - part.restJoints[0];
-    const Quat q = from.norm() > 0.0 && to.norm() > 0.0 ? Quat::FromTwoVectors(from, to) : Quat::Identity();
-    for (std::size_t k = 0; k < part.restJoints.size(); ++k) {
-      positions[k] = part.restJoints[0] + q * (part.restJoints[k] - part.restJoints[0]);
-      rotations[k] = q;
-    }
-    return stretch;
-  }
-  if (part.motion) {
-    const Motion& m = *part.motion;
-    if (m.deform == Deform::Stretch) {
-      std::copy(part.restJoints.begin(), part.restJoints.end(), positions.begin());
-      std::fill(rotations.begin(), rotations.end(), Quat::Identity());
-    } else {
-      bendChain(part.restJoints, m.effector, m.target(t), positions, rotations);
-    }
-    stretch = stretchAt(part, m, t, (positions[static_cast<std::size_t>(m.effector)] - positions[0]).norm());
-  } else if (part.keyframes) {
-    part.keyframes->sample(t * part.clipRate, part.restJoints, positions, rotations);
-    stretch = part.keyframes->stretchAt(t * part.clipRate);
-  } else {
-    std::copy(part.restJoints.begin(), part.restJoints.end(), positions.begin());
-    std::fill(rotations.begin(), rotations.end(), Quat::Identity());
-  }
-  applyJointMotions(part, t, positions, rotations, beforePivot);
-  return stretch;
+  ChainPose pose{positions, rotations};
+  part.layers.pose(part, t, pose, Stage::Joint, beforePivot);
+  return pose.stretch;
 }
 
 namespace {
 
-/// Part-frame pose at t: its motion, clip or rest, its per-joint motions (partMotionPose), then
-/// its wave over them, then its stretch (a contracting motion). Returns the stretch s (1: none).
+/// Part-frame pose at t: every layer of its stack (its motion or clip, per-joint motions, its
+/// wave), then its stretch (a contracting motion). Returns the stretch s (1: none).
 double bendPart(const Part& part, double t, std::span<Vec3> positions, std::span<Quat> rotations) {
-  const double stretch = partMotionPose(part, t, positions, rotations);
-  if (part.wave && !part.rigid) applyWave(*part.wave, t, part.restJoints, positions, rotations);
-  if (stretch != 1.0) stretchChain(stretch, positions);
-  return stretch;
+  ChainPose pose{positions, rotations};
+  part.layers.pose(part, t, pose);
+  if (pose.stretch != 1.0) stretchChain(pose.stretch, positions);
+  return pose.stretch;
 }
 
 /// Part i's stretch written to its joints (they are 1 unless stretched).
@@ -216,13 +186,11 @@ void bendingPoseOfPart(const Creature& creature, int i, double t, RigidTransform
 
 namespace {
 
-/// What the central difference needs at t ± h (report §3.2.4, §3.3.2): every part's root frame,
-/// world joint frames of the parts that carry others, and, for the rest, the local rotations of
-/// the joints past the effector (all that own velocity skinning reads). Cheaper than a full pose.
+/// What the central difference needs at t ± h (report §3.3.2): every part's root frame, and the
+/// world joint frames of the parts that carry others. Cheaper than a full pose.
 void velocityPass(const Creature& creature, double t, const std::vector<int>& offsets,
-                  const std::vector<char>& carries, CreaturePose& out, std::vector<BendAngle>& bends) {
+                  const std::vector<char>& carries, CreaturePose& out) {
   resize(out, static_cast<std::size_t>(creature.jointCount()), creature.parts.size());
-  bends.assign(creature.parts.size(), BendAngle{Vec3::UnitZ(), 0.0});
   thread_local std::vector<Vec3> positions;
   thread_local std::vector<Quat> rotations;
   for (std::size_t i = 0; i < creature.parts.size(); ++i) {
@@ -234,10 +202,6 @@ void velocityPass(const Creature& creature, double t, const std::vector<int>& of
     }
     const RigidTransform root = rootFrame(creature, i, offsets, out, t);
     out.partFrames[i] = root;
-    if (part.motion && part.motion->deform != Deform::Stretch) {
-      const Motion& m = *part.motion;
-      bends[i] = bendAngle(part.restJoints, m.effector, m.target(t));
-    }
     if (carries[i]) {
       positions.resize(count);
       rotations.resize(count);
@@ -255,8 +219,6 @@ struct Context {
   const std::vector<double>& lengths;  ///< chain length of every part
   const CreaturePose& before;
   const CreaturePose& after;
-  const std::vector<BendAngle>& bendsBefore;
-  const std::vector<BendAngle>& bendsAfter;
 };
 
 /// Final pose of part i at t: bending, own velocity skinning, induced motion, blend (eq. 6).
@@ -280,35 +242,30 @@ void posePart(const Context& x, double t, std::size_t i, CreaturePose& out) {
   setStretch(out, x.offsets, i, count, stretch);
   bool rechained = false;  // positions made again from the rest bones: stretch them again
 
-  if (part.keyframes && !part.motion) {  // an imported clip plays as it was made
+  if (!part.layers.takesSecondary()) {  // an imported clip plays as it was made
     toWorld(root, w.positions, w.rotations, &out.positions[first], &out.rotations[first]);
     return;
   }
   const bool flexible = !part.rigid;
   if (flexible && s.enabled && s.model != SecondaryModel::VelocitySkinning && part.baked &&
       part.baked->joints == static_cast<int>(count)) {
-    // A stateful model's loop, baked (secondary_model.h): read it, like any function of t.
+    // A stateful model's loop, baked (secondary_model.h): read it, like any function of t; a
+    // stretching motion still stretches the chain it gives.
     part.baked->sample(t, w.rotations);
     chainFromRotations(part.restJoints, w.rotations, w.positions);
+    if (stretch != 1.0) stretchChain(stretch, w.positions);
     toWorld(root, w.positions, w.rotations, &out.positions[first], &out.rotations[first]);
     return;
   }
 
-  if (flexible && s.enabled && part.motion && s.ownGain > 0.0 &&
-      part.motion->effector + 1 < part.jointCount()) {
-    // Joint k of a bend turns by base + (k+1)α about the bend axis: its angular velocity is the
-    // central difference of that turn times the axis (first order in the axis' own turn, small
-    // over 2h).
-    const BendAngle& a = x.bendsBefore[i];
-    const BendAngle& b = x.bendsAfter[i];
+  const MotionLayer* own = part.layers.ownStroke(part);  // the part's own stroke (eq. 6)
+  if (flexible && s.enabled && own && s.ownGain > 0.0 && own->effector() + 1 < part.jointCount()) {
     w.omega.resize(count);
-    for (std::size_t k = 0; k < count; ++k) {
-      const int joint = static_cast<int>(k);
-      w.omega[k] = (b.turn(joint) * b.axis - a.turn(joint) * a.axis) / (2.0 * h);
+    if (own->angularVelocity(part, t, h, w.omega)) {
+      ownVelocitySkinning(part.restJoints, own->effector(), w.omega,
+                          kOwnStiffness * x.secondary.magnitude * s.ownGain, w.rotations, w.positions);
+      rechained = true;
     }
-    ownVelocitySkinning(part.restJoints, part.motion->effector, w.omega,
-                        kOwnStiffness * x.secondary.magnitude * s.ownGain, w.rotations, w.positions);
-    rechained = true;
   }
 
   const int ancestor = flexible && s.enabled && s.inducedGain > 0.0
@@ -321,7 +278,7 @@ void posePart(const Context& x, double t, std::size_t i, CreaturePose& out) {
     const Vec3 omega = angularVelocity(a.rotation, b.rotation, 2.0 * h);
     const double length = x.lengths[i];
     const double speed = (b.translation - a.translation).norm() / (2.0 * h) / length;
-    const double alpha = part.motion ? inducedBlend(speed, s.blendLow, s.blendHigh) : 1.0;
+    const double alpha = own ? inducedBlend(speed, s.blendLow, s.blendHigh) : 1.0;
     if (alpha > 0.0) {
       w.targets.resize(count);
       w.displaced.resize(count);
@@ -329,7 +286,7 @@ void posePart(const Context& x, double t, std::size_t i, CreaturePose& out) {
       // The chain as carried: at rest, or waving (a wave without a drawn motion keeps its shape
       // under the induced motion, which then replaces the pose whole).
       for (std::size_t k = 0; k < count; ++k)
-        w.targets[k] = root * (part.motion ? part.restJoints[k] : w.positions[k]);
+        w.targets[k] = root * (own ? part.restJoints[k] : w.positions[k]);
       const Part& parent = creature.parts[part.parent];
       const double closeness = (part.attachment.parentJoint + 1.0) / parent.jointCount();
       inducedDisplacement(w.targets, omega, out.partFrames[ancestor].translation, closeness, length,
@@ -376,15 +333,13 @@ void evaluateCreature(const Creature& creature, double t, CreaturePose& out,
     deepest = std::max(deepest, depth[i]);
   }
   thread_local CreaturePose before, after;
-  thread_local std::vector<BendAngle> bendsBefore, bendsAfter;
-  velocityPass(creature, t - kVelocityStep, offsets, carries, before, bendsBefore);
-  velocityPass(creature, t + kVelocityStep, offsets, carries, after, bendsAfter);
+  velocityPass(creature, t - kVelocityStep, offsets, carries, before);
+  velocityPass(creature, t + kVelocityStep, offsets, carries, after);
 
   resize(out, static_cast<std::size_t>(creature.jointCount()), creature.parts.size());
   std::vector<double> lengths(creature.parts.size());
   for (std::size_t i = 0; i < lengths.size(); ++i) lengths[i] = creature.parts[i].chainLength();
-  const Context context{creature, offsets, carries,     secondary, lengths,
-                        before,   after,   bendsBefore, bendsAfter};
+  const Context context{creature, offsets, carries, secondary, lengths, before, after};
   // Parts of one depth depend only on shallower ones: pose each level in parallel.
   std::vector<std::vector<int>> levels(static_cast<std::size_t>(deepest) + 1);
   for (std::size_t i = 0; i < creature.parts.size(); ++i) levels[depth[i]].push_back(static_cast<int>(i));
@@ -395,6 +350,22 @@ void evaluateCreature(const Creature& creature, double t, CreaturePose& out,
 #pragma omp parallel for schedule(static) if (n >= 256)
     for (std::ptrdiff_t k = 0; k < n; ++k) posePart(context, t, static_cast<std::size_t>(level[k]), out);
   }
+}
+
+ScenePose evaluateRest(const Scene& scene) {
+  ScenePose pose;
+  for (const auto& c : scene.creatures) {
+    Creature still;
+    still.placement = c.placement;
+    still.parts = c.parts;
+    for (auto& part : still.parts) {
+      part.layers.clear();
+      part.baked.reset();
+    }
+    pose.creatures.emplace_back();
+    evaluateBending(still, 0.0, pose.creatures.back());
+  }
+  return pose;
 }
 
 ScenePose evaluate(const Scene& scene, double t) {

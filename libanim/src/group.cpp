@@ -3,8 +3,8 @@
 #include <algorithm>
 #include <cmath>
 
-#include "polyp/anim/joint_motion.h"
 #include "polyp/anim/message.h"
+#include "polyp/anim/motion/drawn.h"
 
 namespace polyp::anim {
 
@@ -23,39 +23,9 @@ int retargetedEffector(const Part& reference, int effector, const Part& target, 
 }
 
 Motion pasteMotion(const Part& reference, const Part& target, int effector) {
-  if (!reference.motion) throw Error(message("part '", reference.name, "' has no motion to copy"));
-  const Motion& m = *reference.motion;
-  // report §3.4.1: trajectories are local to their part, so copying is scaling by the size ratio;
-  // the effector goes to the same scaled distance, so the stroke drives the same place.
-  const double scale = target.chainLength() / reference.chainLength();
-  auto scaled = [scale](Stroke s) {
-    for (auto& sample : s.samples) sample.p *= scale;
-    return s;
-  };
-  std::vector<StrokeEdit> edits = m.edits;
-  for (auto& e : edits) e.stroke = scaled(std::move(e.stroke));
-  if (effector < 0) effector = retargetedEffector(reference, m.effector, target, scale);
-  Motion pasted = makeMotion(target, effector, scaled(m.stroke), m.processing, m.startTime, std::move(edits));
-  pasted.syncToParent = m.syncToParent;
-  pasted.orientation = m.orientation;  // local space: the same orientation in the target's frame
-  return pasted;
-}
-
-std::vector<Motion> pasteJointMotions(const Part& reference, const Part& target) {
-  std::vector<Motion> out;
-  if (target.rigid) return out;
-  const double scale = target.chainLength() / reference.chainLength();
-  for (const Motion& m : reference.jointMotions) {
-    const int pivot = retargetedEffector(reference, m.from, target, scale);
-    const int effector = retargetedEffector(reference, m.effector, target, scale);
-    if (!(pivot < effector) || effector >= target.jointCount()) continue;
-    Stroke stroke = m.stroke;
-    for (auto& sample : stroke.samples) sample.p *= scale;
-    Motion pasted = makeJointMotion(target, pivot, effector, std::move(stroke), m.processing, m.startTime);
-    pasted.orientation = m.orientation;
-    out.push_back(std::move(pasted));
-  }
-  return out;
+  const Motion* m = ownMotion(reference);
+  if (!m) throw Error(message("part '", reference.name, "' has no drawn motion to copy"));
+  return pastedMotion(*m, reference, target, effector);
 }
 
 std::vector<int> siblingsOf(const Creature& creature, int reference) {
@@ -90,17 +60,11 @@ double turnAboutRestAxis(const Vec3& from, const Vec3& to) {
   return std::atan2(to.x(), to.z()) - std::atan2(from.x(), from.z());
 }
 
-const Motion& motionOf(const Creature& creature, int part) {
+/// The layer that speaks for a part (its lead), or an Error naming the part.
+const MotionLayer& leadOf(const Creature& creature, int part) {
   const Part& p = creature.parts.at(static_cast<std::size_t>(part));
-  if (!p.motion) throw Error(message("part '", p.name, "' has no motion to orient"));
-  return *p.motion;
-}
-
-/// The stroke point as it would play with no orientation (mirror only).
-Vec3 unturned(const Motion& m, const Vec3& p) {
-  Motion plain = m;
-  plain.orientation = 0.0;
-  return plain.oriented(p);
+  if (!p.layers.lead()) throw Error(message("part '", p.name, "' has no motion to orient"));
+  return *p.layers.lead();
 }
 }  // namespace
 
@@ -114,41 +78,28 @@ double randomOrientation(std::uint64_t seed, int part) {
 }
 
 double orientationToward(const Creature& creature, int part, const Vec3& worldTarget) {
-  const Motion& m = motionOf(creature, part);
-  const RigidTransform frame = creature.placement * creature.parts[static_cast<std::size_t>(part)].restFrame;
-  return turnAboutRestAxis(unturned(m, m.stroke.samples.back().p), frame.inverse() * worldTarget);
+  const Part& p = creature.parts[static_cast<std::size_t>(part)];
+  const RigidTransform frame = creature.placement * p.restFrame;
+  return turnAboutRestAxis(leadOf(creature, part).reach(p), frame.inverse() * worldTarget);
 }
 
 double globalOrientation(const Creature& creature, int reference, int part) {
-  const Motion& r = motionOf(creature, reference);
-  const Motion& m = motionOf(creature, part);
-  const Quat toWorldR =
-      creature.placement.rotation * creature.parts[static_cast<std::size_t>(reference)].restFrame.rotation;
-  const Quat toWorldM =
-      creature.placement.rotation * creature.parts[static_cast<std::size_t>(part)].restFrame.rotation;
-  const Vec3 axisR = r.oriented(r.stroke.samples.back().p) - r.oriented(r.stroke.samples.front().p);
-  const Vec3 axisM = unturned(m, m.stroke.samples.back().p) - unturned(m, m.stroke.samples.front().p);
-  return turnAboutRestAxis(axisM, toWorldM.conjugate() * (toWorldR * axisR));
+  const Part& r = creature.parts.at(static_cast<std::size_t>(reference));
+  const Part& p = creature.parts.at(static_cast<std::size_t>(part));
+  const MotionLayer& lr = leadOf(creature, reference);
+  const Quat toWorldR = creature.placement.rotation * r.restFrame.rotation;
+  const Quat toWorldM = creature.placement.rotation * p.restFrame.rotation;
+  const Vec3 axisR = Eigen::AngleAxisd(lr.turn().angle, Vec3::UnitY()) * lr.heading(r);
+  return turnAboutRestAxis(leadOf(creature, part).heading(p), toWorldM.conjugate() * (toWorldR * axisR));
 }
 
-void mirrorMotion(const Creature& creature, int part, const Vec3& normal, const Vec3& point, Motion& motion) {
-  const RigidTransform frame =
-      creature.placement * creature.parts.at(static_cast<std::size_t>(part)).restFrame;
+MotionStack mirroredLayers(const Creature& creature, int part, const Vec3& normal, const Vec3& point) {
+  const Part& p = creature.parts.at(static_cast<std::size_t>(part));
+  (void)leadOf(creature, part);
+  const RigidTransform frame = creature.placement * p.restFrame;
   const Vec3 n = normal.normalized();
-  // The plane in the part frame, then in the frame before the orientation turn (mirror first).
-  const Vec3 inPart = frame.rotation.conjugate() * n;
-  const double offset = n.dot(point - frame.translation);
-  const Vec3 beforeTurn = Eigen::AngleAxisd(-motion.orientation, Vec3::UnitY()) * inPart;
-  const Eigen::Vector4d plane(beforeTurn.x(), beforeTurn.y(), beforeTurn.z(), offset);
-  // The played motion is R·M0·p; reflecting it by S gives R·(R⁻¹SR)·M0·p. Two reflections across
-  // the same plane cancel.
-  if (motion.mirror && (*motion.mirror - plane).norm() < 1e-9) {
-    motion.mirror.reset();
-  } else if (!motion.mirror) {
-    motion.mirror = plane;
-  } else {
-    throw Error("the motion is already mirrored across another plane: mirror it back first");
-  }
+  // The plane in the part frame.
+  return p.layers.mirroredAcross(frame.rotation.conjugate() * n, n.dot(point - frame.translation));
 }
 
 }  // namespace polyp::anim
@@ -162,7 +113,8 @@ double randomTimingOffset(std::uint64_t seed, int part, double period) {
 double strokeTimingOffset(const Creature& creature, int part, const Stroke& worldStroke) {
   validateStroke(worldStroke);
   const Part& p = creature.parts.at(static_cast<std::size_t>(part));
-  const int effector = p.motion ? p.motion->effector : p.jointCount() - 1;
+  const int led = p.layers.lead() ? p.layers.lead()->info().effector : -1;
+  const int effector = led >= 1 ? led : p.jointCount() - 1;
   const Vec3 at = creature.placement * (p.restFrame * p.restJoints[static_cast<std::size_t>(effector)]);
   double best = INFINITY, time = 0.0;
   for (std::size_t i = 0; i + 1 < worldStroke.samples.size(); ++i) {

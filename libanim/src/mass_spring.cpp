@@ -38,6 +38,7 @@ class ChainSimulation {
         p_(p),
         dt_(dt),
         count_(part_.restJoints.size()),
+        effector_(part_.layers.effector()),
         shapeStiffness_(p.shapeStiffness / floppiness(part_)),
         bones_(count_),
         shape_(count_),
@@ -96,7 +97,7 @@ class ChainSimulation {
                      p_.springDamping * (v_[k - 1] - v_[k]));
       force_[k] += f - p_.drag * v_[k];
       force_[k - 1] -= f;
-      if (part_.motion && static_cast<int>(k) == part_.motion->effector) {
+      if (static_cast<int>(k) == effector_) {
         force_[k] += p_.effectorStiffness * (root_ * shape_[k] - x_[k]);  // zero-length spring to the target
       }
     }
@@ -108,6 +109,7 @@ class ChainSimulation {
   const MassSpringModel::Parameters& p_;
   const double dt_;
   const std::size_t count_;
+  const int effector_;  ///< the joint its own drawn motion drives (-1: none)
   const double shapeStiffness_;
   std::vector<Vec3> bones_, shape_;
   std::vector<Quat> shapeTurns_;
@@ -188,7 +190,7 @@ double bakeLoop(const Scene& scene, const Creature& creature, int part) {
   if (scene.loopLength > 0.0) return scene.loopLength;
   double loop = 0.0;
   for (int i = part; i >= 0; i = creature.parts[static_cast<std::size_t>(i)].parent) {
-    loop = std::max(loop, creature.parts[static_cast<std::size_t>(i)].longestCycle());
+    loop = std::max(loop, creature.parts[static_cast<std::size_t>(i)].layers.longestCycle());
   }
   return loop;
 }

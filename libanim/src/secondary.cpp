@@ -9,12 +9,6 @@
 namespace polyp::anim {
 
 namespace {
-double length(std::span<const Vec3> joints) {
-  double sum = 0.0;
-  for (std::size_t i = 1; i < joints.size(); ++i) sum += (joints[i] - joints[i - 1]).norm();
-  return sum;
-}
-
 /// Linear for small angles, approaching but never reaching ±limit (a rational soft clamp,
 /// cheaper than tanh on the hot path).
 double softClamp(double angle, double limit) {
@@ -36,7 +30,7 @@ void ownVelocitySkinning(std::span<const Vec3> restJoints, int effector, std::sp
   const int count = static_cast<int>(restJoints.size());
   const int responding = count - 1 - effector;
   if (responding <= 0 || stiffness <= 0.0) return;
-  const double chain = length(restJoints);
+  const double chain = chainLength(restJoints);
   const double limit = 0.5 * M_PI / responding;
   Quat extra = Quat::Identity();
   for (int i = effector + 1; i < count; ++i) {

@@ -6,6 +6,7 @@
 
 #include "polyp/anim/cycles.h"
 #include "polyp/anim/message.h"
+#include "polyp/anim/motion/drawn.h"
 #include "polyp/anim/secondary_model.h"
 
 namespace polyp::anim {
@@ -103,19 +104,22 @@ void refreshCreature(Creature& creature, double loop) {
   std::vector<double> rawStart(n, 0);    // when each played cycle starts at rate 1
   for (std::size_t i = 0; i < n; ++i) {  // parents first: a parent is synced before its details
     Part& part = creature.parts[i];
-    if (!part.motion) continue;
-    Motion& m = *part.motion;
-    m.synced.reset();
-    rawStart[i] = m.startTime;
-    const Part* parent = part.parent >= 0 ? &creature.parts[static_cast<std::size_t>(part.parent)] : nullptr;
-    if (!m.syncToParent || !parent || !parent->motion) continue;
+    MotionLayer* base = part.layers.base();
+    const Motion* m = base ? base->stroke() : nullptr;
+    if (!m) continue;
+    base->setSyncedCycle(nullptr, 0.0);
+    rawStart[i] = m->startTime;
+    const Motion* parent =
+        part.parent >= 0 ? ownMotion(creature.parts[static_cast<std::size_t>(part.parent)]) : nullptr;
+    if (!m->syncToParent || !parent) continue;
     try {
       // Warp on the parent's own clock (rate 1); the loop rates come after.
-      Motion lead = *parent->motion;
+      Motion lead = *parent;
       lead.loopRate = 1.0;
       lead.syncedStart = rawStart[static_cast<std::size_t>(part.parent)];
-      SyncedCycle synced = syncToParent(m, lead);
-      m.synced = std::make_shared<const Trajectory>(std::move(synced.trajectory));
+      SyncedCycle synced = syncToParent(*m, lead);
+      base->setSyncedCycle(std::make_shared<const Trajectory>(std::move(synced.trajectory)),
+                           synced.startTime);
       rawStart[i] = synced.startTime;
       spans[i] = synced.parentCycles;
     } catch (const Error&) {
@@ -130,23 +134,23 @@ void refreshCreature(Creature& creature, double loop) {
   }
   for (std::size_t i = 0; i < n; ++i) {
     Part& part = creature.parts[i];
-    part.clipRate = part.keyframes ? loopRate(part.keyframes->duration(), 1, loop) : 1.0;
-    if (part.wave) part.wave->loopRate = loopRate(part.wave->period, 1, loop);
-    if (part.travel) part.travel->loopRate = loopRate(part.travel->trajectory.period(), 1, loop);
-    for (Motion& m : part.jointMotions) m.loopRate = loopRate(m.trajectory.period(), 1, loop);
-    if (!part.motion) continue;
-    Motion& m = *part.motion;
+    MotionLayer* base = part.layers.base();
+    const Motion* m = base ? base->stroke() : nullptr;
+    for (std::size_t k = 0; k < part.layers.size(); ++k) {
+      MotionLayer& layer = part.layers.layer(k);
+      if (&layer != base || !m) layer.setRate(loopRate(layer.madePeriod(), 1, loop));
+    }
+    if (!m) continue;
     if (spans[i] == 0) {
-      m.loopRate = loopRate(m.trajectory.period(), unit[i], loop);
+      base->setRate(loopRate(m->trajectory.period(), unit[i], loop));
       continue;
     }
     // A synced cycle shares its parent's rate, scaled about the parent's start so the turns
     // still meet in scene time.
     const auto p = static_cast<std::size_t>(part.parent);
-    const Motion& lead = *creature.parts[p].motion;
-    const double leadStart = lead.synced ? lead.syncedStart : lead.startTime;
-    m.loopRate = lead.loopRate;
-    m.syncedStart = leadStart + (rawStart[i] - rawStart[p]) / lead.loopRate;
+    const Motion& lead = *ownMotion(creature.parts[p]);
+    base->setRate(lead.loopRate);
+    base->setSyncedCycle(m->synced, lead.playedStart() + (rawStart[i] - rawStart[p]) / lead.loopRate);
   }
 }
 
@@ -155,7 +159,7 @@ void refreshCreature(Creature& creature, double loop) {
 double fittingLoopLength(const Scene& scene) {
   std::vector<double> periods;
   for (const auto& c : scene.creatures) {
-    for (const auto& p : c.parts) p.madePeriods(periods);
+    for (const auto& p : c.parts) p.layers.madePeriods(periods);
   }
   std::erase_if(periods, [](double p) { return !(p > 0.0); });
   if (periods.empty()) return 0.0;
@@ -172,6 +176,14 @@ double fittingLoopLength(const Scene& scene) {
     if (change < bestChange) best = length, bestChange = change;
   }
   return best;
+}
+
+double sceneLength(const Scene& scene) {
+  if (scene.loopLength > 0.0) return scene.loopLength;
+  double longest = 0.0;
+  for (const auto& c : scene.creatures)
+    for (const auto& p : c.parts) longest = std::max(longest, p.layers.longestCycle());
+  return longest;
 }
 
 void refreshDerived(Scene& scene) {

@@ -8,10 +8,10 @@
 namespace polyp::anim {
 
 namespace {
-const Motion& motionOf(const Creature& creature, int part, const char* verb) {
+const MotionStack& layersOf(const Creature& creature, int part, const char* verb) {
   const Part& p = creature.parts.at(static_cast<std::size_t>(part));
-  if (!p.motion) throw Error(message("part '", p.name, "' has no motion to ", verb));
-  return *p.motion;
+  if (p.layers.empty()) throw Error(message("part '", p.name, "' has no motion to ", verb));
+  return p.layers;
 }
 }  // namespace
 
@@ -31,28 +31,27 @@ MotionChanges applyOrientation(const Creature& creature, const std::vector<std::
     if (unit.empty()) continue;
     const double unitAngle = randomOrientation(tool.seed, unit.front());
     for (const int i : unit) {
-      Motion m = motionOf(creature, i, "orient");
+      const MotionStack& layers = layersOf(creature, i, "orient");
       switch (tool.mode) {
         case OrientationMode::Local: {
           const Part* r =
               tool.reference >= 0 ? &creature.parts.at(static_cast<std::size_t>(tool.reference)) : nullptr;
-          m.orientation = r && r->motion ? r->motion->orientation : 0.0;
+          out.emplace_back(i, layers.turnedTo(r && r->layers.lead() ? r->layers.lead()->turn().angle : 0.0));
           break;
         }
         case OrientationMode::Random:
-          m.orientation = unitAngle;
+          out.emplace_back(i, layers.turnedTo(unitAngle));
           break;
         case OrientationMode::Target:
-          m.orientation = orientationToward(creature, i, tool.target);
+          out.emplace_back(i, layers.turnedTo(orientationToward(creature, i, tool.target)));
           break;
         case OrientationMode::Global:
-          m.orientation = globalOrientation(creature, tool.reference, i);
+          out.emplace_back(i, layers.turnedTo(globalOrientation(creature, tool.reference, i)));
           break;
         case OrientationMode::Mirror:
-          mirrorMotion(creature, i, tool.normal, tool.point, m);
+          out.emplace_back(i, mirroredLayers(creature, i, tool.normal, tool.point));
           break;
       }
-      out.emplace_back(i, std::move(m));
     }
   }
   return out;
@@ -62,7 +61,7 @@ MotionChanges applyTiming(const Creature& creature, const std::vector<std::vecto
                           const TimingTool& tool) {
   if (units.empty() || units.front().empty()) return {};
   const int reference = tool.reference >= 0 ? tool.reference : units.front().front();
-  const double base = motionOf(creature, reference, "time").startTime;
+  const double base = layersOf(creature, reference, "time").lead()->start();
   if (tool.mode == TimingMode::Stroke && !tool.stroke) throw Error("stroke timing needs a gradient stroke");
   if (tool.mode == TimingMode::Anchor && !std::isfinite(tool.at))
     throw Error("the anchor time is not finite");
@@ -72,15 +71,14 @@ MotionChanges applyTiming(const Creature& creature, const std::vector<std::vecto
     double offset = 0.0;
     if (tool.mode == TimingMode::Random) {
       offset = randomTimingOffset(tool.seed, unit.front(),
-                                  motionOf(creature, unit.front(), "time").played().period());
+                                  layersOf(creature, unit.front(), "time").lead()->playedPeriod());
     } else if (tool.mode == TimingMode::Stroke) {
       for (const int i : unit) offset += strokeTimingOffset(creature, i, *tool.stroke);
       offset /= static_cast<double>(unit.size());
     }
     for (const int i : unit) {
-      Motion m = motionOf(creature, i, "time");
-      m.startTime = tool.mode == TimingMode::Anchor ? tool.at : base + offset;
-      out.emplace_back(i, std::move(m));
+      const MotionStack& layers = layersOf(creature, i, "time");
+      out.emplace_back(i, layers.startingAt(tool.mode == TimingMode::Anchor ? tool.at : base + offset));
     }
   }
   return out;

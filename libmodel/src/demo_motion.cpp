@@ -2,6 +2,7 @@
 
 #include <cmath>
 
+#include "polyp/anim/motion/drawn.h"
 #include "polyp/anim/sync.h"
 
 namespace polyp::model {
@@ -27,28 +28,30 @@ void addDemoMotions(anim::Scene& scene) {
     const int tip = root.jointCount() - 1;
     const anim::Vec3 top = root.restJoints[static_cast<std::size_t>(tip)];
     const double sway = 0.3 * root.chainLength();
-    root.motion = anim::makeMotion(root, tip,
-                                   sampled(1.0,
-                                           [&](double f) {
-                                             const double s =
-                                                 std::sin(M_PI * (f - 0.5));  // eased: slow at both ends
-                                             return anim::Vec3(top + anim::Vec3(sway * s, 0.0, 0.0));
-                                           }),
-                                   {}, 0.0);
+    anim::setOwnMotion(root,
+                       anim::makeMotion(root, tip,
+                                        sampled(1.0,
+                                                [&](double f) {
+                                                  const double s =
+                                                      std::sin(M_PI * (f - 0.5));  // eased: slow at both ends
+                                                  return anim::Vec3(top + anim::Vec3(sway * s, 0.0, 0.0));
+                                                }),
+                                        {}, 0.0));
     for (std::size_t i = 1; i < c.parts.size(); ++i) {
       anim::Part& detail = c.parts[i];
       if (detail.parent != 0) continue;
       const int end = detail.jointCount() - 1;
       const anim::Vec3 e = detail.restJoints[static_cast<std::size_t>(end)];
       const double r = 0.3 * detail.chainLength();
-      detail.motion = anim::makeMotion(
-          detail, end,
-          sampled(1.5,
-                  [&](double f) {
-                    const double a = 2.0 * M_PI * f;
-                    return anim::Vec3(e + anim::Vec3(r * std::sin(a), 0.0, r * (1.0 - std::cos(a))));
-                  }),
-          {}, 0.0);
+      anim::setOwnMotion(
+          detail, anim::makeMotion(detail, end,
+                                   sampled(1.5,
+                                           [&](double f) {
+                                             const double a = 2.0 * M_PI * f;
+                                             return anim::Vec3(e + anim::Vec3(r * std::sin(a), 0.0,
+                                                                              r * (1.0 - std::cos(a))));
+                                           }),
+                                   {}, 0.0));
       break;
     }
   }

@@ -8,6 +8,7 @@
 #include "gltf_tiny.h"
 #include "polyp/anim/evaluate.h"
 #include "polyp/anim/message.h"
+#include "polyp/anim/sync.h"
 #include "polyp/model/atomic_file.h"
 #include "polyp/model/gltf.h"
 
@@ -97,8 +98,7 @@ std::vector<RigidTransform> locals(const std::vector<RigidTransform>& world, con
 
 /// Whether a part's motion (or clip) stretches it (its skin scales along and across its bones).
 bool stretches(const anim::Part& p) {
-  if (p.rigid) return false;
-  return p.motion ? p.motion->deform != anim::Deform::Bend : p.keyframes && !p.keyframes->stretches.empty();
+  return p.layers.stretches(p);
 }
 
 struct CreatureNodes {
@@ -310,14 +310,8 @@ std::vector<double> sampleTimes(const anim::Scene& scene, double length, double 
   constexpr std::size_t kMostSamples = 200000;
   for (const auto& c : scene.creatures) {
     for (const auto& p : c.parts) {
-      if (!p.keyframes || p.motion || !(p.clipRate > 0.0)) continue;
-      const double span = p.keyframes->duration() / p.clipRate;
-      for (double start = 0.0; span > 0.0 && start < length - 1e-9 && times.size() < kMostSamples;
-           start += span) {
-        for (const double k : p.keyframes->times) {
-          if (start + k / p.clipRate <= length) times.push_back(start + k / p.clipRate);
-        }
-      }
+      if (const anim::MotionLayer* base = p.layers.base(); base && times.size() < kMostSamples)
+        base->keyTimes(length, times);
     }
   }
   std::sort(times.begin(), times.end());
@@ -438,16 +432,6 @@ void addClip(tinygltf::Model& model, BufferWriter& buffer, const anim::Scene& sc
 
 }  // namespace
 
-double clipLength(const anim::Scene& scene, const GltfOptions& options) {
-  if (options.clipLength > 0.0) return options.clipLength;
-  if (scene.loopLength > 0.0) return scene.loopLength;
-  double longest = 0.0;
-  for (const auto& c : scene.creatures) {
-    for (const auto& p : c.parts) longest = std::max(longest, p.longestCycle());
-  }
-  return longest;
-}
-
 std::string gltfJointName(const anim::Creature& creature, int part, int joint, bool prefix) {
   std::string name = prefix ? creature.name + "/" : std::string();
   name.append(creature.parts.at(static_cast<std::size_t>(part)).name)
@@ -476,7 +460,7 @@ std::string gltfBytes(const anim::Scene& scene, bool binary, const GltfOptions& 
   std::vector<CreatureNodes> nodes;
   for (const auto& c : scene.creatures)
     nodes.push_back(addCreature(model, buffer, c, scene.creatures.size() > 1));
-  const double length = clipLength(scene, options);
+  const double length = options.clipLength > 0.0 ? options.clipLength : anim::sceneLength(scene);
   if (length > 0.0) addClip(model, buffer, scene, nodes, length, options);
   std::ostringstream out;
   tinygltf::TinyGLTF writer;

@@ -12,7 +12,6 @@
 #include "polyp/anim/message.h"
 #include "polyp/model/atomic_file.h"
 #include "polyp/model/gltf.h"
-#include "polyp/model/rig.h"
 
 namespace polyp::model {
 
@@ -260,7 +259,7 @@ void addParts(const std::vector<Chain>& chains, const Skeleton& k, anim::Creatur
       world.push_back(bind[static_cast<std::size_t>(realJoint(j))].translation);
     if (world.size() == 1) world.push_back(tipOfBone(k, chain.joints[0]));
     p.restFrame = (world.back() - world.front()).norm() > 1e-12
-                      ? frameAlong(world.front(), world.back())
+                      ? anim::frameAlong(world.front(), world.back())
                       : RigidTransform{Quat::Identity(), world.front()};
     for (const auto& w : world) p.restJoints.push_back(p.restFrame.inverse() * w);
     p.restJoints.front() = Vec3::Zero();

@@ -6,7 +6,7 @@
 
 #include "gltf_read.h"
 #include "polyp/anim/bend.h"
-#include "polyp/anim/keyframes.h"
+#include "polyp/anim/motion/clip.h"
 
 namespace polyp::model::gltf_read {
 
@@ -245,7 +245,7 @@ void readClip(const tinygltf::Model& m, const ClipContext& x, anim::Creature& c,
         k->shifts.push_back(k->shifts[0]);
         if (!k->stretches.empty()) k->stretches.push_back(k->stretches[0]);
       }
-      c.parts[i].keyframes = std::move(k);
+      c.parts[i].layers.set(anim::clipLayer(std::move(k)));
     }
     if (notes)
       notes->push_back(

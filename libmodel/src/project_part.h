@@ -1,7 +1,6 @@
 #pragma once
-// A part in the project file (project_file.cpp): its chain, motions (its own, its travel, its
-// per-joint ones), clip, wave and secondary settings, written and read; and the small JSON helpers
-// both files use. Internal to libmodel.
+// A part in the project file (project_file.cpp): its chain, secondary settings and motion layers,
+// written and read; and the small JSON helpers the files use. Internal to libmodel.
 
 #include <cmath>
 #include <cstring>
@@ -64,5 +63,12 @@ Json partJson(const anim::Creature& c, const anim::Part& p);
 /// A part read from its JSON, its parent found among those of `c` already read; throws Error
 /// naming where what is wrong is.
 anim::Part readPart(const Node& n, const anim::Creature& c, long long version);
+
+/// A part's motion layers (version 10's `layers`).
+Json layersJson(const anim::Part& p);
+
+/// A part's motion layers read from its JSON: version 10's `layers`, or the slots of versions
+/// 1–9 (`motion`, `keyframes`, `wave`, `travel`, `joint_motions`); throws Error naming where.
+void readLayers(const Node& n, anim::Part& p, long long version);
 
 }  // namespace polyp::model::project_json

@@ -16,23 +16,19 @@ using rig_graph::note;
 
 namespace {
 
-/// The old part's motion on the new part: unchanged when the chain is, else re-derived.
-std::optional<anim::Motion> carried(const anim::Part& from, const anim::Part& to, RigReport* report) {
-  if (!from.motion) return std::nullopt;
-  const anim::Motion& m = *from.motion;
-  if (from.restJoints == to.restJoints) return m;
+/// What moved the old part, on the new one: as it was when the chain is unchanged, else carried
+/// onto the repainted chain (scaled to it, its joints at the same fractions of it), with a note for
+/// each layer that cannot follow.
+anim::MotionStack carried(const anim::Part& from, const anim::Part& to, RigReport* report) {
+  if (from.layers.empty() || from.restJoints == to.restJoints) return from.layers;
+  std::vector<std::string> refused;
+  anim::MotionStack layers;
   try {
-    anim::Motion again = anim::makeMotion(to, std::min(m.effector, to.jointCount() - 1), m.stroke,
-                                          m.processing, m.startTime, m.edits);
-    again.syncToParent = m.syncToParent;
-    again.orientation = m.orientation;
-    again.mirror = m.mirror;
-    again.deform = m.deform;
-    return again;
-  } catch (const Error& e) {
-    note(report, message("the motion of ", from.name, " does not fit its repainted stroke: ", e.what()));
-    return std::nullopt;
+    layers = from.layers.carriedTo(from, to, &refused);
+  } catch (const Error&) {
   }
+  for (const auto& why : refused) note(report, message("the repainted stroke: ", why));
+  return layers;
 }
 
 }  // namespace
@@ -52,14 +48,7 @@ anim::Creature repaintCreature(const anim::Creature& old, const std::vector<Pain
     part.kind = was->kind;
     part.rigid = was->rigid;
     part.secondary = was->secondary;
-    part.motion = carried(*was, part, report);
-    part.wave = was->wave;  // in part lengths: it fits the repainted chain as it is
-    if (part.parent < 0) part.travel = was->travel;
-    if (was->restJoints == part.restJoints)
-      part.jointMotions = was->jointMotions;
-    else if (!was->jointMotions.empty())
-      note(report, message(was->name, "'s chain changed: its per-joint motions are gone (draw them again)"));
-    if (was->keyframes && was->keyframes->joints == part.jointCount()) part.keyframes = was->keyframes;
+    part.layers = carried(*was, part, report);
   }
   for (std::size_t i = 0; i < old.parts.size(); ++i) {
     if (newIndex[i] < 0 && old.parts[i].animated())

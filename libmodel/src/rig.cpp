@@ -61,18 +61,6 @@ int nearestJoint(const anim::Part& part, const Vec3& at) {
   return nearest;
 }
 
-anim::RigidTransform frameAlong(const Vec3& root, const Vec3& tip) {
-  const Vec3 y = (tip - root).normalized();
-  Vec3 helper = std::abs(y.x()) < 0.9 ? Vec3::UnitX() : Vec3::UnitZ();
-  const Vec3 z = helper.cross(y).normalized();
-  const Vec3 x = y.cross(z);
-  Eigen::Matrix3d m;
-  m.col(0) = x;
-  m.col(1) = y;
-  m.col(2) = z;
-  return {anim::Quat(m).normalized(), root};
-}
-
 void skinByBoneHeat(const TriangleMesh& mesh, anim::Creature& creature, const Progress& progress) {
   anim::SkinBinding& skin = creature.skin;
   skin = {};
@@ -284,7 +272,7 @@ void addParts(const CurveSkeleton& s, const std::vector<Draft>& drafts, const Ri
     anim::Part part;
     part.name = names[p];
     part.parent = d.parent;
-    part.restFrame = frameAlong(joints.front(), joints.back());
+    part.restFrame = anim::frameAlong(joints.front(), joints.back());
     for (const auto& j : joints) part.restJoints.push_back(part.restFrame.inverse() * j);
     part.restJoints.front() = Vec3::Zero();
     if (d.parent >= 0) {

@@ -38,6 +38,20 @@ void remapSkin(anim::Creature& c, const std::vector<int>& jointMap) {
   }
 }
 
+/// What moved `from`, on `to`: its joint k is `to`'s joints[k] (-1: gone); what cannot follow is
+/// dropped, noted.
+anim::MotionStack follow(const anim::Part& from, const anim::Part& to, std::vector<int> joints,
+                         std::vector<std::string>* notes) {
+  return from.layers.remapped({from, to, std::move(joints)}, notes);
+}
+
+/// The first `count` joints of a chain, numbered as they were.
+std::vector<int> firstJoints(int jointCount, int count) {
+  std::vector<int> j(static_cast<std::size_t>(jointCount), -1);
+  for (int k = 0; k < std::min(count, jointCount); ++k) j[static_cast<std::size_t>(k)] = k;
+  return j;
+}
+
 /// Offset of a detail in the rest frame of its parent's joint.
 anim::RigidTransform offsetOf(const anim::Creature& c, int parent, int joint,
                               const anim::RigidTransform& detail) {
@@ -46,7 +60,8 @@ anim::RigidTransform offsetOf(const anim::Creature& c, int parent, int joint,
 
 }  // namespace
 
-anim::Creature splitPart(const anim::Creature& creature, int part, int joint) {
+anim::Creature splitPart(const anim::Creature& creature, int part, int joint,
+                         std::vector<std::string>* notes) {
   const anim::Part& p = creature.parts.at(static_cast<std::size_t>(part));
   if (joint <= 0 || joint >= p.jointCount() - 1) {
     throw Error(
@@ -57,13 +72,12 @@ anim::Creature splitPart(const anim::Creature& creature, int part, int joint) {
   anim::Creature c = creature;
   anim::Part head = p, tip;
   head.restJoints.resize(static_cast<std::size_t>(joint) + 1);
-  head.motion.reset();
-  head.jointMotions.clear();  // their joints are split between two parts now
+  head.layers = follow(p, head, firstJoints(p.jointCount(), joint + 1), notes);
   tip.name = p.name + "_tip";
   tip.parent = part;
   tip.kind = p.kind;
   tip.secondary = p.secondary;
-  tip.restFrame = frameAlong(world[static_cast<std::size_t>(joint)], world.back());
+  tip.restFrame = anim::frameAlong(world[static_cast<std::size_t>(joint)], world.back());
   for (std::size_t k = static_cast<std::size_t>(joint); k < world.size(); ++k)
     tip.restJoints.push_back(tip.restFrame.inverse() * world[k]);
   tip.restJoints.front() = Vec3::Zero();
@@ -101,7 +115,7 @@ anim::Creature splitPart(const anim::Creature& creature, int part, int joint) {
   return c;
 }
 
-anim::Creature mergeIntoParent(const anim::Creature& creature, int child) {
+anim::Creature mergeIntoParent(const anim::Creature& creature, int child, std::vector<std::string>* notes) {
   const anim::Part& d = creature.parts.at(static_cast<std::size_t>(child));
   if (d.parent < 0) throw Error("the root has no parent to merge into");
   const int part = d.parent;
@@ -115,8 +129,12 @@ anim::Creature mergeIntoParent(const anim::Creature& creature, int child) {
   anim::Part& merged = c.parts[static_cast<std::size_t>(part)];
   const int base = merged.jointCount();
   for (const auto& w : worldJoints(d)) merged.restJoints.push_back(merged.restFrame.inverse() * w);
-  merged.motion.reset();
-  merged.jointMotions.clear();
+  merged.layers = follow(p, merged, firstJoints(p.jointCount(), base), notes);
+  for (const anim::MotionLayer& layer : d.layers) {
+    if (notes)
+      notes->push_back(message(d.name, ": ", anim::layerName(layer), " is gone (", d.name, " is part of ",
+                               p.name, " now: draw it again from its joints there)"));
+  }
   c.parts.erase(c.parts.begin() + child);
   for (std::size_t i = static_cast<std::size_t>(child); i < c.parts.size(); ++i) {
     anim::Part& g = c.parts[i];
@@ -184,7 +202,7 @@ std::string freshName(const anim::Creature& c, const std::vector<Segment>& taken
 
 }  // namespace
 
-anim::Creature rerootAt(const anim::Creature& creature, int part) {
+anim::Creature rerootAt(const anim::Creature& creature, int part, std::vector<std::string>* notes) {
   const int P = static_cast<int>(creature.parts.size());
   if (part < 0 || part >= P) throw Error(message("no part ", part, " to make the root"));
   if (part == 0) throw Error(message(creature.parts[0].name, " is already the root"));
@@ -252,20 +270,31 @@ anim::Creature rerootAt(const anim::Creature& creature, int part) {
   }
   anim::Creature c = creature;
   c.parts.clear();
+  // The creature's travel moves with its root; every other layer follows its own piece.
+  anim::Part oldRoot = at(creature.parts, 0);
+  oldRoot.layers.clear();
+  if (const anim::MotionLayer* travel = at(creature.parts, 0).layers.find(anim::Stage::Travel))
+    oldRoot.layers.set(travel->clone());
   for (const int si : order) {
     const Segment& s = at(segments, si);
-    const anim::Part& old = at(creature.parts, s.from);
+    anim::Part old = at(creature.parts, s.from);
+    if (s.from == 0) old.layers.remove(anim::Stage::Travel);
     anim::Part p = old;
     p.name = s.name;
     p.parent = s.parent < 0 ? -1 : at(index, s.parent);
+    std::vector<int> joints(old.restJoints.size(), -1);
+    for (std::size_t k = 0; k < s.joints.size(); ++k)
+      joints[static_cast<std::size_t>(s.joints[k])] = static_cast<int>(k);
     if (!s.whole) {
       const std::vector<Vec3> world = worldJoints(old);
-      p.restFrame = frameAlong(at(world, s.joints.front()), at(world, s.joints.back()));
+      p.restFrame = anim::frameAlong(at(world, s.joints.front()), at(world, s.joints.back()));
       p.restJoints.clear();
       for (const int k : s.joints) p.restJoints.push_back(p.restFrame.inverse() * at(world, k));
       p.restJoints.front() = Vec3::Zero();
-      p.motion.reset();
-      p.jointMotions.clear();
+    }
+    p.layers = follow(old, p, std::move(joints), notes);
+    if (c.parts.empty()) {  // the new root: the creature's travel
+      for (const anim::MotionLayer& travel : follow(oldRoot, p, {}, notes)) p.layers.set(travel.clone());
     }
     c.parts.push_back(std::move(p));
   }

@@ -5,6 +5,7 @@
 
 #include "json_read.h"
 #include "polyp/anim/group.h"
+#include "polyp/anim/motion/drawn.h"
 #include "polyp/anim/sync.h"
 #include "polyp/model/atomic_file.h"
 #include "polyp/model/prototype_scene.h"
@@ -136,7 +137,7 @@ anim::Scene replayStrokeLog(const StrokeLog& log, ReplayReport* report) {
         const LogStroke& s = log.strokes.at(stroke++);
         anim::Part& part = creature.parts[static_cast<std::size_t>(s.on.object)];
         try {
-          part.motion = anim::makeMotion(part, s.on.effector, s.stroke, {}, s.startTime);
+          anim::setOwnMotion(part, anim::makeMotion(part, s.on.effector, s.stroke, {}, s.startTime));
           ++r.strokes;
         } catch (const Error& e) {
           r.refused.push_back(message(where, ": the stroke on ", part.name, " was refused: ", e.what()));
@@ -145,14 +146,14 @@ anim::Scene replayStrokeLog(const StrokeLog& log, ReplayReport* report) {
       }
       case LogAction::Kind::Paste: {
         const anim::Part& referent = creature.parts[static_cast<std::size_t>(action.targets.front().object)];
-        if (!referent.motion) {
+        if (!anim::ownMotion(referent)) {
           r.refused.push_back(message(where, ": nothing to paste, ", referent.name, " has no motion"));
           break;
         }
         for (std::size_t k = 1; k < action.targets.size(); ++k) {
           anim::Part& target = creature.parts[static_cast<std::size_t>(action.targets[k].object)];
           try {
-            target.motion = anim::pasteMotion(referent, target, action.targets[k].effector);
+            anim::setOwnMotion(target, anim::pasteMotion(referent, target, action.targets[k].effector));
           } catch (const Error& e) {
             r.refused.push_back(message(where, ": pasting onto ", target.name, " was refused: ", e.what()));
           }
@@ -162,7 +163,7 @@ anim::Scene replayStrokeLog(const StrokeLog& log, ReplayReport* report) {
       }
       case LogAction::Kind::Delete:
         for (const LogTarget& t : action.targets)
-          creature.parts[static_cast<std::size_t>(t.object)].motion.reset();
+          creature.parts[static_cast<std::size_t>(t.object)].layers.clear();
         ++r.deletes;
         break;
     }
@@ -170,7 +171,7 @@ anim::Scene replayStrokeLog(const StrokeLog& log, ReplayReport* report) {
   scene.loopLength = anim::fittingLoopLength(scene);
   anim::refreshDerived(scene);
   for (const auto& part : creature.parts) {
-    if (part.motion) r.animated.push_back(part.name);
+    if (part.animated()) r.animated.push_back(part.name);
   }
   return scene;
 }

@@ -243,7 +243,7 @@ anim::Creature rigPainted(const std::vector<PaintStroke>& given, const TriangleM
     anim::Part part;
     part.name = parent < 0 ? std::string("body") : message("limb_", strokes[k].id);
     part.paintStroke = strokes[k].id;
-    part.restFrame = frameAlong(joints.front(), joints.back());
+    part.restFrame = anim::frameAlong(joints.front(), joints.back());
     for (const auto& j : joints) part.restJoints.push_back(part.restFrame.inverse() * j);
     part.restJoints.front() = Vec3::Zero();
     if (parent >= 0) {

@@ -4,6 +4,9 @@
 #include <cmath>
 #include <string>
 
+#include "polyp/anim/motion/drawn.h"
+#include "polyp/anim/motion/travel.h"
+#include "polyp/anim/motion/wave.h"
 #include "polyp/anim/sync.h"
 #include "polyp/model/tube.h"
 
@@ -91,34 +94,35 @@ anim::Scene buildEuglena(int around, bool animated) {
 
   anim::Part& b = c.parts[0];
   // Swimming round a loop, 4 s: a closed stroke drawn from the body's root.
-  b.travel = anim::makeTravel(b,
-                              drawn(80, 4.0,
-                                    [](double f) {
-                                      const double a = 2.0 * M_PI * f;
-                                      return Vec3(40.0 * std::sin(a), 15.0 * (1.0 - std::cos(a)),
-                                                  10.0 * std::sin(2.0 * a));
-                                    }),
-                              {}, 0.0);
+  b.layers.set(anim::travelLayer(anim::makeTravel(
+      b,
+      drawn(80, 4.0,
+            [](double f) {
+              const double a = 2.0 * M_PI * f;
+              return Vec3(40.0 * std::sin(a), 15.0 * (1.0 - std::cos(a)), 10.0 * std::sin(2.0 * a));
+            }),
+      {}, 0.0)));
   // The body sways as it goes and contracts and dilates twice a sway (a loop drawn round its front,
   // nearer and farther: bend and stretch both), 2 s a cycle.
   anim::StrokeProcessing closed;
   closed.loop = anim::LoopMode::Closed;
-  b.motion = anim::makeMotion(b, 20,
-                              drawn(80, 2.0,
-                                    [](double f) {
-                                      const double squeeze = std::sin(2.0 * M_PI * f);
-                                      return Vec3(8.0 * std::sin(2.0 * M_PI * f),
-                                                  kBody * (1.0 - 0.12 * squeeze * squeeze), 0.0);
-                                    }),
-                              closed, 0.0);
-  b.motion->deform = anim::Deform::Both;
+  anim::Motion sway = anim::makeMotion(b, 20,
+                                       drawn(80, 2.0,
+                                             [](double f) {
+                                               const double squeeze = std::sin(2.0 * M_PI * f);
+                                               return Vec3(8.0 * std::sin(2.0 * M_PI * f),
+                                                           kBody * (1.0 - 0.12 * squeeze * squeeze), 0.0);
+                                             }),
+                                       closed, 0.0);
+  sway.deform = anim::Deform::Both;
+  anim::setOwnMotion(b, std::move(sway));
   // The flagellum beats: a wave running to its tip, growing as it goes.
   anim::TravellingWave wave;
   wave.amplitude = 30.0 * M_PI / 180.0;
   wave.wavelength = 0.6;
   wave.period = 0.5;
   wave.decay = 1.6;
-  c.parts[1].wave = wave;
+  c.parts[1].layers.set(anim::waveLayer(wave));
 
   return sceneOf(std::move(c), eye, focus, true);
 }
@@ -154,19 +158,20 @@ anim::Scene buildJellyfish(int around, bool animated) {
   // and down its axis from the top, 2 s a cycle.
   anim::StrokeProcessing pingpong;
   pingpong.loop = anim::LoopMode::PingPong;
-  b.motion = anim::makeMotion(
+  anim::Motion pulse = anim::makeMotion(
       b, 20, drawn(20, 1.0, [&](double f) { return Vec3(0.0, kBell * (0.85 + 0.4 * f), 0.0); }), pingpong,
       0.0);
-  b.motion->deform = anim::Deform::Stretch;
+  pulse.deform = anim::Deform::Stretch;
+  anim::setOwnMotion(b, std::move(pulse));
   // Up quickly while drifting, then sinking back: a closed loop drawn from the bell's root, 4 s.
-  b.travel = anim::makeTravel(b,
-                              drawn(80, 4.0,
-                                    [](double f) {
-                                      const double a = 2.0 * M_PI * f;
-                                      return Vec3(20.0 * std::sin(a), 18.0 * (1.0 - std::cos(a)),
-                                                  6.0 * std::sin(2.0 * a));
-                                    }),
-                              {}, 0.0);
+  b.layers.set(anim::travelLayer(anim::makeTravel(
+      b,
+      drawn(80, 4.0,
+            [](double f) {
+              const double a = 2.0 * M_PI * f;
+              return Vec3(20.0 * std::sin(a), 18.0 * (1.0 - std::cos(a)), 6.0 * std::sin(2.0 * a));
+            }),
+      {}, 0.0)));
   // The tentacles undulate, slowly, each a little later than the one before.
   for (int k = 1; k <= kTentacles; ++k) {
     anim::TravellingWave wave;
@@ -175,7 +180,7 @@ anim::Scene buildJellyfish(int around, bool animated) {
     wave.period = 2.0;
     wave.startTime = 0.25 * k;
     wave.axis = Vec3(std::sin(2.0 * M_PI * k / kTentacles), 0.0, std::cos(2.0 * M_PI * k / kTentacles));
-    c.parts[static_cast<std::size_t>(k)].wave = wave;
+    c.parts[static_cast<std::size_t>(k)].layers.set(anim::waveLayer(wave));
   }
   return sceneOf(std::move(c), eye, focus, true);
 }

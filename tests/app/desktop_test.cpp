@@ -23,6 +23,7 @@
 #include "main_window.h"
 #include "modes.h"
 #include "outliner.h"
+#include "polyp/anim/motion/drawn.h"
 #include "polyp/anim/tools.h"
 #include "polyp/model/anemone.h"
 #include "polyp/model/coral.h"
@@ -137,11 +138,11 @@ class DesktopTest : public QObject {
     app::Timeline* timeline = window.timeline();
     const anim::Creature& c = document->scene().creatures[0];
     std::size_t animated = 0;
-    for (const auto& p : c.parts) animated += p.motion ? 1 : 0;
+    for (const auto& p : c.parts) animated += ownMotion(p) ? 1 : 0;
     QCOMPARE(timeline->rows().size(), animated);
     QCOMPARE(animated, std::size_t(2));
     for (const auto& row : timeline->rows()) {
-      const anim::Motion& m = *c.parts[static_cast<std::size_t>(row.part)].motion;
+      const anim::Motion& m = *ownMotion(c.parts[static_cast<std::size_t>(row.part)]);
       QCOMPARE(row.name, QString::fromStdString(c.parts[static_cast<std::size_t>(row.part)].name));
       QVERIFY(std::abs(row.cycle - m.played().period() / m.loopRate) < 1e-9);
       // The scene loop (6 s) holds a whole number of cycles.
@@ -174,7 +175,7 @@ class DesktopTest : public QObject {
     QTest::mouseClick(timeline, Qt::LeftButton, {}, QPoint(30, timeline->rowY(1)));
     QCOMPARE(document->selection().active, row.part);
     // Drag the row's bars 60 px to the right: its cycles start that much later, in one undo step.
-    const double start = c.parts[static_cast<std::size_t>(row.part)].motion->startTime;
+    const double start = ownMotion(c.parts[static_cast<std::size_t>(row.part)])->startTime;
     const int undoSteps = document->undoStack()->index();
     const QPoint from(qRound(timeline->xOf(3.0)), timeline->rowY(1));
     QTest::mousePress(timeline, Qt::LeftButton, {}, from);
@@ -182,13 +183,13 @@ class DesktopTest : public QObject {
     QTest::mouseRelease(timeline, Qt::LeftButton, {}, from + QPoint(60, 0));
     const double moved = timeline->timeAt(from.x() + 60) - timeline->timeAt(from.x());
     const double shifted =
-        document->scene().creatures[0].parts[static_cast<std::size_t>(row.part)].motion->startTime;
+        ownMotion(document->scene().creatures[0].parts[static_cast<std::size_t>(row.part)])->startTime;
     QVERIFY2(std::abs(shifted - (start + moved)) < 1e-6,
              qPrintable(QString("%1 %2").arg(shifted).arg(start + moved)));
     QCOMPARE(document->undoStack()->index(), undoSteps + 1);  // one step for the whole drag
     QVERIFY(std::abs(timeline->rows()[1].start - shifted) < 1e-9);
     document->undoStack()->undo();
-    QCOMPARE(document->scene().creatures[0].parts[static_cast<std::size_t>(row.part)].motion->startTime,
+    QCOMPARE(ownMotion(document->scene().creatures[0].parts[static_cast<std::size_t>(row.part)])->startTime,
              start);
     // Step forward and back: one frame of the export rate.
     document->setTime(1.0);
@@ -213,9 +214,9 @@ class DesktopTest : public QObject {
     // Give a second tentacle a motion, 0.4 s later than the first.
     const int a = document->scene().creatures[0].findPart("tentacle_0");
     const int b = document->scene().creatures[0].findPart("tentacle_3");
-    anim::Motion later = *part(a).motion;
+    anim::Motion later = *ownMotion(part(a));
     later.startTime += 0.4;
-    document->undoStack()->push(new app::SetMotionCommand(document, 0, b, later));
+    document->undoStack()->push(app::ownMotionCommand(document, 0, b, later));
     document->undoStack()->setClean();
     const std::string start = bytes(document);
 
@@ -227,24 +228,24 @@ class DesktopTest : public QObject {
     QVERIFY(title->text().contains("2 parts"));
     auto* startBox = window.findChild<QDoubleSpinBox*>("cycleStart");
     QVERIFY(startBox->isEnabled());
-    QCOMPARE(startBox->value(), part(a).motion->startTime);
-    const double a0 = part(a).motion->startTime, b0 = part(b).motion->startTime;
+    QCOMPARE(startBox->value(), ownMotion(part(a))->startTime);
+    const double a0 = ownMotion(part(a))->startTime, b0 = ownMotion(part(b))->startTime;
     startBox->setValue(a0 + 0.5);
     startBox->setValue(a0 + 1.0);  // a drag of the spin box …
-    QVERIFY(std::abs(part(a).motion->startTime - (a0 + 1.0)) < 1e-9);
-    QVERIFY(std::abs(part(b).motion->startTime - (b0 + 1.0)) < 1e-9);  // the offset kept
-    QCOMPARE(document->undoStack()->count(), 2);                       // … is one undo step
+    QVERIFY(std::abs(ownMotion(part(a))->startTime - (a0 + 1.0)) < 1e-9);
+    QVERIFY(std::abs(ownMotion(part(b))->startTime - (b0 + 1.0)) < 1e-9);  // the offset kept
+    QCOMPARE(document->undoStack()->count(), 2);                           // … is one undo step
     document->undoStack()->undo();
     QCOMPARE(bytes(document), start);
     document->undoStack()->redo();
 
     auto* angle = window.findChild<QDoubleSpinBox*>("orientationAngle");
     angle->setValue(90.0);
-    QVERIFY(std::abs(part(a).motion->orientation - std::numbers::pi / 2) < 1e-9);
-    QVERIFY(std::abs(part(b).motion->orientation - std::numbers::pi / 2) < 1e-9);
+    QVERIFY(std::abs(ownMotion(part(a))->orientation - std::numbers::pi / 2) < 1e-9);
+    QVERIFY(std::abs(ownMotion(part(b))->orientation - std::numbers::pi / 2) < 1e-9);
     // The target a quarter turn about the rest axis (y).
-    const anim::Vec3 drawn = part(a).motion->played().sample(0.3);
-    const anim::Vec3 turned = part(a).motion->oriented(drawn);
+    const anim::Vec3 drawn = ownMotion(part(a))->played().sample(0.3);
+    const anim::Vec3 turned = ownMotion(part(a))->oriented(drawn);
     QVERIFY((turned - anim::Vec3(drawn.z(), drawn.y(), -drawn.x())).norm() < 1e-9);
 
     auto* rigid = window.findChild<QCheckBox*>("propertiesRigid");
@@ -285,7 +286,7 @@ class DesktopTest : public QObject {
 
     const std::vector<anim::Vec3> animated = viewport->pose().creatures[0].positions;
     anim::Scene still = document->scene();
-    for (auto& p : still.creatures[0].parts) p.motion.reset();
+    for (auto& p : still.creatures[0].parts) removeOwnMotion(p);
     const std::vector<anim::Vec3> rest = anim::evaluate(still, 0.0).creatures[0].positions;
     restPose->trigger();
     QVERIFY(viewport->aids().restPose);
@@ -328,7 +329,8 @@ class DesktopTest : public QObject {
     // The window is not blocked: the next stroke is drawn with the mouse as usual.
     const anim::Creature& c = window.document()->scene().creatures[0];
     drag(viewport, viewport->jointScreenPosition(0, c.jointOffsets()[part] + 15), QPointF(9.0, -2.0), 12);
-    QVERIFY(window.document()->scene().creatures[0].parts[static_cast<std::size_t>(part)].motion.has_value());
+    QVERIFY((ownMotion(window.document()->scene().creatures[0].parts[static_cast<std::size_t>(part)]) !=
+             nullptr));
   }
 
   // Preferences are kept in QSettings and used by the next window and new scenes.
@@ -366,7 +368,7 @@ class DesktopTest : public QObject {
     app::Document* document = window.document();
     document->reset(animatedDemo(), {});
     document->undoStack()->push(new app::SetLoopCommand(document, 7.0));  // the body's 2 s cycle retimed
-    const anim::Motion& body = *document->scene().creatures[0].parts[0].motion;
+    const anim::Motion& body = *ownMotion(document->scene().creatures[0].parts[0]);
     QVERIFY(std::abs(body.loopRate - 1.0) > 0.05);
     const anim::Creature& c = document->scene().creatures[0];
     app::Viewport* viewport = window.viewport();
@@ -477,9 +479,9 @@ class DesktopTest : public QObject {
     for (int k = 0; k <= 40; ++k)
       stroke.samples.push_back(
           {k * 0.025, anim::Vec3(3.0 * std::cos(k * 0.3), 20.0, 3.0 * std::sin(k * 0.3))});
-    check(new app::SetMotionCommand(document, 0, sibling,
-                                    anim::makeMotion(creature().parts[sibling], 3, stroke, {}, 0.2)));
-    check(new app::SetMotionCommand(document, 0, tentacle, std::nullopt));
+    check(app::ownMotionCommand(document, 0, sibling,
+                                anim::makeMotion(creature().parts[sibling], 3, stroke, {}, 0.2)));
+    check(app::ownMotionCommand(document, 0, tentacle, std::nullopt));
     anim::SecondarySettings floppy = creature().parts[sibling].secondary;
     floppy.inducedGain *= 2.0;
     check(new app::SetSecondaryCommand(document, 0, sibling, floppy));

@@ -11,6 +11,7 @@
 
 #include "gui_helpers.h"
 #include "main_window.h"
+#include "polyp/anim/motion/drawn.h"
 #include "timeline.h"
 #include "viewport.h"
 
@@ -24,7 +25,7 @@ class ExamplesTest : public QObject {
 
   static int animatedParts(const anim::Scene& scene) {
     int n = 0;
-    for (const auto& p : scene.creatures.at(0).parts) n += p.motion ? 1 : 0;
+    for (const auto& p : scene.creatures.at(0).parts) n += ownMotion(p) ? 1 : 0;
     return n;
   }
 

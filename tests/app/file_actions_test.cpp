@@ -16,6 +16,8 @@
 #include "file_actions.h"
 #include "gui_helpers.h"
 #include "main_window.h"
+#include "polyp/anim/motion/clip.h"
+#include "polyp/anim/motion/drawn.h"
 #include "polyp/anim/sync.h"
 #include "polyp/model/coral.h"
 #include "polyp/model/demo_motion.h"
@@ -54,7 +56,7 @@ class FileActionsTest : public QObject {
     QVERIFY(window.fileActions()->exportTo(glb, false));
     const anim::Scene back = model::importGltf(glb.toStdString());
     QCOMPARE(back.creatures.at(0).parts.size(), window.document()->scene().creatures[0].parts.size());
-    QVERIFY(back.creatures[0].parts[0].keyframes);
+    QVERIFY(clipOf(back.creatures[0].parts[0]));
     // The current frame as OBJ: the skinned shape at t = 1 s, not the rest shape.
     const QString obj = dir_.filePath("frame.obj");
     QVERIFY(window.fileActions()->exportTo(obj, false));
@@ -128,7 +130,7 @@ class FileActionsTest : public QObject {
     QVERIFY(done.wait(30000));
     const auto& c = window.document()->scene().creatures.at(0);
     QCOMPARE(c.parts.size(), coral.creatures[0].parts.size());
-    QVERIFY(c.parts[0].keyframes);
+    QVERIFY(clipOf(c.parts[0]));
   }
 
   // Unsaved changes are autosaved beside the file, never over it; a session that died leaves a
@@ -189,7 +191,7 @@ class FileActionsTest : public QObject {
     QVERIFY(got.camera.has_value());  // the view came back too
     got.camera.reset();
     QCOMPARE(model::serializeProject(got), model::serializeProject(model::parseProject(edited)));
-    QVERIFY(got.creatures[0].parts[0].motion.has_value());  // the unsaved motion is there
+    QVERIFY((ownMotion(got.creatures[0].parts[0]) != nullptr));  // the unsaved motion is there
     QVERIFY(!QFile::exists(autosavePath));
   }
 };

@@ -4,6 +4,7 @@
 
 #include "gui_helpers.h"
 #include "main_window.h"
+#include "polyp/anim/motion/drawn.h"
 #include "polyp/model/anemone.h"
 #include "polyp/model/demo_motion.h"
 #include "viewport.h"
@@ -117,8 +118,8 @@ class FrameSpeedTest : public QObject {
                             .arg(viewport->sceneFrames() - scenes)
                             .arg(viewport->overlayFrames() - overlays)));
     QVERIFY(viewport->sceneFrames() > scenes);  // the scene played on meanwhile
-    const auto& motion = document->scene().creatures[0].parts[static_cast<std::size_t>(part)].motion;
-    QVERIFY(motion.has_value());
+    const auto& motion = ownMotion(document->scene().creatures[0].parts[static_cast<std::size_t>(part)]);
+    QVERIFY((motion != nullptr));
     QVERIFY2(motion->stroke.samples.size() >= kMoves,
              qPrintable(QString::number(motion->stroke.samples.size())));
   }

@@ -14,6 +14,7 @@
 #include "gui_helpers.h"
 #include "polyp/anim/group.h"
 #include "polyp/anim/groups.h"
+#include "polyp/anim/motion/drawn.h"
 #include "polyp/model/coral.h"
 #include "polyp/model/project_file.h"
 #include "selection.h"
@@ -32,7 +33,7 @@ void animateTentacles(app::MainWindow& window) {
   for (int k = 0; k <= 30; ++k)
     s.samples.push_back({k * 0.02, anim::Vec3(0.4 * k, 22.0 - 0.05 * k, 0.1 * k)});
   document->undoStack()->push(
-      new app::SetMotionCommand(document, 0, t0, anim::makeMotion(c.parts[t0], 15, s, {}, 0.0)));
+      app::ownMotionCommand(document, 0, t0, anim::makeMotion(c.parts[t0], 15, s, {}, 0.0)));
   document->setSelection({0, {t0}, t0, -1});
   window.findChild<QAction*>("pasteToSiblings")->trigger();
 }
@@ -72,7 +73,8 @@ class GroupToolsTest : public QObject {
     const std::string before = saved(document);
     action(window, "plugin:Stagger")->trigger();
     for (std::size_t i = 0; i < parts.size(); ++i) {
-      QVERIFY(std::abs(document->scene().creatures[0].parts[parts[i]].motion->startTime - 0.1 * i) < 1e-12);
+      QVERIFY(std::abs(ownMotion(document->scene().creatures[0].parts[parts[i]])->startTime - 0.1 * i) <
+              1e-12);
     }
     document->undoStack()->undo();
     QCOMPARE(saved(document), before);
@@ -185,7 +187,7 @@ class GroupToolsTest : public QObject {
     for (int k = 0; k <= 25; ++k)
       s.samples.push_back({k * 0.02, anim::Vec3(4.0 * std::sin(0.06 * k), 6.0, 0.0)});
     document->undoStack()->push(
-        new app::SetMotionCommand(document, 0, first, anim::makeMotion(c.parts[first], 5, s, {}, 0.0)));
+        app::ownMotionCommand(document, 0, first, anim::makeMotion(c.parts[first], 5, s, {}, 0.0)));
     document->setSelection({0, {first}, first, -1});
     action(window, "pasteToSimilar")->trigger();
     app::GroupsPanel* panel = window.groups();
@@ -218,8 +220,8 @@ class GroupToolsTest : public QObject {
     std::vector<double> flowerStart;
     for (int b = 0; b < 3; ++b) {
       const auto petals = anim::groupMembers(c, b);
-      const double start = c.parts[petals[0]].motion->startTime;
-      for (const int p : petals) QCOMPARE(c.parts[p].motion->startTime, start);
+      const double start = ownMotion(c.parts[petals[0]])->startTime;
+      for (const int p : petals) QCOMPARE(ownMotion(c.parts[p])->startTime, start);
       for (const double other : flowerStart) QVERIFY(std::abs(other - start) > 1e-3);
       flowerStart.push_back(start);
     }
@@ -246,21 +248,21 @@ class GroupToolsTest : public QObject {
     auto expected = [&](int part) {
       return anim::orientationToward(c, part, document->targetHandle()->position);
     };
-    QVERIFY(std::abs(c.parts[t3].motion->orientation - expected(t3)) < 1e-12);
+    QVERIFY(std::abs(ownMotion(c.parts[t3])->orientation - expected(t3)) < 1e-12);
     const std::string beforeDrag = saved(document);
     const int steps = document->undoStack()->count();
 
     const QPointF from = viewport->screenPosition(document->targetHandle()->position);
     QTest::mousePress(viewport, Qt::LeftButton, {}, from.toPoint());
-    double previous = c.parts[t3].motion->orientation;
+    double previous = ownMotion(c.parts[t3])->orientation;
     int changed = 0;
     for (int k = 1; k <= 6; ++k) {
       QTest::qWait(20);
       QTest::mouseMove(viewport, (from + QPointF(-25.0 * k, 6.0 * k)).toPoint());
       // Live: every move re-aims the motions at the handle.
-      QVERIFY(std::abs(c.parts[t3].motion->orientation - expected(t3)) < 1e-12);
-      changed += c.parts[t3].motion->orientation != previous;
-      previous = c.parts[t3].motion->orientation;
+      QVERIFY(std::abs(ownMotion(c.parts[t3])->orientation - expected(t3)) < 1e-12);
+      changed += ownMotion(c.parts[t3])->orientation != previous;
+      previous = ownMotion(c.parts[t3])->orientation;
     }
     QTest::mouseRelease(viewport, Qt::LeftButton, {}, (from + QPointF(-150, 36)).toPoint());
     QVERIFY(changed >= 4);
@@ -294,8 +296,8 @@ class GroupToolsTest : public QObject {
     std::vector<std::pair<double, double>> byX;
     for (const int p : document->selection().parts) {
       const anim::Part& part = c.parts[p];
-      const anim::Vec3 at = c.placement * (part.restFrame * part.restJoints[part.motion->effector]);
-      byX.emplace_back(at.x(), part.motion->startTime);
+      const anim::Vec3 at = c.placement * (part.restFrame * part.restJoints[ownMotion(part)->effector]);
+      byX.emplace_back(at.x(), ownMotion(part)->startTime);
     }
     std::sort(byX.begin(), byX.end());
     int increasing = 0;

@@ -19,6 +19,10 @@
 #include "frame_benchmark.h"
 #include "gui_helpers.h"
 #include "main_window.h"
+#include "polyp/anim/motion/drawn.h"
+#include "polyp/anim/motion/joint.h"
+#include "polyp/anim/motion/travel.h"
+#include "polyp/anim/motion/wave.h"
 #include "polyp/model/demo_motion.h"
 #include "viewport.h"
 
@@ -56,8 +60,8 @@ class MainWindowTest : public QObject {
     QCOMPARE(viewport->picked().part, part);
     QCOMPARE(viewport->picked().joint, 15);
 
-    const auto& motion = document->scene().creatures[0].parts[part].motion;
-    QVERIFY(motion.has_value());
+    const auto& motion = ownMotion(document->scene().creatures[0].parts[part]);
+    QVERIFY((motion != nullptr));
     QCOMPARE(motion->effector, 15);
     QVERIFY(motion->stroke.samples.size() >= 10);
     QVERIFY(document->playing());
@@ -82,9 +86,9 @@ class MainWindowTest : public QObject {
 
     // Undo takes the motion back; redo restores it.
     document->undoStack()->undo();
-    QVERIFY(!document->scene().creatures[0].parts[part].motion.has_value());
+    QVERIFY(!(ownMotion(document->scene().creatures[0].parts[part]) != nullptr));
     document->undoStack()->redo();
-    QVERIFY(document->scene().creatures[0].parts[part].motion.has_value());
+    QVERIFY((ownMotion(document->scene().creatures[0].parts[part]) != nullptr));
   }
 
   void aClickWithoutDragLeavesTheSceneAsItWas() {
@@ -94,7 +98,7 @@ class MainWindowTest : public QObject {
     const anim::Creature& anemone = window.document()->scene().creatures.at(0);
     const int joint = anemone.jointOffsets()[3] + 10;
     QTest::mouseClick(viewport, Qt::LeftButton, {}, viewport->jointScreenPosition(0, joint).toPoint());
-    for (const auto& p : window.document()->scene().creatures[0].parts) QVERIFY(!p.motion.has_value());
+    for (const auto& p : window.document()->scene().creatures[0].parts) QVERIFY(!(ownMotion(p) != nullptr));
     QCOMPARE(window.document()->undoStack()->count(), 0);
   }
 
@@ -109,7 +113,7 @@ class MainWindowTest : public QObject {
     anim::Stroke stroke;
     for (int k = 0; k <= 40; ++k) stroke.samples.push_back({k * 0.02, anim::Vec3(-20.0 + k, 52.0, 0.0)});
     document->undoStack()->push(
-        new app::SetMotionCommand(document, 0, 0, anim::makeMotion(anemone.parts[0], 15, stroke, {}, 0.0)));
+        app::ownMotionCommand(document, 0, 0, anim::makeMotion(anemone.parts[0], 15, stroke, {}, 0.0)));
     document->setTime(0.4);
 
     const int part = anemone.findPart("tentacle_2");
@@ -157,10 +161,10 @@ class MainWindowTest : public QObject {
       }
       return s;
     };
-    document->undoStack()->push(new app::SetMotionCommand(
+    document->undoStack()->push(app::ownMotionCommand(
         document, 0, 0, anim::makeMotion(anemone.parts[0], 15, swings(4, 1.5, 56.0), {}, 0.0)));
     const int part = anemone.findPart("tentacle_4");
-    document->undoStack()->push(new app::SetMotionCommand(
+    document->undoStack()->push(app::ownMotionCommand(
         document, 0, part, anim::makeMotion(anemone.parts[part], 15, swings(6, 1.8, 22.0), {}, 0.2)));
     const int joint = anemone.jointOffsets()[part] + 10;
     // Pressing on the joint shows the parent's ghost (the body is animated); releasing hides it.
@@ -171,7 +175,7 @@ class MainWindowTest : public QObject {
     QCOMPARE(viewport->picked().part, part);
 
     const auto& motion = [&]() -> const anim::Motion& {
-      return *document->scene().creatures[0].parts[part].motion;
+      return *ownMotion(document->scene().creatures[0].parts[part]);
     };
     const double drawnPeriod = motion().trajectory.period();
     auto* extract = window.findChild<QCheckBox*>("extractCycles");
@@ -201,10 +205,10 @@ class MainWindowTest : public QObject {
     app::Document* document = window.document();
     app::Viewport* viewport = window.viewport();
     const auto& motion = [&]() -> const anim::Motion& {
-      return *document->scene().creatures[0].parts[0].motion;
+      return *ownMotion(document->scene().creatures[0].parts[0]);
     };
     drag(viewport, viewport->jointScreenPosition(0, 15), QPointF(0.3, -4.0), 12);  // up the body
-    QVERIFY(document->scene().creatures[0].parts[0].motion.has_value());
+    QVERIFY((ownMotion(document->scene().creatures[0].parts[0]) != nullptr));
     QCOMPARE(motion().deform, anim::Deform::Stretch);
     auto* deform = window.findChild<QComboBox*>("deform");
     QVERIFY(deform && deform->isEnabled());
@@ -251,13 +255,13 @@ class MainWindowTest : public QObject {
       QTest::mouseMove(viewport, (root + f * along + 8.0 * std::sin(2 * M_PI * 3 * f) * side).toPoint(), 20);
     }
     QTest::mouseRelease(viewport, Qt::LeftButton, {}, tip.toPoint());
-    const auto& wave = document->scene().creatures[0].parts[part].wave;
-    QVERIFY2(wave.has_value(), qPrintable(window.statusBar()->currentMessage()));
+    const auto& wave = waveOf(document->scene().creatures[0].parts[part]);
+    QVERIFY2((wave != nullptr), qPrintable(window.statusBar()->currentMessage()));
     QVERIFY2(wave->wavelength > 0.15 && wave->wavelength < 0.6,
              qPrintable(QString::number(wave->wavelength)));
-    QVERIFY(!document->scene().creatures[0].parts[part].motion.has_value());  // a wave, not a motion
+    QVERIFY(!(ownMotion(document->scene().creatures[0].parts[part]) != nullptr));  // a wave, not a motion
     document->undoStack()->undo();
-    QVERIFY(!document->scene().creatures[0].parts[part].wave.has_value());
+    QVERIFY(!(waveOf(document->scene().creatures[0].parts[part]) != nullptr));
   }
 
   // Issue 19: a second stroke from a joint past the effector is that joint's own trajectory,
@@ -273,15 +277,15 @@ class MainWindowTest : public QObject {
     const int first = anemone.jointOffsets()[part];
     drag(viewport, viewport->jointScreenPosition(0, first + 10), QPointF(8, -2), 8);
     document->setPlaying(false);
-    QVERIFY(document->scene().creatures[0].parts[part].motion.has_value());
-    QCOMPARE(document->scene().creatures[0].parts[part].motion->effector, 10);
+    QVERIFY((ownMotion(document->scene().creatures[0].parts[part]) != nullptr));
+    QCOMPARE(ownMotion(document->scene().creatures[0].parts[part])->effector, 10);
     drag(viewport, viewport->jointScreenPosition(0, first + 20), QPointF(-3, 7), 10);
     document->setPlaying(false);
     const anim::Part& p = document->scene().creatures[0].parts[part];
-    QVERIFY2(p.jointMotions.size() == 1, qPrintable(window.statusBar()->currentMessage()));
-    QCOMPARE(p.jointMotions[0].from, 10);
-    QCOMPARE(p.jointMotions[0].effector, 20);
-    QCOMPARE(p.motion->effector, 10);  // the part's own motion stays
+    QVERIFY2(jointMotions(p).size() == 1, qPrintable(window.statusBar()->currentMessage()));
+    QCOMPARE(jointMotions(p)[0]->from, 10);
+    QCOMPARE(jointMotions(p)[0]->effector, 20);
+    QCOMPARE(ownMotion(p)->effector, 10);  // the part's own motion stays
     document->setSelection({0, {part}, part, -1});
     auto* moves = window.findChild<QLabel*>("partMoves");
     QVERIFY(moves);
@@ -307,43 +311,43 @@ class MainWindowTest : public QObject {
       QVERIFY((preview[first + 20] - own.positions[first + 20]).norm() > 0.5);
       QTest::mouseRelease(viewport, Qt::LeftButton, {}, (from + 6 * QPointF(-3, 7)).toPoint());
       document->setPlaying(false);
-      QCOMPARE(document->scene().creatures[0].parts[part].jointMotions.size(), std::size_t(1));
+      QCOMPARE(jointMotions(document->scene().creatures[0].parts[part]).size(), std::size_t(1));
     }
     // Ctrl-drag from the tip fixes the tip's own trajectory (continues it), one undo step.
     document->setTime(0.0);
     QTest::qWait(50);
     drag(viewport, viewport->jointScreenPosition(0, first + 20), QPointF(4, 4), 8, Qt::ControlModifier);
     document->setPlaying(false);
-    QCOMPARE(document->scene().creatures[0].parts[part].jointMotions.at(0).edits.size(), std::size_t(1));
-    QVERIFY(document->scene().creatures[0].parts[part].motion->edits.empty());  // the sway untouched
+    QCOMPARE(jointMotions(document->scene().creatures[0].parts[part]).at(0)->edits.size(), std::size_t(1));
+    QVERIFY(ownMotion(document->scene().creatures[0].parts[part])->edits.empty());  // the sway untouched
     document->undoStack()->undo();
-    QVERIFY(document->scene().creatures[0].parts[part].jointMotions.at(0).edits.empty());
+    QVERIFY(jointMotions(document->scene().creatures[0].parts[part]).at(0)->edits.empty());
     // Clear Motion on the tip (the joint last drawn from) takes its own trajectory only.
     window.findChild<QAction*>("clearMotion")->trigger();
-    QVERIFY(document->scene().creatures[0].parts[part].jointMotions.empty());
-    QVERIFY(document->scene().creatures[0].parts[part].motion.has_value());
+    QVERIFY(jointMotions(document->scene().creatures[0].parts[part]).empty());
+    QVERIFY((ownMotion(document->scene().creatures[0].parts[part]) != nullptr));
     document->undoStack()->undo();
-    QCOMPARE(document->scene().creatures[0].parts[part].jointMotions.size(), std::size_t(1));
+    QCOMPARE(jointMotions(document->scene().creatures[0].parts[part]).size(), std::size_t(1));
     // Pasted to its siblings, its joint's own trajectory comes along, in the same undo step.
     auto* paste = window.findChild<QAction*>("pasteToSiblings");
     QVERIFY(paste);
     paste->trigger();
     const int sibling = anemone.findPart("tentacle_4");
-    QCOMPARE(document->scene().creatures[0].parts[sibling].jointMotions.size(), std::size_t(1));
-    QCOMPARE(document->scene().creatures[0].parts[sibling].jointMotions[0].from, 10);
+    QCOMPARE(jointMotions(document->scene().creatures[0].parts[sibling]).size(), std::size_t(1));
+    QCOMPARE(jointMotions(document->scene().creatures[0].parts[sibling])[0]->from, 10);
     document->undoStack()->undo();
-    QVERIFY(document->scene().creatures[0].parts[sibling].jointMotions.empty());
-    QVERIFY(!document->scene().creatures[0].parts[sibling].motion.has_value());
+    QVERIFY(jointMotions(document->scene().creatures[0].parts[sibling]).empty());
+    QVERIFY(!(ownMotion(document->scene().creatures[0].parts[sibling]) != nullptr));
     document->undoStack()->undo();
-    QVERIFY(document->scene().creatures[0].parts[part].jointMotions.empty());
-    QVERIFY(document->scene().creatures[0].parts[part].motion.has_value());
+    QVERIFY(jointMotions(document->scene().creatures[0].parts[part]).empty());
+    QVERIFY((ownMotion(document->scene().creatures[0].parts[part]) != nullptr));
 
     const int body = anemone.findPart("body");
     drag(viewport, viewport->jointScreenPosition(0, anemone.jointOffsets()[body]), QPointF(6, 1), 12);
     document->setPlaying(false);
-    QVERIFY2(document->scene().creatures[0].parts[body].travel.has_value(),
+    QVERIFY2((travelOf(document->scene().creatures[0].parts[body]) != nullptr),
              qPrintable(window.statusBar()->currentMessage()));
-    QVERIFY(!document->scene().creatures[0].parts[body].motion.has_value());
+    QVERIFY(!(ownMotion(document->scene().creatures[0].parts[body]) != nullptr));
   }
 
   // Fixing a stroke is a gesture: Ctrl-drag from the joint continues the motion, undoably.
@@ -360,17 +364,17 @@ class MainWindowTest : public QObject {
       document->setPlaying(false);
     };
     strokeFromJoint({}, QPointF(8, 0));
-    QVERIFY(document->scene().creatures[0].parts[part].motion.has_value());
-    const std::size_t drawn = document->scene().creatures[0].parts[part].motion->trajectory.points.size();
+    QVERIFY((ownMotion(document->scene().creatures[0].parts[part]) != nullptr));
+    const std::size_t drawn = ownMotion(document->scene().creatures[0].parts[part])->trajectory.points.size();
     document->setTime(0.0);
     QTest::qWait(50);
     strokeFromJoint(Qt::ControlModifier, QPointF(0, -8));
-    const auto& motion = *document->scene().creatures[0].parts[part].motion;
+    const auto& motion = *ownMotion(document->scene().creatures[0].parts[part]);
     QCOMPARE(motion.edits.size(), std::size_t(1));
     QCOMPARE(motion.edits[0].kind, anim::StrokeEdit::Kind::Continue);
     QVERIFY(motion.trajectory.points.size() > drawn);
     document->undoStack()->undo();
-    QVERIFY(document->scene().creatures[0].parts[part].motion->edits.empty());
+    QVERIFY(ownMotion(document->scene().creatures[0].parts[part])->edits.empty());
   }
 
   void pasteToSiblingsIsOneUndoStep() {
@@ -381,16 +385,16 @@ class MainWindowTest : public QObject {
     const anim::Creature& anemone = document->scene().creatures.at(0);
     const int joint = anemone.jointOffsets()[3] + 15;
     drag(viewport, viewport->jointScreenPosition(0, joint), QPointF(8, -3), 10);
-    QVERIFY(document->scene().creatures[0].parts[3].motion.has_value());
+    QVERIFY((ownMotion(document->scene().creatures[0].parts[3]) != nullptr));
     auto* paste = window.findChild<QAction*>("pasteToSiblings");
     QVERIFY(paste);
     paste->trigger();
     for (std::size_t i = 1; i < anemone.parts.size(); ++i)
-      QVERIFY(document->scene().creatures[0].parts[i].motion.has_value());
-    QVERIFY(!document->scene().creatures[0].parts[0].motion.has_value());
+      QVERIFY((ownMotion(document->scene().creatures[0].parts[i]) != nullptr));
+    QVERIFY(!(ownMotion(document->scene().creatures[0].parts[0]) != nullptr));
     document->undoStack()->undo();  // the whole paste at once
     QCOMPARE(int(std::count_if(anemone.parts.begin(), anemone.parts.end(),
-                               [](const anim::Part& p) { return p.motion.has_value(); })),
+                               [](const anim::Part& p) { return (ownMotion(p) != nullptr); })),
              1);
   }
 
@@ -421,8 +425,8 @@ class MainWindowTest : public QObject {
     for (int k = 1; k <= 10; ++k)
       QTest::mouseMove(viewport, (grab + QPointF(6.0 * k, -2.0 * k)).toPoint(), 100);
     QTest::mouseRelease(viewport, Qt::LeftButton, {}, (grab + QPointF(60.0, -20.0)).toPoint());
-    const auto& motion = window.document()->scene().creatures[0].parts[part].motion;
-    QVERIFY(motion.has_value());
+    const auto& motion = ownMotion(window.document()->scene().creatures[0].parts[part]);
+    QVERIFY((motion != nullptr));
     QCOMPARE(motion->stroke.samples.front().t, 0.0);  // the press
     QVERIFY2(std::abs(motion->stroke.samples.back().t - 1.0) < 1e-9,
              qPrintable(QString::number(motion->stroke.samples.back().t)));

@@ -10,6 +10,7 @@
 
 #include "gui_helpers.h"
 #include "main_window.h"
+#include "polyp/anim/motion/drawn.h"
 #include "rig_job.h"
 #include "viewport.h"
 
@@ -72,9 +73,9 @@ class PaintEditTest : public QObject {
     // Animate the arm from its tip, as a user does.
     const int tip = c().parts[1].jointCount() - 1;
     drag(viewport, viewport->jointScreenPosition(0, c().jointOffsets()[1] + tip), QPointF(6.0, 3.0), 12);
-    QVERIFY2(c().parts[1].motion.has_value(), "the drag drew no motion");
+    QVERIFY2((ownMotion(c().parts[1]) != nullptr), "the drag drew no motion");
     document->setPlaying(false);
-    const anim::Motion armMotion = *c().parts[1].motion;
+    const anim::Motion armMotion = *ownMotion(c().parts[1]);
     const std::vector<anim::Vec3> armJoints = c().parts[1].restJoints;
     const int steps = document->undoStack()->count();
 
@@ -89,16 +90,16 @@ class PaintEditTest : public QObject {
     QCOMPARE(document->scene().painting.size(), std::size_t(4));
     QCOMPARE(c().parts.size(), std::size_t(4));
     QCOMPARE(document->undoStack()->count(), steps + 1);
-    QVERIFY(c().parts[1].motion.has_value());
-    QCOMPARE(c().parts[1].restJoints, armJoints);                        // the arm's chain is as it was…
-    QVERIFY(sameStroke(c().parts[1].motion->stroke, armMotion.stroke));  // … and so is its motion
-    QCOMPARE(c().parts[1].motion->effector, armMotion.effector);
+    QVERIFY((ownMotion(c().parts[1]) != nullptr));
+    QCOMPARE(c().parts[1].restJoints, armJoints);  // the arm's chain is as it was…
+    QVERIFY(sameStroke(ownMotion(c().parts[1])->stroke, armMotion.stroke));  // … and so is its motion
+    QCOMPARE(ownMotion(c().parts[1])->effector, armMotion.effector);
 
     // Undo: the bud and its part go, in one step; the arm keeps its motion.
     document->undoStack()->undo();
     QCOMPARE(document->scene().painting.size(), std::size_t(3));
     QCOMPARE(c().parts.size(), std::size_t(3));
-    QVERIFY(c().parts[1].motion.has_value());
+    QVERIFY((ownMotion(c().parts[1]) != nullptr));
 
     // Remove the twin's stroke (select its part, Remove Stroke): rigged again, the arm animated still.
     document->setSelection({0, {2}, 2, -1});
@@ -108,8 +109,8 @@ class PaintEditTest : public QObject {
     QTest::qWait(50);
     QCOMPARE(document->scene().painting.size(), std::size_t(2));
     QCOMPARE(c().parts.size(), std::size_t(2));
-    QVERIFY(c().parts[1].motion.has_value());
-    QVERIFY(sameStroke(c().parts[1].motion->stroke, armMotion.stroke));
+    QVERIFY((ownMotion(c().parts[1]) != nullptr));
+    QVERIFY(sameStroke(ownMotion(c().parts[1])->stroke, armMotion.stroke));
   }
 };
 

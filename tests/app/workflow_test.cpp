@@ -20,6 +20,10 @@
 #include "gui_helpers.h"
 #include "main_window.h"
 #include "outliner.h"
+#include "polyp/anim/motion/drawn.h"
+#include "polyp/anim/motion/joint.h"
+#include "polyp/anim/motion/travel.h"
+#include "polyp/anim/motion/wave.h"
 #include "polyp/model/project_file.h"
 #include "rig_job.h"
 #include "viewport.h"
@@ -104,7 +108,7 @@ class WorkflowTest : public QObject {
     // A real click (press and release on the spot) selects and draws nothing.
     QVERIFY(xdotool({"mousemove", QString::number(grab.x()), QString::number(grab.y()), "sleep", "0.1",
                      "mousedown", "1", "sleep", "0.1", "mouseup", "1"}));
-    QVERIFY(!c().parts[tentacle].motion);
+    QVERIFY(!ownMotion(c().parts[tentacle]));
     // A circle of 40 pixels from the tip joint and back to it, drawn over about a second.
     std::vector<QPoint> circle;
     for (int k = 1; k <= 40; ++k) {
@@ -113,8 +117,8 @@ class WorkflowTest : public QObject {
                                      static_cast<int>(std::lround(-20.0 * std::sin(a)))));
     }
     QVERIFY(xdotool(strokeThrough(grab, circle, "0.025")));
-    QVERIFY2(c().parts[tentacle].motion.has_value(), "the circle that came home was dropped as a click");
-    const anim::Motion& m = *c().parts[tentacle].motion;
+    QVERIFY2((ownMotion(c().parts[tentacle]) != nullptr), "the circle that came home was dropped as a click");
+    const anim::Motion& m = *ownMotion(c().parts[tentacle]);
     const auto& first = m.stroke.samples.front().p;
     const auto& last = m.stroke.samples.back().p;
     QVERIFY2(m.trajectory.closed, qPrintable(QString("%1 samples, %2 s, end %3 from start")
@@ -138,8 +142,8 @@ class WorkflowTest : public QObject {
     std::vector<QPoint> line;
     for (int k = 1; k <= kMoves; ++k) line.push_back(grab + QPoint(k, -k / 2));
     QVERIFY(xdotool(strokeThrough(grab, line, "0.003")));
-    QVERIFY(c().parts[tentacle].motion.has_value());
-    const auto& samples = c().parts[tentacle].motion->stroke.samples;
+    QVERIFY((ownMotion(c().parts[tentacle]) != nullptr));
+    const auto& samples = ownMotion(c().parts[tentacle])->stroke.samples;
     QVERIFY2(samples.size() >= kMoves - 2,
              qPrintable(QString("%1 of %2 moves").arg(samples.size()).arg(kMoves)));
   }
@@ -164,8 +168,8 @@ class WorkflowTest : public QObject {
     // The tentacle's own motion from joint 10, then the tip's own trajectory on top.
     QVERIFY(xdotool(strokeThrough(joint(tentacle, 10), line(joint(tentacle, 10), {24, -8}, 16), "0.02")));
     window.document()->setPlaying(false);
-    QVERIFY(c().parts[tentacle].motion.has_value());
-    QCOMPARE(c().parts[tentacle].motion->effector, 10);
+    QVERIFY((ownMotion(c().parts[tentacle]) != nullptr));
+    QCOMPARE(ownMotion(c().parts[tentacle])->effector, 10);
     QTest::qWait(100);
     const QPoint tip = joint(tentacle, 20);
     std::vector<QPoint> loop;
@@ -176,9 +180,9 @@ class WorkflowTest : public QObject {
     }
     QVERIFY(xdotool(strokeThrough(tip, loop, "0.02")));
     window.document()->setPlaying(false);
-    QVERIFY2(c().parts[tentacle].jointMotions.size() == 1, qPrintable(window.statusBar()->currentMessage()));
-    QCOMPARE(c().parts[tentacle].jointMotions[0].from, 10);
-    QCOMPARE(c().parts[tentacle].jointMotions[0].effector, 20);
+    QVERIFY2(jointMotions(c().parts[tentacle]).size() == 1, qPrintable(window.statusBar()->currentMessage()));
+    QCOMPARE(jointMotions(c().parts[tentacle])[0]->from, 10);
+    QCOMPARE(jointMotions(c().parts[tentacle])[0]->effector, 20);
 
     // The Draw Wave button, clicked, then three side-to-side wiggles along another tentacle.
     const int waving = 4;
@@ -204,8 +208,8 @@ class WorkflowTest : public QObject {
     }
     QVERIFY(xdotool(strokeThrough(from, wiggle, "0.02")));
     window.document()->setPlaying(false);
-    QVERIFY2(c().parts[waving].wave.has_value(), qPrintable(window.statusBar()->currentMessage()));
-    QVERIFY(!c().parts[waving].motion.has_value());
+    QVERIFY2((waveOf(c().parts[waving]) != nullptr), qPrintable(window.statusBar()->currentMessage()));
+    QVERIFY(!(ownMotion(c().parts[waving]) != nullptr));
     waveTool->setChecked(false);
 
     // From the body's root joint: the whole anemone travels along the stroke.
@@ -213,7 +217,7 @@ class WorkflowTest : public QObject {
     const QPoint base = joint(body, 0);
     QVERIFY(xdotool(strokeThrough(base, line(base, {40, 0}, 20), "0.02")));
     window.document()->setPlaying(false);
-    QVERIFY2(c().parts[body].travel.has_value(), qPrintable(window.statusBar()->currentMessage()));
+    QVERIFY2((travelOf(c().parts[body]) != nullptr), qPrintable(window.statusBar()->currentMessage()));
   }
 
   // A first-time user's whole path: paint a body and two tentacles, rig, draw a motion on one
@@ -251,12 +255,12 @@ class WorkflowTest : public QObject {
     const int tip = c().parts[detail].jointCount() - 1;
     const QPointF grab = viewport->jointScreenPosition(0, c().jointOffsets()[detail] + tip);
     drag(viewport, grab, QPointF(6.0, 3.0), 12);
-    QVERIFY2(c().parts[detail].motion.has_value(), "the drag drew no motion");
+    QVERIFY2((ownMotion(c().parts[detail]) != nullptr), "the drag drew no motion");
     document->setPlaying(false);
     document->setSelection({0, {detail}, detail, -1});
     window.findChild<QAction*>("pasteToSiblings")->trigger();
     int animated = 0;
-    for (const auto& p : c().parts) animated += p.motion ? 1 : 0;
+    for (const auto& p : c().parts) animated += ownMotion(p) ? 1 : 0;
     QVERIFY2(animated >= 2, "the motion was not pasted to a sibling");
     auto* loop = window.findChild<QDoubleSpinBox*>("loopLength");
     loop->setValue(4.0);

@@ -7,6 +7,10 @@
 
 #include "cli_fixture.h"
 #include "polyp/anim/evaluate.h"
+#include "polyp/anim/motion/drawn.h"
+#include "polyp/anim/motion/joint.h"
+#include "polyp/anim/motion/travel.h"
+#include "polyp/anim/motion/wave.h"
 #include "polyp/anim/sync.h"
 #include "polyp/model/project_file.h"
 
@@ -69,15 +73,15 @@ TEST_F(Example, ACurrentRunsThroughTheAnemonesTentacles) {
   const anim::Scene scene = make("current");
   const anim::Creature& c = scene.creatures[0];
   int animated = 0, ordered = 0, pairs = 0;
-  for (const auto& p : c.parts) animated += p.motion ? 1 : 0;
+  for (const auto& p : c.parts) animated += ownMotion(p) ? 1 : 0;
   EXPECT_EQ(animated, 63);
-  EXPECT_FALSE(c.parts[0].motion);  // the body stays still
+  EXPECT_FALSE(ownMotion(c.parts[0]));  // the body stays still
   for (std::size_t a = 1; a < c.parts.size(); ++a) {
     for (std::size_t b = 1; b < c.parts.size(); ++b) {
       const double dx = c.parts[b].restFrame.translation.x() - c.parts[a].restFrame.translation.x();
       if (dx < 10.0) continue;  // b well right of a: the current reaches it later
       ++pairs;
-      ordered += c.parts[b].motion->startTime > c.parts[a].motion->startTime ? 1 : 0;
+      ordered += ownMotion(c.parts[b])->startTime > ownMotion(c.parts[a])->startTime ? 1 : 0;
     }
   }
   EXPECT_GT(pairs, 500);
@@ -88,7 +92,7 @@ TEST_F(Example, ACurrentRunsThroughTheAnemonesTentacles) {
 TEST_F(Example, TheTentaclesFollowTheBodyByVelocitySkinningAlone) {
   const anim::Scene scene = make("parent_skinning");
   const anim::Creature& c = scene.creatures[0];
-  for (std::size_t k = 0; k < c.parts.size(); ++k) EXPECT_EQ(c.parts[k].motion.has_value(), k == 0) << k;
+  for (std::size_t k = 0; k < c.parts.size(); ++k) EXPECT_EQ((ownMotion(c.parts[k]) != nullptr), k == 0) << k;
   double trail = 0.0;
   for (double t = 0.0; t < scene.loopLength; t += scene.loopLength / 16)
     trail = std::max(trail, (tip(scene, "tentacle_1", t) - tip(scene, "tentacle_1", t, false)).norm());
@@ -101,16 +105,16 @@ TEST_F(Example, FlowersCloseAtDifferentTimesTheirPetalsTogether) {
   const anim::Creature& c = scene.creatures[0];
   std::set<double> starts;
   for (int f = 0; f < 3; ++f) {
-    const double first = c.parts[c.findPart("petal_" + std::to_string(f) + "_1")].motion->startTime;
+    const double first = ownMotion(c.parts[c.findPart("petal_" + std::to_string(f) + "_1")])->startTime;
     for (int k = 1; k <= 10; ++k) {
-      const auto& m = c.parts[c.findPart("petal_" + std::to_string(f) + "_" + std::to_string(k))].motion;
-      ASSERT_TRUE(m.has_value()) << f << " " << k;
+      const auto& m = ownMotion(c.parts[c.findPart("petal_" + std::to_string(f) + "_" + std::to_string(k))]);
+      ASSERT_TRUE((m != nullptr)) << f << " " << k;
       EXPECT_DOUBLE_EQ(m->startTime, first) << "flower " << f << " petal " << k;
     }
     starts.insert(first);
   }
   EXPECT_EQ(starts.size(), 3u);
-  EXPECT_FALSE(c.parts[c.findPart("stem_0")].motion);
+  EXPECT_FALSE(ownMotion(c.parts[c.findPart("stem_0")]));
   EXPECT_EQ(c.groups.size(), 4u);
 }
 
@@ -135,7 +139,7 @@ TEST_F(Example, MassSpringBesideVelocitySkinning) {
 // Figure 55: five quick jiggles drawn, one even cycle extracted from them.
 TEST_F(Example, AJiggleDrawnSeveralTimesIsOneExtractedCycle) {
   const anim::Scene scene = make("jiggle");
-  const anim::Motion& m = *scene.creatures[0].parts[3].motion;
+  const anim::Motion& m = *ownMotion(scene.creatures[0].parts[3]);
   const double drawn = m.stroke.samples.back().t;
   EXPECT_NEAR(drawn, 2.35, 1e-9);
   EXPECT_LT(m.trajectory.period(), drawn / 3.0);
@@ -147,8 +151,8 @@ TEST_F(Example, AJiggleDrawnSeveralTimesIsOneExtractedCycle) {
 TEST_F(Example, TheEuglenaSwimsContractsAndBeats) {
   const anim::Scene scene = make("euglena");
   const anim::Creature& c = scene.creatures[0];
-  ASSERT_TRUE(c.parts[0].travel && c.parts[0].motion && c.parts[1].wave);
-  EXPECT_EQ(c.parts[0].motion->deform, anim::Deform::Both);
+  ASSERT_TRUE(travelOf(c.parts[0]) && ownMotion(c.parts[0]) && waveOf(c.parts[1]));
+  EXPECT_EQ(ownMotion(c.parts[0])->deform, anim::Deform::Both);
   EXPECT_EQ(c.parts[2].kind, anim::PartKind::Inner);
   EXPECT_EQ(c.parts[3].kind, anim::PartKind::Inner);
   EXPECT_EQ(scene.loopLength, 4.0);
@@ -160,10 +164,10 @@ TEST_F(Example, TheEuglenaSwimsContractsAndBeats) {
 TEST_F(Example, TheJellyfishPulsesAsItSwims) {
   const anim::Scene scene = make("jellyfish");
   const anim::Creature& c = scene.creatures[0];
-  ASSERT_TRUE(c.parts[0].travel && c.parts[0].motion);
-  EXPECT_EQ(c.parts[0].motion->deform, anim::Deform::Stretch);
+  ASSERT_TRUE(travelOf(c.parts[0]) && ownMotion(c.parts[0]));
+  EXPECT_EQ(ownMotion(c.parts[0])->deform, anim::Deform::Stretch);
   for (std::size_t i = 1; i < c.parts.size(); ++i)
-    EXPECT_TRUE(c.parts[i].wave.has_value()) << c.parts[i].name;
+    EXPECT_TRUE((waveOf(c.parts[i]) != nullptr)) << c.parts[i].name;
   EXPECT_GT(lengthChange(scene), 1.3);
 }
 
@@ -175,10 +179,10 @@ TEST_F(Example, TheTipsCurlAsTheTentaclesSway) {
   anim::Creature swayOnly = scene.creatures[0];
   for (std::size_t i = 1; i < swayOnly.parts.size(); ++i) {
     const anim::Part& p = scene.creatures[0].parts[i];
-    ASSERT_TRUE(p.motion.has_value()) << p.name;
-    ASSERT_EQ(p.jointMotions.size(), 1u) << p.name;
-    EXPECT_EQ(p.jointMotions[0].from, p.motion->effector) << p.name;
-    swayOnly.parts[i].jointMotions.clear();
+    ASSERT_TRUE((ownMotion(p) != nullptr)) << p.name;
+    ASSERT_EQ(jointMotions(p).size(), 1u) << p.name;
+    EXPECT_EQ(jointMotions(p)[0]->from, ownMotion(p)->effector) << p.name;
+    removeJointMotion(swayOnly.parts[i], jointMotions(p)[0]->effector);
   }
   double inner = 0.0, tip = 0.0;
   for (int k = 0; k < 12; ++k) {
@@ -189,7 +193,7 @@ TEST_F(Example, TheTipsCurlAsTheTentaclesSway) {
     const auto offsets = swayOnly.jointOffsets();
     for (std::size_t i = 1; i < swayOnly.parts.size(); ++i) {
       const auto first = static_cast<std::size_t>(offsets[i]);
-      for (int j = 0; j <= swayOnly.parts[i].motion->effector; ++j)
+      for (int j = 0; j <= ownMotion(swayOnly.parts[i])->effector; ++j)
         inner = std::max(inner, (a.positions[first + j] - b.positions[first + j]).norm());
       // The sway bends the tentacle in its plane through the rest axis: the tip's distance from it.
       const anim::Vec3 normal =

@@ -78,4 +78,12 @@ inline const Json& part(const Json& pose, const std::string& name) {
   throw std::runtime_error("no part " + name);
 }
 
+/// The layers of a part in `info --json` of that kind ("bend", "wave", "per-joint", "clip"…).
+inline std::vector<Json> layers(const Json& part, const std::string& kind) {
+  std::vector<Json> out;
+  for (const auto& l : part["layers"])
+    if (l["kind"] == kind) out.push_back(l);
+  return out;
+}
+
 }  // namespace polyp_cli_test

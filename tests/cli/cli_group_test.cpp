@@ -160,7 +160,7 @@ TEST_F(Cli, GroupsOfGroupsShareTimingPerSubGroup) {
   const Json doc = Json::parse(slurp(path("t.polyp")));
   std::map<std::string, double> start;
   for (const auto& p : doc["scene"]["creatures"][0]["parts"]) {
-    if (p.contains("motion")) start[p["name"]] = p["motion"]["start_time"].get<double>();
+    if (!p["layers"].empty()) start[p["name"]] = p["layers"][0]["start_time"].get<double>();
   }
   for (int b = 0; b < 3; ++b) {
     const std::string f = "polyp_" + std::to_string(b) + "_";

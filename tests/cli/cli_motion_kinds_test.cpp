@@ -59,11 +59,13 @@ TEST_F(MotionKinds, WaveRunsAlongAPartAndExportsAsItPlays) {
                           path("w.polyp").string());
   ASSERT_EQ(made.code, 0) << made.err;
   const Json info = Json::parse(run("info " + path("w.polyp").string() + " --json").out);
-  const Json& wave = part(info, "tentacle_0")["wave"];
+  ASSERT_EQ(layers(part(info, "tentacle_0"), "wave").size(), 1u);
+  const Json wave = layers(part(info, "tentacle_0"), "wave")[0];
   EXPECT_DOUBLE_EQ(wave["amplitude_deg"].get<double>(), 20.0);
   EXPECT_DOUBLE_EQ(wave["wavelength"].get<double>(), 0.5);
-  EXPECT_DOUBLE_EQ(wave["period"].get<double>(), 1.5);
-  EXPECT_FALSE(part(info, "tentacle_1").contains("wave"));
+  EXPECT_DOUBLE_EQ(wave["cycle_seconds"].get<double>(), 1.5);
+  EXPECT_EQ(part(info, "tentacle_0")["has_motion"], true);
+  EXPECT_TRUE(layers(part(info, "tentacle_1"), "wave").empty());
   EXPECT_EQ(part(info, "tentacle_0")["inner"], false);
 
   // The tentacle moves, the others stay, and the wave repeats after its period.
@@ -102,8 +104,8 @@ TEST_F(MotionKinds, WaveRefusesWhatCannotPlayAndWritesNothing) {
           .code,
       0);
   const Json info = Json::parse(run("info " + path("x.polyp").string() + " --json").out);
-  EXPECT_FALSE(part(info, "tentacle_0").contains("wave"));
-  EXPECT_TRUE(part(info, "tentacle_1").contains("wave"));
+  EXPECT_TRUE(layers(part(info, "tentacle_0"), "wave").empty());
+  EXPECT_EQ(layers(part(info, "tentacle_1"), "wave").size(), 1u);
 }
 
 TEST_F(MotionKinds, TranslateMovesTheCreatureAlongItsStrokeAndExportsAsItPlays) {
@@ -117,8 +119,10 @@ TEST_F(MotionKinds, TranslateMovesTheCreatureAlongItsStrokeAndExportsAsItPlays) 
   const Result made = run(base + " --part body --translate --loop pingpong -o " + path("s.polyp").string());
   ASSERT_EQ(made.code, 0) << made.err;
   const Json info = Json::parse(run("info " + path("s.polyp").string() + " --json").out);
-  EXPECT_NEAR(part(info, "body")["travel_seconds"].get<double>(), 2.4, 0.05);  // out and back
-  EXPECT_EQ(part(info, "body")["has_motion"], false);
+  ASSERT_EQ(layers(part(info, "body"), "travel").size(), 1u);
+  EXPECT_NEAR(layers(part(info, "body"), "travel")[0]["cycle_seconds"].get<double>(), 2.4,
+              0.05);                                  // out, back
+  EXPECT_EQ(part(info, "body")["has_motion"], true);  // it moves: it travels
 
   const auto poseAt = [&](double t) {
     return Json::parse(
@@ -167,8 +171,8 @@ TEST_F(MotionKinds, TheEuglenaDemoSwimsBeatsAndExportsAsItPlays) {
   EXPECT_EQ(part(info, "nucleus")["inner"], true);
   EXPECT_EQ(part(info, "eyespot")["inner"], true);
   EXPECT_EQ(part(info, "flagellum")["inner"], false);
-  EXPECT_TRUE(part(info, "flagellum").contains("wave"));
-  EXPECT_TRUE(part(info, "body").contains("travel_seconds"));
+  EXPECT_EQ(layers(part(info, "flagellum"), "wave").size(), 1u);
+  EXPECT_EQ(layers(part(info, "body"), "travel").size(), 1u);
   EXPECT_EQ(info["loop_seconds"], 4.0);
   EXPECT_EQ(playsAsPosed("e.polyp", {0.0, 1.0, 2.5}), 3 * 47);
 }
@@ -200,12 +204,12 @@ TEST_F(MotionKinds, APerJointStrokeMovesTheJointsPastItsPivotAndExportsAsItPlays
   const Result made = stroke("s.polyp", "--effector 20 --pivot 10", "tip.json", "j.polyp");
   ASSERT_EQ(made.code, 0) << made.err;
   const Json info = Json::parse(run("info " + path("j.polyp").string() + " --json").out);
-  const Json& list = part(info, "tentacle_0")["joint_motions"];
+  const std::vector<Json> list = layers(part(info, "tentacle_0"), "per-joint");
   ASSERT_EQ(list.size(), 1u);
   EXPECT_EQ(list[0]["pivot"], 10);
   EXPECT_EQ(list[0]["effector"], 20);
   EXPECT_EQ(part(info, "tentacle_0")["effector"], 10);
-  EXPECT_NE(run("info " + path("j.polyp").string()).out.find("joint-motions=1"), std::string::npos);
+  EXPECT_NE(run("info " + path("j.polyp").string()).out.find("moves: bend+per-joint"), std::string::npos);
 
   // Up to the pivot the tentacle moves as its own motion alone does; past it, the tip goes its way.
   double inner = 0.0, tip = 0.0;
@@ -226,7 +230,7 @@ TEST_F(MotionKinds, APerJointStrokeMovesTheJointsPastItsPivotAndExportsAsItPlays
   EXPECT_NE(past.err.find("effector 10 does not lie past pivot joint 12"), std::string::npos) << past.err;
   const Result stretch =
       stroke("s.polyp", "--effector 20 --pivot 10 --deform stretch", "tip.json", "x.polyp");
-  EXPECT_NE(stretch.err.find("a per-joint motion (--pivot) bends"), std::string::npos) << stretch.err;
+  EXPECT_NE(stretch.err.find("a per-joint motion bends"), std::string::npos) << stretch.err;
   EXPECT_FALSE(fs::exists(path("x.polyp")));
 
   EXPECT_EQ(playsAsPosed("j.polyp", {0.0, 0.3, 0.7}, "tentacle_0_j"), 3 * 21);

@@ -2,6 +2,8 @@
 // rigged one part per stroke; removing a leaf, adding a stroke or repainting one rebuilds the rig
 // and keeps the motion of every part whose stroke remains (unchanged: the same bytes in the file).
 
+#include <cmath>
+
 #include "cli_fixture.h"
 
 using namespace polyp_cli_test;
@@ -48,8 +50,8 @@ TEST_F(Repaint, RemovingALeafKeepsTheBranchsMotionByteIdentical) {
   const auto before = parts(path("plant.polyp")), after = parts(path("out.polyp"));
   EXPECT_EQ(after.size(), 4u);
   EXPECT_FALSE(after.count("limb_3"));
-  ASSERT_TRUE(after.at("limb_1").contains("motion"));
-  EXPECT_EQ(after.at("limb_1")["motion"].dump(), before.at("limb_1")["motion"].dump());
+  ASSERT_EQ(after.at("limb_1")["layers"].size(), 1u);
+  EXPECT_EQ(after.at("limb_1")["layers"].dump(), before.at("limb_1")["layers"].dump());
   EXPECT_EQ(after.at("limb_1")["joints"], before.at("limb_1")["joints"]);
   // The painting lost the leaf's stroke, and the others keep their ids.
   std::vector<int> ids;
@@ -68,11 +70,12 @@ TEST_F(Repaint, AddingAStrokeKeepsEveryMotionAndMakesAPart) {
   ASSERT_EQ(after.size(), 6u);
   EXPECT_EQ(after.at("limb_5")["parent"], "body");  // the new stroke, id 5, starts on the stem
   for (const char* name : {"limb_1", "limb_3"})
-    EXPECT_EQ(after.at(name)["motion"].dump(), before.at(name)["motion"].dump()) << name;
+    EXPECT_EQ(after.at(name)["layers"].dump(), before.at(name)["layers"].dump()) << name;
 }
 
 TEST_F(Repaint, ARepaintedStrokeKeepsItsPartAndItsMotionOnTheNewChain) {
-  // Branch 1 painted again, longer: the same part (name, id), its motion re-derived on the new chain.
+  // Branch 1 painted again, longer: the same part (name, id), its motion carried onto the new chain
+  // as a paste would (its stroke scaled by the ratio of chain lengths).
   write("longer.json",
         R"({"polyp_regions": 1, "strokes": [{"points": [[0, 30], [12, 38], [26, 46]], "width": 5,
     "on_surface": true}]})");
@@ -82,11 +85,29 @@ TEST_F(Repaint, ARepaintedStrokeKeepsItsPartAndItsMotionOnTheNewChain) {
   const auto before = parts(path("plant.polyp")), after = parts(path("out.polyp"));
   ASSERT_TRUE(after.count("limb_1"));
   EXPECT_NE(after.at("limb_1")["joints"], before.at("limb_1")["joints"]);
-  ASSERT_TRUE(after.at("limb_1").contains("motion"));
-  EXPECT_EQ(after.at("limb_1")["motion"]["stroke"], before.at("limb_1")["motion"]["stroke"]);
+  ASSERT_EQ(after.at("limb_1")["layers"].size(), 1u);
+  const auto length = [](const Json& part) {
+    double sum = 0.0;
+    for (std::size_t k = 1; k < part["joints"].size(); ++k) {
+      double d = 0.0;
+      for (int a = 0; a < 3; ++a)
+        d += std::pow(part["joints"][k][a].get<double>() - part["joints"][k - 1][a].get<double>(), 2);
+      sum += std::sqrt(d);
+    }
+    return sum;
+  };
+  const double scale = length(after.at("limb_1")) / length(before.at("limb_1"));
+  EXPECT_GT(scale, 1.05);  // painted longer
+  const Json& was = before.at("limb_1")["layers"][0]["stroke"]["samples"];
+  const Json& now = after.at("limb_1")["layers"][0]["stroke"]["samples"];
+  ASSERT_EQ(now.size(), was.size());
+  for (std::size_t k = 0; k < was.size(); ++k) {
+    EXPECT_EQ(now[k][0], was[k][0]);  // the same timing
+    for (int a = 1; a < 4; ++a) EXPECT_NEAR(now[k][a].get<double>(), scale * was[k][a].get<double>(), 1e-9);
+  }
   EXPECT_EQ(after.at("limb_1")["paint_stroke"], 1);
-  EXPECT_EQ(after.at("limb_3")["motion"].dump(),
-            before.at("limb_3")["motion"].dump());  // the leaf: unchanged
+  EXPECT_EQ(after.at("limb_3")["layers"].dump(),
+            before.at("limb_3")["layers"].dump());  // the leaf: unchanged
 }
 
 TEST_F(Repaint, UnknownStrokesAreRefusedAndNothingIsWritten) {

@@ -175,7 +175,8 @@ TEST_F(Cli, SyncWarpsAPartOntoItsParent) {
   const Result orphan =
       run("sync " + path("c.polyp").string() + " --part body -o " + path("f.polyp").string());
   EXPECT_NE(orphan.code, 0);
-  EXPECT_NE(orphan.err.find("part 'body' has no animated parent to synchronize with"), std::string::npos)
+  EXPECT_NE(orphan.err.find("part 'body' has no parent with a drawn motion to synchronize with"),
+            std::string::npos)
       << orphan.err;
   const Result still =
       run("sync " + path("c.polyp").string() + " --part tentacle_1 -o " + path("f.polyp").string());

@@ -2,6 +2,7 @@
 
 #include <gtest/gtest.h>
 
+#include "polyp/anim/motion/drawn.h"
 #include "polyp/anim/part.h"
 #include "polyp/model/anemone.h"
 
@@ -27,7 +28,7 @@ TEST(Edit, ContinueAppendsFromWhereTheMotionEnded) {
   const Part part = polyp::model::buildAnemone({.tentacles = 1}).parts[1];
   const Motion drawn = makeMotion(part, 15, line(Vec3(0, 20, 0), Vec3(8, 19, 0), 0.48), {}, 0.0);
   const Motion continued =
-      withEdit(part, drawn, {StrokeEdit::Kind::Continue, line(Vec3(9, 19, 0), Vec3(9, 19, 8), 0.32), 0.0});
+      withEdit(drawn, {StrokeEdit::Kind::Continue, line(Vec3(9, 19, 0), Vec3(9, 19, 8), 0.32), 0.0});
   ASSERT_EQ(continued.edits.size(), 1u);
   EXPECT_EQ(continued.stroke, drawn.stroke);  // the raw stroke is kept as drawn
   const auto& a = drawn.trajectory.points;
@@ -43,7 +44,7 @@ TEST(Edit, RedrawReplacesAWindowAndBlendsItsSeams) {
   const Part part = polyp::model::buildAnemone({.tentacles = 1}).parts[1];
   const Motion drawn = makeMotion(part, 15, line(Vec3(-8, 19, 0), Vec3(8, 19, 0), 0.96), {}, 0.0);
   const Motion fixed =
-      withEdit(part, drawn, {StrokeEdit::Kind::Redraw, line(Vec3(-2, 19, 6), Vec3(2, 19, 6), 0.32), 0.32});
+      withEdit(drawn, {StrokeEdit::Kind::Redraw, line(Vec3(-2, 19, 6), Vec3(2, 19, 6), 0.32), 0.32});
   const auto& a = drawn.trajectory.points;
   const auto& b = fixed.trajectory.points;
   ASSERT_EQ(b.size(), a.size());
@@ -53,8 +54,7 @@ TEST(Edit, RedrawReplacesAWindowAndBlendsItsSeams) {
   EXPECT_GT(b[30].z(), 5.0);                                   // inside: the new stroke
   for (std::size_t i = 1; i < b.size(); ++i) EXPECT_LT((b[i] - b[i - 1]).norm(), 2.5) << i;  // seams blended
   // A window outside the motion is refused, and the motion is untouched.
-  EXPECT_THROW(
-      withEdit(part, drawn, {StrokeEdit::Kind::Redraw, line(Vec3(0, 19, 0), Vec3(1, 19, 0), 0.2), 5.0}),
-      Error);
+  EXPECT_THROW(withEdit(drawn, {StrokeEdit::Kind::Redraw, line(Vec3(0, 19, 0), Vec3(1, 19, 0), 0.2), 5.0}),
+               Error);
   EXPECT_EQ(drawn.trajectory.points, a);
 }

@@ -6,6 +6,7 @@
 #include <cmath>
 #include <vector>
 
+#include "polyp/anim/motion/drawn.h"
 #include "polyp/model/anemone.h"
 
 using namespace polyp::anim;
@@ -45,7 +46,7 @@ TEST(Evaluate, RestPoseWithoutMotion) {
 TEST(Evaluate, BendingTheBodyCarriesTentacleRootsRigidly) {
   Creature c = anemone();
   Part& body = c.parts[0];
-  body.motion = makeMotion(body, 15, swing(Vec3(0, 56, 0), Vec3(30, 50, 0), 1.0), {}, 0.0);
+  setOwnMotion(body, makeMotion(body, 15, swing(Vec3(0, 56, 0), Vec3(30, 50, 0), 1.0), {}, 0.0));
   CreaturePose pose;
   evaluateBending(c, 0.9, pose);  // without secondary motion, details ride rigidly
   const auto offsets = c.jointOffsets();
@@ -67,7 +68,7 @@ TEST(Evaluate, BendingTheBodyCarriesTentacleRootsRigidly) {
 TEST(Evaluate, AnimatedTentacleBendsWhileTheBodyStaysPut) {
   Creature c = anemone();
   Part& t = c.parts[3];
-  t.motion = makeMotion(t, 15, swing(Vec3(0, 22, 0), Vec3(0, 15, 15), 0.6), {}, 0.0);
+  setOwnMotion(t, makeMotion(t, 15, swing(Vec3(0, 22, 0), Vec3(0, 15, 15), 0.6), {}, 0.0));
   CreaturePose rest, pose;
   evaluateCreature(c, 0.0, rest);
   evaluateCreature(c, 0.5, pose);
@@ -79,8 +80,8 @@ TEST(Evaluate, AnimatedTentacleBendsWhileTheBodyStaysPut) {
 
 TEST(Evaluate, IsAPureFunctionOfTime) {
   Creature c = anemone();
-  c.parts[0].motion = makeMotion(c.parts[0], 10, swing(Vec3(0, 37, 0), Vec3(20, 30, 5), 1.3), {}, 0.25);
-  c.parts[2].motion = makeMotion(c.parts[2], 20, swing(Vec3(0, 30, 0), Vec3(10, 20, 0), 0.7), {}, 0.0);
+  setOwnMotion(c.parts[0], makeMotion(c.parts[0], 10, swing(Vec3(0, 37, 0), Vec3(20, 30, 5), 1.3), {}, 0.25));
+  setOwnMotion(c.parts[2], makeMotion(c.parts[2], 20, swing(Vec3(0, 30, 0), Vec3(10, 20, 0), 0.7), {}, 0.0));
   Scene scene;
   scene.creatures.push_back(c);
   const ScenePose a = evaluate(scene, 0.8123);
@@ -104,11 +105,11 @@ TEST(Evaluate, TheEffectorDoesNotJumpWhereItsCycleWraps) {
   }
   StrokeProcessing closed;
   closed.loop = LoopMode::Closed;
-  c.parts[1].motion = makeMotion(c.parts[1], 20, circle, closed, 0.4);
-  c.parts[2].motion = makeMotion(c.parts[2], 12, swing(Vec3(0, 18, 0), Vec3(8, 14, 3), 0.9), {}, 0.1);
+  setOwnMotion(c.parts[1], makeMotion(c.parts[1], 20, circle, closed, 0.4));
+  setOwnMotion(c.parts[2], makeMotion(c.parts[2], 12, swing(Vec3(0, 18, 0), Vec3(8, 14, 3), 0.9), {}, 0.1));
   for (const bool secondary : {false, true}) {
     for (const int part : {1, 2}) {
-      const Motion& m = *c.parts[part].motion;
+      const Motion& m = *ownMotion(c.parts[part]);
       const int effector = c.jointOffsets()[part] + m.effector;
       std::vector<double> steps;
       CreaturePose a, b;
@@ -128,7 +129,7 @@ TEST(Evaluate, TheEffectorDoesNotJumpWhereItsCycleWraps) {
 TEST(Evaluate, MotionStartsAtItsStartTime) {
   Creature c = anemone();
   const Stroke s = swing(Vec3(0, 22, 0), Vec3(0, 15, 15), 0.6);
-  c.parts[1].motion = makeMotion(c.parts[1], 15, s, {}, 2.0);
+  setOwnMotion(c.parts[1], makeMotion(c.parts[1], 15, s, {}, 2.0));
   CreaturePose pose;
   evaluateCreature(c, 2.0, pose);
   const auto offsets = c.jointOffsets();
@@ -158,11 +159,11 @@ TEST(Evaluate, ARigidPartTurnsAsOnePiece) {
   auto& c = scene.creatures[0];
   polyp::anim::Stroke body;
   for (int k = 0; k <= 30; ++k) body.samples.push_back({k * 0.02, Vec3(-20.0 + 1.3 * k, 52.0, 0.0)});
-  c.parts[0].motion = polyp::anim::makeMotion(c.parts[0], 15, body, {}, 0.0);
+  setOwnMotion(c.parts[0], polyp::anim::makeMotion(c.parts[0], 15, body, {}, 0.0));
   polyp::anim::Part& t = c.parts[1];
   polyp::anim::Stroke sweep;
   for (int k = 0; k <= 30; ++k) sweep.samples.push_back({k * 0.02, Vec3(0.6 * k, 20.0, 0.2 * k)});
-  t.motion = polyp::anim::makeMotion(t, 10, sweep, {}, 0.0);
+  setOwnMotion(t, polyp::anim::makeMotion(t, 10, sweep, {}, 0.0));
   t.rigid = true;
   const auto offsets = c.jointOffsets();
   for (const double time : {0.1, 0.37, 0.52}) {
@@ -177,7 +178,7 @@ TEST(Evaluate, ARigidPartTurnsAsOnePiece) {
       EXPECT_NEAR((j - root).cross(axis).norm(), 0.0, 1e-9);
     }
     // The effector on the root→target axis, in the part's frame.
-    const Vec3 target = t.motion->target(time);
+    const Vec3 target = ownMotion(t)->target(time);
     const Vec3 effector = p.partFrames[1].inverse() * p.positions[static_cast<std::size_t>(offsets[1] + 10)];
     EXPECT_NEAR(effector.normalized().cross(target.normalized()).norm(), 0.0, 1e-9);
   }

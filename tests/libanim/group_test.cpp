@@ -5,6 +5,7 @@
 #include <gtest/gtest.h>
 
 #include "polyp/anim/bend.h"
+#include "polyp/anim/motion/drawn.h"
 #include "polyp/model/anemone.h"
 #include "polyp/model/coral.h"
 #include "polyp/model/tube.h"
@@ -28,18 +29,18 @@ Stroke sweep(double radius) {
 
 TEST(Paste, TrajectoryScalesByTheLengthRatioAndTheEffectorToTheSameFraction) {
   Part reference = chain("reference", 21, 30.0);
-  reference.motion = makeMotion(reference, 15, sweep(22.0), {}, 0.4);
+  setOwnMotion(reference, makeMotion(reference, 15, sweep(22.0), {}, 0.4));
   const Part bigger = chain("bigger", 13, 45.0);  // other joint count and size
   const Motion pasted = pasteMotion(reference, bigger);
-  ASSERT_EQ(pasted.trajectory.points.size(), reference.motion->trajectory.points.size());
+  ASSERT_EQ(pasted.trajectory.points.size(), ownMotion(reference)->trajectory.points.size());
   for (std::size_t i = 0; i < pasted.trajectory.points.size(); ++i) {
-    EXPECT_LT((pasted.trajectory.points[i] - 1.5 * reference.motion->trajectory.points[i]).norm(), 1e-9);
+    EXPECT_LT((pasted.trajectory.points[i] - 1.5 * ownMotion(reference)->trajectory.points[i]).norm(), 1e-9);
   }
   // The reference's effector sits 22.5 from its root, 3/4 of its 30; the stroke is scaled 1.5×,
   // so the effector goes to 33.75 of the bigger part's 45: its joint 9 (joints 3.75 apart).
   EXPECT_EQ(pasted.effector, 9);
   EXPECT_EQ(pasted.startTime, 0.4);
-  EXPECT_EQ(pasted.processing, reference.motion->processing);
+  EXPECT_EQ(pasted.processing, ownMotion(reference)->processing);
   // report §3.4.1 at one size: the joint at the same distance; beyond the target's reach, its tip.
   EXPECT_EQ(retargetedEffector(reference, 15, chain("same", 16, 30.0)), 11);  // 22.5 of 30, 2 apart: 22
   EXPECT_EQ(retargetedEffector(reference, 15, chain("small", 6, 10.0)), 5);
@@ -67,13 +68,13 @@ TEST(Paste, APartOfAnotherSizeBendsTheSameWay) {
     s.samples.push_back({k * 0.02, length * Vec3(std::sin(a), std::cos(a), 0.0)});
   }
   for (const int effector : {reference.jointCount() - 1, reference.jointCount() - 2}) {
-    reference.motion = makeMotion(reference, effector, s, {}, 0.0);
+    setOwnMotion(reference, makeMotion(reference, effector, s, {}, 0.0));
     Part pasted = target;
-    pasted.motion = pasteMotion(reference, target);
+    setOwnMotion(pasted, pasteMotion(reference, target));
     auto tipTurn = [](const Part& p, double t) {
       std::vector<Vec3> joints(p.restJoints.size());
       std::vector<Quat> rotations(p.restJoints.size());
-      bendChain(p.restJoints, p.motion->effector, p.motion->target(t), joints, rotations);
+      bendChain(p.restJoints, ownMotion(p)->effector, ownMotion(p)->target(t), joints, rotations);
       const Vec3 rest = p.restJoints.back() - p.restJoints.front(), posed = joints.back() - joints.front();
       return std::atan2(rest.cross(posed).norm(), rest.dot(posed));
     };
@@ -94,11 +95,11 @@ TEST(Paste, SiblingsAndSimilarParts) {
 namespace {
 Creature animatedAnemone() {
   Creature c = polyp::model::buildAnemone({.tentacles = 6});
-  for (int i = 1; i <= 6; ++i) c.parts[i].motion = makeMotion(c.parts[i], 15, sweep(22.0), {}, 0.0);
+  for (int i = 1; i <= 6; ++i) setOwnMotion(c.parts[i], makeMotion(c.parts[i], 15, sweep(22.0), {}, 0.0));
   return c;
 }
 Vec3 worldEnd(const Creature& c, int part) {
-  const Motion& m = *c.parts[part].motion;
+  const Motion& m = *ownMotion(c.parts[part]);
   return c.placement * (c.parts[part].restFrame * m.oriented(m.stroke.samples.back().p));
 }
 }  // namespace
@@ -117,7 +118,7 @@ TEST(Orientation, TargetMatchesABruteForceSearchAndFollowsTheHandle) {
   Creature c = animatedAnemone();
   for (const Vec3& target : {Vec3(40, 90, 10), Vec3(-30, 80, -25), Vec3(0, 120, 0.5)}) {
     for (int part = 1; part <= 6; ++part) {
-      Motion& m = *c.parts[part].motion;
+      Motion& m = *ownMotion(c.parts[part]);
       m.orientation = orientationToward(c, part, target);
       const double chosen = (worldEnd(c, part) - target).norm();
       double best = INFINITY;
@@ -133,16 +134,16 @@ TEST(Orientation, TargetMatchesABruteForceSearchAndFollowsTheHandle) {
 
 TEST(Orientation, GlobalAlignsOrientationAxesInWorldSpace) {
   Creature c = animatedAnemone();
-  c.parts[1].motion->orientation = 0.4;
+  ownMotion(c.parts[1])->orientation = 0.4;
   auto axis = [&](int part) {
-    const Motion& m = *c.parts[part].motion;
+    const Motion& m = *ownMotion(c.parts[part]);
     const Quat r = c.placement.rotation * c.parts[part].restFrame.rotation;
     return Vec3(r * (m.oriented(m.stroke.samples.back().p) - m.oriented(m.stroke.samples.front().p)))
         .normalized();
   };
   for (int part = 2; part <= 6; ++part) {
     // As aligned with the reference, in world space, as a turn about the part's rest axis allows.
-    Motion& m = *c.parts[part].motion;
+    Motion& m = *ownMotion(c.parts[part]);
     m.orientation = globalOrientation(c, 1, part);
     const double chosen = axis(part).dot(axis(1));
     double best = -1.0;
@@ -157,19 +158,20 @@ TEST(Orientation, GlobalAlignsOrientationAxesInWorldSpace) {
 
 TEST(Orientation, MirroringTwiceIsTheIdentityAndMirrorsTheWorldTrajectory) {
   Creature c = animatedAnemone();
-  Motion& m = *c.parts[2].motion;
-  m.orientation = 0.7;
-  const Motion before = m;
+  ownMotion(c.parts[2])->orientation = 0.7;
+  const Motion before = *ownMotion(c.parts[2]);
   const Vec3 normal(1, 0, 0), point(0, 0, 0);  // the sagittal plane x = 0
-  mirrorMotion(c, 2, normal, point, m);
+  c.parts[2].layers = mirroredLayers(c, 2, normal, point);
+  const Motion& m = *ownMotion(c.parts[2]);
   const RigidTransform frame = c.placement * c.parts[2].restFrame;
   for (double t : {0.0, 0.13, 0.4}) {
     const Vec3 original = frame * before.target(t), mirrored = frame * m.target(t);
     EXPECT_LT((mirrored - Vec3(-original.x(), original.y(), original.z())).norm(), 1e-9);
   }
-  mirrorMotion(c, 2, normal, point, m);
-  EXPECT_FALSE(m.mirror.has_value());
-  for (double t : {0.0, 0.13, 0.4}) EXPECT_LT((m.target(t) - before.target(t)).norm(), 1e-12);
+  c.parts[2].layers = mirroredLayers(c, 2, normal, point);
+  EXPECT_FALSE(ownMotion(c.parts[2])->mirror.has_value());
+  for (double t : {0.0, 0.13, 0.4})
+    EXPECT_LT((ownMotion(c.parts[2])->target(t) - before.target(t)).norm(), 1e-12);
 }
 
 TEST(Timing, RandomOffsetsAreReproducibleWithinTheCycle) {

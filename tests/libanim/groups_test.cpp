@@ -6,6 +6,7 @@
 #include <gtest/gtest.h>
 
 #include "polyp/anim/group.h"
+#include "polyp/anim/motion/drawn.h"
 #include "polyp/anim/tools.h"
 #include "polyp/model/coral.h"
 
@@ -20,16 +21,16 @@ Creature flowers() {
   Part& first = c.parts[static_cast<std::size_t>(c.findPart("polyp_0_0"))];
   Stroke s;
   for (int k = 0; k <= 25; ++k) s.samples.push_back({k * 0.02, Vec3(4.0 * std::sin(0.06 * k), 6.0, 0.0)});
-  first.motion = makeMotion(first, 5, s, {}, 0.0);
+  setOwnMotion(first, makeMotion(first, 5, s, {}, 0.0));
   Group all{"flowers", {}, {}};
   for (int b = 0; b < 4; ++b) {
     Group flower{"flower_" + std::to_string(b), {}, {}};
     for (int p = 0; p < 5; ++p) {
       const int i = c.findPart("polyp_" + std::to_string(b) + "_" + std::to_string(p));
       flower.parts.push_back(i);
-      if (!c.parts[static_cast<std::size_t>(i)].motion)
-        c.parts[static_cast<std::size_t>(i)].motion =
-            pasteMotion(first, c.parts[static_cast<std::size_t>(i)]);
+      if (!ownMotion(c.parts[static_cast<std::size_t>(i)]))
+        setOwnMotion(c.parts[static_cast<std::size_t>(i)],
+                     pasteMotion(first, c.parts[static_cast<std::size_t>(i)]));
     }
     c.groups = withGroup(c, flower);
     all.groups.push_back(b);
@@ -39,7 +40,7 @@ Creature flowers() {
 }
 
 void applyTo(Creature& c, const MotionChanges& changes) {
-  for (const auto& [part, motion] : changes) c.parts[static_cast<std::size_t>(part)].motion = motion;
+  for (const auto& [part, layers] : changes) c.parts[static_cast<std::size_t>(part)].layers = layers;
 }
 
 }  // namespace
@@ -65,9 +66,9 @@ TEST(Groups, PetalsOfOneFlowerShareTimingFlowersDiffer) {
   std::vector<double> flowerStart;
   for (int b = 0; b < 4; ++b) {
     const auto petals = groupMembers(c, c.findGroup("flower_" + std::to_string(b)));
-    const Motion& m0 = *c.parts[static_cast<std::size_t>(petals.front())].motion;
+    const Motion& m0 = *ownMotion(c.parts[static_cast<std::size_t>(petals.front())]);
     for (const int i : petals) {
-      const Motion& m = *c.parts[static_cast<std::size_t>(i)].motion;
+      const Motion& m = *ownMotion(c.parts[static_cast<std::size_t>(i)]);
       EXPECT_EQ(m.startTime, m0.startTime);
       // Same timing seen where it matters: every petal at the same phase of its cycle, always.
       for (double t : {0.13, 0.71, 1.9}) EXPECT_NEAR(m.cycleTime(t), m0.cycleTime(t), 1e-12);
@@ -82,10 +83,10 @@ TEST(Groups, PetalsOfOneFlowerShareTimingFlowersDiffer) {
   tool.seed = 43;
   applyTo(other, applyTiming(other, groupUnits(other, other.findGroup("flowers")), tool));
   const int probe = c.findPart("polyp_3_1");
-  EXPECT_EQ(again.parts[static_cast<std::size_t>(probe)].motion->startTime,
-            c.parts[static_cast<std::size_t>(probe)].motion->startTime);
-  EXPECT_NE(other.parts[static_cast<std::size_t>(probe)].motion->startTime,
-            c.parts[static_cast<std::size_t>(probe)].motion->startTime);
+  EXPECT_EQ(ownMotion(again.parts[static_cast<std::size_t>(probe)])->startTime,
+            ownMotion(c.parts[static_cast<std::size_t>(probe)])->startTime);
+  EXPECT_NE(ownMotion(other.parts[static_cast<std::size_t>(probe)])->startTime,
+            ownMotion(c.parts[static_cast<std::size_t>(probe)])->startTime);
 }
 
 TEST(Groups, RandomOrientationPerSubGroupAndPerPart) {
@@ -95,13 +96,13 @@ TEST(Groups, RandomOrientationPerSubGroupAndPerPart) {
   applyTo(c, applyOrientation(c, groupUnits(c, c.findGroup("flowers")), tool));
   const auto petals = groupMembers(c, c.findGroup("flower_0"));
   for (const int i : petals) {
-    EXPECT_EQ(c.parts[static_cast<std::size_t>(i)].motion->orientation,
-              c.parts[static_cast<std::size_t>(petals[0])].motion->orientation);
+    EXPECT_EQ(ownMotion(c.parts[static_cast<std::size_t>(i)])->orientation,
+              ownMotion(c.parts[static_cast<std::size_t>(petals[0])])->orientation);
   }
   // A plain group: every part its own angle.
   applyTo(c, applyOrientation(c, groupUnits(c, c.findGroup("flower_0")), tool));
-  EXPECT_NE(c.parts[static_cast<std::size_t>(petals[0])].motion->orientation,
-            c.parts[static_cast<std::size_t>(petals[1])].motion->orientation);
+  EXPECT_NE(ownMotion(c.parts[static_cast<std::size_t>(petals[0])])->orientation,
+            ownMotion(c.parts[static_cast<std::size_t>(petals[1])])->orientation);
 }
 
 TEST(Groups, ToolsRefuseAPartWithoutMotionAndChangeNothing) {
@@ -160,12 +161,12 @@ TEST(Groups, StrokeTimingGivesAUnitTheMeanOfItsParts) {
   tool.reference = c.findPart("polyp_0_0");
   const auto units = groupUnits(c, c.findGroup("flowers"));
   const MotionChanges changes = applyTiming(c, units, tool);
-  const double base = c.parts[static_cast<std::size_t>(tool.reference)].motion->startTime;
+  const double base = ownMotion(c.parts[static_cast<std::size_t>(tool.reference)])->startTime;
   double mean = 0.0;
   for (const int i : units[2]) mean += strokeTimingOffset(c, i, gradient) / 5.0;
-  for (const auto& [part, motion] : changes) {
+  for (const auto& [part, layers] : changes) {
     if (std::find(units[2].begin(), units[2].end(), part) != units[2].end()) {
-      EXPECT_NEAR(motion.startTime, base + mean, 1e-12);
+      EXPECT_NEAR(layers.lead()->start(), base + mean, 1e-12);
     }
   }
 }

@@ -3,7 +3,7 @@
 // the joints past the pivot so that its own effector points at the carried target — on top of
 // the part's motion, which it leaves alone up to the pivot.
 
-#include "polyp/anim/joint_motion.h"
+#include "polyp/anim/motion/joint.h"
 
 #include <gtest/gtest.h>
 
@@ -11,6 +11,8 @@
 
 #include "polyp/anim/evaluate.h"
 #include "polyp/anim/group.h"
+#include "polyp/anim/motion/drawn.h"
+#include "polyp/anim/motion/joint.h"
 #include "polyp/anim/sync.h"
 #include "straight_chain.h"
 
@@ -58,7 +60,7 @@ double missAngle(const CreaturePose& pose, const CreaturePose& carrier, const Pa
 
 TEST(JointMotion, TheEffectorPointsFromItsPivotAtTheCarriedTarget) {
   Creature own = chain();
-  own.parts[0].motion = sway(own.parts[0]);
+  setOwnMotion(own.parts[0], sway(own.parts[0]));
   Creature both = own;
   Part& p = both.parts[0];
   EXPECT_EQ(pivotFor(p, 20), 8);
@@ -70,7 +72,7 @@ TEST(JointMotion, TheEffectorPointsFromItsPivotAtTheCarriedTarget) {
     evaluateBending(both, t, pose);
     for (int k = 0; k <= 8; ++k)  // up to the pivot, the part's motion alone
       EXPECT_NEAR((joint(pose, k) - joint(alone, k)).norm(), 0.0, 1e-12) << "joint " << k << " at " << t;
-    EXPECT_LT(missAngle(pose, alone, p, p.jointMotions[0], t), 1e-9) << "t = " << t;
+    EXPECT_LT(missAngle(pose, alone, p, *jointMotions(p)[0], t), 1e-9) << "t = " << t;
     for (int k = 0; k < 20; ++k)  // bones keep their length
       EXPECT_NEAR((joint(pose, k + 1) - joint(pose, k)).norm(), 1.0, 1e-12);
   }
@@ -86,25 +88,26 @@ TEST(JointMotion, TheEffectorPointsFromItsPivotAtTheCarriedTarget) {
 TEST(JointMotion, PivotsStackFromTheRootOut) {
   Creature c = chain();
   Part& p = c.parts[0];
-  p.motion = sway(p);
+  setOwnMotion(p, sway(p));
   setJointMotion(p, makeJointMotion(p, 14, 20, circle(14, 6, 2), {}, 0.0));  // listed first...
   setJointMotion(p, makeJointMotion(p, 8, 14, circle(8, 6, 3), {}, 0.1));
-  ASSERT_EQ(p.jointMotions.size(), 2u);
-  EXPECT_EQ(p.jointMotions[0].from, 8);  // ...played in pivot order
+  ASSERT_EQ(jointMotions(p).size(), 2u);
+  EXPECT_EQ(jointMotions(p)[0]->from, 8);  // ...played in pivot order
   EXPECT_EQ(pivotFor(p, 20), 14);
   EXPECT_EQ(pivotFor(p, 10), 8);
   EXPECT_EQ(pivotFor(p, 5), 0);
   Creature inner = c;
-  inner.parts[0].jointMotions.pop_back();  // the pose the outer pivot is carried by
+  removeJointMotion(inner.parts[0],
+                    jointMotions(inner.parts[0]).back()->effector);  // the pose the outer pivot is carried by
   CreaturePose carrier, pose;
   for (const double t : {0.05, 0.4, 1.3}) {
     evaluateBending(inner, t, carrier);
     evaluateBending(c, t, pose);
-    EXPECT_LT(missAngle(pose, carrier, p, p.jointMotions[1], t), 1e-9) << "t = " << t;
+    EXPECT_LT(missAngle(pose, carrier, p, *jointMotions(p)[1], t), 1e-9) << "t = " << t;
   }
   // A second stroke from the same joint replaces the first.
   setJointMotion(p, makeJointMotion(p, 8, 14, circle(8, 6, 1), {}, 0.0));
-  EXPECT_EQ(p.jointMotions.size(), 2u);
+  EXPECT_EQ(jointMotions(p).size(), 2u);
   EXPECT_TRUE(removeJointMotion(p, 20));
   EXPECT_FALSE(removeJointMotion(p, 20));
 }
@@ -112,7 +115,7 @@ TEST(JointMotion, PivotsStackFromTheRootOut) {
 TEST(JointMotion, AStrokeDrawnOnThePosedPartPlaysWhereItWasDrawn) {
   Creature c = chain();
   Part& p = c.parts[0];
-  p.motion = sway(p);
+  setOwnMotion(p, sway(p));
   const double drawnAt = 0.45;
   CreaturePose before;
   evaluateBending(c, drawnAt, before);
@@ -146,7 +149,7 @@ TEST(JointMotion, LoopsWithTheSceneWithoutASeam) {
   Scene scene;
   scene.creatures.push_back(chain());
   Part& p = scene.creatures[0].parts[0];
-  p.motion = sway(p);
+  setOwnMotion(p, sway(p));
   setJointMotion(p, makeJointMotion(p, 8, 20, circle(8, 12, 4), {}, 0.3));
   scene.loopLength = fittingLoopLength(scene);
   EXPECT_GT(scene.loopLength, 0.0);
@@ -180,21 +183,30 @@ TEST(JointMotion, RefusesAPivotOrEffectorOutOfPlaceAndARigidPart) {
 TEST(JointMotion, PastesOntoASmallerChainAtTheSameFractions) {
   Creature c = chain();
   Part& p = c.parts[0];
-  p.motion = sway(p);
+  setOwnMotion(p, sway(p));
   setJointMotion(p, makeJointMotion(p, 8, 20, circle(8, 12, 4), {}, 0.3));
   Part small = polyp_anim_test::straightChain("small", 10).parts[0];  // 10 unit bones: half the length
-  const std::vector<Motion> pasted = pasteJointMotions(p, small);
+  Part onto = small;
+  onto.layers = p.layers.carriedTo(p, small);
+  const std::vector<const Motion*> pasted = jointMotions(onto);
   ASSERT_EQ(pasted.size(), 1u);
-  EXPECT_EQ(pasted[0].from, 4);
-  EXPECT_EQ(pasted[0].effector, 10);
-  EXPECT_DOUBLE_EQ(pasted[0].startTime, 0.3);
-  for (std::size_t k = 0; k < pasted[0].stroke.samples.size(); ++k)
-    EXPECT_NEAR((pasted[0].stroke.samples[k].p - 0.5 * p.jointMotions[0].stroke.samples[k].p).norm(), 0.0,
+  EXPECT_EQ(pasted[0]->from, 4);
+  EXPECT_EQ(pasted[0]->effector, 10);
+  EXPECT_DOUBLE_EQ(pasted[0]->startTime, 0.3);
+  for (std::size_t k = 0; k < pasted[0]->stroke.samples.size(); ++k)
+    EXPECT_NEAR((pasted[0]->stroke.samples[k].p - 0.5 * jointMotions(p)[0]->stroke.samples[k].p).norm(), 0.0,
                 1e-12);
-  // A chain too short for the pivot and effector to differ takes none; a rigid one none.
-  EXPECT_TRUE(pasteJointMotions(p, polyp_anim_test::straightChain("stub", 1).parts[0]).empty());
+  // A chain too short for the pivot and effector to differ takes none (the part's own motion goes,
+  // and the reason it stays behind is told); a rigid one none.
+  std::vector<std::string> refused;
+  const Part stub = polyp_anim_test::straightChain("stub", 1).parts[0];
+  EXPECT_EQ(p.layers.carriedTo(p, stub, &refused).size(), 1u);
+  ASSERT_EQ(refused.size(), 1u);
+  EXPECT_NE(refused[0].find("the per-joint motion of joint 20"), std::string::npos) << refused[0];
   small.rigid = true;
-  EXPECT_TRUE(pasteJointMotions(p, small).empty());
+  refused.clear();
+  EXPECT_EQ(p.layers.carriedTo(p, small, &refused).size(), 1u);
+  EXPECT_NE(refused[0].find("rigid"), std::string::npos) << refused[0];
 }
 
 // A fix drawn over a joint's own trajectory (Ctrl-drag: continue, redraw) keeps it a per-joint
@@ -202,7 +214,7 @@ TEST(JointMotion, PastesOntoASmallerChainAtTheSameFractions) {
 TEST(JointMotion, AFixKeepsItsPivot) {
   Creature c = chain();
   Part& p = c.parts[0];
-  p.motion = sway(p);
+  setOwnMotion(p, sway(p));
   StrokeProcessing once;
   once.loop = LoopMode::PingPong;
   Stroke out;
@@ -210,9 +222,9 @@ TEST(JointMotion, AFixKeepsItsPivot) {
   setJointMotion(p, makeJointMotion(p, 8, 20, out, once, 0.0));
   Stroke more;
   for (int k = 0; k <= 10; ++k) more.samples.push_back({0.03 * k, Vec3(4, 20, 0.4 * k)});
-  const Motion fixed = withEdit(p, p.jointMotions[0], {StrokeEdit::Kind::Continue, more, 0.0});
+  const Motion fixed = withEdit(*jointMotions(p)[0], {StrokeEdit::Kind::Continue, more, 0.0});
   EXPECT_EQ(fixed.from, 8);
   EXPECT_EQ(fixed.effector, 20);
   EXPECT_EQ(fixed.edits.size(), 1u);
-  EXPECT_GT(fixed.trajectory.period(), p.jointMotions[0].trajectory.period() * 1.5);
+  EXPECT_GT(fixed.trajectory.period(), jointMotions(p)[0]->trajectory.period() * 1.5);
 }

@@ -8,6 +8,8 @@
 #include <string>
 
 #include "polyp/anim/evaluate.h"
+#include "polyp/anim/motion/clip.h"
+#include "polyp/anim/motion/drawn.h"
 #include "polyp/anim/sync.h"
 #include "polyp/model/anemone.h"
 
@@ -35,8 +37,8 @@ TEST(SceneLoop, EveryCycleFitsAndTheSceneRepeats) {
   for (int i = 0; i < 3; ++i) {
     StrokeProcessing closed;
     closed.loop = LoopMode::Closed;
-    c.parts[i + 1].motion = makeMotion(c.parts[i + 1], 15, loopOf(periods[i], 4.0), closed, 0.1 * i);
-    ASSERT_NEAR(c.parts[i + 1].motion->trajectory.period(), periods[i], 0.0161);
+    setOwnMotion(c.parts[i + 1], makeMotion(c.parts[i + 1], 15, loopOf(periods[i], 4.0), closed, 0.1 * i));
+    ASSERT_NEAR(ownMotion(c.parts[i + 1])->trajectory.period(), periods[i], 0.0161);
   }
   scene.loopLength = 4.0;
   refreshDerived(scene);
@@ -48,7 +50,7 @@ TEST(SceneLoop, EveryCycleFitsAndTheSceneRepeats) {
   }
   // No cycle changed its duration by more than it had to.
   for (int i = 0; i < 3; ++i) {
-    const Motion& m = *c.parts[i + 1].motion;
+    const Motion& m = *ownMotion(c.parts[i + 1]);
     const double drawn = m.trajectory.period(), played = drawn / m.loopRate;
     const int n = repetitionsInLoop(drawn, 4.0);
     EXPECT_NEAR(played * n, 4.0, 1e-12);
@@ -116,21 +118,21 @@ TEST(SceneLoop, SyncedDetailsClipsAndBakesRepeatInEveryCombination) {
       scene.creatures.push_back(polyp::model::buildAnemone({.tentacles = 4}));
       Creature& c = scene.creatures[0];
       // The body swings once every 2 s (1 s each way).
-      c.parts[0].motion =
-          makeMotion(c.parts[0], 15, sweepOf(Vec3(-20, 56, 0), Vec3(20, 56, 0), 1.0), {}, 0.0);
+      setOwnMotion(c.parts[0],
+                   makeMotion(c.parts[0], 15, sweepOf(Vec3(-20, 56, 0), Vec3(20, 56, 0), 1.0), {}, 0.0));
       const bool synced = combination & 1, clip = combination & 2, baked = combination & 4;
       if (synced) {  // three back-and-forths against the body's one: the synced cycle spans 3 swings
-        c.parts[1].motion = makeMotion(c.parts[1], 20, backAndForths(3, 1.7), {}, 0.3);
-        c.parts[1].motion->syncToParent = true;
+        setOwnMotion(c.parts[1], makeMotion(c.parts[1], 20, backAndForths(3, 1.7), {}, 0.3));
+        ownMotion(c.parts[1])->syncToParent = true;
       }
-      if (clip) c.parts[2].keyframes = clipOf(c.parts[2].jointCount(), 6.0);
+      if (clip) c.parts[2].layers.set(clipLayer(clipOf(c.parts[2].jointCount(), 6.0)));
       if (baked) c.parts[3].secondary.model = SecondaryModel::MassSpring;
       scene.loopLength = loop;
       refreshDerived(scene);
       const std::string what =
           "combination " + std::to_string(combination) + ", loop " + std::to_string(loop);
       if (synced) {
-        ASSERT_TRUE(c.parts[1].motion->synced) << what;
+        ASSERT_TRUE(ownMotion(c.parts[1])->synced) << what;
       }
       if (baked) {
         ASSERT_TRUE(c.parts[3].baked) << what;

@@ -8,6 +8,8 @@
 #include <vector>
 
 #include "polyp/anim/evaluate.h"
+#include "polyp/anim/motion/clip.h"
+#include "polyp/anim/motion/drawn.h"
 #include "polyp/anim/secondary_model.h"
 #include "polyp/model/anemone.h"
 
@@ -26,7 +28,7 @@ Scene swingingAnemone(SecondaryModel model) {
     s.samples.push_back(
         {k * 0.016, Vec3(20.0 * std::sin(2 * M_PI * k / 100), 52.0, 3.0 * std::sin(4 * M_PI * k / 100))});
   }
-  c.parts[0].motion = makeMotion(c.parts[0], 15, s, {}, 0.0);
+  setOwnMotion(c.parts[0], makeMotion(c.parts[0], 15, s, {}, 0.0));
   for (std::size_t i = 1; i < c.parts.size(); ++i) c.parts[i].secondary.model = model;
   scene.creatures.push_back(std::move(c));
   refreshBakes(scene);
@@ -40,7 +42,7 @@ TEST(MassSpring, BakedLoopIsPeriodicAndKeepsBoneLengths) {
   const Creature& c = scene.creatures[0];
   ASSERT_TRUE(c.parts[1].baked);
   const double loop = c.parts[1].baked->loop;
-  EXPECT_NEAR(loop, c.parts[0].motion->trajectory.period(), 1e-12);
+  EXPECT_NEAR(loop, ownMotion(c.parts[0])->trajectory.period(), 1e-12);
   EXPECT_LT(c.parts[1].baked->warmupLoops, 30) << "the motion should repeat before the warm-up limit";
   const ScenePose a = evaluate(scene, 0.0), b = evaluate(scene, loop), mid = evaluate(scene, 0.3 * loop);
   for (std::size_t j = 0; j < a.creatures[0].positions.size(); ++j) {
@@ -61,7 +63,7 @@ TEST(MassSpring, BakedLoopIsPeriodicAndKeepsBoneLengths) {
 TEST(MassSpring, StaysStableOverAHundredLoops) {
   const Scene scene = swingingAnemone(SecondaryModel::VelocitySkinning);
   const Creature& c = scene.creatures[0];
-  const double loop = c.parts[0].motion->trajectory.period();
+  const double loop = ownMotion(c.parts[0])->trajectory.period();
   // The largest joint turn in the recorded loop after `loops` forced warm-up loops.
   auto largestTurn = [&](int loops) {
     MassSpringModel::Parameters p;
@@ -136,7 +138,7 @@ TEST(MassSpring, FollowsAParentPlayingAClip) {
           Eigen::AngleAxisd(0.35 * std::sin(2.0 * M_PI * t / 1.6) * (j + 1) / clip->joints, Vec3::UnitZ()));
   }
   clip->validate();
-  c.parts[0].keyframes = clip;
+  c.parts[0].layers.set(clipLayer(clip));
   c.parts[1].secondary.model = SecondaryModel::MassSpring;
   scene.creatures.push_back(std::move(c));
   refreshBakes(scene);

@@ -8,6 +8,7 @@
 #include <random>
 
 #include "polyp/anim/evaluate.h"
+#include "polyp/anim/motion/drawn.h"
 #include "polyp/model/anemone.h"
 #include "polyp/model/coral.h"
 
@@ -24,7 +25,8 @@ Stroke sweep(const Vec3& from, const Vec3& to, double seconds) {
 
 Creature anemoneWithSwingingBody(double seconds, double gain = 1.0) {
   Creature c = polyp::model::buildAnemone({});
-  c.parts[0].motion = makeMotion(c.parts[0], 15, sweep(Vec3(-25, 52, 0), Vec3(25, 52, 0), seconds), {}, 0.0);
+  setOwnMotion(c.parts[0],
+               makeMotion(c.parts[0], 15, sweep(Vec3(-25, 52, 0), Vec3(25, 52, 0), seconds), {}, 0.0));
   for (auto& p : c.parts) p.secondary.inducedGain = gain;
   return c;
 }
@@ -64,7 +66,7 @@ void expectBoneLengthsKept(const Creature& c, const CreaturePose& pose) {
 
 TEST(Secondary, StillBodyInducesNothing) {
   Creature c = polyp::model::buildAnemone({});
-  c.parts[3].motion = makeMotion(c.parts[3], 20, sweep(Vec3(0, 30, 0), Vec3(10, 25, 0), 0.5), {}, 0.0);
+  setOwnMotion(c.parts[3], makeMotion(c.parts[3], 20, sweep(Vec3(0, 30, 0), Vec3(10, 25, 0), 0.5), {}, 0.0));
   CreaturePose with, without;
   for (double t : {0.1, 0.37, 0.8}) {
     evaluateCreature(c, t, with);
@@ -122,14 +124,16 @@ TEST(Secondary, DetailAlongTheRotationAxisResponds) {
   t.attachment = {20, c.restJointFrame(0, 20).inverse() * t.restFrame};
   c.parts.push_back(t);
   // The body bends in the x-y plane: its top turns about z, the detail's own axis.
-  c.parts[0].motion = makeMotion(c.parts[0], 15, sweep(Vec3(-25, 52, 0), Vec3(25, 52, 0), 0.8), {}, 0.0);
+  setOwnMotion(c.parts[0],
+               makeMotion(c.parts[0], 15, sweep(Vec3(-25, 52, 0), Vec3(25, 52, 0), 0.8), {}, 0.0));
   EXPECT_GT(tipLag(c, 1, 0.4), 0.3);
 }
 
 // Figure 38's fix: with only the root animated, level-2 details move too.
 TEST(Secondary, ThreeLevelsRespondToTheRootAlone) {
   Creature c = polyp::model::buildCoral({});
-  c.parts[0].motion = makeMotion(c.parts[0], 15, sweep(Vec3(-20, 42, 0), Vec3(20, 42, 5), 0.7), {}, 0.0);
+  setOwnMotion(c.parts[0],
+               makeMotion(c.parts[0], 15, sweep(Vec3(-20, 42, 0), Vec3(20, 42, 5), 0.7), {}, 0.0));
   CreaturePose with, without;
   evaluateCreature(c, 0.35, with);
   evaluateBending(c, 0.35, without);
@@ -158,10 +162,10 @@ TEST(Secondary, BlendIsOwnBelowLowAndInducedAboveHigh) {
 
   const Stroke own = sweep(Vec3(0, 30, 0), Vec3(8, 25, 6), 0.6);
   Creature c = anemoneWithSwingingBody(0.8);
-  c.parts[2].motion = makeMotion(c.parts[2], 20, own, {}, 0.0);
+  setOwnMotion(c.parts[2], makeMotion(c.parts[2], 20, own, {}, 0.0));
   Creature ownOnly = c, inducedOnly = c;
   ownOnly.parts[2].secondary.inducedGain = 0.0;
-  inducedOnly.parts[2].motion.reset();
+  removeOwnMotion(inducedOnly.parts[2]);
   CreaturePose pose, reference;
   const int first = c.jointOffsets()[2];
 
@@ -182,7 +186,8 @@ TEST(Secondary, BlendIsOwnBelowLowAndInducedAboveHigh) {
 
 TEST(Secondary, OwnVelocitySkinningBendsOnlyPastTheEffectorAndIsZeroWhenStill) {
   Creature c = polyp::model::buildAnemone({});
-  c.parts[5].motion = makeMotion(c.parts[5], 10, sweep(Vec3(-10, 15, 0), Vec3(10, 15, 0), 0.5), {}, 0.0);
+  setOwnMotion(c.parts[5],
+               makeMotion(c.parts[5], 10, sweep(Vec3(-10, 15, 0), Vec3(10, 15, 0), 0.5), {}, 0.0));
   CreaturePose with, without;
   evaluateCreature(c, 0.25, with);
   evaluateBending(c, 0.25, without);
@@ -208,7 +213,7 @@ TEST(Secondary, OwnVelocitySkinningBendsOnlyPastTheEffectorAndIsZeroWhenStill) {
 
 TEST(Secondary, ScrubbingForwardBackwardOrRandomGivesTheSamePoses) {
   Creature c = anemoneWithSwingingBody(0.9);
-  c.parts[4].motion = makeMotion(c.parts[4], 12, sweep(Vec3(0, 30, 0), Vec3(8, 25, 6), 0.6), {}, 0.2);
+  setOwnMotion(c.parts[4], makeMotion(c.parts[4], 12, sweep(Vec3(0, 30, 0), Vec3(8, 25, 6), 0.6), {}, 0.2));
   std::vector<double> times;
   for (int k = 0; k < 40; ++k) times.push_back(k * 0.037);
   std::vector<std::vector<Vec3>> forward;
@@ -270,11 +275,11 @@ TEST(Secondary, BlendOfOwnAndInducedFollowsEquation6BetweenItsEnds) {
   // In evaluation: a blend window around the attachment's speed gives a tentacle between its
   // own and its induced pose, joint by joint as eq. 6 says.
   Creature c = anemoneWithSwingingBody(0.8);
-  c.parts[2].motion = makeMotion(c.parts[2], 20, sweep(Vec3(0, 30, 0), Vec3(8, 25, 6), 0.6), {}, 0.0);
+  setOwnMotion(c.parts[2], makeMotion(c.parts[2], 20, sweep(Vec3(0, 30, 0), Vec3(8, 25, 6), 0.6), {}, 0.0));
   Creature ownOnly = c, inducedOnly = c;
   ownOnly.parts[2].secondary.inducedGain = 0.0;
   ownOnly.parts[2].secondary.ownGain = 0.0;
-  inducedOnly.parts[2].motion.reset();
+  removeOwnMotion(inducedOnly.parts[2]);
   c.parts[2].secondary.ownGain = 0.0;
   const double t = 0.4;
   CreaturePose before, after;
@@ -328,8 +333,8 @@ TEST(Secondary, FastSwingsNeverFoldADetail) {
     const Vec3 across = 0.3 * body.chainLength() * tip.unitOrthogonal();
     for (const double seconds : {4.0, 1.0, 0.4, 0.1, 0.03}) {  // 0.15 to 20 body lengths a second
       Creature c = rest;
-      c.parts[0].motion =
-          makeMotion(c.parts[0], effector, sweep(tip - across, tip + across, seconds), {}, 0.0);
+      setOwnMotion(c.parts[0],
+                   makeMotion(c.parts[0], effector, sweep(tip - across, tip + across, seconds), {}, 0.0));
       for (const double gain : {1.0, 3.0}) {
         for (auto& p : c.parts) p.secondary.inducedGain = gain;
         CreaturePose pose;

@@ -1,6 +1,7 @@
 #include <gtest/gtest.h>
 
 #include "polyp/anim/evaluate.h"
+#include "polyp/anim/motion/drawn.h"
 #include "polyp/model/anemone.h"
 
 using namespace polyp::anim;
@@ -40,7 +41,7 @@ TEST(Skin, PlacementMovesTheWholeMeshRigidly) {
 
 TEST(Skin, BendingATentacleMovesOnlyItsVertices) {
   Creature c = polyp::model::buildAnemone({});
-  c.parts[4].motion = makeMotion(c.parts[4], 20, swing(Vec3(0, 30, 0), Vec3(20, 20, 0)), {}, 0.0);
+  setOwnMotion(c.parts[4], makeMotion(c.parts[4], 20, swing(Vec3(0, 30, 0), Vec3(20, 20, 0)), {}, 0.0));
   CreaturePose pose;
   evaluateCreature(c, 0.45, pose);
   std::vector<Eigen::Vector3f> out(c.skin.vertexCount());
@@ -86,7 +87,7 @@ TEST(Skin, VertexNormalsPointOutOfEveryTube) {
 // A coarser drawing skins only the vertices it uses (issue 15): each one exactly as the whole mesh's.
 TEST(Skin, SomeVerticesSkinAsTheWholeMeshDoes) {
   Creature c = polyp::model::buildAnemone({});
-  c.parts[4].motion = makeMotion(c.parts[4], 20, swing(Vec3(0, 30, 0), Vec3(20, 20, 0)), {}, 0.0);
+  setOwnMotion(c.parts[4], makeMotion(c.parts[4], 20, swing(Vec3(0, 30, 0), Vec3(20, 20, 0)), {}, 0.0));
   CreaturePose pose;
   evaluateCreature(c, 0.45, pose);
   SkinMatrices matrices;

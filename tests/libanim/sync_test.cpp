@@ -4,6 +4,7 @@
 
 #include <gtest/gtest.h>
 
+#include "polyp/anim/motion/drawn.h"
 #include "polyp/model/anemone.h"
 
 using namespace polyp::anim;
@@ -46,15 +47,15 @@ TEST_P(Sync, EveryChildTurnLandsOnAParentTurn) {
   Scene scene;
   scene.creatures.push_back(polyp::model::buildAnemone({.tentacles = 1}));
   Creature& c = scene.creatures[0];
-  c.parts[0].motion =
-      makeMotion(c.parts[0], 15, backAndForth(parentTurns, 0.35 * parentTurns + 0.2, 56.0), {}, 0.1);
-  c.parts[1].motion =
-      makeMotion(c.parts[1], 20, backAndForth(childTurns, 0.27 * childTurns + 0.1, 30.0), {}, 0.37);
-  const Motion drawn = *c.parts[1].motion;
-  c.parts[1].motion->syncToParent = true;
+  setOwnMotion(c.parts[0], makeMotion(c.parts[0], 15,
+                                      backAndForth(parentTurns, 0.35 * parentTurns + 0.2, 56.0), {}, 0.1));
+  setOwnMotion(c.parts[1],
+               makeMotion(c.parts[1], 20, backAndForth(childTurns, 0.27 * childTurns + 0.1, 30.0), {}, 0.37));
+  const Motion drawn = *ownMotion(c.parts[1]);
+  ownMotion(c.parts[1])->syncToParent = true;
   refreshDerived(scene);
-  const Motion& child = *c.parts[1].motion;
-  const Motion& parent = *c.parts[0].motion;
+  const Motion& child = *ownMotion(c.parts[1]);
+  const Motion& parent = *ownMotion(c.parts[0]);
   ASSERT_TRUE(child.synced);
 
   // Over two whole synchronized cycles, every child turn is within one 16 ms step of a parent turn.
@@ -94,7 +95,7 @@ TEST(SyncErrors, MotionsWithoutTurnsCannotSync) {
     circle.samples.push_back({k * 0.016, Vec3(0.0, 30.0, 0.0)});  // a still target: no turns
   }
   circle.samples.back().p.x() = 1e-9;
-  c.parts[0].motion = makeMotion(c.parts[0], 15, backAndForth(2, 0.9, 56.0), {}, 0.0);
-  c.parts[1].motion = makeMotion(c.parts[1], 20, circle, {}, 0.0);
-  EXPECT_THROW(syncToParent(*c.parts[1].motion, *c.parts[0].motion), Error);
+  setOwnMotion(c.parts[0], makeMotion(c.parts[0], 15, backAndForth(2, 0.9, 56.0), {}, 0.0));
+  setOwnMotion(c.parts[1], makeMotion(c.parts[1], 20, circle, {}, 0.0));
+  EXPECT_THROW(syncToParent(*ownMotion(c.parts[1]), *ownMotion(c.parts[0])), Error);
 }

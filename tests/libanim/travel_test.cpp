@@ -7,6 +7,7 @@
 #include <cmath>
 
 #include "polyp/anim/evaluate.h"
+#include "polyp/anim/motion/travel.h"
 #include "polyp/anim/sync.h"
 #include "polyp/model/anemone.h"
 
@@ -54,9 +55,9 @@ TEST(Travel, TheRootFollowsItsStrokeAndTheCreatureComesAlong) {
   CreaturePose still, pose;
   evaluateBending(c, 0.0, still);  // at rest, before it travels
   Part& body = c.parts[0];
-  body.travel = makeTravel(body, circle(20, 2.0), {}, 0.5);
+  body.layers.set(travelLayer(makeTravel(body, circle(20, 2.0), {}, 0.5)));
   std::vector<Vec3> drawn;
-  for (const auto& s : body.travel->stroke.samples) drawn.push_back(c.placement * body.restFrame * s.p);
+  for (const auto& s : travelOf(body)->stroke.samples) drawn.push_back(c.placement * body.restFrame * s.p);
   const auto offsets = c.jointOffsets();
   double farthest = 0.0;
   for (int k = 0; k <= 20; ++k) {
@@ -80,7 +81,7 @@ TEST(Travel, TheTentaclesTrailAgainstTheVelocity) {
   Part& body = c.parts[0];
   StrokeProcessing pingpong;
   pingpong.loop = LoopMode::PingPong;
-  body.travel = makeTravel(body, line(1.0), pingpong, 0.0);
+  body.layers.set(travelLayer(makeTravel(body, line(1.0), pingpong, 0.0)));
   const auto offsets = c.jointOffsets();
   CreaturePose rigid, trailing, before, after;
   for (const double t : {0.5, 1.5}) {  // out at full speed, then back
@@ -104,10 +105,10 @@ TEST(Travel, LoopsWithoutASeam) {
   Scene scene;
   scene.creatures.push_back(anemone());
   Part& body = scene.creatures[0].parts[0];
-  body.travel = makeTravel(body, circle(15, 2.3), {}, 0.2);
+  body.layers.set(travelLayer(makeTravel(body, circle(15, 2.3), {}, 0.2)));
   scene.loopLength = 4.0;
   refreshDerived(scene);
-  EXPECT_NEAR(scene.creatures[0].parts[0].travel->playedLength(), 2.0, 1e-9);
+  EXPECT_NEAR(travelOf(scene.creatures[0].parts[0])->playedLength(), 2.0, 1e-9);
   for (const double t : {0.0, 0.77, 3.1}) {
     const ScenePose a = evaluate(scene, t), b = evaluate(scene, t + 4.0);
     for (std::size_t j = 0; j < a.creatures[0].positions.size(); ++j)

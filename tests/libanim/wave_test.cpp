@@ -2,13 +2,15 @@
 // crest runs from the root to the tip at W/T part lengths a second, the wave rides over a bend
 // and carries the details, and loops without a seam.
 
-#include "polyp/anim/wave.h"
+#include "polyp/anim/motion/wave.h"
 
 #include <gtest/gtest.h>
 
 #include <cmath>
 
 #include "polyp/anim/evaluate.h"
+#include "polyp/anim/motion/drawn.h"
+#include "polyp/anim/motion/wave.h"
 #include "polyp/anim/sync.h"
 #include "polyp/model/anemone.h"
 #include "straight_chain.h"
@@ -44,7 +46,7 @@ double boneAngle(const CreaturePose& pose, int k) {
 
 TEST(Wave, EveryBoneFollowsTheClosedForm) {
   Creature c = chain();
-  c.parts[0].wave = wave(20, 0.5, 1.5, 0.4);
+  c.parts[0].layers.set(waveLayer(wave(20, 0.5, 1.5, 0.4)));
   CreaturePose pose;
   for (const double t : {0.0, 0.37, 1.1, 2.9}) {
     evaluateCreature(c, t, pose);
@@ -61,7 +63,7 @@ TEST(Wave, EveryBoneFollowsTheClosedForm) {
 TEST(Wave, TheCrestRunsFromRootToTipAtTheStatedWavelength) {
   Creature c = chain();
   const double W = 0.4, T = 2.0;
-  c.parts[0].wave = wave(15, W, T);
+  c.parts[0].layers.set(waveLayer(wave(15, W, T)));
   CreaturePose now, later;
   // One bone's fraction (1/20) later along the chain is one bone's travel, T·(1/20)/W seconds on:
   // bone k + 1 then has the angle bone k had.
@@ -86,17 +88,17 @@ TEST(Wave, RidesOverTheBendAndCarriesTheDetails) {
   Part& body = c.parts[0];
   Stroke s;
   for (int k = 0; k <= 40; ++k) s.samples.push_back({k / 40.0, Vec3(30.0 * k / 40.0, 50, 0)});
-  body.motion = makeMotion(body, 15, s, {}, 0.0);
+  setOwnMotion(body, makeMotion(body, 15, s, {}, 0.0));
   CreaturePose bent, waved;
   evaluateBending(c, 0.6, bent);
-  body.wave = wave(10, 2.0, 1.0);  // half a wavelength along the body: its top swings
+  body.layers.set(waveLayer(wave(10, 2.0, 1.0)));  // half a wavelength along the body: its top swings
   evaluateBending(c, 0.6, waved);
   const auto offsets = c.jointOffsets();
   // Each body joint's frame is its bent frame turned by θ(u) about the wave's axis.
   double length = body.chainLength(), along = 0.0;
   for (int k = 0; k + 1 < body.jointCount(); ++k) {
     const Quat rel = bent.rotations[k].conjugate() * waved.rotations[k];
-    const double closed = waveAngle(*body.wave, along / length, 0.6);
+    const double closed = waveAngle(*waveOf(body), along / length, 0.6);
     EXPECT_NEAR(2 * std::atan2(rel.vec().dot(Vec3::UnitZ()), rel.w()), closed, 1e-9) << k;
     along += (body.restJoints[k + 1] - body.restJoints[k]).norm();
   }
@@ -112,10 +114,10 @@ TEST(Wave, RidesOverTheBendAndCarriesTheDetails) {
 TEST(Wave, LoopsWithoutASeam) {
   Scene scene;
   scene.creatures.push_back(chain());
-  scene.creatures[0].parts[0].wave = wave(25, 0.7, 1.3);
+  scene.creatures[0].parts[0].layers.set(waveLayer(wave(25, 0.7, 1.3)));
   scene.loopLength = 4.0;  // 3 periods of 1.333 s
   refreshDerived(scene);
-  EXPECT_NEAR(scene.creatures[0].parts[0].wave->playedPeriod(), 4.0 / 3.0, 1e-12);
+  EXPECT_NEAR(waveLayerOf(scene.creatures[0].parts[0])->playedPeriod(), 4.0 / 3.0, 1e-12);
   for (const double t : {0.0, 0.41, 2.7}) {
     const ScenePose a = evaluate(scene, t), b = evaluate(scene, t + 4.0);
     for (std::size_t j = 0; j < a.creatures[0].positions.size(); ++j)
@@ -127,7 +129,7 @@ TEST(Wave, LoopsWithoutASeam) {
 TEST(Wave, ARigidPartDoesNotWave) {
   Creature c = chain();
   c.parts[0].rigid = true;
-  c.parts[0].wave = wave(25, 0.7, 1.3);
+  c.parts[0].layers.set(waveLayer(wave(25, 0.7, 1.3)));
   CreaturePose pose;
   evaluateCreature(c, 0.5, pose);
   for (int k = 0; k <= 20; ++k) EXPECT_LT((pose.positions[k] - Vec3(0, k, 0)).norm(), 1e-12);

@@ -14,6 +14,7 @@
 #include <random>
 
 #include "polyp/anim/evaluate.h"
+#include "polyp/anim/motion/clip.h"
 #include "polyp/model/coral.h"
 #include "polyp/model/demo_motion.h"
 
@@ -74,7 +75,7 @@ TEST(Gltf, PolypsExportReimportsToTheSamePartsAndPoses) {
     EXPECT_EQ(b.parts[i].parent, a.parts[i].parent);
     EXPECT_EQ(b.parts[i].jointCount(), a.parts[i].jointCount());
     EXPECT_EQ(b.parts[i].attachment.parentJoint, a.parts[i].attachment.parentJoint);
-    ASSERT_TRUE(b.parts[i].keyframes);
+    ASSERT_TRUE(clipOf(b.parts[i]));
   }
   // Weights kept (renormalized in float).
   for (std::size_t v = 0; v < a.skin.vertexCount(); ++v) {

@@ -5,6 +5,9 @@
 #include <gtest/gtest.h>
 
 #include "polyp/anim/evaluate.h"
+#include "polyp/anim/motion/drawn.h"
+#include "polyp/anim/motion/travel.h"
+#include "polyp/anim/motion/wave.h"
 #include "polyp/model/anemone.h"
 #include "polyp/model/skeleton.h"
 #include "polyp/model/swimmers.h"
@@ -58,7 +61,7 @@ model::TriangleMesh bodySurface(const anim::Creature& c, const anim::CreaturePos
 /// How many of the nucleus's joints lie outside the body, over 11 times of the sweep.
 int jointsOutside(anim::PartKind kind) {
   anim::Creature c = bodyWithNucleus(kind);
-  c.parts[0].motion = anim::makeMotion(c.parts[0], 20, sweep(), {}, 0.0);
+  setOwnMotion(c.parts[0], anim::makeMotion(c.parts[0], 20, sweep(), {}, 0.0));
   const auto offsets = c.jointOffsets();
   int outside = 0;
   anim::CreaturePose pose;
@@ -102,8 +105,8 @@ TEST(InnerPart, TheEuglenasNucleusAndEyespotStayInsideAsItSwims) {
   ASSERT_EQ(c.parts.size(), 4u);
   EXPECT_EQ(c.parts[2].kind, anim::PartKind::Inner);
   EXPECT_EQ(c.parts[3].kind, anim::PartKind::Inner);
-  ASSERT_TRUE(c.parts[0].travel.has_value());
-  ASSERT_TRUE(c.parts[1].wave.has_value());
+  ASSERT_TRUE((travelOf(c.parts[0]) != nullptr));
+  ASSERT_TRUE((waveOf(c.parts[1]) != nullptr));
   const auto offsets = c.jointOffsets();
   anim::Vec3 start = anim::Vec3::Zero();
   double travelled = 0.0;

@@ -8,7 +8,10 @@
 #include <nlohmann/json.hpp>
 
 #include "polyp/anim/evaluate.h"
-#include "polyp/anim/joint_motion.h"
+#include "polyp/anim/motion/clip.h"
+#include "polyp/anim/motion/drawn.h"
+#include "polyp/anim/motion/joint.h"
+#include "polyp/anim/motion/wave.h"
 #include "polyp/model/anemone.h"
 #include "polyp/model/atomic_file.h"
 
@@ -16,21 +19,30 @@ using namespace polyp;
 
 namespace {
 
-/// The scene poses at t = 0.5 s, secondary motion included, as it did when its fixture was saved
-/// (tests/fixtures/<name>.pose_t0.5.json), every joint within 1e-9.
-void expectPoseAsSaved(const anim::Scene& scene, const std::string& name) {
+/// The scene poses at t (0.5 s unless said), secondary motion included, as it did when its fixture
+/// was saved (tests/fixtures/<name>.pose_t<t>.json), every joint within 1e-12.
+void expectPoseAsSaved(const anim::Scene& scene, const std::string& name, const std::string& t = "0.5") {
   const auto expected = nlohmann::json::parse(
-      model::readFile(std::string(POLYP_TEST_DATA) + "/../tests/fixtures/" + name + ".pose_t0.5.json"));
-  const anim::ScenePose pose = anim::evaluate(scene, 0.5);
+      model::readFile(std::string(POLYP_TEST_DATA) + "/../tests/fixtures/" + name + ".pose_t" + t + ".json"));
+  const anim::ScenePose pose = anim::evaluate(scene, std::stod(t));
   std::size_t j = 0;
   for (const auto& part : expected["parts"]) {
     for (const auto& p : part["joints"]) {
-      EXPECT_LT((pose.creatures[0].positions[j] - anim::Vec3(p[0], p[1], p[2])).norm(), 1e-9)
+      EXPECT_LT((pose.creatures[0].positions[j] - anim::Vec3(p[0], p[1], p[2])).norm(), 1e-12)
           << name << " " << j;
       ++j;
     }
   }
   EXPECT_EQ(j, pose.creatures[0].positions.size()) << name;
+}
+
+/// The index of part `part`'s first layer of that kind in a saved document (version 10 on).
+std::size_t layerIndex(const nlohmann::json& doc, int part, const std::string& kind) {
+  const auto& layers = doc["scene"]["creatures"][0]["parts"][part]["layers"];
+  for (std::size_t i = 0; i < layers.size(); ++i)
+    if (layers[i]["kind"] == kind) return i;
+  ADD_FAILURE() << "no " << kind << " layer on part " << part;
+  return 0;
 }
 
 anim::Scene animatedScene() {
@@ -42,7 +54,7 @@ anim::Scene animatedScene() {
     s.samples.push_back({0.1 + k * 0.021, anim::Vec3(k * 0.5, 20.0 - k * 0.1, 0.3 * k)});
   anim::StrokeProcessing processing;
   processing.loop = anim::LoopMode::PingPong;
-  t.motion = anim::makeMotion(t, 14, s, processing, 0.75);
+  setOwnMotion(t, anim::makeMotion(t, 14, s, processing, 0.75));
   return scene;
 }
 
@@ -65,12 +77,12 @@ TEST(ProjectFile, RoundTripKeepsEverythingAndBytesAreStable) {
   const auto& a = scene.creatures[0];
   const auto& b = loaded.creatures[0];
   ASSERT_EQ(b.parts.size(), a.parts.size());
-  ASSERT_TRUE(b.parts[2].motion.has_value());
-  EXPECT_EQ(b.parts[2].motion->stroke, a.parts[2].motion->stroke);  // the raw stroke is kept
-  EXPECT_EQ(b.parts[2].motion->processing, a.parts[2].motion->processing);
-  EXPECT_EQ(b.parts[2].motion->trajectory.points, a.parts[2].motion->trajectory.points);
-  EXPECT_EQ(b.parts[2].motion->effector, 14);
-  EXPECT_EQ(b.parts[2].motion->startTime, 0.75);
+  ASSERT_TRUE((ownMotion(b.parts[2]) != nullptr));
+  EXPECT_EQ(ownMotion(b.parts[2])->stroke, ownMotion(a.parts[2])->stroke);  // the raw stroke is kept
+  EXPECT_EQ(ownMotion(b.parts[2])->processing, ownMotion(a.parts[2])->processing);
+  EXPECT_EQ(ownMotion(b.parts[2])->trajectory.points, ownMotion(a.parts[2])->trajectory.points);
+  EXPECT_EQ(ownMotion(b.parts[2])->effector, 14);
+  EXPECT_EQ(ownMotion(b.parts[2])->startTime, 0.75);
   EXPECT_EQ(b.skin.restVertices, a.skin.restVertices);
   EXPECT_EQ(b.skin.weights, a.skin.weights);
   EXPECT_EQ(b.parts[3].attachment, a.parts[3].attachment);
@@ -84,15 +96,17 @@ TEST(ProjectFile, RefusesForeignTruncatedAndCorruptFiles) {
 
   std::string newer = good;
   const std::string next = std::to_string(model::kProjectVersion + 1);
-  newer.replace(newer.find("\"version\": " + std::to_string(model::kProjectVersion)), 12,
-                "\"version\": " + next);
+  const std::string version = "\"version\": " + std::to_string(model::kProjectVersion);
+  newer.replace(newer.find(version), version.size(), "\"version\": " + next);
   EXPECT_EQ(parseError(newer), "version " + next + " was written by a newer Polyp; this one reads up to " +
                                    std::to_string(model::kProjectVersion));
 
   std::string badEffector = good;
   badEffector.replace(badEffector.find("\"effector\": 14"), 14, "\"effector\": 99");
-  EXPECT_NE(parseError(badEffector).find("scene.creatures[0].parts[2].motion: effector 99 is out of range"),
-            std::string::npos);
+  EXPECT_NE(
+      parseError(badEffector).find("scene.creatures[0].parts[2].layers[0]: effector 99 is out of range"),
+      std::string::npos)
+      << parseError(badEffector);
 
   std::string badBlob = good;
   const auto at = badBlob.find("\"weights_f32x4\": \"") + 18;
@@ -157,7 +171,7 @@ TEST(ProjectFile, Version1FixtureLoadsAndPosesAsItDid) {
       model::loadProject(std::string(POLYP_TEST_DATA) + "/../tests/fixtures/v1_anemone.polyp");
   ASSERT_EQ(scene.creatures.size(), 1u);
   ASSERT_EQ(scene.creatures[0].parts.size(), 3u);
-  EXPECT_TRUE(scene.creatures[0].parts[2].motion.has_value());
+  EXPECT_TRUE((ownMotion(scene.creatures[0].parts[2]) != nullptr));
   EXPECT_EQ(scene.secondary, anim::SceneSecondary{});  // version 1 predates secondary motion: defaults
   const auto expected = nlohmann::json::parse(
       model::readFile(std::string(POLYP_TEST_DATA) + "/../tests/fixtures/v1_anemone.pose_t0.5.json"));
@@ -180,8 +194,8 @@ TEST(ProjectFile, Version2FixtureKeepsItsSecondarySettings) {
   EXPECT_EQ(parts[1].secondary.inducedGain, 2.5);
   EXPECT_EQ(parts[1].secondary.blendLow, 0.2);
   EXPECT_EQ(parts[2].secondary, anim::SecondarySettings{});
-  ASSERT_TRUE(parts[2].motion.has_value());
-  EXPECT_EQ(parts[2].motion->processing,
+  ASSERT_TRUE((ownMotion(parts[2]) != nullptr));
+  EXPECT_EQ(ownMotion(parts[2])->processing,
             anim::StrokeProcessing{});  // version 2 predates clean path, cycles, speed
   // The motion it played when it was saved, secondary motion included.
   expectPoseAsSaved(scene, "v2_anemone");
@@ -194,9 +208,9 @@ TEST(ProjectFile, Version3FixtureLoadsWithoutGroupsAndPosesAsItDid) {
   const auto& c = scene.creatures.at(0);
   EXPECT_TRUE(c.groups.empty());
   EXPECT_EQ(scene.loopLength, 3.0);
-  ASSERT_TRUE(c.parts.at(2).motion.has_value());
-  EXPECT_TRUE(c.parts[2].motion->mirror.has_value());
-  EXPECT_TRUE(c.parts[0].motion->processing.cleanPath);
+  ASSERT_TRUE((ownMotion(c.parts.at(2)) != nullptr));
+  EXPECT_TRUE(ownMotion(c.parts[2])->mirror.has_value());
+  EXPECT_TRUE(ownMotion(c.parts[0])->processing.cleanPath);
   expectPoseAsSaved(scene, "v3_anemone");
 }
 
@@ -218,7 +232,7 @@ TEST(ProjectFile, Version5FixtureLoadsWithoutCameraOrKeyframesAndPoses) {
   EXPECT_EQ(scene.loopLength, 6.0);
   const auto& c = scene.creatures.at(0);
   EXPECT_FALSE(c.parts.at(3).secondary.enabled);
-  for (const auto& p : c.parts) EXPECT_FALSE(p.keyframes) << p.name;
+  for (const auto& p : c.parts) EXPECT_FALSE(clipOf(p)) << p.name;
   expectPoseAsSaved(scene, "v5_anemone");
 }
 
@@ -228,8 +242,8 @@ TEST(ProjectFile, Version6FixtureKeepsItsImportedClip) {
   const auto& c = scene.creatures.at(0);
   ASSERT_EQ(c.parts.size(), 5u);
   for (const auto& p : c.parts) {
-    ASSERT_TRUE(p.keyframes) << p.name;
-    EXPECT_EQ(p.keyframes->times.size(), 61u);  // 6 s at 10 fps, both ends
+    ASSERT_TRUE(clipOf(p)) << p.name;
+    EXPECT_EQ(clipOf(p)->times.size(), 61u);  // 6 s at 10 fps, both ends
   }
   EXPECT_EQ(scene.tools, anim::ToolSettings{});
   expectPoseAsSaved(scene, "v6_imported");
@@ -250,23 +264,23 @@ TEST(ProjectFile, CameraAndKeyframesRoundTrip) {
       k->rotations.push_back(anim::Quat(Eigen::AngleAxisd(0.1 * s * j / k->joints, anim::Vec3::UnitZ())));
     k->shifts.push_back(anim::Vec3::Zero());
   }
-  t.keyframes = k;
-  t.motion.reset();
+  t.layers.set(clipLayer(k));
+  removeOwnMotion(t);
   const std::string bytes = model::serializeProject(scene);
   const anim::Scene back = model::parseProject(bytes);
   EXPECT_EQ(model::serializeProject(back), bytes);
   ASSERT_TRUE(back.camera.has_value());
   EXPECT_EQ(*back.camera, *scene.camera);
   EXPECT_EQ(back.tools, scene.tools);
-  ASSERT_TRUE(back.creatures[0].parts[1].keyframes);
-  EXPECT_EQ(*back.creatures[0].parts[1].keyframes, *k);
+  ASSERT_TRUE(clipOf(back.creatures[0].parts[1]));
+  EXPECT_EQ(*clipOf(back.creatures[0].parts[1]), *k);
   // The keyframes play: the tip is where the last sample puts it.
   anim::CreaturePose a, b;
   anim::evaluateCreature(scene.creatures[0], 0.5, a);
   anim::evaluateCreature(back.creatures[0], 0.5, b);
   EXPECT_EQ(a.positions, b.positions);
   anim::Creature still = scene.creatures[0];
-  still.parts[1].keyframes.reset();
+  still.parts[1].layers.clear();
   anim::CreaturePose rest;
   anim::evaluateCreature(still, 0.5, rest);
   const int tip = scene.creatures[0].jointOffsets()[1] + t.jointCount() - 1;
@@ -274,7 +288,7 @@ TEST(ProjectFile, CameraAndKeyframesRoundTrip) {
   auto wrong = std::make_shared<anim::Keyframes>(*k);
   wrong->joints = 3;
   wrong->rotations.resize(9);
-  scene.creatures[0].parts[1].keyframes = wrong;
+  scene.creatures[0].parts[1].layers.set(clipLayer(wrong));
   const std::string bad = model::serializeProject(scene);
   try {
     (void)model::parseProject(bad);
@@ -364,13 +378,13 @@ TEST(ProjectFile, BadGroupsAreRefusedWithWhere) {
 TEST(ProjectFile, StrokeProcessingRoundTrips) {
   anim::Scene scene = animatedScene();
   anim::Part& t = scene.creatures[0].parts[2];
-  anim::StrokeProcessing p = t.motion->processing;
+  anim::StrokeProcessing p = ownMotion(t)->processing;
   p.cleanPath = true;
   p.speed = 1.5;
-  t.motion = anim::makeMotion(t, 14, t.motion->stroke, p, 0.75);
+  setOwnMotion(t, anim::makeMotion(t, 14, ownMotion(t)->stroke, p, 0.75));
   const anim::Scene loaded = model::parseProject(model::serializeProject(scene));
-  EXPECT_EQ(loaded.creatures[0].parts[2].motion->processing, p);
-  EXPECT_EQ(loaded.creatures[0].parts[2].motion->trajectory.points, t.motion->trajectory.points);
+  EXPECT_EQ(ownMotion(loaded.creatures[0].parts[2])->processing, p);
+  EXPECT_EQ(ownMotion(loaded.creatures[0].parts[2])->trajectory.points, ownMotion(t)->trajectory.points);
 }
 
 TEST(ProjectFile, EditsRoundTrip) {
@@ -378,25 +392,25 @@ TEST(ProjectFile, EditsRoundTrip) {
   anim::Part& t = scene.creatures[0].parts[2];
   anim::Stroke more;
   for (int k = 0; k <= 10; ++k) more.samples.push_back({k * 0.02, anim::Vec3(10.0 + k * 0.3, 18.0, 6.0)});
-  t.motion = anim::withEdit(t, *t.motion, {anim::StrokeEdit::Kind::Continue, more, 0.0});
+  setOwnMotion(t, anim::withEdit(*ownMotion(t), {anim::StrokeEdit::Kind::Continue, more, 0.0}));
   const anim::Scene loaded = model::parseProject(model::serializeProject(scene));
-  const auto& m = *loaded.creatures[0].parts[2].motion;
+  const auto& m = *ownMotion(loaded.creatures[0].parts[2]);
   ASSERT_EQ(m.edits.size(), 1u);
-  EXPECT_EQ(m.edits[0], t.motion->edits[0]);
-  EXPECT_EQ(m.trajectory.points, t.motion->trajectory.points);
+  EXPECT_EQ(m.edits[0], ownMotion(t)->edits[0]);
+  EXPECT_EQ(m.trajectory.points, ownMotion(t)->trajectory.points);
 }
 
 TEST(ProjectFile, OrientationAndMirrorRoundTrip) {
   anim::Scene scene = animatedScene();
-  anim::Motion& m = *scene.creatures[0].parts[2].motion;
+  anim::Motion& m = *ownMotion(scene.creatures[0].parts[2]);
   m.orientation = 1.25;
   m.mirror = Eigen::Vector4d(1.0, 0.0, 0.0, 2.5);
   const anim::Scene loaded = model::parseProject(model::serializeProject(scene));
-  const anim::Motion& l = *loaded.creatures[0].parts[2].motion;
+  const anim::Motion& l = *ownMotion(loaded.creatures[0].parts[2]);
   EXPECT_EQ(l.orientation, 1.25);
   ASSERT_TRUE(l.mirror.has_value());
   EXPECT_EQ(*l.mirror, *m.mirror);
-  EXPECT_FALSE(loaded.creatures[0].parts[1].motion.has_value());
+  EXPECT_FALSE((ownMotion(loaded.creatures[0].parts[1]) != nullptr));
 }
 
 // Version 7 (issue 17): a painted shape rigged from its strokes keeps the strokes' ids and each
@@ -412,7 +426,7 @@ TEST(ProjectFile, Version7FixtureKeepsItsStrokesAndTheirParts) {
     EXPECT_EQ(scene.painting[static_cast<std::size_t>(k)].id, k);
     EXPECT_EQ(c.parts[static_cast<std::size_t>(k)].paintStroke, k);
   }
-  EXPECT_TRUE(c.parts[1].motion.has_value());
+  EXPECT_TRUE((ownMotion(c.parts[1]) != nullptr));
   expectPoseAsSaved(scene, "v7_painted");
 }
 
@@ -427,19 +441,21 @@ TEST(ProjectFile, WavesRoundTripAndBadOnesAreRefused) {
   w.decay = 0.5;
   w.startTime = 0.3;
   w.axis = anim::Vec3(1, 0, 0);
-  scene.creatures[0].parts[1].wave = w;
+  scene.creatures[0].parts[1].layers.set(waveLayer(w));
   const std::string bytes = model::serializeProject(scene);
   const anim::Scene back = model::parseProject(bytes);
   EXPECT_EQ(model::serializeProject(back), bytes);
-  ASSERT_TRUE(back.creatures[0].parts[1].wave.has_value());
-  EXPECT_EQ(*back.creatures[0].parts[1].wave, w);
-  EXPECT_FALSE(back.creatures[0].parts[0].wave.has_value());
+  ASSERT_TRUE((waveOf(back.creatures[0].parts[1]) != nullptr));
+  EXPECT_EQ(*waveOf(back.creatures[0].parts[1]), w);
+  EXPECT_FALSE((waveOf(back.creatures[0].parts[0]) != nullptr));
   const anim::ScenePose a = anim::evaluate(scene, 0.7), b = anim::evaluate(back, 0.7);
   EXPECT_EQ(a.creatures[0].positions, b.creatures[0].positions);
 
   auto doc = nlohmann::json::parse(bytes);
-  doc["scene"]["creatures"][0]["parts"][1]["wave"]["period"] = 0.0;
-  EXPECT_NE(parseError(doc.dump()).find("parts[1].wave: wave period: 0 s must be positive"),
+  const std::size_t wave = layerIndex(doc, 1, "wave");
+  doc["scene"]["creatures"][0]["parts"][1]["layers"][wave]["period"] = 0.0;
+  EXPECT_NE(parseError(doc.dump())
+                .find("parts[1].layers[" + std::to_string(wave) + "]: wave period: 0 s must be positive"),
             std::string::npos)
       << parseError(doc.dump());
 }
@@ -450,9 +466,9 @@ TEST(ProjectFile, Version8FixtureKeepsItsWave) {
   const anim::Scene scene =
       model::loadProject(std::string(POLYP_TEST_DATA) + "/../tests/fixtures/v8_wave.polyp");
   const auto& c = scene.creatures.at(0);
-  ASSERT_TRUE(c.parts.at(2).wave.has_value());
-  EXPECT_NEAR(c.parts[2].wave->amplitude, 30 * M_PI / 180, 1e-12);
-  EXPECT_EQ(c.parts[2].wave->period, 1.2);
+  ASSERT_TRUE((waveOf(c.parts.at(2)) != nullptr));
+  EXPECT_NEAR(waveOf(c.parts[2])->amplitude, 30 * M_PI / 180, 1e-12);
+  EXPECT_EQ(waveOf(c.parts[2])->period, 1.2);
   expectPoseAsSaved(scene, "v8_wave");
 }
 
@@ -469,9 +485,9 @@ TEST(ProjectFile, JointMotionsRoundTripAndBadOnesAreRefused) {
   const std::string bytes = model::serializeProject(scene);
   const anim::Scene back = model::parseProject(bytes);
   EXPECT_EQ(model::serializeProject(back), bytes);
-  ASSERT_EQ(back.creatures[0].parts[2].jointMotions.size(), 1u);
-  EXPECT_EQ(back.creatures[0].parts[2].jointMotions[0].from, 14);
-  EXPECT_EQ(back.creatures[0].parts[2].jointMotions[0].effector, 18);
+  ASSERT_EQ(jointMotions(back.creatures[0].parts[2]).size(), 1u);
+  EXPECT_EQ(jointMotions(back.creatures[0].parts[2])[0]->from, 14);
+  EXPECT_EQ(jointMotions(back.creatures[0].parts[2])[0]->effector, 18);
   const anim::ScenePose a = anim::evaluate(scene, 0.7), b = anim::evaluate(back, 0.7);
   EXPECT_EQ(a.creatures[0].positions, b.creatures[0].positions);
 
@@ -479,27 +495,26 @@ TEST(ProjectFile, JointMotionsRoundTripAndBadOnesAreRefused) {
   anim::Scene rigid = scene;
   rigid.creatures[0].parts[2].rigid = true;
   const anim::Scene rigidBack = model::parseProject(model::serializeProject(rigid));
-  EXPECT_EQ(rigidBack.creatures[0].parts[2].jointMotions.size(), 1u);
+  EXPECT_EQ(jointMotions(rigidBack.creatures[0].parts[2]).size(), 1u);
 
   const auto doc = nlohmann::json::parse(bytes);
+  const std::size_t k = layerIndex(doc, 2, "per_joint");
+  const std::string at = "parts[2].layers[" + std::to_string(k) + "]";
   const auto refusal = [&](const std::string& key, const nlohmann::json& value) {
     auto bad = doc;
-    bad["scene"]["creatures"][0]["parts"][2]["joint_motions"][0][key] = value;
+    bad["scene"]["creatures"][0]["parts"][2]["layers"][k][key] = value;
     return parseError(bad.dump());
   };
-  EXPECT_NE(
-      refusal("pivot", 18).find("parts[2].joint_motions[0]: effector 18 does not lie past pivot joint 18"),
-      std::string::npos)
-      << refusal("pivot", 18);
-  EXPECT_NE(refusal("deform", "stretch").find("joint_motions[0].deform: a per-joint motion bends"),
+  EXPECT_NE(refusal("pivot", 18).find(at + ": effector 18 does not lie past pivot joint 18"),
             std::string::npos)
+      << refusal("pivot", 18);
+  EXPECT_NE(refusal("deform", "stretch").find(at + ".deform: a per-joint motion bends"), std::string::npos)
       << refusal("deform", "stretch");
   auto twice = doc;
-  auto& list = twice["scene"]["creatures"][0]["parts"][2]["joint_motions"];
-  list.push_back(list[0]);
-  EXPECT_NE(
-      parseError(twice.dump()).find("joint_motions[1].effector: another per-joint motion moves this joint"),
-      std::string::npos)
+  auto& list = twice["scene"]["creatures"][0]["parts"][2]["layers"];
+  list.push_back(list[k]);
+  EXPECT_NE(parseError(twice.dump()).find("the part has the per-joint motion of joint 18 twice"),
+            std::string::npos)
       << parseError(twice.dump());
 }
 
@@ -514,12 +529,12 @@ TEST(ProjectFile, ClipStretchesRoundTripAndPlay) {
   k->rotations.assign(2 * static_cast<std::size_t>(k->joints), anim::Quat::Identity());
   k->shifts.assign(2, anim::Vec3::Zero());
   k->stretches = {1.0, 1.5};
-  t.keyframes = k;
+  t.layers.set(clipLayer(k));
   const std::string bytes = model::serializeProject(scene);
   const anim::Scene back = model::parseProject(bytes);
   EXPECT_EQ(model::serializeProject(back), bytes);
-  ASSERT_TRUE(back.creatures[0].parts[1].keyframes);
-  EXPECT_EQ(back.creatures[0].parts[1].keyframes->stretches, k->stretches);
+  ASSERT_TRUE(clipOf(back.creatures[0].parts[1]));
+  EXPECT_EQ(clipOf(back.creatures[0].parts[1])->stretches, k->stretches);
   anim::CreaturePose pose;
   anim::evaluateBending(back.creatures[0], 0.5, pose);  // halfway: s = 1.25
   const int first = back.creatures[0].jointOffsets()[1];
@@ -529,7 +544,7 @@ TEST(ProjectFile, ClipStretchesRoundTripAndPlay) {
 
   k->stretches = {1.0, 5.0};
   const std::string bad = model::serializeProject(scene);
-  EXPECT_NE(parseError(bad).find("parts[1].keyframes: a keyframe stretch of 5 is outside [0.25, 4]"),
+  EXPECT_NE(parseError(bad).find("parts[1].layers[0]: a keyframe stretch of 5 is outside [0.25, 4]"),
             std::string::npos)
       << parseError(bad);
 }
@@ -539,8 +554,66 @@ TEST(ProjectFile, Version9FixtureKeepsItsJointMotion) {
   const anim::Scene scene =
       model::loadProject(std::string(POLYP_TEST_DATA) + "/../tests/fixtures/v9_joint_motion.polyp");
   const auto& c = scene.creatures.at(0);
-  ASSERT_EQ(c.parts.at(2).jointMotions.size(), 1u);
-  EXPECT_EQ(c.parts[2].jointMotions[0].from, 10);
-  EXPECT_EQ(c.parts[2].jointMotions[0].effector, 20);
+  ASSERT_EQ(jointMotions(c.parts.at(2)).size(), 1u);
+  EXPECT_EQ(jointMotions(c.parts[2])[0]->from, 10);
+  EXPECT_EQ(jointMotions(c.parts[2])[0]->effector, 20);
   expectPoseAsSaved(scene, "v9_joint_motion");
+}
+
+// Version 9 of every motion kind (tests/fixtures/make_v9_kinds.sh, written by the last Polyp that
+// wrote version 9): the slots load into motion layers, one a kind, and play the poses they played
+// then within 1e-12; saved again (version 10, `layers`), the same bytes come back and the same
+// poses.
+TEST(ProjectFile, Version9KindsLoadIntoLayersAndPlayAsThen) {
+  for (const std::string name : {"v9_kinds", "v9_clip"}) {
+    const anim::Scene scene =
+        model::loadProject(std::string(POLYP_TEST_DATA) + "/../tests/fixtures/" + name + ".polyp");
+    for (const std::string t : {"0.5", "1.3"}) expectPoseAsSaved(scene, name, t);
+    const std::string bytes = model::serializeProject(scene);
+    EXPECT_EQ(nlohmann::json::parse(bytes)["version"], model::kProjectVersion);
+    const anim::Scene back = model::parseProject(bytes);
+    EXPECT_EQ(model::serializeProject(back), bytes) << name;
+    for (const std::string t : {"0.5", "1.3"}) expectPoseAsSaved(back, name, t);
+  }
+  const anim::Scene kinds =
+      model::loadProject(std::string(POLYP_TEST_DATA) + "/../tests/fixtures/v9_kinds.polyp");
+  const auto& c = kinds.creatures.at(0);
+  auto kindsOf = [&](const std::string& part) {
+    std::vector<std::string> out;
+    for (const anim::MotionLayer& layer : c.parts.at(static_cast<std::size_t>(c.findPart(part))).layers)
+      out.push_back(layer.info().kind);
+    return out;
+  };
+  using Kinds = std::vector<std::string>;
+  EXPECT_EQ(kindsOf("body"), (Kinds{"bend", "travel"}));
+  EXPECT_EQ(kindsOf("tentacle_0"), Kinds{"bend"});
+  EXPECT_TRUE(c.parts[1].layers.lead()->isSynced());
+  EXPECT_EQ(kindsOf("tentacle_1"), Kinds{"stretch"});
+  EXPECT_EQ(kindsOf("tentacle_2"), Kinds{"both"});
+  EXPECT_EQ(kindsOf("tentacle_3"), (Kinds{"bend", "per-joint"}));
+  EXPECT_EQ(kindsOf("tentacle_4"), Kinds{"wave"});
+  EXPECT_EQ(kindsOf("tentacle_5"), Kinds{"bend"});
+  const anim::Scene clip =
+      model::loadProject(std::string(POLYP_TEST_DATA) + "/../tests/fixtures/v9_clip.polyp");
+  for (const anim::Part& p : clip.creatures.at(0).parts) {
+    ASSERT_EQ(p.layers.size(), 1u) << p.name;
+    EXPECT_EQ(p.layers[0].info().kind, "clip") << p.name;
+  }
+  EXPECT_TRUE(
+      clip.creatures[0].parts[1].layers.stretches(clip.creatures[0].parts[1]));  // tentacle_0 stretched
+}
+
+// Version 9's slots are checked as they were: a second per-joint motion on one joint is refused
+// naming its place.
+TEST(ProjectFile, Version9SlotsAreCheckedWhereTheyAre) {
+  auto doc = nlohmann::json::parse(
+      model::readFile(std::string(POLYP_TEST_DATA) + "/../tests/fixtures/v9_kinds.polyp"));
+  ASSERT_EQ(doc["version"], 9);
+  auto& list = doc["scene"]["creatures"][0]["parts"][4]["joint_motions"];
+  ASSERT_EQ(list.size(), 1u);
+  list.push_back(list[0]);
+  EXPECT_NE(parseError(doc.dump())
+                .find("parts[4].joint_motions[1].effector: another per-joint motion moves this joint"),
+            std::string::npos)
+      << parseError(doc.dump());
 }

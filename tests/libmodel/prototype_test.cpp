@@ -9,6 +9,7 @@
 
 #include "polyp/anim/evaluate.h"
 #include "polyp/anim/group.h"
+#include "polyp/anim/motion/drawn.h"
 #include "polyp/model/atomic_file.h"
 #include "polyp/model/prototype_scene.h"
 #include "polyp/model/rig.h"
@@ -124,7 +125,7 @@ TEST(StrokeLog, ARecordedStrokeBendsItsObjectTowardItsTargets) {
   const model::StrokeLog log = model::loadStrokeLog(kPrototype + "/logs/Bend_Levels.json");
   const anim::Scene scene = model::replayStrokeLog(log);
   const anim::Creature& c = scene.creatures.at(0);
-  const anim::Motion& m = *c.parts[0].motion;
+  const anim::Motion& m = *ownMotion(c.parts[0]);
   EXPECT_EQ(m.effector, 15);
   anim::SceneSecondary still;
   still.enabled = false;
@@ -190,7 +191,7 @@ TEST(StrokeLog, EveryRecordedLogReplaysToItsAuthorsAnimation) {
     const anim::Creature& c = scene.creatures.at(0);
     std::set<int> animated;
     for (std::size_t k = 0; k < c.parts.size(); ++k) {
-      if (c.parts[k].motion) animated.insert(static_cast<int>(k));
+      if (ownMotion(c.parts[k])) animated.insert(static_cast<int>(k));
     }
     EXPECT_EQ(animated, expected) << name;
     EXPECT_EQ(report.animated.size(), expected.size()) << name;
@@ -216,9 +217,9 @@ TEST(StrokeLog, PastesScaleByHeightOntoTheLoggedEffectors) {
   const anim::Scene scene =
       model::replayStrokeLog(model::loadStrokeLog(kPrototype + "/logs/ParentVS_Test2.json"));
   const anim::Creature& c = scene.creatures.at(0);
-  const anim::Motion& from = *c.parts[31].motion;
+  const anim::Motion& from = *ownMotion(c.parts[31]);
   for (int k : {1, 19}) {
-    const anim::Motion& to = *c.parts[k].motion;
+    const anim::Motion& to = *ownMotion(c.parts[k]);
     const double ratio = c.parts[k].chainLength() / c.parts[31].chainLength();
     EXPECT_NEAR(ratio, k == 1 ? 31.0 / 37.0 : 34.0 / 37.0, 1e-12);
     EXPECT_EQ(to.effector, 15);
@@ -269,5 +270,5 @@ TEST(StrokeLog, AStrokeThatCannotMoveIsRefusedAndTheRestReplays) {
             "are needed");
   EXPECT_EQ(report.refused[1], "action 1 (Default_Levels): nothing to paste, branch_6 has no motion");
   EXPECT_EQ(report.strokes, 2);
-  EXPECT_TRUE(scene.creatures[0].parts[7].motion.has_value());
+  EXPECT_TRUE((ownMotion(scene.creatures[0].parts[7]) != nullptr));
 }

@@ -6,7 +6,7 @@
 #include <gtest/gtest.h>
 
 #include "polyp/anim/evaluate.h"
-#include "polyp/anim/joint_motion.h"
+#include "polyp/anim/motion/joint.h"
 #include "polyp/model/anemone.h"
 
 using namespace polyp;
@@ -182,9 +182,10 @@ TEST(RigEdit, RerootAtAMidChainDetailCutsTheParent) {
   EXPECT_NO_THROW(back.validate());
 }
 
-// A part split or merged loses the per-joint motions its chain no longer has (issue 19): the
-// corrected creature validates and poses, never reading past a chain's end.
-TEST(RigEdit, SplitAndMergeDropPerJointMotionsTheirChainsLost) {
+// A part split or merged keeps the per-joint motions its chain still has, moved to its new tip when
+// it was cut short (issue 27; issue 19 dropped them): the corrected creature validates and poses,
+// never reading past a chain's end.
+TEST(RigEdit, SplitAndMergeKeepPerJointMotionsOnTheChainTheyHave) {
   anim::Creature c = model::buildAnemone({.tentacles = 3});
   const int t1 = c.findPart("tentacle_1");
   anim::Part& p = c.parts[static_cast<std::size_t>(t1)];
@@ -193,12 +194,15 @@ TEST(RigEdit, SplitAndMergeDropPerJointMotionsTheirChainsLost) {
   anim::setJointMotion(p, anim::makeJointMotion(p, 10, 18, s, {}, 0.0));
   c.validate();
   const anim::Creature split = model::splitPart(c, t1, 12);
-  EXPECT_TRUE(split.parts[static_cast<std::size_t>(t1)].jointMotions.empty());
+  ASSERT_EQ(jointMotions(split.parts[static_cast<std::size_t>(t1)]).size(), 1u);
+  EXPECT_EQ(jointMotions(split.parts[static_cast<std::size_t>(t1)])[0]->from, 10);
+  EXPECT_EQ(jointMotions(split.parts[static_cast<std::size_t>(t1)])[0]->effector, 12);  // the head's tip
   split.validate();
   anim::CreaturePose pose;
   anim::evaluateCreature(split, 0.3, pose);
   for (const auto& q : pose.positions) ASSERT_TRUE(q.allFinite());
   const anim::Creature merged = model::mergeIntoParent(split, t1 + 1);
-  EXPECT_TRUE(merged.parts[static_cast<std::size_t>(t1)].jointMotions.empty());
+  ASSERT_EQ(jointMotions(merged.parts[static_cast<std::size_t>(t1)]).size(), 1u);
+  EXPECT_EQ(jointMotions(merged.parts[static_cast<std::size_t>(t1)])[0]->effector, 12);
   merged.validate();
 }

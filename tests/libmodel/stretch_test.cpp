@@ -10,6 +10,7 @@
 #include "../tools/node_tools.h"
 
 #include "polyp/anim/evaluate.h"
+#include "polyp/anim/motion/drawn.h"
 #include "polyp/model/anemone.h"
 #include "polyp/model/gltf.h"
 #include "polyp/model/swimmers.h"
@@ -57,8 +58,8 @@ TEST(Stretch, TheVolumeIsKeptWhileTheLengthChangesBy30Percent) {
   const double rest = volume(c, pose);
   for (const double s : {1.3, 0.7}) {
     anim::Part& p = c.parts[0];
-    p.motion = anim::makeMotion(p, 20, line(Vec3(0, 60, 0), Vec3(0, 60 * s, 0)), {}, 0.0);
-    p.motion->deform = anim::Deform::Stretch;
+    setOwnMotion(p, anim::makeMotion(p, 20, line(Vec3(0, 60, 0), Vec3(0, 60 * s, 0)), {}, 0.0));
+    ownMotion(p)->deform = anim::Deform::Stretch;
     anim::evaluateCreature(c, 0.999, pose);  // the stroke's end
     const double length = (pose.positions[20] - pose.positions[0]).norm();
     EXPECT_NEAR(length / 60.0, s, 0.01);
@@ -78,11 +79,11 @@ TEST(Stretch, ADiagonalStrokeBendsAndReachesItsTarget) {
   anim::Creature c = tube();
   anim::Part& p = c.parts[0];
   const Vec3 target(25, 70, 5);
-  p.motion = anim::makeMotion(p, 20, line(Vec3(0, 60, 0), target), {}, 0.0);
-  p.motion->deform = anim::Deform::Both;
+  setOwnMotion(p, anim::makeMotion(p, 20, line(Vec3(0, 60, 0), target), {}, 0.0));
+  ownMotion(p)->deform = anim::Deform::Both;
   anim::CreaturePose pose;
   anim::evaluateBending(c, 0.999, pose);
-  const Vec3 played = p.motion->target(0.999);
+  const Vec3 played = ownMotion(p)->target(0.999);
   EXPECT_LT((pose.positions[20] - played).norm(), 1e-6 * 60);  // on the target, not only its ray
   EXPECT_GT((played - Vec3(0, 60, 0)).norm(), 20.0);
 }
@@ -98,8 +99,8 @@ TEST(Stretch, AutoReadsTheStrokesDirection) {
 TEST(Stretch, DetailsRideOnTheStretchedParent) {
   anim::Creature c = model::buildAnemone({.tentacles = 4});
   anim::Part& body = c.parts[0];
-  body.motion = anim::makeMotion(body, 20, line(Vec3(0, 75, 0), Vec3(0, 97.5, 0)), {}, 0.0);
-  body.motion->deform = anim::Deform::Stretch;
+  setOwnMotion(body, anim::makeMotion(body, 20, line(Vec3(0, 75, 0), Vec3(0, 97.5, 0)), {}, 0.0));
+  ownMotion(body)->deform = anim::Deform::Stretch;
   anim::CreaturePose pose;
   anim::evaluateCreature(c, 0.999, pose);
   const auto offsets = c.jointOffsets();

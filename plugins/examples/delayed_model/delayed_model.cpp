@@ -24,12 +24,8 @@ class DelayedModel : public polyp::anim::SecondaryMotionModel {
     std::vector<polyp::anim::Quat> rotations(static_cast<std::size_t>(baked.joints));
     for (int f = 0; f < frames; ++f) {
       const double t = loop * f / frames - kDelay;
-      if (part.motion) {
-        polyp::anim::bendChain(part.restJoints, part.motion->effector, part.motion->target(t), positions,
-                               rotations);
-      } else {
-        std::fill(rotations.begin(), rotations.end(), polyp::anim::Quat::Identity());
-      }
+      polyp::anim::ChainPose pose{positions, rotations};
+      part.layers.pose(part, t, pose);  // whatever moves the part, a moment late
       baked.rotations.insert(baked.rotations.end(), rotations.begin(), rotations.end());
     }
     return baked;

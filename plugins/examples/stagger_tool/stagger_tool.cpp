@@ -19,12 +19,10 @@ class StaggerToolPlugin : public QObject, public polyp::plugin::GroupTool {
     double start = 0.0;
     bool first = true;
     for (const int p : parts) {
-      const auto& motion = creature.parts.at(static_cast<std::size_t>(p)).motion;
-      if (!motion) continue;
-      if (first) start = motion->startTime;
-      polyp::anim::Motion m = *motion;
-      m.startTime = start;
-      changes.emplace_back(p, std::move(m));
+      const polyp::anim::MotionStack& layers = creature.parts.at(static_cast<std::size_t>(p)).layers;
+      if (layers.empty()) continue;  // any kind of motion: its layers shift together
+      if (first) start = layers.lead()->start();
+      changes.emplace_back(p, layers.startingAt(start));
       start += 0.1;
       first = false;
     }

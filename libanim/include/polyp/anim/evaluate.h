@@ -44,9 +44,9 @@ void evaluateBending(const Creature& creature, double t, CreaturePose& out);
 void bendingPoseOfPart(const Creature& creature, int part, double t, RigidTransform& root,
                        std::span<Vec3> joints, std::span<Quat> rotations);
 
-/// A part's chain in its own frame at t from what moves it alone: its drawn motion (or rigid turn),
-/// else its clip, else rest; then its per-joint motions pivoting short of `beforePivot`
-/// (joint_motion.h). No wave, no stretch applied: returns the stretch s its motion asks for.
+/// A part's chain in its own frame at t from its base layer (its drawn motion or rigid turn, else
+/// its clip, else rest), then its per-joint motions pivoting short of `beforePivot`
+/// (motion/joint.h). No wave, no stretch applied: returns the stretch s its motion asks for.
 /// @param[out] positions  #J joint positions (part frame)
 /// @param[out] rotations  #J joint frames from rest
 double partMotionPose(const Part& part, double t, std::span<Vec3> positions, std::span<Quat> rotations,
@@ -54,6 +54,10 @@ double partMotionPose(const Part& part, double t, std::span<Vec3> positions, std
 
 /// The pose of every creature at scene time t.
 ScenePose evaluate(const Scene& scene, double t);
+
+/// Every part straight as rigged (no layer, no bake, no secondary motion): the one rest pose, for
+/// the window's Rest Pose aid and for framing renders.
+ScenePose evaluateRest(const Scene& scene);
 
 /// The skin's scale round joint `joint` of `part` for a stretch s: s along its rest bone (in the
 /// creature frame; the last joint takes the bone before it), 1/√s across, so volume is kept.

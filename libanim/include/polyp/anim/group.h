@@ -15,17 +15,12 @@ namespace polyp::anim {
 /// stroke it is scaled with), never the root itself.
 int retargetedEffector(const Part& reference, int effector, const Part& target, double scale = 1.0);
 
-/// report §3.4.1: the reference's motion put in the target's local frame — its raw stroke (and
-/// edits) scaled by the ratio of chain lengths, its processing, timing and sync choice kept —
-/// with the effector at the same scaled distance along the chain (or `effector`, when one is
-/// given). Works across joint counts and sizes. Throws Error when the reference has no motion.
+/// report §3.4.1: the reference's own drawn motion put in the target's local frame — its raw
+/// stroke (and edits) scaled by the ratio of chain lengths, its processing, timing, sync choice,
+/// turn and deformation kept — with the effector at the same scaled distance along the chain (or
+/// `effector`, when one is given). Works across joint counts and sizes. Throws Error when the
+/// reference has no drawn motion. (Pasting every layer of a part: MotionStack::carriedTo.)
 Motion pasteMotion(const Part& reference, const Part& target, int effector = -1);
-
-/// The reference's per-joint motions (joint_motion.h) put on the target as pasteMotion puts its
-/// motion: strokes scaled by the ratio of chain lengths, pivot and effector at the same scaled
-/// distances along the chain; one whose pivot and effector fall on one joint of the target is
-/// left out. Empty when the reference has none.
-std::vector<Motion> pasteJointMotions(const Part& reference, const Part& target);
 
 /// Parts sharing the reference's parent (not the reference itself).
 std::vector<int> siblingsOf(const Creature& creature, int reference);
@@ -41,17 +36,18 @@ namespace polyp::anim {
 /// report §3.4.2, random orientation offset: a reproducible angle in [0, 2π) for a part.
 double randomOrientation(std::uint64_t seed, int part);
 
-/// report §3.4.2, target: the turn about the part's rest axis that brings the end of its drawn
-/// stroke closest to a world point (closed form: the angle between their projections).
+/// report §3.4.2, target: the turn about the part's rest axis that brings where its motion
+/// reaches (its lead layer's reach: a drawn stroke's end) closest to a world point (closed form:
+/// the angle between their projections). Throws Error when the part has no motion.
 double orientationToward(const Creature& creature, int part, const Vec3& worldTarget);
 
 /// Global orientation (the report's unimplemented tool): the turn that aligns the part's
-/// orientation axis (its stroke's first → last point) with the reference's, in world space.
+/// heading (its lead layer's: a stroke's first → last point) with the reference's, in world space.
 double globalOrientation(const Creature& creature, int reference, int part);
 
-/// Mirroring (unimplemented in the report): reflects the part's played trajectory across a world
+/// Mirroring (unimplemented in the report): every layer of the part reflected across a world
 /// plane; mirroring again across the same plane gives the original back.
-void mirrorMotion(const Creature& creature, int part, const Vec3& normal, const Vec3& point, Motion& motion);
+MotionStack mirroredLayers(const Creature& creature, int part, const Vec3& normal, const Vec3& point);
 
 }  // namespace polyp::anim
 

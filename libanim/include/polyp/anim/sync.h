@@ -35,6 +35,10 @@ int repetitionsInLoop(double period, double loop);
 /// fitted into it, else the one of those that retimes least; 0 when nothing moves.
 double fittingLoopLength(const Scene& scene);
 
+/// Seconds the scene plays before it repeats, as far as it knows: its loop when it has one, else
+/// its longest played cycle (0 when nothing moves). What an export or a render covers.
+double sceneLength(const Scene& scene);
+
 /// Re-derives what is derived from the scene: synchronized cycles (parents first), the rate that
 /// fits each cycle to the scene loop — drawn and synced cycles, imported clips — so that
 /// pose(t) = pose(t + loop) for the whole scene (a parent repeats a multiple of the cycles its

@@ -1,7 +1,8 @@
 #pragma once
 /// The orientation and timing tools (report §3.4.2–3.4.3) applied to a selection: one function
-/// each, shared by polyp-cli and the app, returning the new motions so the caller can make the
-/// change one undoable step. Units (groups.h) decide which parts share a random value.
+/// each, shared by polyp-cli and the app, returning the parts' new layers so the caller can make
+/// the change one undoable step. Every kind of motion takes them (motion/layer.h): all the layers
+/// of a part turn and shift together. Units (groups.h) decide which parts share a random value.
 
 #include <cstdint>
 #include <optional>
@@ -12,8 +13,8 @@
 
 namespace polyp::anim {
 
-/// New motions for some parts: (part index, motion).
-using MotionChanges = std::vector<std::pair<int, Motion>>;
+/// What now moves some parts: (part index, its new layers).
+using MotionChanges = std::vector<std::pair<int, MotionStack>>;
 
 enum class OrientationMode { Local, Random, Target, Global, Mirror };
 
@@ -26,9 +27,10 @@ struct OrientationTool {
   Vec3 point = Vec3::Zero();
 };
 
-/// Orients every part of every unit. Random draws one angle per unit (from its first part);
-/// target, global and mirror are geometric and act on each part. Throws Error (nothing changed)
-/// when a part has no motion or the reference is missing.
+/// Orients every part of every unit, all its layers turned by the same amount about its rest axis.
+/// Random draws one angle per unit (from its first part); target, global and mirror are geometric
+/// and act on each part. Throws Error (nothing changed) when a part has no motion or the
+/// reference is missing.
 MotionChanges applyOrientation(const Creature& creature, const std::vector<std::vector<int>>& units,
                                const OrientationTool& tool);
 
@@ -42,9 +44,10 @@ struct TimingTool {
   double at = 0.0;               ///< Anchor: the reference's current scene time (s)
 };
 
-/// Times every part of every unit: same (the reference's start), random (one offset per unit,
-/// within its first part's cycle), stroke (a unit's offset is the mean of its parts' stroke
-/// times), anchor (each cycle starts at `at`). Throws Error (nothing changed) as above.
+/// Times every part of every unit, all its layers shifted by the same amount: same (the
+/// reference's start), random (one offset per unit, within its first part's played cycle), stroke
+/// (a unit's offset is the mean of its parts' stroke times), anchor (each cycle starts at `at`).
+/// Starts are those of each part's lead layer. Throws Error (nothing changed) as above.
 MotionChanges applyTiming(const Creature& creature, const std::vector<std::vector<int>>& units,
                           const TimingTool& tool);
 

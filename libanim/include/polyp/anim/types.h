@@ -3,6 +3,8 @@
 
 #include <Eigen/Core>
 #include <Eigen/Geometry>
+#include <cmath>
+#include <span>
 #include <stdexcept>
 #include <string>
 
@@ -35,6 +37,21 @@ inline Quat nlerp(const Quat& a, const Quat& b, double f) {
   Quat q;
   q.coeffs() = (1.0 - f) * a.coeffs() + (a.coeffs().dot(b.coeffs()) < 0.0 ? -f : f) * b.coeffs();
   return q.normalized();
+}
+
+/// x wrapped into [0, period) (0 for a period that is not positive).
+inline double wrapInto(double x, double period) {
+  if (!(period > 0.0)) return 0.0;
+  double r = std::fmod(x, period);
+  if (r < 0.0) r += period;
+  return r >= period ? 0.0 : r;
+}
+
+/// Sum of the bone lengths of a chain of joints.
+inline double chainLength(std::span<const Vec3> joints) {
+  double length = 0.0;
+  for (std::size_t i = 1; i < joints.size(); ++i) length += (joints[i] - joints[i - 1]).norm();
+  return length;
 }
 
 /// Every library error: a message a user can act on, naming what is wrong and where.

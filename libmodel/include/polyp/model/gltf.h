@@ -27,10 +27,6 @@ struct GltfOptions {
   double tolerance = 0.0;
 };
 
-/// The clip length the export samples: options.clipLength, else the scene loop, else the longest
-/// cycle as it plays (0 when nothing moves).
-double clipLength(const anim::Scene& scene, const GltfOptions& options = {});
-
 /// The name ending of a joint's section node in Polyp's glTF: a leaf child of a stretching part's
 /// joint whose scale carries the skin's stretch along the bone and across it (gltfJointName + this).
 inline constexpr const char* kGltfSectionSuffix = "_section";

@@ -12,8 +12,10 @@ namespace polyp::model {
 /// The version this build writes; every older version stays loadable.
 /// 1: scene, parts, strokes, mesh. 2: secondary-motion settings (scene and parts).
 /// 3: stroke processing gains clean path, cycle extraction and speed. 4: groups. 5: rigid parts
-/// and the painting. 6: clips and the camera. 7: stroke ids and widths. 8: a part's wave.
-constexpr int kProjectVersion = 9;
+/// and the painting. 6: clips and the camera. 7: stroke ids and widths. 8: a part's wave and
+/// travel, a motion's deformation. 9: per-joint motions, stretching clips. 10: a part's motion
+/// layers (`layers`, each with its kind), a clip's start and the turn of a wave or a clip.
+constexpr int kProjectVersion = 10;
 
 /// The whole scene, raw strokes included; deterministic (same scene, same bytes).
 std::string serializeProject(const anim::Scene& scene);

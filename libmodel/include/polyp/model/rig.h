@@ -50,9 +50,6 @@ std::vector<anim::Vec3> pointsAlong(const std::vector<anim::Vec3>& polyline, dou
 /// The joint of `part` nearest to a point (creature frame): where a detail there attaches.
 int nearestJoint(const anim::Part& part, const anim::Vec3& at);
 
-/// A part frame with its origin at `root` and +y toward `tip` (x, z: any right-handed pair).
-anim::RigidTransform frameAlong(const anim::Vec3& root, const anim::Vec3& tip);
-
 /// Depth of each part in the hierarchy (root 0).
 std::vector<int> partDepths(const anim::Creature& creature);
 

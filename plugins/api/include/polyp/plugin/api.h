@@ -67,13 +67,14 @@ class SecondaryModelProvider {
   virtual std::shared_ptr<const anim::SecondaryMotionModel> model() const = 0;
 };
 
-/// A group tool: changes the motions of the chosen parts of a creature.
+/// A group tool: changes what moves the chosen parts of a creature — their motion layers
+/// (motion/stack.h), whatever kinds they hold.
 class GroupTool {
  public:
   virtual ~GroupTool() = default;
   virtual std::string name() const = 0;
   virtual std::string description() const = 0;
-  /// The new motions of (some of) `parts`; `seed` for tools with a random element.
+  /// The new layers of (some of) `parts`; `seed` for tools with a random element.
   virtual anim::MotionChanges apply(const anim::Creature& creature, const std::vector<int>& parts,
                                     unsigned seed) const = 0;
 };
@@ -81,10 +82,10 @@ class GroupTool {
 }  // namespace polyp::plugin
 
 // The IIDs carry the API version: a plugin built against another one has another IID.
-#define POLYP_EXPORTER_IID "org.polyp.Exporter/2"
-#define POLYP_IMPORTER_IID "org.polyp.Importer/2"
-#define POLYP_SECONDARY_MODEL_IID "org.polyp.SecondaryModel/2"
-#define POLYP_GROUP_TOOL_IID "org.polyp.GroupTool/2"
+#define POLYP_EXPORTER_IID "org.polyp.Exporter/3"
+#define POLYP_IMPORTER_IID "org.polyp.Importer/3"
+#define POLYP_SECONDARY_MODEL_IID "org.polyp.SecondaryModel/3"
+#define POLYP_GROUP_TOOL_IID "org.polyp.GroupTool/3"
 Q_DECLARE_INTERFACE(polyp::plugin::Exporter, POLYP_EXPORTER_IID)
 Q_DECLARE_INTERFACE(polyp::plugin::Importer, POLYP_IMPORTER_IID)
 Q_DECLARE_INTERFACE(polyp::plugin::SecondaryModelProvider, POLYP_SECONDARY_MODEL_IID)

@@ -3,8 +3,10 @@
 /// tentacles like the ones of the euglena"): a sine of the bones' direction that runs from the
 /// root to the tip, laid over whatever else moves the part (its bend, its clip).
 
+#include <memory>
 #include <span>
 
+#include "polyp/anim/motion/layer.h"
 #include "polyp/anim/stroke.h"
 #include "polyp/anim/types.h"
 
@@ -21,20 +23,11 @@ struct TravellingWave {
   double decay = 1.0;         ///< D: the amplitude at the tip over that at the root (> 0)
   double startTime = 0.0;     ///< t0: scene time at which the root's phase is 0
   Vec3 axis = Vec3::UnitZ();  ///< the turn's axis in the part frame (unit, across the rest axis)
-  /// Derived from the scene loop by refreshDerived: the rate that makes the period repeat a
-  /// whole number of times within the loop (1 when there is no loop).
-  double loopRate = 1.0;
-
-  /// Seconds one played period lasts.
-  double playedPeriod() const { return period / (loopRate > 0.0 ? loopRate : 1.0); }
-  bool operator==(const TravellingWave& o) const {
-    return amplitude == o.amplitude && wavelength == o.wavelength && period == o.period && decay == o.decay &&
-           startTime == o.startTime && axis == o.axis;
-  }
+  bool operator==(const TravellingWave&) const = default;
 };
 
-/// θ(u, t) of the wave (see TravellingWave), at the loop rate.
-double waveAngle(const TravellingWave& wave, double u, double t);
+/// θ(u, t) of the wave (see TravellingWave), played `rate` times as fast as made.
+double waveAngle(const TravellingWave& wave, double u, double t, double rate = 1.0);
 
 /// Throws Error naming the field when the wave cannot play: a non-finite value, W, T or D not
 /// positive, an axis of no length.
@@ -58,6 +51,15 @@ TravellingWave waveFromStroke(std::span<const Vec3> restJoints, const Stroke& st
 /// @param[in,out] joints      #J posed positions (part frame)
 /// @param[in,out] rotations   #J posed joint frames from rest (part frame)
 void applyWave(const TravellingWave& wave, double t, std::span<const Vec3> restJoints, std::span<Vec3> joints,
-               std::span<Quat> rotations);
+               std::span<Quat> rotations, double rate = 1.0);
+
+/// A wave as a layer, played with a turn (its axis mirrored, then turned about the rest axis).
+std::unique_ptr<MotionLayer> waveLayer(TravellingWave wave, Turn turn = {});
+/// The wave of a wave layer as made (before its turn), or null for another kind.
+const TravellingWave* waveOf(const MotionLayer& layer);
+/// The part's wave layer, or null.
+const MotionLayer* waveLayerOf(const Part& part);
+/// The part's wave as made (before its turn), or null.
+const TravellingWave* waveOf(const Part& part);
 
 }  // namespace polyp::anim

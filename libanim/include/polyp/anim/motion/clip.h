@@ -1,11 +1,13 @@
 #pragma once
-/// Keyframed motion (issue 7): an imported clip (glTF), played as it was made. A part with
-/// keyframes and no drawn motion takes its joints' turns from them; no secondary motion is added
-/// on top (the clip already holds whatever motion its maker gave it). A drawn motion overrides.
+/// Keyframed motion (issue 7): an imported clip (glTF), played as it was made — a base layer
+/// that takes its joints' turns from the keys; no secondary motion is added on top (the clip
+/// already holds whatever motion its maker gave it). A drawn motion on the part plays over it.
 
+#include <memory>
 #include <span>
 #include <vector>
 
+#include "polyp/anim/motion/layer.h"
 #include "polyp/anim/types.h"
 
 namespace polyp::anim {
@@ -29,5 +31,16 @@ struct Keyframes {
               std::span<Quat> rotations) const;
   bool operator==(const Keyframes&) const = default;
 };
+
+/// A clip as a layer: it starts at scene time `start` and plays with a turn (its joint frames
+/// mirrored, then turned about the rest axis).
+std::unique_ptr<MotionLayer> clipLayer(std::shared_ptr<const Keyframes> clip, double start = 0.0,
+                                       Turn turn = {});
+/// The keys of a clip layer as made (before its turn), or null for another kind.
+std::shared_ptr<const Keyframes> clipOf(const MotionLayer& layer);
+/// The part's imported clip layer, or null.
+const MotionLayer* clipLayerOf(const Part& part);
+/// The keys of the part's imported clip, or null.
+std::shared_ptr<const Keyframes> clipOf(const Part& part);
 
 }  // namespace polyp::anim

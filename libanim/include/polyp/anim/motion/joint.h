@@ -9,9 +9,11 @@
 /// it, carries the stroke; the joints past the pivot bend (the report's law, from their posed
 /// shape) so that the motion's effector points from the pivot at its target.
 
-#include <span>
+#include <memory>
+#include <vector>
 
-#include "polyp/anim/part.h"
+#include "polyp/anim/motion/layer.h"
+#include "polyp/anim/motion/motion.h"
 
 namespace polyp::anim {
 
@@ -27,6 +29,9 @@ Motion makeJointMotion(const Part& part, int from, int effector, Stroke stroke, 
 /// part's own motion).
 int pivotFor(const Part& part, int effector);
 
+/// A per-joint motion as a layer.
+std::unique_ptr<MotionLayer> jointLayer(Motion motion);
+
 /// Sets `motion` among the part's per-joint motions, replacing one from the same effector, in
 /// pivot order (nearest the root first).
 void setJointMotion(Part& part, Motion motion);
@@ -34,17 +39,13 @@ void setJointMotion(Part& part, Motion motion);
 /// Removes the per-joint motion of that effector; false when there is none.
 bool removeJointMotion(Part& part, int effector);
 
+/// The part's per-joint motions, in pivot order.
+std::vector<const Motion*> jointMotions(const Part& part);
+
 /// A stroke drawn in the part frame on the part as posed at scene time t, in the terms a
 /// per-joint motion pivoting on `from` keeps: each sample p ↦ q_from + R⁻¹ (p − P), (P, R) the
 /// pivot's pose at t (the part's own motion and the per-joint ones nearer the root; no wave, no
 /// stretch), q_from its rest position. Played back at t, its first sample is where it was drawn.
 Stroke pivotStroke(const Part& part, int from, double t, const Stroke& drawn);
-
-/// Lays the per-joint motions whose pivot is short of `beforePivot` over a posed chain (part
-/// frame), nearest the root first.
-/// @param[in,out] positions  #J joint positions
-/// @param[in,out] rotations  #J joint frames from rest
-void applyJointMotions(const Part& part, double t, std::span<Vec3> positions, std::span<Quat> rotations,
-                       int beforePivot = 1 << 30);
 
 }  // namespace polyp::anim
