@@ -1,5 +1,5 @@
 cmake_minimum_required(VERSION 3.25)
-# C is enabled because VTK's config runs find_package(MPI COMPONENTS C) (ARCHITECTURE.md, build facts).
+# C is enabled because VTK's config runs find_package(MPI COMPONENTS C) (docs/architecture.md, build facts).
 project(Polyp VERSION 0.1.0 DESCRIPTION "Sketch cyclic animations of organic shapes" LANGUAGES C CXX)
 
 set(CMAKE_CXX_STANDARD 20)

@@ -1,6 +1,6 @@
 # polyp: the Qt6 Widgets app. VTK renders in the view's own offscreen Qt6 GL context, by hand (not a
 # QOpenGLWidget, whose window Qt composes through GL each frame): Debian's VTK Qt module
-# is built against Qt5 and must never be linked here (ARCHITECTURE.md, build facts).
+# is built against Qt5 and must never be linked here (docs/architecture.md, build facts).
 find_package(MPI COMPONENTS C)
 find_package(VTK 9.1 REQUIRED COMPONENTS
   CommonCore CommonDataModel RenderingCore RenderingOpenGL2 InteractionStyle RenderingFreeType)

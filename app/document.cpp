@@ -3,7 +3,7 @@
 #include <algorithm>
 
 #include "polyp/anim/sync.h"
-#include "polyp/model/paint.h"
+#include "polyp/model/shape/paint.h"
 
 namespace polyp::app {
 

@@ -10,7 +10,7 @@
 
 #include "polyp/anim/scene.h"
 #include "polyp/anim/tools.h"
-#include "polyp/model/mesh.h"
+#include "polyp/model/core/mesh.h"
 
 namespace polyp::app {
 

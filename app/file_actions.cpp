@@ -10,7 +10,7 @@
 
 #include "document.h"
 #include "offscreen.h"
-#include "polyp/model/progress.h"
+#include "polyp/model/core/progress.h"
 #include "polyp/plugin/registry.h"
 #include "viewport.h"
 

@@ -18,7 +18,7 @@
 #include "viewport.h"
 
 int main(int argc, char** argv) {
-  // VTK needs an OpenGL 3.2 core context (ARCHITECTURE.md, build facts).
+  // VTK needs an OpenGL 3.2 core context (docs/architecture.md, build facts).
   QSurfaceFormat format;
   format.setRenderableType(QSurfaceFormat::OpenGL);
   format.setVersion(3, 2);

@@ -24,7 +24,7 @@
 #include "modes.h"
 #include "outliner.h"
 #include "polyp/anim/motion/joint.h"
-#include "polyp/model/paint.h"
+#include "polyp/model/shape/paint.h"
 #include "polyp/plugin/registry.h"
 #include "preferences.h"
 #include "properties_panel.h"

@@ -8,7 +8,6 @@
 #include <QUndoStack>
 
 #include "commands.h"
-#include "polyp/anim/motion/drawn.h"
 #include "polyp/anim/sync.h"
 
 namespace polyp::app {
@@ -77,7 +76,9 @@ void MotionPanel::refresh() {
                                    part_ < static_cast<int>(scene.creatures[creature_].parts.size())
                                ? &scene.creatures[creature_].parts[part_]
                                : nullptr;
-  const anim::Motion* own = part ? anim::ownMotion(*part) : nullptr;  // its own stroke, processed
+  // The stroke the part's lead layer was drawn with (its own motion, a joint's, a travel), processed.
+  const anim::MotionLayer* lead = part ? part->layers.lead() : nullptr;
+  const anim::Motion* own = lead ? lead->stroke() : nullptr;
   const bool has = own != nullptr;
   for (QWidget* w : std::initializer_list<QWidget*>{cleanPath_, extract_, loop_, deform_, speed_, sync_})
     w->setEnabled(has);
@@ -93,35 +94,36 @@ void MotionPanel::refresh() {
     deform_->setCurrentIndex(deform_->findData(static_cast<int>(m.deform)));
     speed_->setValue(m.processing.speed);
     sync_->setChecked(m.syncToParent);
-    sync_->setEnabled(part->parent >= 0 && anim::ownMotion(scene.creatures[creature_].parts[part->parent]));
+    sync_->setEnabled(part->parent >= 0 && scene.creatures[creature_].parts[part->parent].layers.ownStroke(
+                                               scene.creatures[creature_].parts[part->parent]));
   }
   refreshing_ = false;
 }
 
 void MotionPanel::commit() {
   if (refreshing_ || part_ < 0) return;
-  const anim::Part& part = document_->scene().creatures.at(creature_).parts.at(part_);
-  const anim::Motion* own = anim::ownMotion(part);
-  if (!own) return;
-  const anim::Motion& old = *own;
+  const anim::Creature& creature = document_->scene().creatures.at(creature_);
+  const anim::Part& part = creature.parts.at(part_);
+  const anim::MotionLayer* lead = part.layers.lead();
+  if (!lead || !lead->stroke()) return;
+  const anim::Motion& old = *lead->stroke();
   anim::StrokeProcessing p = old.processing;
   p.cleanPath = cleanPath_->isChecked();
   p.cycles = extract_->isChecked() ? anim::CycleMode::Extract : anim::CycleMode::None;
   p.loop = static_cast<anim::LoopMode>(loop_->currentData().toInt());
   p.speed = speed_->value();
   try {
-    anim::Motion motion = anim::makeMotion(part, old.effector, old.stroke, p, old.startTime, old.edits);
-    motion.syncToParent = sync_->isChecked();
-    motion.orientation = old.orientation;
-    motion.mirror = old.mirror;
+    anim::Motion motion = old;
+    motion.processing = p;
     motion.deform = static_cast<anim::Deform>(deform_->currentData().toInt());
-    if (motion.syncToParent) {
-      const anim::Part& parent = document_->scene().creatures[creature_].parts.at(part.parent);
-      const anim::Motion* lead = anim::ownMotion(parent);
-      if (!lead) throw anim::Error("its parent has no drawn motion to synchronize with");
-      (void)anim::syncToParent(motion, *lead);  // refuse here, with its reason
-    }
-    document_->undoStack()->push(ownMotionCommand(document_, creature_, part_, std::move(motion)));
+    motion = anim::restroked(motion, old.stroke, old.edits);  // the cycle derived again
+    anim::Creature changed = creature;
+    anim::MotionStack& layers = changed.parts.at(part_).layers;
+    layers.set(lead->withStroke(part, std::move(motion))->synced(sync_->isChecked()));
+    anim::checkSync(changed, part_);  // refuse here, with its reason
+    document_->undoStack()->push(
+        layersCommand(document_, creature_, part_, layers,
+                      tr("Process motion of %1").arg(QString::fromStdString(part.name))));
   } catch (const anim::Error& e) {
     emit statusMessage(tr("Motion of %1 unchanged: %2")
                            .arg(QString::fromStdString(part.name), QString::fromStdString(e.what())));

@@ -7,9 +7,9 @@
 
 #include <filesystem>
 
-#include "polyp/model/repaint.h"
-#include "polyp/model/rig.h"
-#include "polyp/model/stroke_rig.h"
+#include "polyp/model/rig/repaint.h"
+#include "polyp/model/rig/rig.h"
+#include "polyp/model/rig/stroke_rig.h"
 #include "polyp/plugin/registry.h"
 
 namespace polyp::app {

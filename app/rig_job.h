@@ -10,8 +10,8 @@
 #include <functional>
 
 #include "polyp/anim/scene.h"
-#include "polyp/model/mesh.h"
-#include "polyp/model/progress.h"
+#include "polyp/model/core/mesh.h"
+#include "polyp/model/core/progress.h"
 
 class QProgressDialog;
 class QThread;

@@ -7,7 +7,7 @@
 
 #include "commands.h"
 #include "document.h"
-#include "polyp/model/rig_edit.h"
+#include "polyp/model/rig/rig_edit.h"
 #include "viewport.h"
 
 namespace polyp::app {
@@ -15,11 +15,14 @@ namespace polyp::app {
 RigMenu::RigMenu(Document* document, Viewport* viewport, QObject* parent)
     : QObject(parent), document_(document), viewport_(viewport) {}
 
-bool RigMenu::correct(int c, const std::function<anim::Creature(const anim::Creature&)>& edit,
-                      const QString& text, const QString& refused) {
+bool RigMenu::correct(int c, const Edit& edit, const QString& text, const QString& refused) {
   try {
-    anim::Creature corrected = edit(document_->scene().creatures[static_cast<std::size_t>(c)]);
+    std::vector<std::string> notes;  // motion layers that could not follow the edit, with why
+    anim::Creature corrected = edit(document_->scene().creatures[static_cast<std::size_t>(c)], &notes);
     document_->undoStack()->push(new SetCreatureCommand(document_, c, std::move(corrected), text));
+    QStringList said;
+    for (const auto& n : notes) said << QString::fromStdString(n);
+    emit statusMessage(said.isEmpty() ? text : tr("%1 — %2").arg(text, said.join("; ")));
     return true;
   } catch (const anim::Error& e) {
     emit statusMessage(refused.arg(QString::fromStdString(e.what())));
@@ -44,7 +47,10 @@ void RigMenu::build(QMenuBar* bar) {
       return;
     }
     correct(
-        pick.creature, [&](const anim::Creature& c) { return model::splitPart(c, pick.part, pick.joint); },
+        pick.creature,
+        [&](const anim::Creature& c, auto* notes) {
+          return model::splitPart(c, pick.part, pick.joint, notes);
+        },
         tr("Split %1 at joint %2").arg(name(pick.creature, pick.part)).arg(pick.joint), tr("Not split: %1"));
   });
   split->setObjectName("splitPart");
@@ -53,7 +59,10 @@ void RigMenu::build(QMenuBar* bar) {
     if (part < 0) return;
     const int c = document_->selection().creature;
     correct(
-        c, [&](const anim::Creature& creature) { return model::mergeIntoParent(creature, part); },
+        c,
+        [&](const anim::Creature& creature, auto* notes) {
+          return model::mergeIntoParent(creature, part, notes);
+        },
         tr("Merge %1 into its parent").arg(name(c, part)), tr("Not merged: %1"));
   });
   merge->setObjectName("mergePart");
@@ -62,7 +71,8 @@ void RigMenu::build(QMenuBar* bar) {
     if (part < 0) return;
     const int c = document_->selection().creature;
     correct(
-        c, [&](const anim::Creature& creature) { return model::rerootAt(creature, part); },
+        c,
+        [&](const anim::Creature& creature, auto* notes) { return model::rerootAt(creature, part, notes); },
         tr("Make %1 the root").arg(name(c, part)), tr("Root unchanged: %1"));
   });
   reroot->setObjectName("rerootPart");

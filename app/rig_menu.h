@@ -29,8 +29,9 @@ class RigMenu : public QObject {
  private:
   /// Replaces creature `c` with `edit(it)` as one undo step named `text`; an anim::Error from
   /// `edit` is shown after `refused` and nothing changes. Returns success.
-  bool correct(int c, const std::function<anim::Creature(const anim::Creature&)>& edit, const QString& text,
-               const QString& refused);
+  /// A rig edit: the corrected creature, with what could not follow it noted.
+  using Edit = std::function<anim::Creature(const anim::Creature&, std::vector<std::string>*)>;
+  bool correct(int c, const Edit& edit, const QString& text, const QString& refused);
   /// The active part (selection), or -1 after asking for one with `hint`.
   int activePart(const QString& hint);
 

@@ -22,12 +22,12 @@
 
 #include "autosave.h"
 #include "main_window.h"
-#include "polyp/model/anemone.h"
-#include "polyp/model/coral.h"
-#include "polyp/model/project_file.h"
-#include "polyp/model/prototype_scene.h"
-#include "polyp/model/stroke_log.h"
-#include "polyp/model/swimmers.h"
+#include "polyp/model/io/project_file.h"
+#include "polyp/model/scenes/anemone.h"
+#include "polyp/model/scenes/coral.h"
+#include "polyp/model/scenes/prototype_scene.h"
+#include "polyp/model/scenes/stroke_log.h"
+#include "polyp/model/scenes/swimmers.h"
 #include "polyp/plugin/registry.h"
 #include "viewport.h"
 

@@ -10,7 +10,7 @@
 
 #include "commands.h"
 #include "main_window.h"
-#include "polyp/model/paint.h"
+#include "polyp/model/shape/paint.h"
 #include "rig_job.h"
 #include "viewport.h"
 

@@ -58,11 +58,10 @@ bool MainWindow::fixMotion(int creature, int part, int effector, const anim::Str
   anim::Part p = document_.scene().creatures.at(creature).parts.at(part);
   // Continue it, or redraw it from where it was in its cycle — the joint's own trajectory when it
   // has one (the stroke in its pivot's terms), else the part's own motion.
-  const anim::StrokeChoice fix = anim::fixedStrokeKind(p, effector);
-  const bool joint = fix.kind == anim::StrokeKind::Joint;
-  const anim::MotionLayer* layer = joint ? p.layers.find(anim::Stage::Joint, effector) : p.layers.base();
-  const anim::Motion* old = layer ? layer->stroke() : nullptr;
-  if (!old) return false;
+  const anim::MotionLayer* layer = anim::fixedLayer(p, effector);
+  if (!layer) return false;
+  const anim::Motion* old = layer->stroke();
+  const bool joint = old->from > 0;  // a joint's own trajectory: drawn in its pivot's terms
   const double drawnLength =
       old->trajectory.closed ? old->trajectory.period() : 0.5 * old->trajectory.period();
   const double from = std::min(old->cycleTime(startTime), drawnLength - anim::Trajectory::kStep);
@@ -86,8 +85,10 @@ void MainWindow::clearPickedMotion() {
   if (p.layers.empty()) return;  // nothing to clear
   const QString name = QString::fromStdString(p.name);
   QString what = tr("Clear motion of %1").arg(name);
-  if (anim::removeJointMotion(p, pick.joint)) {
+  const anim::MotionLayer* own = anim::fixedLayer(p, pick.joint);
+  if (own && own != p.layers.lead()) {  // the joint's own trajectory alone
     what = tr("Clear motion of %1, joint %2").arg(name).arg(pick.joint);
+    p.layers.remove(own->stage(), own->slot());
   } else {
     p.layers.clear();
   }

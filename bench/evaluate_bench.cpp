@@ -1,4 +1,4 @@
-// Evaluate + skin for demo anemones of 8, 56 and 1,000 tentacles (ARCHITECTURE.md budgets:
+// Evaluate + skin for demo anemones of 8, 56 and 1,000 tentacles (docs/architecture.md budgets:
 // 56 parts under 2 ms on one core, 1,000 parts under 16 ms). Threads: 1 (one core) or all.
 
 #include <benchmark/benchmark.h>
@@ -8,8 +8,8 @@
 
 #include "polyp/anim/evaluate.h"
 #include "polyp/anim/motion/drawn.h"
-#include "polyp/model/anemone.h"
-#include "polyp/model/coral.h"
+#include "polyp/model/scenes/anemone.h"
+#include "polyp/model/scenes/coral.h"
 
 using namespace polyp;
 

@@ -14,7 +14,7 @@
 
 #include "aids.h"
 #include "polyp/anim/motion/drawn.h"
-#include "polyp/model/anemone.h"
+#include "polyp/model/scenes/anemone.h"
 #include "scene_actors.h"
 #include "scene_style.h"
 

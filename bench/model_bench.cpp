@@ -1,14 +1,14 @@
-// Model and rig budgets (ARCHITECTURE.md): painting one stroke on a typical creature → new mesh
+// Model and rig budgets (docs/architecture.md): painting one stroke on a typical creature → new mesh
 // under 150 ms; rigging a 20k-face mesh under 3 s. Mesh sizes are reported as counters.
 
 #include <benchmark/benchmark.h>
 
 #include <cmath>
 
-#include "polyp/model/anemone.h"
-#include "polyp/model/level_of_detail.h"
-#include "polyp/model/paint.h"
-#include "polyp/model/rig.h"
+#include "polyp/model/rig/rig.h"
+#include "polyp/model/scenes/anemone.h"
+#include "polyp/model/shape/level_of_detail.h"
+#include "polyp/model/shape/paint.h"
 
 namespace {
 

@@ -8,7 +8,7 @@ packages=(
   g++ cmake ninja-build ccache clang-format pkg-config
   # the fuzz targets: clang with libFuzzer and its OpenMP runtime
   clang libclang-rt-14-dev libomp-dev
-  # libraries (ARCHITECTURE.md, "Build facts")
+  # libraries (docs/architecture.md, "Build facts")
   qt6-base-dev libvtk9-dev libcgal-dev libeigen3-dev libopenmesh-dev
   libgtest-dev libgmock-dev libbenchmark-dev libtinygltf-dev nlohmann-json3-dev libassimp-dev
   # headless GUI tests: X server and Mesa's software OpenGL

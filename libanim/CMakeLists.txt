@@ -1,4 +1,4 @@
-# libanim: the animation model, plain C++20 + Eigen (ARCHITECTURE.md).
+# libanim: the animation model, plain C++20 + Eigen (docs/architecture.md).
 add_library(polyp_anim STATIC
   src/bend.cpp
   src/creature.cpp

@@ -1,9 +1,8 @@
 find_package(GTest REQUIRED)
 include(GoogleTest)
 
-# Test data shipped with the project and the shared sample data beside the checkout.
+# Test data shipped with the project.
 set(POLYP_TEST_DATA "${CMAKE_SOURCE_DIR}/data")
-get_filename_component(POLYP_SHARED_DATA "${CMAKE_SOURCE_DIR}/../shared/data" ABSOLUTE)
 
 # polyp_add_gtest(<name> LABEL <label> SOURCES ... LIBS ...)
 function(polyp_add_gtest name)
@@ -11,7 +10,7 @@ function(polyp_add_gtest name)
   add_executable(${name} ${T_SOURCES})
   target_link_libraries(${name} PRIVATE ${T_LIBS} GTest::gtest GTest::gtest_main)
   target_compile_definitions(${name} PRIVATE
-    POLYP_TEST_DATA="${POLYP_TEST_DATA}" POLYP_SHARED_DATA="${POLYP_SHARED_DATA}"
+    POLYP_TEST_DATA="${POLYP_TEST_DATA}"
     POLYP_CLI="$<TARGET_FILE:polyp-cli>"
     POLYP_NODE_MODULES="${CMAKE_SOURCE_DIR}/build/npm/node_modules"
     POLYP_VALIDATE_GLTF="${CMAKE_SOURCE_DIR}/tests/tools/validate_gltf.js"
@@ -40,7 +39,7 @@ polyp_add_gtest(libmodel_tests LABEL io
 polyp_add_gtest(cli_tests LABEL io
   SOURCES cli/cli_test.cpp cli/cli_group_test.cpp cli/cli_model_test.cpp cli/cli_export_test.cpp cli/cli_plugin_test.cpp
     cli/cli_assimp_test.cpp cli/cli_repaint_test.cpp cli/cli_prototype_test.cpp cli/cli_examples_test.cpp
-    cli/cli_motion_kinds_test.cpp
+    cli/cli_motion_kinds_test.cpp cli/cli_motion_layers_test.cpp
   LIBS polyp::model nlohmann_json::nlohmann_json)
 add_dependencies(cli_tests polyp-cli polyp_csv_tracks polyp_delayed_model polyp_wrong_api)
 

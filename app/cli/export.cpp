@@ -7,8 +7,8 @@
 #include "commands.h"
 #include "polyp/anim/message.h"
 #include "polyp/anim/sync.h"
-#include "polyp/model/gltf.h"
-#include "polyp/model/project_file.h"
+#include "polyp/model/io/gltf.h"
+#include "polyp/model/io/project_file.h"
 #include "polyp/plugin/registry.h"
 
 namespace polyp::cli {

@@ -6,13 +6,13 @@
 
 #include "commands.h"
 #include "polyp/anim/message.h"
-#include "polyp/model/mesh_io.h"
-#include "polyp/model/mesh_repair.h"
-#include "polyp/model/project_file.h"
-#include "polyp/model/regions_file.h"
-#include "polyp/model/repaint.h"
-#include "polyp/model/rig.h"
-#include "polyp/model/stroke_rig.h"
+#include "polyp/model/io/mesh_io.h"
+#include "polyp/model/io/project_file.h"
+#include "polyp/model/io/regions_file.h"
+#include "polyp/model/rig/repaint.h"
+#include "polyp/model/rig/rig.h"
+#include "polyp/model/rig/stroke_rig.h"
+#include "polyp/model/shape/mesh_repair.h"
 
 namespace polyp::cli {
 

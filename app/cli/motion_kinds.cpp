@@ -8,7 +8,7 @@
 #include "polyp/anim/message.h"
 #include "polyp/anim/motion/wave.h"
 #include "polyp/anim/sync.h"
-#include "polyp/model/project_file.h"
+#include "polyp/model/io/project_file.h"
 
 namespace polyp::cli {
 

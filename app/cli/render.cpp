@@ -6,7 +6,7 @@
 #include "commands.h"
 #include "offscreen.h"
 #include "polyp/anim/message.h"
-#include "polyp/model/project_file.h"
+#include "polyp/model/io/project_file.h"
 
 namespace polyp::cli {
 

@@ -10,12 +10,11 @@
 #include "polyp/anim/group.h"
 #include "polyp/anim/groups.h"
 #include "polyp/anim/message.h"
-#include "polyp/anim/motion/drawn.h"
 #include "polyp/anim/secondary_model.h"
 #include "polyp/anim/sync.h"
 #include "polyp/anim/tools.h"
-#include "polyp/model/project_file.h"
-#include "polyp/model/stroke_file.h"
+#include "polyp/model/io/project_file.h"
+#include "polyp/model/io/stroke_file.h"
 
 namespace polyp::cli {
 
@@ -167,17 +166,9 @@ int sync(const Args& args) {
     anim::Part& part = creature.parts[static_cast<std::size_t>(i)];
     const anim::MotionLayer* base = part.layers.base();
     if (!base) throw Error(message("part '", name, "' has no motion to synchronize"));
-    const bool on = !args.flag("off");
-    part.layers.set(base->synced(on));
-    if (on) {
-      const anim::Part* parent =
-          part.parent >= 0 ? &creature.parts[static_cast<std::size_t>(part.parent)] : nullptr;
-      if (!parent || !anim::ownMotion(*parent)) {
-        throw Error(message("part '", name, "' has no parent with a drawn motion to synchronize with"));
-      }
-      anim::refreshDerived(scene);  // parents first, so the parent's own sync is in place
-      (void)anim::syncToParent(*anim::ownMotion(part), *anim::ownMotion(*parent));
-    }
+    part.layers.set(base->synced(!args.flag("off")));
+    anim::refreshDerived(scene);  // parents first, so the parent's own sync is in place
+    anim::checkSync(creature, i);
     model::saveProject(scene, out);
     return 0;
   }

@@ -12,7 +12,7 @@
 #include <cstring>
 #include <thread>
 
-#include "polyp/model/level_of_detail.h"
+#include "polyp/model/shape/level_of_detail.h"
 #include "steady_index_mapper.h"
 
 namespace polyp::app {

@@ -12,7 +12,7 @@
 
 #include "polyp/anim/message.h"
 #include "polyp/anim/sync.h"
-#include "polyp/model/progress.h"
+#include "polyp/model/core/progress.h"
 #include "scene_actors.h"
 #include "scene_style.h"
 

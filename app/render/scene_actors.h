@@ -12,7 +12,7 @@
 #include <vector>
 
 #include "polyp/anim/evaluate.h"
-#include "polyp/model/mesh.h"
+#include "polyp/model/core/mesh.h"
 
 namespace polyp::app {
 

@@ -91,17 +91,6 @@ void stretchChain(double s, std::span<Vec3> positions) {
     positions[k] = positions[0] + s * (positions[k] - positions[0]);
 }
 
-}  // namespace
-
-double partMotionPose(const Part& part, double t, std::span<Vec3> positions, std::span<Quat> rotations,
-                      int beforePivot) {
-  ChainPose pose{positions, rotations};
-  part.layers.pose(part, t, pose, Stage::Joint, beforePivot);
-  return pose.stretch;
-}
-
-namespace {
-
 /// Part-frame pose at t: every layer of its stack (its motion or clip, per-joint motions, its
 /// wave), then its stretch (a contracting motion). Returns the stretch s (1: none).
 double bendPart(const Part& part, double t, std::span<Vec3> positions, std::span<Quat> rotations) {

@@ -4,7 +4,6 @@
 #include <cmath>
 
 #include "polyp/anim/message.h"
-#include "polyp/anim/motion/drawn.h"
 
 namespace polyp::anim {
 
@@ -20,12 +19,6 @@ int retargetedEffector(const Part& reference, int effector, const Part& target, 
     }
   }
   return best;
-}
-
-Motion pasteMotion(const Part& reference, const Part& target, int effector) {
-  const Motion* m = ownMotion(reference);
-  if (!m) throw Error(message("part '", reference.name, "' has no drawn motion to copy"));
-  return pastedMotion(*m, reference, target, effector);
 }
 
 std::vector<int> siblingsOf(const Creature& creature, int reference) {

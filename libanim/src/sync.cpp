@@ -178,6 +178,17 @@ double fittingLoopLength(const Scene& scene) {
   return best;
 }
 
+void checkSync(const Creature& creature, int part) {
+  const Part& p = creature.parts.at(static_cast<std::size_t>(part));
+  const MotionLayer* base = p.layers.base();
+  if (!base || !base->isSynced()) return;
+  const Motion* lead =
+      p.parent >= 0 ? ownMotion(creature.parts[static_cast<std::size_t>(p.parent)]) : nullptr;
+  if (!lead)
+    throw Error(message("part '", p.name, "' has no parent with a drawn motion to synchronize with"));
+  (void)syncToParent(*base->stroke(), *lead);
+}
+
 double sceneLength(const Scene& scene) {
   if (scene.loopLength > 0.0) return scene.loopLength;
   double longest = 0.0;

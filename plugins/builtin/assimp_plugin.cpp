@@ -11,8 +11,8 @@
 #include <assimp/ProgressHandler.hpp>
 
 #include "polyp/anim/message.h"
-#include "polyp/model/gltf.h"
-#include "polyp/model/progress.h"
+#include "polyp/model/core/progress.h"
+#include "polyp/model/io/gltf.h"
 #include "polyp/plugin/api.h"
 
 using namespace polyp;

@@ -3,7 +3,7 @@
 
 #include <QObject>
 
-#include "polyp/model/gltf.h"
+#include "polyp/model/io/gltf.h"
 #include "polyp/plugin/api.h"
 
 using namespace polyp;

@@ -3,10 +3,10 @@
 
 #include <QObject>
 
-#include "polyp/model/frames.h"
-#include "polyp/model/mesh_io.h"
-#include "polyp/model/mesh_repair.h"
-#include "polyp/model/rig.h"
+#include "polyp/model/io/frames.h"
+#include "polyp/model/io/mesh_io.h"
+#include "polyp/model/rig/rig.h"
+#include "polyp/model/shape/mesh_repair.h"
 #include "polyp/plugin/api.h"
 
 using namespace polyp;

@@ -1,5 +1,6 @@
 # GUI tests: the real widgets under Xvfb (`xvfb-run -a ctest -L gui`).
-foreach(name main_window group_tools rig_job render file_actions workflow desktop frame_speed paint_edit examples)
+foreach(name main_window group_tools rig_job render file_actions workflow desktop frame_speed paint_edit examples
+    motion_layers)
   add_executable(${name}_tests ${name}_test.cpp)
   target_link_libraries(${name}_tests PRIVATE polyp_app_lib Qt6::Test nlohmann_json::nlohmann_json)
   set_target_properties(${name}_tests PROPERTIES AUTOMOC ON)
@@ -16,6 +17,7 @@ endforeach()
 add_dependencies(render_tests polyp-cli)
 add_dependencies(examples_tests examples)
 add_dependencies(group_tools_tests polyp_csv_tracks polyp_delayed_model polyp_stagger_tool)
+add_dependencies(motion_layers_tests polyp_stagger_tool)
 # The real-input test moves the pointer of the one Xvfb that all the tests share (xvfb-run wraps
 # ctest): no other test may show a window meanwhile, or that window takes the events.
 set_tests_properties(workflow_tests PROPERTIES RUN_SERIAL TRUE)

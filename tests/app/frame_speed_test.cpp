@@ -5,8 +5,8 @@
 #include "gui_helpers.h"
 #include "main_window.h"
 #include "polyp/anim/motion/drawn.h"
-#include "polyp/model/anemone.h"
-#include "polyp/model/demo_motion.h"
+#include "polyp/model/scenes/anemone.h"
+#include "polyp/model/scenes/demo_motion.h"
 #include "viewport.h"
 
 using namespace polyp;

@@ -15,8 +15,8 @@
 #include "polyp/anim/group.h"
 #include "polyp/anim/groups.h"
 #include "polyp/anim/motion/drawn.h"
-#include "polyp/model/coral.h"
-#include "polyp/model/project_file.h"
+#include "polyp/model/io/project_file.h"
+#include "polyp/model/scenes/coral.h"
 #include "selection.h"
 
 using namespace polyp;

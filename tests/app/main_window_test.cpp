@@ -23,7 +23,7 @@
 #include "polyp/anim/motion/joint.h"
 #include "polyp/anim/motion/travel.h"
 #include "polyp/anim/motion/wave.h"
-#include "polyp/model/demo_motion.h"
+#include "polyp/model/scenes/demo_motion.h"
 #include "viewport.h"
 
 using namespace polyp;

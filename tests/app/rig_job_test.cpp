@@ -12,7 +12,7 @@
 
 #include "gui_helpers.h"
 #include "main_window.h"
-#include "polyp/model/project_file.h"
+#include "polyp/model/io/project_file.h"
 #include "rig_job.h"
 #include "viewport.h"
 

@@ -24,7 +24,7 @@
 #include "polyp/anim/motion/joint.h"
 #include "polyp/anim/motion/travel.h"
 #include "polyp/anim/motion/wave.h"
-#include "polyp/model/project_file.h"
+#include "polyp/model/io/project_file.h"
 #include "rig_job.h"
 #include "viewport.h"
 

@@ -12,7 +12,7 @@
 #include "polyp/anim/motion/travel.h"
 #include "polyp/anim/motion/wave.h"
 #include "polyp/anim/sync.h"
-#include "polyp/model/project_file.h"
+#include "polyp/model/io/project_file.h"
 
 using namespace polyp_cli_test;
 using namespace polyp;

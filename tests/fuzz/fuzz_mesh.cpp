@@ -8,9 +8,9 @@
 #include <fstream>
 #include <string>
 
-#include "polyp/model/gltf.h"
-#include "polyp/model/mesh_io.h"
-#include "polyp/model/mesh_repair.h"
+#include "polyp/model/io/gltf.h"
+#include "polyp/model/io/mesh_io.h"
+#include "polyp/model/shape/mesh_repair.h"
 
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
   const std::string bytes(reinterpret_cast<const char*>(data), size);

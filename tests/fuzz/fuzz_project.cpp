@@ -3,7 +3,7 @@
 #include <cstdint>
 #include <string_view>
 
-#include "polyp/model/project_file.h"
+#include "polyp/model/io/project_file.h"
 
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
   try {

@@ -3,9 +3,9 @@
 #include <cstdint>
 #include <string_view>
 
-#include "polyp/model/regions_file.h"
-#include "polyp/model/stroke_file.h"
-#include "polyp/model/stroke_log.h"
+#include "polyp/model/io/regions_file.h"
+#include "polyp/model/io/stroke_file.h"
+#include "polyp/model/scenes/stroke_log.h"
 
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
   const std::string_view bytes(reinterpret_cast<const char*>(data), size);

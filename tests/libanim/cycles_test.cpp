@@ -154,8 +154,8 @@ TEST(CleanPath, ApproachIsDroppedWithinTwoSamples) {
 
 // Every recorded stroke of the study, through every option, gives a finite periodic trajectory.
 TEST(RecordedStrokes, EveryOptionGivesAFinitePeriodicTrajectory) {
-  const std::filesystem::path folder = std::filesystem::path(POLYP_SHARED_DATA) / "strokes";
-  if (!std::filesystem::exists(folder)) GTEST_SKIP() << "no shared data at " << folder;
+  const std::filesystem::path folder = std::filesystem::path(POLYP_TEST_DATA) / "prototype" / "logs";
+  ASSERT_TRUE(std::filesystem::exists(folder)) << folder;
   int strokes = 0;
   for (const auto& entry : std::filesystem::directory_iterator(folder)) {
     if (entry.path().extension() != ".json" || entry.path().filename() == "scenes.json") continue;

@@ -4,7 +4,7 @@
 
 #include "polyp/anim/motion/drawn.h"
 #include "polyp/anim/part.h"
-#include "polyp/model/anemone.h"
+#include "polyp/model/scenes/anemone.h"
 
 using namespace polyp::anim;
 

@@ -7,7 +7,7 @@
 #include <vector>
 
 #include "polyp/anim/motion/drawn.h"
-#include "polyp/model/anemone.h"
+#include "polyp/model/scenes/anemone.h"
 
 using namespace polyp::anim;
 

@@ -6,9 +6,9 @@
 
 #include "polyp/anim/bend.h"
 #include "polyp/anim/motion/drawn.h"
-#include "polyp/model/anemone.h"
-#include "polyp/model/coral.h"
-#include "polyp/model/tube.h"
+#include "polyp/model/scenes/anemone.h"
+#include "polyp/model/scenes/coral.h"
+#include "polyp/model/shape/tube.h"
 
 using namespace polyp::anim;
 

@@ -8,7 +8,7 @@
 #include "polyp/anim/group.h"
 #include "polyp/anim/motion/drawn.h"
 #include "polyp/anim/tools.h"
-#include "polyp/model/coral.h"
+#include "polyp/model/scenes/coral.h"
 
 using namespace polyp::anim;
 

@@ -11,7 +11,7 @@
 #include "polyp/anim/motion/clip.h"
 #include "polyp/anim/motion/drawn.h"
 #include "polyp/anim/sync.h"
-#include "polyp/model/anemone.h"
+#include "polyp/model/scenes/anemone.h"
 
 using namespace polyp::anim;
 

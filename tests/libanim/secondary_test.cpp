@@ -9,8 +9,8 @@
 
 #include "polyp/anim/evaluate.h"
 #include "polyp/anim/motion/drawn.h"
-#include "polyp/model/anemone.h"
-#include "polyp/model/coral.h"
+#include "polyp/model/scenes/anemone.h"
+#include "polyp/model/scenes/coral.h"
 
 using namespace polyp::anim;
 

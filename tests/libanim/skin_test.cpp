@@ -2,7 +2,7 @@
 
 #include "polyp/anim/evaluate.h"
 #include "polyp/anim/motion/drawn.h"
-#include "polyp/model/anemone.h"
+#include "polyp/model/scenes/anemone.h"
 
 using namespace polyp::anim;
 

@@ -5,7 +5,7 @@
 #include <gtest/gtest.h>
 
 #include "polyp/anim/motion/drawn.h"
-#include "polyp/model/anemone.h"
+#include "polyp/model/scenes/anemone.h"
 
 using namespace polyp::anim;
 

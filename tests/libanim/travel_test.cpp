@@ -9,7 +9,7 @@
 #include "polyp/anim/evaluate.h"
 #include "polyp/anim/motion/travel.h"
 #include "polyp/anim/sync.h"
-#include "polyp/model/anemone.h"
+#include "polyp/model/scenes/anemone.h"
 
 using namespace polyp::anim;
 

@@ -12,7 +12,7 @@
 #include "polyp/anim/motion/drawn.h"
 #include "polyp/anim/motion/wave.h"
 #include "polyp/anim/sync.h"
-#include "polyp/model/anemone.h"
+#include "polyp/model/scenes/anemone.h"
 #include "straight_chain.h"
 
 using namespace polyp::anim;

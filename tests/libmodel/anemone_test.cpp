@@ -1,4 +1,4 @@
-#include "polyp/model/anemone.h"
+#include "polyp/model/scenes/anemone.h"
 
 #include <gtest/gtest.h>
 

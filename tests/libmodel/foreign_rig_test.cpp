@@ -11,7 +11,7 @@
 
 #include "../tools/node_tools.h"
 #include "polyp/anim/evaluate.h"
-#include "polyp/model/gltf.h"
+#include "polyp/model/io/gltf.h"
 
 using namespace polyp;
 using Json = nlohmann::json;

@@ -2,7 +2,7 @@
 // skeleton without Polyp's names is split at its branch joints; bad files are refused, never a
 // crash.
 
-#include "polyp/model/gltf.h"
+#include "polyp/model/io/gltf.h"
 
 #include <gtest/gtest.h>
 
@@ -15,8 +15,8 @@
 
 #include "polyp/anim/evaluate.h"
 #include "polyp/anim/motion/clip.h"
-#include "polyp/model/coral.h"
-#include "polyp/model/demo_motion.h"
+#include "polyp/model/scenes/coral.h"
+#include "polyp/model/scenes/demo_motion.h"
 
 using namespace polyp;
 using Json = nlohmann::json;

@@ -1,15 +1,15 @@
 // Convolution surfaces (issue 6): closed manifold meshes whose sections match the radii, smooth
 // blends where curves meet; and the rig of procedural creatures of known structure.
 
-#include "polyp/model/implicit.h"
+#include "polyp/model/shape/implicit.h"
 
 #include <gtest/gtest.h>
 
 #include <numeric>
 #include <vector>
 
-#include "polyp/model/rig.h"
-#include "polyp/model/skeleton.h"
+#include "polyp/model/rig/rig.h"
+#include "polyp/model/rig/skeleton.h"
 
 using namespace polyp;
 using anim::Vec3;

@@ -8,10 +8,10 @@
 #include "polyp/anim/motion/drawn.h"
 #include "polyp/anim/motion/travel.h"
 #include "polyp/anim/motion/wave.h"
-#include "polyp/model/anemone.h"
-#include "polyp/model/skeleton.h"
-#include "polyp/model/swimmers.h"
-#include "polyp/model/tube.h"
+#include "polyp/model/rig/skeleton.h"
+#include "polyp/model/scenes/anemone.h"
+#include "polyp/model/scenes/swimmers.h"
+#include "polyp/model/shape/tube.h"
 
 using namespace polyp;
 using anim::Vec3;

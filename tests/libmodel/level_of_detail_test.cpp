@@ -1,6 +1,6 @@
 // The level of detail drawn in motion (issue 15): fewer triangles over the same vertices, one part
 // each, and in a bent pose still on the full mesh's surface.
-#include "polyp/model/level_of_detail.h"
+#include "polyp/model/shape/level_of_detail.h"
 
 #include <gtest/gtest.h>
 
@@ -8,8 +8,8 @@
 #include <set>
 
 #include "polyp/anim/evaluate.h"
-#include "polyp/model/anemone.h"
-#include "polyp/model/demo_motion.h"
+#include "polyp/model/scenes/anemone.h"
+#include "polyp/model/scenes/demo_motion.h"
 
 using namespace polyp;
 

@@ -1,7 +1,7 @@
 // Mesh import (OpenMesh) and repair (CGAL) on the CGAL sample meshes in data/meshes: the good
 // ones pass unchanged, the broken ones are repaired or refused with the documented message.
 
-#include "polyp/model/mesh_repair.h"
+#include "polyp/model/shape/mesh_repair.h"
 
 #include <gtest/gtest.h>
 
@@ -9,8 +9,8 @@
 #include <fstream>
 
 #include "polyp/anim/types.h"
-#include "polyp/model/mesh_io.h"
-#include "polyp/model/rig.h"
+#include "polyp/model/io/mesh_io.h"
+#include "polyp/model/rig/rig.h"
 
 using namespace polyp;
 using model::TriangleMesh;

@@ -18,9 +18,9 @@
 #include "polyp/anim/secondary_model.h"
 #include "polyp/anim/sync.h"
 #include "polyp/anim/tools.h"
-#include "polyp/model/anemone.h"
-#include "polyp/model/project_file.h"
-#include "polyp/model/rig_edit.h"
+#include "polyp/model/io/project_file.h"
+#include "polyp/model/rig/rig_edit.h"
+#include "polyp/model/scenes/anemone.h"
 
 using namespace polyp;
 using anim::Vec3;

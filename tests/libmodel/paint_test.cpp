@@ -2,11 +2,11 @@
 // stroke starting on it blends into one piece; removing the last stroke gives the previous mesh
 // back exactly; outlines are inflated around their skeleton; bad strokes are refused.
 
-#include "polyp/model/paint.h"
+#include "polyp/model/shape/paint.h"
 
 #include <gtest/gtest.h>
 
-#include "polyp/model/regions_file.h"
+#include "polyp/model/io/regions_file.h"
 
 using namespace polyp;
 using anim::Vec3;

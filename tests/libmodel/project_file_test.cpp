@@ -1,4 +1,4 @@
-#include "polyp/model/project_file.h"
+#include "polyp/model/io/project_file.h"
 
 #include <gtest/gtest.h>
 
@@ -12,8 +12,8 @@
 #include "polyp/anim/motion/drawn.h"
 #include "polyp/anim/motion/joint.h"
 #include "polyp/anim/motion/wave.h"
-#include "polyp/model/anemone.h"
-#include "polyp/model/atomic_file.h"
+#include "polyp/model/core/atomic_file.h"
+#include "polyp/model/scenes/anemone.h"
 
 using namespace polyp;
 

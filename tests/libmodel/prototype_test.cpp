@@ -10,10 +10,10 @@
 #include "polyp/anim/evaluate.h"
 #include "polyp/anim/group.h"
 #include "polyp/anim/motion/drawn.h"
-#include "polyp/model/atomic_file.h"
-#include "polyp/model/prototype_scene.h"
-#include "polyp/model/rig.h"
-#include "polyp/model/stroke_log.h"
+#include "polyp/model/core/atomic_file.h"
+#include "polyp/model/rig/rig.h"
+#include "polyp/model/scenes/prototype_scene.h"
+#include "polyp/model/scenes/stroke_log.h"
 
 using namespace polyp;
 using anim::Vec3;

@@ -1,13 +1,13 @@
 // Rig corrections (issue 6): split a part at a joint, merge it back; the skeleton and the skin
 // stay where they were in the world.
 
-#include "polyp/model/rig_edit.h"
+#include "polyp/model/rig/rig_edit.h"
 
 #include <gtest/gtest.h>
 
 #include "polyp/anim/evaluate.h"
 #include "polyp/anim/motion/joint.h"
-#include "polyp/model/anemone.h"
+#include "polyp/model/scenes/anemone.h"
 
 using namespace polyp;
 using anim::Vec3;

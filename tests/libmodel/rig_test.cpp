@@ -1,7 +1,7 @@
 // Automatic rigging (issue 6) on the CGAL sample meshes and on procedural shapes of known
 // structure: the parts, their hierarchy, their chains inside the mesh, the skin weights.
 
-#include "polyp/model/rig.h"
+#include "polyp/model/rig/rig.h"
 
 #include <gtest/gtest.h>
 
@@ -11,9 +11,9 @@
 #include <set>
 
 #include "polyp/anim/bend.h"
-#include "polyp/model/mesh_io.h"
-#include "polyp/model/mesh_repair.h"
-#include "polyp/model/skeleton.h"
+#include "polyp/model/io/mesh_io.h"
+#include "polyp/model/rig/skeleton.h"
+#include "polyp/model/shape/mesh_repair.h"
 
 using namespace polyp;
 

@@ -11,10 +11,10 @@
 
 #include "polyp/anim/evaluate.h"
 #include "polyp/anim/motion/drawn.h"
-#include "polyp/model/anemone.h"
-#include "polyp/model/gltf.h"
-#include "polyp/model/swimmers.h"
-#include "polyp/model/tube.h"
+#include "polyp/model/io/gltf.h"
+#include "polyp/model/scenes/anemone.h"
+#include "polyp/model/scenes/swimmers.h"
+#include "polyp/model/shape/tube.h"
 
 using namespace polyp;
 using anim::Vec3;

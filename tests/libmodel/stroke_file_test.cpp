@@ -1,8 +1,8 @@
-#include "polyp/model/stroke_file.h"
+#include "polyp/model/io/stroke_file.h"
 
 #include <gtest/gtest.h>
 
-#include "polyp/model/anemone.h"
+#include "polyp/model/scenes/anemone.h"
 
 using namespace polyp;
 

@@ -2,14 +2,14 @@
 // its parent the stroke it starts on, so the hierarchy has the depth painted; every part has
 // vertices, every joint lies inside the mesh; widths along a stroke taper the shape.
 
-#include "polyp/model/stroke_rig.h"
+#include "polyp/model/rig/stroke_rig.h"
 
 #include <gtest/gtest.h>
 
 #include <map>
 
-#include "polyp/model/regions_file.h"
-#include "polyp/model/skeleton.h"
+#include "polyp/model/io/regions_file.h"
+#include "polyp/model/rig/skeleton.h"
 
 using namespace polyp;
 

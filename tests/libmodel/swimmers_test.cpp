@@ -4,7 +4,7 @@
 #include <gtest/gtest.h>
 
 #include "polyp/anim/evaluate.h"
-#include "polyp/model/swimmers.h"
+#include "polyp/model/scenes/swimmers.h"
 
 using namespace polyp;
 using anim::Vec3;

@@ -153,6 +153,12 @@ Motion pastedMotion(const Motion& motion, const Part& from, const Part& to, int 
   return m;
 }
 
+Motion pasteMotion(const Part& reference, const Part& target, int effector) {
+  const Motion* m = ownMotion(reference);
+  if (!m) throw Error(message("part '", reference.name, "' has no drawn motion to copy"));
+  return pastedMotion(*m, reference, target, effector);
+}
+
 Deform chooseDeform(const Part& part, int effector, const Stroke& stroke, const Vec3& view) {
   if (effector < 1 || effector >= part.jointCount() || stroke.samples.size() < 2) return Deform::Bend;
   Vec3 axis = part.restJoints[static_cast<std::size_t>(effector)] - part.restJoints[0];

@@ -24,6 +24,12 @@ StrokeChoice fixedStrokeKind(const Part& part, int joint) {
   return {StrokeKind::Own, 0};
 }
 
+const MotionLayer* fixedLayer(const Part& part, int joint) {
+  const MotionLayer* layer = part.layers.find(Stage::Joint, joint);
+  if (!layer) layer = part.layers.lead();
+  return layer && layer->stroke() ? layer : nullptr;
+}
+
 std::unique_ptr<MotionLayer> layerFromStroke(const Part& part, const Stroke& stroke,
                                              const StrokeRequest& request) {
   const StrokeChoice choice = chooseStrokeKind(part, request);

@@ -86,8 +86,12 @@ class JointLayer final : public StrokeLayer {
   }
 
   std::unique_ptr<MotionLayer> withStroke(const Part& part, Motion motion) const override {
-    return jointLayer(makeJointMotion(part, motion_.from, motion.effector, motion.stroke, motion.processing,
-                                      motion.startTime, motion.edits));
+    if (motion.deform != Deform::Bend) throw Error("a per-joint motion bends");
+    Motion m = makeJointMotion(part, motion_.from, motion.effector, motion.stroke, motion.processing,
+                               motion.startTime, motion.edits);
+    m.orientation = motion.orientation;
+    m.mirror = motion.mirror;
+    return jointLayer(std::move(m));
   }
 
  protected:

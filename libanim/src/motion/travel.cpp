@@ -25,6 +25,7 @@ class TravelLayer final : public StrokeLayer {
   Vec3 rootShift(double t) const override {
     return motion_.target(t) - motion_.oriented(motion_.played().sample(0.0));
   }
+  bool movesCreature() const override { return true; }
 
   std::unique_ptr<MotionLayer> carriedTo(const Part& from, const Part& to) const override {
     if (to.parent >= 0) throw Error(travelsOnlyARoot(to));

@@ -44,14 +44,6 @@ void evaluateBending(const Creature& creature, double t, CreaturePose& out);
 void bendingPoseOfPart(const Creature& creature, int part, double t, RigidTransform& root,
                        std::span<Vec3> joints, std::span<Quat> rotations);
 
-/// A part's chain in its own frame at t from its base layer (its drawn motion or rigid turn, else
-/// its clip, else rest), then its per-joint motions pivoting short of `beforePivot`
-/// (motion/joint.h). No wave, no stretch applied: returns the stretch s its motion asks for.
-/// @param[out] positions  #J joint positions (part frame)
-/// @param[out] rotations  #J joint frames from rest
-double partMotionPose(const Part& part, double t, std::span<Vec3> positions, std::span<Quat> rotations,
-                      int beforePivot = 1 << 30);
-
 /// The pose of every creature at scene time t.
 ScenePose evaluate(const Scene& scene, double t);
 

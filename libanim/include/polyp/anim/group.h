@@ -15,13 +15,6 @@ namespace polyp::anim {
 /// stroke it is scaled with), never the root itself.
 int retargetedEffector(const Part& reference, int effector, const Part& target, double scale = 1.0);
 
-/// report §3.4.1: the reference's own drawn motion put in the target's local frame — its raw
-/// stroke (and edits) scaled by the ratio of chain lengths, its processing, timing, sync choice,
-/// turn and deformation kept — with the effector at the same scaled distance along the chain (or
-/// `effector`, when one is given). Works across joint counts and sizes. Throws Error when the
-/// reference has no drawn motion. (Pasting every layer of a part: MotionStack::carriedTo.)
-Motion pasteMotion(const Part& reference, const Part& target, int effector = -1);
-
 /// Parts sharing the reference's parent (not the reference itself).
 std::vector<int> siblingsOf(const Creature& creature, int reference);
 

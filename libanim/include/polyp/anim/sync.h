@@ -35,6 +35,11 @@ int repetitionsInLoop(double period, double loop);
 /// fitted into it, else the one of those that retimes least; 0 when nothing moves.
 double fittingLoopLength(const Scene& scene);
 
+/// Throws Error, with the reason, when part `part` is synchronized to its parent but cannot be (no
+/// parent with a drawn motion, or a motion without turns on either side); nothing when it is not
+/// synchronized or can be.
+void checkSync(const Creature& creature, int part);
+
 /// Seconds the scene plays before it repeats, as far as it knows: its loop when it has one, else
 /// its longest played cycle (0 when nothing moves). What an export or a render covers.
 double sceneLength(const Scene& scene);

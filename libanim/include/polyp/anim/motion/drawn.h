@@ -38,6 +38,11 @@ Motion withEdit(const Motion& motion, StrokeEdit edit);
 /// effector is not on the target.
 Motion pastedMotion(const Motion& motion, const Part& from, const Part& to, int effector = -1);
 
+/// report §3.4.1: the reference's own drawn motion put in the target's local frame (pastedMotion),
+/// its effector retargeted or `effector` when one is given (a log's paste names it). Throws Error
+/// when the reference has no drawn motion. (Pasting every layer of a part: MotionStack::carriedTo.)
+Motion pasteMotion(const Part& reference, const Part& target, int effector = -1);
+
 /// The part's own motion as a layer (the base; over an imported clip, it plays instead).
 std::unique_ptr<MotionLayer> drawnLayer(Motion motion);
 

@@ -39,6 +39,9 @@ StrokeChoice chooseStrokeKind(const Part& part, const StrokeRequest& request);
 /// What a fix drawn from that joint (continue, redraw: Ctrl-drag) changes: the joint's own
 /// trajectory when it has one, else the part's own motion.
 StrokeChoice fixedStrokeKind(const Part& part, int joint);
+/// The layer such a fix changes (the joint's own trajectory, else the part's lead when it was
+/// drawn), or null when there is none with a stroke to fix.
+const MotionLayer* fixedLayer(const Part& part, int joint);
 
 /// The layer the stroke makes; throws Error naming what is wrong (a rigid part that cannot wave,
 /// a detail that cannot travel, a degenerate stroke). Nothing is modified.

@@ -98,6 +98,9 @@ class MotionLayer {
   virtual void apply(const Part& part, double t, ChainPose& pose) const = 0;
   /// Where it has moved the part's root at t (part frame): a travel; zero for the others.
   virtual Vec3 rootShift(double t) const;
+  /// Whether it moves the whole creature (a travel): it belongs to the creature's root, wherever a
+  /// rig edit puts the root.
+  virtual bool movesCreature() const { return false; }
 
   // ---- Secondary motion ------------------------------------------------------------------------
   /// Whether secondary motion is laid over it (an imported clip plays as made: its maker's own

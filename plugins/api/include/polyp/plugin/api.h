@@ -18,7 +18,7 @@
 #include "polyp/anim/scene.h"
 #include "polyp/anim/secondary_model.h"
 #include "polyp/anim/tools.h"
-#include "polyp/model/progress.h"
+#include "polyp/model/core/progress.h"
 
 namespace polyp::plugin {
 
