@@ -180,7 +180,7 @@ int main(int argc, char** argv) {
     if (command == "demo") return demo(Args(argc, argv, 2, {"animated"}));
     if (command == "replay") return replay(Args(argc, argv, 2, {}));
     if (command == "info") return info(Args(argc, argv, 2, {"json"}));
-    if (command == "stroke") return stroke(Args(argc, argv, 2, {"clean-path", "translate"}));
+    if (command == "stroke") return stroke(Args(argc, argv, 2, {"clean-path", "translate", "wave"}));
     if (command == "pose") return pose(Args(argc, argv, 2, {"json"}));
     if (command == "bench") return bench(Args(argc, argv, 2, {}));
     if (command == "set") return set(Args(argc, argv, 2, {"all", "scene"}));

@@ -20,6 +20,7 @@
 #include "gui_helpers.h"
 #include "main_window.h"
 #include "outliner.h"
+#include "polyp/anim/group.h"
 #include "polyp/anim/motion/drawn.h"
 #include "polyp/anim/motion/joint.h"
 #include "polyp/anim/motion/travel.h"
@@ -211,6 +212,27 @@ class WorkflowTest : public QObject {
     QVERIFY2((waveOf(c().parts[waving]) != nullptr), qPrintable(window.statusBar()->currentMessage()));
     QVERIFY(!(ownMotion(c().parts[waving]) != nullptr));
     waveTool->setChecked(false);
+
+    // Issue 27 under real input: the waving tentacle clicked, its wave pasted to its siblings with
+    // the keyboard (Ctrl+Shift+V: they wave too), then turned at random through the Animate menu
+    // (Alt+A, Orientation, Random: the wave's plane turns); Ctrl+Z twice gives the scene back.
+    const QPoint onIt = joint(waving, 12);
+    QVERIFY(xdotool(
+        {"mousemove", QString::number(onIt.x()), QString::number(onIt.y()), "sleep", "0.1", "click", "1"}));
+    QCOMPARE(window.document()->selection().active, waving);
+    const std::string unpasted = model::serializeProject(window.document()->scene());
+    QVERIFY(xdotool({"key", "ctrl+shift+v"}));
+    QTest::qWait(100);
+    for (const int sibling : anim::siblingsOf(c(), waving))
+      QVERIFY2((waveOf(c().parts[static_cast<std::size_t>(sibling)]) != nullptr),
+               qPrintable(window.statusBar()->currentMessage()));
+    QVERIFY(xdotool({"key", "alt+a", "sleep", "0.3", "key", "o", "sleep", "0.3", "key", "r"}));
+    QTest::qWait(100);
+    QVERIFY2(waveLayerOf(c().parts[waving])->turn().angle != 0.0,
+             qPrintable(window.statusBar()->currentMessage()));
+    QVERIFY(xdotool({"key", "ctrl+z", "sleep", "0.1", "key", "ctrl+z"}));
+    QTest::qWait(100);
+    QCOMPARE(model::serializeProject(window.document()->scene()), unpasted);
 
     // From the body's root joint: the whole anemone travels along the stroke.
     const int body = c().findPart("body");

@@ -129,3 +129,29 @@ TEST_F(MotionLayersCli, EveryToolTakesEveryKind) {
     }
   }
 }
+
+// One decision for a stroke (motion/from_stroke.h), the window's: drawn from a joint past the
+// part's effector, without --pivot, it is that joint's own trajectory pivoting on the effector
+// (before, polyp-cli replaced the part's own motion with it while the window made a per-joint
+// motion); --pivot 0 asks for the part's own motion; --wave makes a wave.
+TEST_F(MotionLayersCli, AStrokeMakesWhatTheWindowsWould) {
+  const std::string sway = given("bend");  // tentacle_0 bends from joint 15
+  stroke(sway, "--effector 20", "[0, 0, 30, 0], [250, 4, 30, 2], [500, 0, 30, 4], [750, -4, 30, 2]",
+         "j.polyp");
+  const Json joint = part(info("j.polyp"), "tentacle_0");
+  ASSERT_EQ(layers(joint, "bend").size(), 1u) << joint.dump();
+  ASSERT_EQ(layers(joint, "per-joint").size(), 1u) << joint.dump();
+  EXPECT_EQ(layers(joint, "per-joint")[0]["pivot"], 15);
+  EXPECT_EQ(layers(joint, "per-joint")[0]["effector"], 20);
+  stroke(sway, "--effector 20 --pivot 0 --deform bend", "[0, 0, 30, 0], [250, 4, 30, 2], [500, 8, 29, 4]",
+         "own.polyp");
+  const Json own = part(info("own.polyp"), "tentacle_0");
+  ASSERT_EQ(own["layers"].size(), 1u) << own.dump();
+  EXPECT_EQ(layers(own, "bend")[0]["effector"], 20);
+  std::string wavy;
+  for (int k = 0; k <= 40; ++k)
+    wavy += (k ? ", [" : "[") + std::to_string(25 * k) + ", " + std::to_string(3.0 * std::sin(k * 0.6)) +
+            ", " + std::to_string(0.75 * k) + ", 0]";
+  stroke("a.polyp", "--effector 5 --wave", wavy, "w.polyp");
+  EXPECT_EQ(layers(part(info("w.polyp"), "tentacle_0"), "wave").size(), 1u);
+}
