@@ -149,10 +149,12 @@ int info(const Args& args) {
               << "  parent=" << (p["parent"].is_null() ? "-" : p["parent"].get<std::string>())
               << "  joints=" << p["joints"] << "  vertices=" << p["vertices"]
               << (p["inner"].get<bool>() ? "  inner" : "");
-    std::string kinds;
-    for (const auto& layer : p["layers"])
-      kinds += (kinds.empty() ? "" : "+") + layer["kind"].get<std::string>();
-    std::cout << (kinds.empty() ? "" : "  moves: " + kinds) << "\n";
+    const char* between = "  moves: ";  // what moves it: its layers' kinds, "bend+per-joint"
+    for (const auto& layer : p["layers"]) {
+      std::cout << between << layer["kind"].get<std::string>();
+      between = "+";
+    }
+    std::cout << "\n";
   }
   return 0;
 }

@@ -125,7 +125,9 @@ TEST_F(MotionLayersCli, EveryToolTakesEveryKind) {
       EXPECT_NE(layers(part(oriented, t), kind)[0]["orientation_deg"],
                 layers(part(p, t), kind)[0]["orientation_deg"])
           << kind << " " << t;
-      if (kind != "stretch") EXPECT_GT(moved(turned, now, t), 0.5) << kind << " " << t;
+      if (kind != "stretch") {
+        EXPECT_GT(moved(turned, now, t), 0.5) << kind << " " << t;
+      }
     }
   }
 }

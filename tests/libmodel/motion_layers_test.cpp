@@ -408,8 +408,11 @@ TEST(MotionLayers, RigEditsResampleAnImportedClip) {
        {model::splitPart(c, kTentacle, 8),
         model::mergeIntoParent(model::splitPart(c, kTentacle, 8), kTentacle + 1), model::rerootAt(c, 2)}) {
     EXPECT_NO_THROW(edited.validate());
-    for (const anim::Part& p : edited.parts)
-      if (const auto k = anim::clipOf(p)) EXPECT_EQ(k->joints, p.jointCount()) << p.name;
+    for (const anim::Part& p : edited.parts) {
+      if (const auto k = anim::clipOf(p)) {
+        EXPECT_EQ(k->joints, p.jointCount()) << p.name;
+      }
+    }
   }
 }
 
