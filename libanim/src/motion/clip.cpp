@@ -208,7 +208,10 @@ class ClipLayer final : public MotionLayer {
     auto reflect = [&n](const Vec3& v) { return Vec3(v - 2.0 * n.dot(v) * n); };
     for (auto& q : rotations) {
       // A reflected turn: the other way round the reflected axis, (w, v) ↦ (w, −S v).
-      if (turn_.mirror) q = Quat(q.w(), -reflect(q.vec()).x(), -reflect(q.vec()).y(), -reflect(q.vec()).z());
+      if (turn_.mirror) {
+        const Vec3 axis = -reflect(q.vec());
+        q = Quat(q.w(), axis.x(), axis.y(), axis.z());
+      }
       q = about * q * about.conjugate();
     }
     chainFromRotations(part.restJoints, rotations, positions);
