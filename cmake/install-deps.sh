@@ -20,6 +20,8 @@ packages=(
   # Blender, headless, imports Polyp's glTF exports in the tests and made tests/fixtures/rigs
   # (its glTF add-on needs NumPy)
   blender python3-numpy
+  # video renders: polyp-cli render … -o loop.mp4|.gif and File → Render Loop… encode with ffmpeg
+  ffmpeg
 )
 
 missing=()

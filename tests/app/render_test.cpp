@@ -60,10 +60,10 @@ class RenderTest : public QObject {
     QVERIFY(QImage(dir_.filePath("later/frame_0075.png")).convertToFormat(QImage::Format_RGB32) != a);
   }
 
-  // With ffmpeg installed, the loop becomes an MP4 and a GIF (skipped on a machine without it:
-  // ffmpeg is optional).
+  // The loop becomes an MP4 and a GIF: `make run` and `make test` install ffmpeg (issue 28: the
+  // README's two commands install what every documented feature needs).
   void aVideoIsEncodedWhenFfmpegIsThere() {
-    if (QStandardPaths::findExecutable("ffmpeg").isEmpty()) QSKIP("ffmpeg is not installed");
+    QVERIFY2(!QStandardPaths::findExecutable("ffmpeg").isEmpty(), "ffmpeg is not installed: run make deps");
     QString err;
     QCOMPARE(cli({"render", dir_.filePath("a.polyp"), "-o", dir_.filePath("loop.mp4"), "--frames", "0:9",
                   "--size", "160x120"},

@@ -162,6 +162,31 @@ TEST(Gltf, AForeignSkeletonIsSplitAtItsBranches) {
   expectSamePoses(original, back);
 }
 
+// issue 28: engines and sample sets write joints without names, or all with one name
+// (CesiumMan's): every part gets a unique, readable name — the joint's, numbered where it
+// repeats, else "part", numbered — and the creature plays as it was exported.
+TEST(Gltf, UnnamedOrEquallyNamedJointsGiveUniquePartNames) {
+  const anim::Scene original = animatedCoral();
+  for (const std::string name : {"", "Bone"}) {
+    Json doc = Json::parse(model::gltfBytes(original, false));
+    for (auto& node : doc["nodes"]) {
+      if (name.empty())
+        node.erase("name");
+      else
+        node["name"] = name;
+    }
+    const anim::Scene back = model::importGltfBytes(doc.dump());
+    const anim::Creature& b = back.creatures[0];
+    EXPECT_NO_THROW(b.validate());
+    const std::string stem = name.empty() ? "part" : name;
+    EXPECT_EQ(b.parts[0].name, stem);
+    for (std::size_t i = 1; i < b.parts.size(); ++i)
+      EXPECT_EQ(b.parts[i].name, stem + "_" + std::to_string(i + 1));
+    EXPECT_EQ(b.jointCount(), original.creatures[0].jointCount());
+    expectSamePoses(original, back);
+  }
+}
+
 namespace {
 
 /// A .glb's JSON and binary chunks.

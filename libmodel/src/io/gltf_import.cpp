@@ -250,8 +250,11 @@ void addParts(const std::vector<Chain>& chains, const Skeleton& k, anim::Creatur
   std::map<std::string, int> used;
   for (const auto& chain : chains) {
     anim::Part p;
-    std::string partName = chain.name.empty() ? "part" : chain.name;
-    if (used[partName]++ > 0) partName.append("_").append(std::to_string(used[partName]));
+    // Unnamed or equally named joints (many engines' files): the name numbered until unused.
+    const std::string stem = chain.name.empty() ? "part" : chain.name;
+    std::string partName = stem;
+    for (int n = ++used[stem]; n > 1 && used.count(partName); ++n) partName = message(stem, "_", n);
+    used[partName] = std::max(used[partName], 1);
     p.name = partName;
     p.parent = chain.parent;
     std::vector<Vec3> world;
