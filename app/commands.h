@@ -152,6 +152,22 @@ class SetCreatureCommand : public QUndoCommand {
   anim::Creature before_, after_;
 };
 
+/// Every creature replaced (Rig of the painting: the painted shape becomes a creature), one step:
+/// undo gives back the painting alone.
+class SetCreaturesCommand : public QUndoCommand {
+ public:
+  SetCreaturesCommand(Document* document, std::vector<anim::Creature> after, const QString& text)
+      : document_(document), before_(document->scene().creatures), after_(std::move(after)) {
+    setText(text);
+  }
+  void redo() override { document_->setCreatures(after_); }
+  void undo() override { document_->setCreatures(before_); }
+
+ private:
+  Document* document_;
+  std::vector<anim::Creature> before_, after_;
+};
+
 /// A painted creature after an edit of its painting (a stroke added, removed or repainted): the
 /// painting, its shape and the creature rigged again, as one step.
 class RepaintCommand : public QUndoCommand {

@@ -73,6 +73,16 @@ void Document::setCreature(int creature, anim::Creature value) {
   emit handleChanged();
 }
 
+void Document::setCreatures(std::vector<anim::Creature> creatures) {
+  scene_.creatures = std::move(creatures);
+  selection_ = {};
+  handle_.reset();
+  refreshBakes();
+  emit creatureChanged();
+  emit selectionChanged();
+  emit handleChanged();
+}
+
 void Document::setPainting(std::vector<anim::PaintStroke> strokes, model::TriangleMesh shape) {
   scene_.painting = std::move(strokes);
   paintedMesh_ = std::move(shape);

@@ -61,6 +61,8 @@ class Document : public QObject {
   void setGroups(int creature, std::vector<anim::Group> groups);
   /// Only for commands: replaces a creature (a rig correction); the selection is cleared.
   void setCreature(int creature, anim::Creature value);
+  /// Only for commands: replaces every creature (rigging the painting); the selection is cleared.
+  void setCreatures(std::vector<anim::Creature> creatures);
   /// Only for commands: the painted strokes and the shape they make (model::paintedShape).
   void setPainting(std::vector<anim::PaintStroke> strokes, model::TriangleMesh shape);
   /// The shape the painted strokes make (empty when there is none).

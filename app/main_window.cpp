@@ -127,6 +127,7 @@ void MainWindow::buildActions() {
     if (maybeSave()) newDemo();
   });
   demo->setShortcut(QKeySequence::New);
+  demo->setObjectName("newDemo");
   addDemoMenu(file);
   file->addAction(tr("&Open…"), QKeySequence::Open, this, [this] {
     if (!maybeSave()) return;
@@ -328,7 +329,15 @@ void MainWindow::rigFinished(const anim::Scene& scene, const QString& path, cons
     repainted(scene, notes);
     return;
   }
-  document_.reset(scene, {});
+  if (rigJob_->painted()) {
+    // The painting rigged: one undo step over the painting's own, and the scene stays unsaved.
+    document_.undoStack()->push(
+        new SetCreaturesCommand(&document_, scene.creatures, tr("Rig the painted shape")));
+  } else {
+    document_.reset(scene, {});
+    document_.undoStack()->resetClean();  // an imported, rigged mesh is work not saved yet
+    updateTitle();
+  }
   modes_->setMode(Mode::Rig);  // check the parts, then animate
   const auto& c = document_.scene().creatures.front();
   statusBar()->showMessage(tr("Rigged %1: %2 parts — %3")

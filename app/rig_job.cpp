@@ -38,6 +38,7 @@ bool RigJob::start(const QString& path) {
   }
   if (thread_) return false;
   repainting_ = false;
+  painted_ = false;
   return run(QFileInfo(path).fileName(), [this, file, importer](const model::Progress& progress) {
     std::vector<std::string> notes;
     anim::Scene scene = importer->read(file, notes, progress);
@@ -51,6 +52,7 @@ bool RigJob::startRepaint(const anim::Creature& creature, const model::TriangleM
   if (thread_) return false;
   path_ = tr("the repainted shape");
   repainting_ = true;
+  painted_ = false;
   return run(path_, [this, creature, mesh, painting](const model::Progress& progress) {
     model::RigReport report;
     anim::Scene scene;
@@ -65,6 +67,7 @@ bool RigJob::startPainted(const model::TriangleMesh& mesh, const std::vector<ani
   if (thread_) return false;
   path_ = tr("the painted shape");
   repainting_ = false;
+  painted_ = true;
   return run(path_, [this, mesh, painting](const model::Progress& progress) {
     model::RigReport report;
     anim::Scene scene;

@@ -35,6 +35,8 @@ class RigJob : public QObject {
                     const std::vector<anim::PaintStroke>& painting);
   /// Whether the running (or last) job is a repaint.
   bool repainting() const { return repainting_; }
+  /// Whether the last job rigged the scene's own painting (startPainted).
+  bool painted() const { return painted_; }
   bool running() const { return thread_ != nullptr; }
   /// The progress dialog while running (for tests), else null.
   QProgressDialog* dialog() const { return dialog_; }
@@ -63,6 +65,7 @@ class RigJob : public QObject {
   QString error_;
   bool cancelled_ = false;
   bool repainting_ = false;
+  bool painted_ = false;
 };
 
 }  // namespace polyp::app

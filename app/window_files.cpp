@@ -139,12 +139,18 @@ void MainWindow::addDemoMenu(QMenu* file) {
   fillExamplesMenu(examples);
   QMenu* demos = file->addMenu(tr("New &Demo"));
   demos->setObjectName("demoMenu");
-  demos->addAction(tr("&Coral (three levels)"), this, [this] {
-    if (maybeSave()) newDemo("coral");
-  });
-  demos->addAction(tr("&Flowers (three on a bed)"), this, [this] {
-    if (maybeSave()) newDemo("flowers");
-  });
+  demos
+      ->addAction(tr("&Coral (three levels)"), this,
+                  [this] {
+                    if (maybeSave()) newDemo("coral");
+                  })
+      ->setObjectName("demo_coral");
+  demos
+      ->addAction(tr("&Flowers (three on a bed)"), this,
+                  [this] {
+                    if (maybeSave()) newDemo("flowers");
+                  })
+      ->setObjectName("demo_flowers");
   const std::pair<const char*, QString> swimmers[] = {{"euglena", tr("&Euglena (swims, beats, inner parts)")},
                                                       {"jellyfish", tr("&Jellyfish (pulses as it swims)")}};
   for (const auto& [name, title] : swimmers) {

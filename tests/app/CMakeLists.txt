@@ -1,6 +1,6 @@
 # GUI tests: the real widgets under Xvfb (`xvfb-run -a ctest -L gui`).
 foreach(name main_window group_tools rig_job render file_actions workflow desktop frame_speed paint_edit examples
-    motion_layers)
+    motion_layers unsaved_work)
   add_executable(${name}_tests ${name}_test.cpp)
   target_link_libraries(${name}_tests PRIVATE polyp_app_lib Qt6::Test nlohmann_json::nlohmann_json)
   set_target_properties(${name}_tests PROPERTIES AUTOMOC ON)

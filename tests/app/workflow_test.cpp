@@ -2,13 +2,16 @@
 // export, save, reopen — end to end; the outliner; recent files and drag-and-drop.
 
 #include <QAction>
+#include <QApplication>
 #include <QDoubleSpinBox>
 #include <QElapsedTimer>
+#include <QMessageBox>
 #include <QMimeData>
 #include <QProcess>
 #include <QSignalSpy>
 #include <QStatusBar>
 #include <QTemporaryDir>
+#include <QTimer>
 #include <QToolBar>
 #include <QTreeWidget>
 #include <QUndoStack>
@@ -240,6 +243,66 @@ class WorkflowTest : public QObject {
     QVERIFY(xdotool(strokeThrough(base, line(base, {40, 0}, 20), "0.02")));
     window.document()->setPlaying(false);
     QVERIFY2((travelOf(c().parts[body]) != nullptr), qPrintable(window.statusBar()->currentMessage()));
+  }
+
+  // issue 28 under real X input: a new empty scene, a body and an arm painted, Ctrl+R rigs them;
+  // Ctrl+N (New Demo) then asks to save the rigged creature, and Escape keeps it; Ctrl+Z takes the
+  // rig back to the painting.
+  void riggedWorkIsNotLostUnderRealInput() {
+    app::MainWindow window;
+    window.move(0, 0);
+    QVERIFY(shown(window));
+    window.raise();
+    window.activateWindow();
+    window.findChild<QAction*>("newEmptyScene")->trigger();
+    app::Document* document = window.document();
+    app::Viewport* viewport = window.viewport();
+    const QSize size = viewport->size();
+    const auto at = [&](double x, double y) {
+      return viewport->mapToGlobal(
+          QPoint(static_cast<int>(size.width() * x), static_cast<int>(size.height() * y)));
+    };
+    const auto line = [](QPoint from, QPoint to, int moves) {
+      std::vector<QPoint> path;
+      for (int k = 1; k <= moves; ++k) path.push_back(from + (to - from) * k / moves);
+      return path;
+    };
+    window.findChild<QDoubleSpinBox*>("brushWidth")->setValue(24.0);
+    QVERIFY(xdotool(strokeThrough(at(0.5, 0.78), line(at(0.5, 0.78), at(0.5, 0.43), 14), "0.02")));
+    window.findChild<QDoubleSpinBox*>("brushWidth")->setValue(7.0);
+    QVERIFY(xdotool(strokeThrough(at(0.5, 0.45), line(at(0.5, 0.45), at(0.7, 0.25), 12), "0.02")));
+    QCOMPARE(document->scene().painting.size(), std::size_t(2));
+    QSignalSpy rigged(window.rigJob(), &app::RigJob::succeeded);
+    QVERIFY(xdotool({"key", "ctrl+r"}));
+    QVERIFY(rigged.count() > 0 || rigged.wait(60000));
+    QTest::qWait(200);
+    QCOMPARE(document->scene().creatures.at(0).parts.size(), std::size_t(2));
+    QVERIFY(window.isWindowModified());
+    const std::string work = model::serializeProject(document->scene());
+    // Ctrl+N (after a click on empty space: the rig's progress dialog took the focus): the
+    // question comes, a modal box; Escape answers Cancel.
+    const QPoint corner = at(0.05, 0.05);
+    QVERIFY(xdotool({"mousemove", QString::number(corner.x()), QString::number(corner.y()), "sleep", "0.1",
+                     "click", "1"}));
+    bool asked = false;
+    QTimer poll;
+    poll.setInterval(50);
+    connect(&poll, &QTimer::timeout, [&] {
+      if (auto* box = qobject_cast<QMessageBox*>(QApplication::activeModalWidget());
+          box && box->windowTitle() == "Unsaved changes" && !asked) {
+        asked = true;
+        QProcess::startDetached("xdotool", {"sleep", "0.2", "key", "Escape"});
+      }
+    });
+    poll.start();
+    QVERIFY(xdotool({"key", "ctrl+n"}));
+    QTRY_VERIFY_WITH_TIMEOUT(asked && !QApplication::activeModalWidget(), 10000);
+    poll.stop();
+    QCOMPARE(model::serializeProject(document->scene()), work);
+    QVERIFY(xdotool({"mousemove", QString::number(corner.x()), QString::number(corner.y()), "sleep", "0.1",
+                     "click", "1", "sleep", "0.1", "key", "ctrl+z"}));
+    QVERIFY(document->scene().creatures.empty());
+    QCOMPARE(document->scene().painting.size(), std::size_t(2));
   }
 
   // A first-time user's whole path: paint a body and two tentacles, rig, draw a motion on one
