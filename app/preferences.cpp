@@ -6,6 +6,7 @@
 #include <QFormLayout>
 #include <QSettings>
 #include <QSpinBox>
+#include <cmath>
 
 namespace polyp::app {
 
@@ -17,6 +18,8 @@ Preferences Preferences::load() {
   p.exportFps = std::clamp(s.value("preferences/exportFps", p.exportFps).toDouble(), 1.0, 240.0);
   p.playbackSpeed = std::clamp(s.value("preferences/playbackSpeed", p.playbackSpeed).toDouble(), 0.1, 4.0);
   p.startWithDemo = s.value("preferences/startWithDemo", p.startWithDemo).toBool();
+  p.importMemoryGB = std::clamp(s.value("import/memoryGB", p.importMemoryGB).toDouble(), 0.25, 1024.0);
+  p.importSeconds = std::clamp(s.value("import/seconds", p.importSeconds).toDouble(), 5.0, 3600.0);
   return p;
 }
 
@@ -27,6 +30,8 @@ void Preferences::save() const {
   s.setValue("preferences/exportFps", exportFps);
   s.setValue("preferences/playbackSpeed", playbackSpeed);
   s.setValue("preferences/startWithDemo", startWithDemo);
+  s.setValue("import/memoryGB", importMemoryGB);
+  s.setValue("import/seconds", importSeconds);
 }
 
 PreferencesDialog::PreferencesDialog(const Preferences& current, QWidget* parent) : QDialog(parent) {
@@ -63,6 +68,23 @@ PreferencesDialog::PreferencesDialog(const Preferences& current, QWidget* parent
   form->addRow(tr("Export frame rate of new scenes"), fps_);
   form->addRow(tr("Playback speed at start"), speed_);
   form->addRow(demo_);
+  importMemory_ = new QDoubleSpinBox(this);
+  importMemory_->setObjectName("prefImportMemory");
+  importMemory_->setRange(0.25, 1024.0);
+  importMemory_->setSuffix(tr(" GB"));
+  importMemory_->setValue(current.importMemoryGB);
+  importSeconds_ = new QSpinBox(this);
+  importSeconds_->setObjectName("prefImportSeconds");
+  importSeconds_->setRange(5, 3600);
+  importSeconds_->setSuffix(tr(" s"));
+  importSeconds_->setValue(static_cast<int>(std::lround(current.importSeconds)));
+  const QString why =
+      tr("FBX, COLLADA and plugins' formats are read in a separate process: past "
+         "this, the file is refused and Polyp goes on untouched");
+  importMemory_->setToolTip(why);
+  importSeconds_->setToolTip(why);
+  form->addRow(tr("Import limits: memory"), importMemory_);
+  form->addRow(tr("Import limits: time"), importSeconds_);
   auto* buttons = new QDialogButtonBox(QDialogButtonBox::Ok | QDialogButtonBox::Cancel, this);
   connect(buttons, &QDialogButtonBox::accepted, this, &QDialog::accept);
   connect(buttons, &QDialogButtonBox::rejected, this, &QDialog::reject);
@@ -76,6 +98,8 @@ Preferences PreferencesDialog::value() const {
   p.exportFps = fps_->value();
   p.playbackSpeed = speed_->value();
   p.startWithDemo = demo_->isChecked();
+  p.importMemoryGB = importMemory_->value();
+  p.importSeconds = importSeconds_->value();
   return p;
 }
 

@@ -10,7 +10,9 @@
 #include "polyp/model/rig/repaint.h"
 #include "polyp/model/rig/rig.h"
 #include "polyp/model/rig/stroke_rig.h"
+#include "polyp/plugin/contained_read.h"
 #include "polyp/plugin/registry.h"
+#include "preferences.h"
 
 namespace polyp::app {
 
@@ -39,9 +41,10 @@ bool RigJob::start(const QString& path) {
   if (thread_) return false;
   repainting_ = false;
   painted_ = false;
-  return run(QFileInfo(path).fileName(), [this, file, importer](const model::Progress& progress) {
+  const plugin::ReadLimits limits = Preferences::load().importLimits();
+  return run(QFileInfo(path).fileName(), [this, file, limits](const model::Progress& progress) {
     std::vector<std::string> notes;
-    anim::Scene scene = importer->read(file, notes, progress);
+    anim::Scene scene = plugin::readScene(file, notes, progress, limits);  // contained where foreign
     for (const auto& line : notes) notes_ << QString::fromStdString(line);
     return scene;
   });

@@ -6,6 +6,7 @@
 #include <QWheelEvent>
 
 #include "polyp/anim/bend.h"
+#include "polyp/model/shape/paint.h"
 #include "selection.h"
 #include "viewport_impl.h"
 
@@ -133,9 +134,8 @@ std::vector<double> strokeWidths(const anim::PaintStroke& stroke, const std::vec
 void Viewport::beginPaint(const QPointF& position, double pressure) {
   // The view plane through the surface under the press, else through the focal point.
   const Eigen::Vector2d at = d_->toDisplay(position, this);
-  Vec3 origin = d_->focalPoint();
-  if (d_->picker->Pick(at.x(), at.y(), 0.0, d_->renderer))
-    origin = Eigen::Map<const Vec3>(d_->picker->GetPickPosition());
+  const bool onSurface = d_->picker->Pick(at.x(), at.y(), 0.0, d_->renderer);
+  Vec3 origin = onSurface ? Vec3(Eigen::Map<const Vec3>(d_->picker->GetPickPosition())) : d_->focalPoint();
   double up[3];
   d_->renderer->GetActiveCamera()->GetViewUp(up);
   const Vec3 forward = d_->viewDirection();
@@ -146,6 +146,19 @@ void Viewport::beginPaint(const QPointF& position, double pressure) {
   d_->paint.origin = origin;
   d_->paint.right = right;
   d_->paint.up = right.cross(forward).normalized();
+  if (!onSurface && !document_->scene().painting.empty()) {
+    // Just past the painting's surface (a twig's rounded tip): at the depth of the stroke there,
+    // so the new one joins it instead of floating in front of it as a separate piece.
+    anim::PaintStroke probe = d_->paint;
+    probe.outline = false;
+    probe.width = std::max(probe.width, 1e-3);
+    probe.points = {Eigen::Vector2d::Zero(), Eigen::Vector2d(probe.width, 0.0)};
+    try {
+      origin = model::placedOnSurface(document_->scene().painting, probe).origin;
+      d_->paint.origin = origin;
+    } catch (const anim::Error&) {  // the focal plane, as before
+    }
+  }
   d_->planePoint = origin;
   d_->planeNormal = forward;
   d_->trail.clear();

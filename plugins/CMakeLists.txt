@@ -14,7 +14,7 @@ target_include_directories(polyp_builtin_plugins PUBLIC api/include)
 target_link_libraries(polyp_builtin_plugins PUBLIC polyp::model Qt6::Core PRIVATE PkgConfig::ASSIMP)
 polyp_target_warnings(polyp_builtin_plugins)
 
-add_library(polyp_plugin STATIC api/src/registry.cpp)
+add_library(polyp_plugin STATIC api/src/registry.cpp api/src/contained_read.cpp)
 add_library(polyp::plugin ALIAS polyp_plugin)
 target_include_directories(polyp_plugin PUBLIC api/include)
 target_link_libraries(polyp_plugin PUBLIC polyp::model Qt6::Core PRIVATE polyp_builtin_plugins)

@@ -43,6 +43,9 @@ polyp_add_gtest(cli_tests LABEL io
     cli/cli_motion_kinds_test.cpp cli/cli_motion_layers_test.cpp
   LIBS polyp::model nlohmann_json::nlohmann_json)
 add_dependencies(cli_tests polyp-cli polyp_csv_tracks polyp_delayed_model polyp_wrong_api)
+polyp_add_gtest(plugin_tests LABEL io
+  SOURCES plugins/contained_read_test.cpp
+  LIBS polyp::plugin)
 
 # A plugin built for another plugin API version, which the loader must refuse.
 set(CMAKE_AUTOMOC ON)

@@ -9,6 +9,7 @@
 #include "polyp/anim/sync.h"
 #include "polyp/model/io/gltf.h"
 #include "polyp/model/io/project_file.h"
+#include "polyp/plugin/contained_read.h"
 #include "polyp/plugin/registry.h"
 
 namespace polyp::cli {
@@ -60,12 +61,17 @@ int exportScene(const Args& args) {
 }
 
 int importScene(const Args& args) {
-  args.allow({"o"});
+  args.allow({"o", "max-memory", "max-seconds"});
   if (args.positional().size() != 1) throw Error("expected one file to import");
   const std::filesystem::path in = args.positional()[0];
-  const plugin::Importer& importer = plugin::importerFor(in);
+  const plugin::ReadLimits limits{.memoryGB = args.number("max-memory", plugin::ReadLimits{}.memoryGB),
+                                  .seconds = args.number("max-seconds", plugin::ReadLimits{}.seconds)};
+  if (!(limits.memoryGB > 0.0 && limits.memoryGB <= 1024.0))
+    throw Error("--max-memory takes gigabytes from 0 to 1024 (e.g. 4)");
+  if (!(limits.seconds > 0.0 && limits.seconds <= 86400.0))
+    throw Error("--max-seconds takes seconds from 0 to 86400 (e.g. 60)");
   std::vector<std::string> notes;
-  const anim::Scene scene = importer.read(in, notes, {});
+  const anim::Scene scene = plugin::readScene(in, notes, {}, limits);
   model::saveProject(scene, args.required("o"));
   for (const auto& n : notes) std::cerr << n << "\n";
   return 0;

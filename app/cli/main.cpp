@@ -141,11 +141,15 @@ Commands:
       clip sampled at F frames per second (default 30); --tolerance keeps only the keyframes that
       keep every joint within T × the creature's size of every sample (0.001: 0.1%). Mesh formats: the skinned shape at frame
       0, or every frame A…B as OUT_0012.obj and so on (frame f at time f / F).
-  import SKINNED.glb|.gltf|MESH.obj|.ply|.stl|.off -o OUT.polyp
+  import SKINNED.glb|.gltf|.fbx|.dae|…|MESH.obj|.ply|.stl|.off -o OUT.polyp [--max-memory GB]
+         [--max-seconds S]
       A skinned glTF (from Blender, or Polyp's own export) becomes a creature: the skeleton is
       split at its branch joints into linear parts (Polyp's <part>_j<joint> names are followed),
       the weights kept, and its first clip plays as keyframes on the parts. A mesh file is
-      repaired and rigged as by the rig command (default options).
+      repaired and rigged as by the rig command (default options). Other formats (FBX, COLLADA
+      and more through Assimp, or a plugin's) are read in a child process that may use GB more
+      memory (default 4) for S seconds (default 60); past either, the file is refused, saying
+      which limit it hit.
   render FILE.polyp -o FOLDER/|VIDEO.mp4|VIDEO.gif [--frames A:B] [--fps F] [--size WxH]
          [--view x,y,z]
       Render frames offscreen through VTK (an X display is needed: use xvfb-run without one):

@@ -5,8 +5,10 @@
 #include <QDoubleSpinBox>
 #include <QMessageBox>
 #include <QProgressDialog>
+#include <QSettings>
 #include <QSignalSpy>
 #include <QStatusBar>
+#include <QTemporaryDir>
 #include <QUndoStack>
 #include <QtTest>
 
@@ -73,6 +75,33 @@ class RigJobTest : public QObject {
     QVERIFY(failed.wait(60000));
     QCOMPARE(failed.first().at(1).toBool(), false);
     QVERIFY2(failed.first().at(0).toString().contains("every face is degenerate"),
+             qPrintable(failed.first().at(0).toString()));
+    QCOMPARE(model::serializeProject(window.document()->scene()), before);
+  }
+
+  // issue 28: a hostile COLLADA file (its positions claim two billion floats) is read in a child
+  // process under the Preferences' memory limit: refused, naming the limit, the window standing
+  // and the scene as it was.
+  void aHostileFileIsRefusedAtTheImportLimit() {
+    QFile fixture(QString(POLYP_TEST_DATA) + "/../tests/fixtures/rigs/creature.dae");
+    QVERIFY(fixture.open(QIODevice::ReadOnly));
+    QByteArray dae = fixture.readAll();
+    dae.replace(R"(id="body-mesh-positions-array" count="900")",
+                R"(id="body-mesh-positions-array" count="2000000900")");
+    QTemporaryDir dir;
+    QFile hostile(dir.filePath("hostile.dae"));
+    QVERIFY(hostile.open(QIODevice::WriteOnly) && hostile.write(dae) == dae.size());
+    hostile.close();
+    QSettings().setValue("import/memoryGB", 1.0);
+    app::MainWindow window;
+    QVERIFY(shown(window));
+    const std::string before = model::serializeProject(window.document()->scene());
+    QSignalSpy failed(window.rigJob(), &app::RigJob::failed);
+    QVERIFY(window.importMesh(hostile.fileName(), false));
+    QVERIFY(failed.wait(60000));
+    QSettings().remove("import/memoryGB");
+    QCOMPARE(failed.first().at(1).toBool(), false);
+    QVERIFY2(failed.first().at(0).toString().contains("needed more than the memory limit of 1 GB"),
              qPrintable(failed.first().at(0).toString()));
     QCOMPARE(model::serializeProject(window.document()->scene()), before);
   }

@@ -87,6 +87,27 @@ class WorkflowTest : public QObject {
     return x.exitStatus() == QProcess::NormalExit && x.exitCode() == 0;
   }
 
+  /// The window at the screen's corner, in front, on a new empty scene (to paint with real input).
+  static bool emptySceneInFront(app::MainWindow& window) {
+    window.move(0, 0);
+    if (!shown(window)) return false;
+    window.raise();
+    window.activateWindow();
+    window.findChild<QAction*>("newEmptyScene")->trigger();
+    return true;
+  }
+  /// The screen point at fractions (x, y) of the viewport's size.
+  static QPoint screenAt(QWidget* viewport, double x, double y) {
+    return viewport->mapToGlobal(
+        QPoint(static_cast<int>(viewport->width() * x), static_cast<int>(viewport->height() * y)));
+  }
+  /// `moves` points along the straight line after `from` to `to`.
+  static std::vector<QPoint> line(QPoint from, QPoint to, int moves) {
+    std::vector<QPoint> path;
+    for (int k = 1; k <= moves; ++k) path.push_back(from + (to - from) * k / moves);
+    return path;
+  }
+
   /// xdotool's arguments for a stroke: press at `from`, move through `path` a `pause` (seconds)
   /// apart, release 50 ms after the last move.
   static QStringList strokeThrough(QPoint from, const std::vector<QPoint>& path, const QString& pause) {
@@ -250,23 +271,10 @@ class WorkflowTest : public QObject {
   // rig back to the painting.
   void riggedWorkIsNotLostUnderRealInput() {
     app::MainWindow window;
-    window.move(0, 0);
-    QVERIFY(shown(window));
-    window.raise();
-    window.activateWindow();
-    window.findChild<QAction*>("newEmptyScene")->trigger();
+    QVERIFY(emptySceneInFront(window));
     app::Document* document = window.document();
     app::Viewport* viewport = window.viewport();
-    const QSize size = viewport->size();
-    const auto at = [&](double x, double y) {
-      return viewport->mapToGlobal(
-          QPoint(static_cast<int>(size.width() * x), static_cast<int>(size.height() * y)));
-    };
-    const auto line = [](QPoint from, QPoint to, int moves) {
-      std::vector<QPoint> path;
-      for (int k = 1; k <= moves; ++k) path.push_back(from + (to - from) * k / moves);
-      return path;
-    };
+    const auto at = [&](double x, double y) { return screenAt(viewport, x, y); };
     window.findChild<QDoubleSpinBox*>("brushWidth")->setValue(24.0);
     QVERIFY(xdotool(strokeThrough(at(0.5, 0.78), line(at(0.5, 0.78), at(0.5, 0.43), 14), "0.02")));
     window.findChild<QDoubleSpinBox*>("brushWidth")->setValue(7.0);
@@ -303,6 +311,31 @@ class WorkflowTest : public QObject {
                      "click", "1", "sleep", "0.1", "key", "ctrl+z"}));
     QVERIFY(document->scene().creatures.empty());
     QCOMPARE(document->scene().painting.size(), std::size_t(2));
+  }
+
+  // issue 28 under real X input: a crown painted as people paint it (a trunk, then four arms all
+  // from its top) rigs as painted: every arm hangs on the trunk, none on another.
+  void armsFromOneSpotAreSiblingsUnderRealInput() {
+    app::MainWindow window;
+    QVERIFY(emptySceneInFront(window));
+    app::Document* document = window.document();
+    app::Viewport* viewport = window.viewport();
+    const auto at = [&](double x, double y) { return screenAt(viewport, x, y); };
+    auto* width = window.findChild<QDoubleSpinBox*>("brushWidth");
+    width->setValue(16.0);
+    QVERIFY(xdotool(strokeThrough(at(0.5, 0.8), line(at(0.5, 0.8), at(0.5, 0.5), 12), "0.02")));
+    width->setValue(10.0);
+    for (const double x : {0.7, 0.58, 0.42, 0.3}) {
+      QVERIFY(xdotool(strokeThrough(at(0.5, 0.5), line(at(0.5, 0.5), at(x, 0.22), 12), "0.02")));
+    }
+    QCOMPARE(document->scene().painting.size(), std::size_t(5));
+    QSignalSpy rigged(window.rigJob(), &app::RigJob::succeeded);
+    QVERIFY(xdotool({"key", "ctrl+r"}));
+    QVERIFY(rigged.count() > 0 || rigged.wait(60000));
+    QTest::qWait(200);
+    const anim::Creature& c = document->scene().creatures.at(0);
+    QCOMPARE(c.parts.size(), std::size_t(5));
+    for (std::size_t k = 1; k < 5; ++k) QVERIFY2(c.parts[k].parent == 0, c.parts[k].name.c_str());
   }
 
   // A first-time user's whole path: paint a body and two tentacles, rig, draw a motion on one

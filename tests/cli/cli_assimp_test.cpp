@@ -88,3 +88,27 @@ TEST_F(Cli, FilesAssimpCannotUseAreRefusedWithTheReason) {
   EXPECT_NE(still.err.find("no mesh in it is skinned"), std::string::npos) << still.err;
   EXPECT_FALSE(fs::exists(path("out.polyp")));
 }
+
+// A few bytes changed in a real COLLADA file (its positions claim two billion floats) must not
+// take the machine down: the reader runs contained and the file is refused at the memory budget,
+// quickly, with nothing written; the limits are checked.
+TEST_F(Cli, AHostileFileIsRefusedAtTheReadersBudget) {
+  std::ifstream in(kRigs / "creature.dae", std::ios::binary);
+  std::string dae((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+  const std::string honest = R"(id="body-mesh-positions-array" count="900")";
+  const auto at = dae.find(honest);
+  ASSERT_NE(at, std::string::npos);
+  dae.replace(at, honest.size(), R"(id="body-mesh-positions-array" count="2000000900")");
+  write("hostile.dae", dae);
+  const Result hostile =
+      run("import " + path("hostile.dae").string() + " -o " + path("out.polyp").string() + " --max-memory 1");
+  EXPECT_NE(hostile.code, 0);
+  EXPECT_NE(hostile.err.find("refused: reading it needed more than the memory limit of 1 GB"),
+            std::string::npos)
+      << hostile.err;
+  EXPECT_FALSE(fs::exists(path("out.polyp")));
+  const Result zero = run("import " + (kRigs / "creature.dae").string() + " -o " +
+                          path("out.polyp").string() + " --max-seconds 0");
+  EXPECT_NE(zero.code, 0);
+  EXPECT_NE(zero.err.find("--max-seconds takes seconds"), std::string::npos) << zero.err;
+}

@@ -72,6 +72,20 @@ TEST(Paint, ASecondStrokeOnTheFirstBlendsAndUndoGivesTheMeshBack) {
   EXPECT_EQ(model::paintedShape(strokes), first);
 }
 
+// A stroke started at another's very tip, where the line of sight just misses the rounded end,
+// still joins it (at its depth), where floating in front of it would make a separate piece; one
+// started far from everything stays where it was drawn.
+TEST(Paint, AStrokeFromAnotherStrokesTipJoinsIt) {
+  // data/painted/trunk_to_leaf.json: trunk, branch, twig (width 4), a leaf from the twig's tip.
+  std::vector<PaintStroke> strokes =
+      model::loadRegionsFile(std::string(POLYP_TEST_DATA) + "/painted/trunk_to_leaf.json");
+  ASSERT_EQ(strokes.size(), 4u);
+  EXPECT_NEAR(strokes[3].origin.z(), strokes[2].origin.z(), 2.0);  // within the twig's radius
+  EXPECT_EQ(model::topology(model::paintedShape(strokes)).components, 1);
+  PaintStroke apart = brush({{60, 40}, {65, 50}}, 2.0);
+  EXPECT_EQ(model::placedOnSurface(strokes, apart).origin, apart.origin);
+}
+
 TEST(Paint, AClosedOutlineIsInflatedAroundItsSkeleton) {
   PaintStroke outline;
   outline.outline = true;

@@ -89,6 +89,29 @@ TEST(StrokeRig, StrokeOnStrokeOnStrokeIsAsDeepAsPainted) {
   expectSoundRig(p);
 }
 
+// Strokes painted from one spot (issue 28, data/painted/make_one_spot.py): arms that start where
+// each other start are siblings on what they start from, never chained on each other; every
+// stroke is a part.
+TEST(StrokeRig, ArmsPaintedFromOneSpotAreSiblings) {
+  for (const auto& [name, strokes] : std::vector<std::pair<std::string, int>>{
+           {"y_from_top", 3}, {"starfish_from_centre", 6}, {"anemone_crown", 8}, {"octopus", 9}}) {
+    SCOPED_TRACE(name);
+    const Painted p = rigged(name);
+    std::map<int, int> expected{{0, -1}};
+    for (int k = 1; k < strokes; ++k) expected[k] = 0;
+    EXPECT_EQ(parentStrokes(p.creature), expected);
+    expectSoundRig(p);
+  }
+}
+
+// A leaf painted from the very tip of a twig (its start just past the twig's rounded end) joins
+// the twig: trunk → branch (from the trunk's side) → twig (from the branch's middle) → leaf.
+TEST(StrokeRig, ALeafFromATwigsTipIsTheFourthLevel) {
+  const Painted p = rigged("trunk_to_leaf");
+  EXPECT_EQ(parentStrokes(p.creature), (std::map<int, int>{{0, -1}, {1, 0}, {2, 1}, {3, 2}}));
+  expectSoundRig(p);
+}
+
 // A stroke drawn from its tip toward the shape is the same part, its root on the shape.
 TEST(StrokeRig, AStrokeDrawnTowardTheShapeStartsOnIt) {
   Painted p = rigged("y");
@@ -111,7 +134,10 @@ TEST(StrokeRig, AStrokeInsideAnotherMakesNoPart) {
   model::RigReport report;
   const anim::Creature c = model::rigPainted(p.strokes, model::paintedShape(p.strokes), "y", {}, &report);
   EXPECT_EQ(c.parts.size(), 3u);
-  EXPECT_NE(::testing::PrintToString(report.notes).find("stroke 7 lies inside"), std::string::npos);
+  // Said with the stroke it merged into: it starts inside the stem.
+  EXPECT_NE(::testing::PrintToString(report.notes).find("stroke 7 lies inside the paint of stroke 0 (body)"),
+            std::string::npos)
+      << ::testing::PrintToString(report.notes);
 }
 
 // Widths along a stroke: a tentacle tapering from 8 to 2 is four times thinner at its tip.

@@ -159,6 +159,44 @@ double leavesParentAt(const Axis& axis, const Axis& parent) {
   return 0.5 * total;
 }
 
+/// The stroke a stroke hangs on (issue 28), as a person painting reads it: one that starts where
+/// an earlier stroke starts is its sibling (its parent's child; the root's child when that stroke
+/// is the root), so arms painted from one spot hang on what they start from, not on each other;
+/// else it is a child of the earlier stroke its start lies deepest inside (depth relative to that
+/// stroke's width, over the part of it that is its own), the coarser (earlier, wider) one when two
+/// are nearly as deep. A stroke drawn toward the shape (its end inside, its start outside) is
+/// turned round first. `own[j]`, `partOf[j]` and `hangsOn[j]` (the stroke j hangs on, −1 for the
+/// root) are those of the strokes before k.
+int parentStroke(std::size_t k, Axis& axis, const std::vector<Axis>& axes, const std::vector<Axis>& own,
+                 const std::vector<int>& partOf, const std::vector<int>& hangsOn) {
+  double atStart = INFINITY, atEnd = INFINITY;
+  for (std::size_t j = 0; j < k; ++j) {
+    if (partOf[j] < 0) continue;
+    atStart = std::min(atStart, own[j].depth(axis.p.front()));
+    atEnd = std::min(atEnd, own[j].depth(axis.p.back()));
+  }
+  if (atEnd < 1.0 && atEnd < 0.5 * atStart) axis.reverse();
+  // Siblings: the start within the width of an earlier stroke's start (the wider of the two).
+  for (std::size_t j = 0; j < k; ++j) {
+    if (partOf[j] < 0) continue;
+    const double reach = 1.5 * std::max(axes[j].r.front(), axis.r.front());
+    if ((axes[j].p.front() - axis.p.front()).norm() <= reach)
+      return hangsOn[j] >= 0 ? hangsOn[j] : static_cast<int>(j);
+  }
+  // Children: the deepest inside, the coarser on a near tie.
+  int best = -1;
+  double deepest = INFINITY, width = 0.0;
+  for (std::size_t j = 0; j < k; ++j) {
+    if (partOf[j] < 0) continue;
+    const double d = own[j].depth(axis.p.front());
+    double w = 0.0;
+    for (const double r : axes[j].r) w += r / static_cast<double>(axes[j].r.size());
+    if (d < 0.85 * deepest || (d < 1.15 * deepest && w > width))
+      std::tie(best, deepest, width) = std::tuple{static_cast<int>(j), d, w};
+  }
+  return best;
+}
+
 /// Each vertex's stroke: the one whose paint (its own convolution field) is strongest there.
 std::vector<int> vertexStrokes(const std::vector<std::vector<SkeletonCurve>>& curves,
                                const TriangleMesh& mesh, const Progress& progress) {
@@ -207,30 +245,27 @@ anim::Creature rigPainted(const std::vector<PaintStroke>& given, const TriangleM
   // The axis a part owns: from where it leaves its parent (what lies inside the parent is the
   // parent's, so a stroke starting where a sibling starts hangs on their parent, not the sibling).
   std::vector<Axis> own(n);
+  std::vector<int> hangsOn(n, -1);  // the stroke each hangs on
   for (std::size_t k = 0; k < n; ++k) {
     Axis& axis = axes[k];
     if (count[k] == 0 || axis.length() <= 0.0) {
+      // Said, with the stroke it merged into (the one it would hang on): never a silent loss.
+      Axis copy = axis;
+      const int into = axis.length() > 0.0 && !creature.parts.empty()
+                           ? parentStroke(k, copy, axes, own, partOf, hangsOn)
+                           : -1;
       rig_graph::note(
-          report, message("stroke ", strokes[k].id, " lies inside the others' paint: no part of its own"));
+          report,
+          into < 0
+              ? message("stroke ", strokes[k].id, " lies inside the others' paint: no part of its own")
+              : message("stroke ", strokes[k].id, " lies inside the paint of stroke ",
+                        strokes[static_cast<std::size_t>(into)].id, " (",
+                        creature.parts[static_cast<std::size_t>(partOf[static_cast<std::size_t>(into)])].name,
+                        "): no part of its own, merged into that part"));
       continue;
     }
-    int parent = -1;
-    if (!creature.parts.empty()) {
-      // The earlier stroke each end lies deepest in; a stroke drawn toward the shape turns round.
-      double atStart = INFINITY, atEnd = INFINITY;
-      int startIn = -1, endIn = -1;
-      for (std::size_t j = 0; j < k; ++j) {
-        if (partOf[j] < 0) continue;
-        const double s = own[j].depth(axis.p.front()), e = own[j].depth(axis.p.back());
-        if (s < atStart) std::tie(atStart, startIn) = std::pair{s, static_cast<int>(j)};
-        if (e < atEnd) std::tie(atEnd, endIn) = std::pair{e, static_cast<int>(j)};
-      }
-      if (atEnd < 1.0 && atEnd < 0.5 * atStart) {
-        axis.reverse();
-        startIn = endIn;
-      }
-      parent = startIn;
-    }
+    const int parent = creature.parts.empty() ? -1 : parentStroke(k, axis, axes, own, partOf, hangsOn);
+    hangsOn[k] = parent;
     const double from = parent < 0 ? 0.0 : leavesParentAt(axis, axes[static_cast<std::size_t>(parent)]);
     own[k] = axis.from(from);
     double meanRadius = 0.0;

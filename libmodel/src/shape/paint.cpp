@@ -162,6 +162,18 @@ PaintStroke placedOnSurface(const std::vector<PaintStroke>& existing, PaintStrok
     stroke.origin += in * toward;
     return stroke;
   }
+  // The line passes near the shape but not through it (a start at a stroke's rounded tip, just
+  // past its surface): the depth of the skeleton the line passes closest to (relative to its
+  // radius), so the new stroke joins it instead of floating in front of it.
+  double closest = INFINITY, depth = 0.0;
+  for (const auto& curve : curves) {
+    for (const auto& s : curve) {
+      const double along = (s.p - start).dot(toward);
+      const double off = (s.p - start - along * toward).norm() / std::max(s.radius, 1e-12);
+      if (off < closest) std::tie(closest, depth) = std::pair{off, along};
+    }
+  }
+  stroke.origin += depth * toward;
   return stroke;
 }
 

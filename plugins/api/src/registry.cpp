@@ -71,6 +71,8 @@ Registry::Registry() {
     PluginInfo info;
     info.file = "built-in";
     info.error = check(p.metaData(), info);
+    // Only a built-in plugin may read in this process; a plugin from a folder saying so is not.
+    info.inProcess = p.metaData().value("MetaData").toObject().value("in_process").toBool();
     if (!info.error.empty()) {
       infos_.push_back(std::move(info));
       continue;
@@ -148,7 +150,11 @@ const PluginInfo& Registry::loadFile(const std::filesystem::path& file) {
 void Registry::add(QObject* instance, PluginInfo info) {
   bool any = false;
   if (auto* e = qobject_cast<Exporter*>(instance)) exporters_.push_back(e), any = true;
-  if (auto* i = qobject_cast<Importer*>(instance)) importers_.push_back(i), any = true;
+  if (auto* i = qobject_cast<Importer*>(instance)) {
+    importers_.push_back(i);
+    if (info.inProcess) inProcess_.push_back(i);
+    any = true;
+  }
   if (auto* g = qobject_cast<GroupTool*>(instance)) groupTools_.push_back(g), any = true;
   if (auto* s = qobject_cast<SecondaryModelProvider*>(instance)) {
     secondary_.push_back(s);
@@ -176,6 +182,10 @@ const Importer* Registry::importerFor(const std::filesystem::path& file) const {
     if (std::find(x.begin(), x.end(), ext) != x.end()) return i;
   }
   return nullptr;
+}
+
+bool Registry::readsInProcess(const Importer* importer) const {
+  return std::find(inProcess_.begin(), inProcess_.end(), importer) != inProcess_.end();
 }
 
 std::vector<std::shared_ptr<const anim::SecondaryMotionModel>> Registry::secondaryModels() const {

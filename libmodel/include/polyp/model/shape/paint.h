@@ -25,7 +25,9 @@ std::vector<SkeletonCurve> strokeSkeleton(const PaintStroke& stroke);
 TriangleMesh paintedShape(const std::vector<PaintStroke>& strokes, const ImplicitOptions& options = {});
 
 /// The stroke moved along its view direction onto the surface of what `existing` paints, under
-/// its first point (so a tentacle starts on the body); unchanged on empty space.
+/// its first point (so a tentacle starts on the body); to the depth of the skeleton nearest the
+/// line of sight where that passes just outside the surface (a start at a stroke's tip); unchanged
+/// on empty space.
 PaintStroke placedOnSurface(const std::vector<PaintStroke>& existing, PaintStroke stroke);
 
 /// Gives every stroke without an id (−1) the next free one, in order.

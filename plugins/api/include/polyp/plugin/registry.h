@@ -22,6 +22,9 @@ struct PluginInfo {
   std::string iid;
   std::vector<std::string> capabilities;  ///< "exporter", "importer", "secondary-model", "group-tool"
   bool loaded = false;
+  /// Its reader runs in this process (a built-in reader of Polyp's own formats, whose manifest
+  /// says "in_process"); every other importer's reads are contained (contained_read.h).
+  bool inProcess = false;
   std::string error;  ///< why it was refused (empty when loaded)
 };
 
@@ -48,6 +51,8 @@ class Registry {
   std::vector<const Importer*> importers() const { return importers_; }
   std::vector<const GroupTool*> groupTools() const { return groupTools_; }
   std::vector<std::shared_ptr<const anim::SecondaryMotionModel>> secondaryModels() const;
+  /// Whether the importer's reads run in this process (PluginInfo::inProcess).
+  bool readsInProcess(const Importer* importer) const;
 
   /// $POLYP_PLUGIN_PATH (folders separated by ':'), then <executable folder>/plugins.
   static std::vector<std::filesystem::path> defaultFolders();
@@ -57,6 +62,7 @@ class Registry {
   std::vector<PluginInfo> infos_;
   std::vector<const Exporter*> exporters_;
   std::vector<const Importer*> importers_;
+  std::vector<const Importer*> inProcess_;
   std::vector<const GroupTool*> groupTools_;
   std::vector<const SecondaryModelProvider*> secondary_;
   std::vector<void*> loaders_;  ///< QPluginLoader*, kept so the libraries stay loaded
