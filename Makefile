@@ -54,11 +54,15 @@ fuzz: fuzz-build
 	cd build/fuzz && $(NORANDOM) tests/fuzz/fuzz_project -seed=1 -runs=$(FUZZ_RUNS) $(FUZZ_LIMITS) ci/project ../../tests/fixtures
 	cd build/fuzz && $(NORANDOM) tests/fuzz/fuzz_stroke -seed=1 -runs=$$(( $(FUZZ_RUNS) * 10 )) $(FUZZ_LIMITS) ci/stroke ../../data/strokes ../../data/painted ../../data/prototype/logs ../../tests/fuzz/seeds/stroke
 	cd build/fuzz && $(NORANDOM) tests/fuzz/fuzz_mesh -seed=1 -runs=$(FUZZ_RUNS) $(FUZZ_LIMITS) ci/mesh ../../tests/fuzz/seeds/mesh
+	mkdir -p build/fuzz/ci/import && cp tests/fixtures/rigs/creature.fbx tests/fixtures/rigs/creature.dae build/fuzz/ci/import/
+	cd build/fuzz && $(NORANDOM) tests/fuzz/fuzz_import -seed=1 -runs=$$(( $(FUZZ_RUNS) / 10 )) $(FUZZ_LIMITS) ci/import
 fuzz-explore: fuzz-build
 	mkdir -p build/fuzz/corpus/project build/fuzz/corpus/stroke build/fuzz/corpus/mesh
 	cd build/fuzz && tests/fuzz/fuzz_project -max_total_time=$(FUZZ_SECONDS) $(FUZZ_LIMITS) corpus/project ../../tests/fixtures
 	cd build/fuzz && tests/fuzz/fuzz_stroke -max_total_time=$(FUZZ_SECONDS) $(FUZZ_LIMITS) corpus/stroke ../../data/strokes ../../data/painted ../../data/prototype/logs ../../tests/fuzz/seeds/stroke
 	cd build/fuzz && tests/fuzz/fuzz_mesh -max_total_time=$(FUZZ_SECONDS) $(FUZZ_LIMITS) corpus/mesh ../../tests/fuzz/seeds/mesh
+	mkdir -p build/fuzz/corpus/import && cp tests/fixtures/rigs/creature.fbx tests/fixtures/rigs/creature.dae build/fuzz/corpus/import/
+	cd build/fuzz && tests/fuzz/fuzz_import -max_total_time=$(FUZZ_SECONDS) $(FUZZ_LIMITS) corpus/import
 
 format:
 	git ls-files --cached --others --exclude-standard '*.cpp' '*.h' | xargs clang-format -i

@@ -339,11 +339,13 @@ void MainWindow::rigFinished(const anim::Scene& scene, const QString& path, cons
     updateTitle();
   }
   modes_->setMode(Mode::Rig);  // check the parts, then animate
-  const auto& c = document_.scene().creatures.front();
-  statusBar()->showMessage(tr("Rigged %1: %2 parts — %3")
-                               .arg(QFileInfo(path).fileName())
-                               .arg(c.parts.size())
-                               .arg(notes.isEmpty() ? tr("nothing to repair") : notes.join("; ")));
+  const auto& creatures = document_.scene().creatures;
+  const QString what = creatures.size() == 1
+                           ? tr("%1 parts").arg(creatures.front().parts.size())
+                           : tr("%1 creatures, one per separate piece").arg(creatures.size());
+  statusBar()->showMessage(tr("Rigged %1: %2 — %3")
+                               .arg(QFileInfo(path).fileName(), what,
+                                    notes.isEmpty() ? tr("nothing to repair") : notes.join("; ")));
 }
 
 void MainWindow::rigFailed(const QString& reason, bool cancelled) {

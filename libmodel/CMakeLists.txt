@@ -21,6 +21,7 @@ add_library(polyp_model STATIC
   src/rig/bone_heat.cpp
   src/rig/repaint.cpp
   src/rig/rig.cpp
+  src/rig/rig_pieces.cpp
   src/rig/rig_edit.cpp
   src/rig/rig_graph.cpp
   src/rig/skeleton.cpp

@@ -20,4 +20,6 @@ target_include_directories(polyp_plugin PUBLIC api/include)
 target_link_libraries(polyp_plugin PUBLIC polyp::model Qt6::Core PRIVATE polyp_builtin_plugins)
 polyp_target_warnings(polyp_plugin)
 
-add_subdirectory(examples)
+if(NOT POLYP_FUZZ)
+  add_subdirectory(examples)
+endif()

@@ -103,8 +103,9 @@ Json layerJson(const anim::LayerInfo& info) {
 int info(const Args& args) {
   args.allow({"json"});
   const anim::Scene scene = model::loadProject(onlyInput(args, "project file"));
-  Json parts = Json::array();
+  Json parts = Json::array(), creatures = Json::array();
   for (const auto& c : scene.creatures) {
+    creatures.push_back({{"name", c.name}, {"parts", c.parts.size()}});
     std::vector<std::size_t> vertices(c.parts.size(), 0);
     for (const auto p : c.skin.vertexPart) ++vertices[static_cast<std::size_t>(p)];
     const std::vector<int> depths = model::partDepths(c);
@@ -113,6 +114,7 @@ int info(const Args& args) {
       Json layers = Json::array();
       for (const anim::MotionLayer& layer : p.layers) layers.push_back(layerJson(layer.info()));
       parts.push_back({{"name", p.name},
+                       {"creature", c.name},
                        {"parent", p.parent < 0 ? Json(nullptr) : Json(c.parts[p.parent].name)},
                        {"joints", p.jointCount()},
                        {"vertices", vertices[i]},
@@ -138,13 +140,22 @@ int info(const Args& args) {
     }
   }
   if (args.flag("json")) {
-    std::cout << Json{{"parts", parts}, {"groups", groups}, {"loop_seconds", scene.loopLength}}.dump()
+    std::cout << Json{{"creatures", creatures},
+                      {"parts", parts},
+                      {"groups", groups},
+                      {"loop_seconds", scene.loopLength}}
+                     .dump()
               << "\n";
     return 0;
   }
   std::cout << scene.partCount() << " parts, " << scene.jointCount() << " joints, " << scene.vertexCount()
             << " vertices\n";
+  std::string creature;
   for (const auto& p : parts) {
+    if (scene.creatures.size() > 1 && p["creature"] != creature) {  // a heading per creature
+      creature = p["creature"].get<std::string>();
+      std::cout << creature << ":\n";
+    }
     std::cout << std::string(2 * (1 + p["depth"].get<int>()), ' ') << p["name"].get<std::string>()
               << "  parent=" << (p["parent"].is_null() ? "-" : p["parent"].get<std::string>())
               << "  joints=" << p["joints"] << "  vertices=" << p["vertices"]

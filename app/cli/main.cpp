@@ -39,7 +39,8 @@ Commands:
   info FILE.polyp [--json]
       The part hierarchy (indented by depth), the parent of each, joint and vertex counts, what
       moves each part (its motion layers: bend, stretch, both, per-joint, wave, travel, clip —
-      with --json each layer's kind, start, cycle and what it drives), and the groups.
+      with --json each layer's kind, start, cycle and what it drives), and the groups; with
+      several creatures, each under its name.
   stroke FILE.polyp --part NAME (--effector J [--pivot K] [--wave] | --translate) --input STROKE.json
          [--at T] [--clean-path] [--cycles extract|none] [--loop auto|closed|pingpong]
          [--speed X] [--deform auto|bend|stretch|both] -o OUT.polyp
@@ -130,11 +131,12 @@ Commands:
       stroke remains keeps its name, settings and motion (unchanged chains: the same motion).
   rig MESH.obj|.off|.ply|.stl [--progress] [--name NAME] [--max-hole EDGES] -o OUT.polyp
       Rig a mesh: repair it (weld, drop degenerate faces, orient, close holes of up to EDGES
-      edges, default 200, keep the largest piece), take its curve skeleton (mean curvature flow),
+      edges, default 200), take its curve skeleton (mean curvature flow),
       cut loops where thinnest, split it into linear parts, root = the part of largest volume,
       details breadth-first over junctions, joints along each part, bone-heat skin weights.
-      What was repaired and decided is printed on stderr; a mesh that cannot be repaired is
-      refused with the reason (non-manifold edge, hole too large, no volume, …).
+      A mesh of several separate pieces gives one creature per piece (NAME_1, NAME_2…, largest
+      first). What was repaired and decided is printed on stderr; a mesh that cannot be repaired
+      is refused with the reason (non-manifold edge, hole too large, no volume, …).
   export FILE.polyp -o OUT.glb|.gltf|.obj|.ply|.stl [--frames A:B] [--fps F] [--tolerance T]
       glTF 2.0 (binary .glb, or .gltf with the buffer embedded): the mesh, one skin whose joint
       tree mirrors the part hierarchy (joints named <part>_j<joint>), and the scene loop as one

@@ -10,7 +10,7 @@
 #include "polyp/model/io/project_file.h"
 #include "polyp/model/io/regions_file.h"
 #include "polyp/model/rig/repaint.h"
-#include "polyp/model/rig/rig.h"
+#include "polyp/model/rig/rig_pieces.h"
 #include "polyp/model/rig/stroke_rig.h"
 #include "polyp/model/shape/mesh_repair.h"
 
@@ -122,16 +122,6 @@ int rig(const Args& args) {
   model::RepairOptions repairOptions;
   repairOptions.maxHoleEdges =
       static_cast<int>(args.integer("max-hole", repairOptions.maxHoleEdges, 0, 1000000));
-  model::RepairReport repairs;
-  model::TriangleMesh mesh;
-  try {
-    mesh = model::repairMesh(model::readMesh(input), &repairs, repairOptions);
-  } catch (const Error& e) {
-    const std::string what = e.what();
-    throw Error(what.rfind(input, 0) == 0 ? what : input + ": " + what);
-  }
-  for (const auto& line : repairs.fixes) std::cerr << "repair: " << line << "\n";
-  model::RigReport report;
   double shown = -1.0;
   const model::Progress progress = [&](double fraction, const char* stage) {
     if (verbose && fraction >= shown + 0.05) {
@@ -140,13 +130,20 @@ int rig(const Args& args) {
     }
     return true;
   };
-  std::string name = args.value("name").value_or(std::filesystem::path(input).stem().string());
-  anim::Scene scene;
-  scene.creatures.push_back(model::rigMesh(mesh, name, {}, &report, progress));
-  for (const auto& line : report.notes) std::cerr << "rig: " << line << "\n";
+  const std::string name = args.value("name").value_or(std::filesystem::path(input).stem().string());
+  anim::Scene scene;  // one creature per separate piece of the mesh
+  std::vector<std::string> notes;
+  try {
+    scene.creatures = model::rigPieces(model::readMesh(input), name, notes, repairOptions, {}, progress);
+  } catch (const Error& e) {
+    for (const auto& line : notes) std::cerr << line << "\n";
+    const std::string what = e.what();
+    throw Error(what.rfind(input, 0) == 0 ? what : input + ": " + what);
+  }
+  for (const auto& line : notes) std::cerr << line << "\n";
   model::saveProject(scene, out);
   if (verbose) {
-    std::cerr << message("rigged ", mesh.triangles.size(), " faces in ",
+    std::cerr << message("rigged ", scene.creatures.size(), " creature(s) in ",
                          std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count(),
                          " s\n");
   }

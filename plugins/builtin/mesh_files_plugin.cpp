@@ -5,7 +5,7 @@
 
 #include "polyp/model/io/frames.h"
 #include "polyp/model/io/mesh_io.h"
-#include "polyp/model/rig/rig.h"
+#include "polyp/model/rig/rig_pieces.h"
 #include "polyp/model/shape/mesh_repair.h"
 #include "polyp/plugin/api.h"
 
@@ -31,13 +31,8 @@ class MeshFilesPlugin : public QObject, public Exporter, public Importer {
   }
   anim::Scene read(const std::filesystem::path& path, std::vector<std::string>& notes,
                    const model::Progress& progress) const override {
-    model::RepairReport repairs;
-    const model::TriangleMesh mesh = model::repairMesh(model::readMesh(path), &repairs);
-    for (const auto& line : repairs.fixes) notes.push_back("repair: " + line);
-    model::RigReport report;
-    anim::Scene scene;
-    scene.creatures.push_back(model::rigMesh(mesh, path.stem().string(), {}, &report, progress));
-    for (const auto& line : report.notes) notes.push_back("rig: " + line);
+    anim::Scene scene;  // one creature per separate piece (rig_pieces.h)
+    scene.creatures = model::rigPieces(model::readMesh(path), path.stem().string(), notes, {}, {}, progress);
     return scene;
   }
 };

@@ -79,6 +79,24 @@ class RigJobTest : public QObject {
     QCOMPARE(model::serializeProject(window.document()->scene()), before);
   }
 
+  // issue 28: a mesh of five separate bones comes in as five creatures, none dropped, and the
+  // status says so.
+  void everyPieceOfAMeshIsACreature() {
+    app::MainWindow window;
+    QVERIFY(shown(window));
+    QSignalSpy done(window.rigJob(), &app::RigJob::succeeded);
+    QVERIFY(window.importMesh(QString(POLYP_TEST_DATA) + "/../tests/fixtures/pieces/bones.obj", false));
+    QVERIFY(done.wait(60000));
+    const auto& creatures = window.document()->scene().creatures;
+    QCOMPARE(creatures.size(), std::size_t(5));
+    for (std::size_t k = 0; k < creatures.size(); ++k)
+      QCOMPARE(QString::fromStdString(creatures[k].name), QString("bones_%1").arg(k + 1));
+    QVERIFY(window.isWindowModified());
+    QVERIFY2(window.statusBar()->currentMessage().startsWith(
+                 "Rigged bones.obj: 5 creatures, one per separate piece"),
+             qPrintable(window.statusBar()->currentMessage()));
+  }
+
   // issue 28: a hostile COLLADA file (its positions claim two billion floats) is read in a child
   // process under the Preferences' memory limit: refused, naming the limit, the window standing
   // and the scene as it was.

@@ -59,3 +59,19 @@ TEST_F(Cli, RigRefusesBrokenMeshesAndWritesNothing) {
   EXPECT_EQ(badRegions.code, 1);
   EXPECT_FALSE(fs::exists(path("y.obj")));
 }
+
+// issue 28: a mesh of five separate closed bones (tests/fixtures/pieces/make_pieces.py) gives
+// five creatures, by rig and by import, each named and said, none dropped.
+TEST_F(Cli, EverySeparatePieceOfAMeshIsACreature) {
+  const std::string bones = std::string(POLYP_TEST_DATA) + "/../tests/fixtures/pieces/bones.obj";
+  for (const std::string command : {"rig ", "import "}) {
+    SCOPED_TRACE(command);
+    const Result r = run(command + bones + " -o " + path("bones.polyp").string());
+    ASSERT_EQ(r.code, 0) << r.err;
+    EXPECT_NE(r.err.find("repair: 5 separate pieces"), std::string::npos) << r.err;
+    const Json info = Json::parse(run("info " + path("bones.polyp").string() + " --json").out);
+    ASSERT_EQ(info["creatures"].size(), 5u) << info.dump();
+    for (std::size_t k = 0; k < 5; ++k)
+      EXPECT_EQ(info["creatures"][k]["name"], "bones_" + std::to_string(k + 1));
+  }
+}

@@ -128,6 +128,29 @@ TEST(MeshRepair, TwoPiecesKeepTheLargestOrAsk) {
   EXPECT_THROW((void)model::repairMesh(soup, nullptr, ask), anim::Error);
 }
 
+// issue 28: a file of separate closed bones (tests/fixtures/pieces/make_pieces.py) gives every
+// bone as a solid of its own, largest first; a piece that is no solid (a flat sheet beside them)
+// is left out with the reason, and a file of nothing but such pieces is refused.
+TEST(MeshRepair, EveryPieceIsASolidOfItsOwn) {
+  model::PolygonSoup soup =
+      model::readMesh(std::string(POLYP_TEST_DATA) + "/../tests/fixtures/pieces/bones.obj");
+  model::RepairReport report;
+  const std::vector<TriangleMesh> bones = model::repairPieces(soup, &report);
+  ASSERT_EQ(bones.size(), 5u);
+  for (const auto& b : bones) EXPECT_TRUE(model::topology(b).closedManifold());
+  for (std::size_t k = 1; k < bones.size(); ++k)
+    EXPECT_GE(bones[k - 1].triangles.size(), bones[k].triangles.size());
+  EXPECT_TRUE(mentions(report, "5 separate pieces"));
+  // A lone triangle far away: no solid, said.
+  const std::size_t n = soup.points.size();
+  for (const auto& p : {anim::Vec3(100, 0, 0), anim::Vec3(101, 0, 0), anim::Vec3(100, 1, 0)})
+    soup.points.push_back(p);
+  soup.polygons.push_back({n, n + 1, n + 2});
+  model::RepairReport withSheet;
+  EXPECT_EQ(model::repairPieces(soup, &withSheet).size(), 5u);
+  EXPECT_TRUE(mentions(withSheet, "piece 6 of 6 left out"));
+}
+
 TEST(MeshIo, WritesAndReadsEveryFormat) {
   const TriangleMesh cactus = model::repairMesh(model::readMesh(meshPath("cactus.off")));
   const auto dir = std::filesystem::temp_directory_path() / "polyp_mesh_io";

@@ -12,8 +12,10 @@
 
 #include "polyp/anim/bend.h"
 #include "polyp/model/io/mesh_io.h"
+#include "polyp/model/io/regions_file.h"
 #include "polyp/model/rig/skeleton.h"
 #include "polyp/model/shape/mesh_repair.h"
+#include "polyp/model/shape/paint.h"
 
 using namespace polyp;
 
@@ -155,4 +157,31 @@ TEST(Rig, ElephantLoopsAreCutIntoATree) {
     EXPECT_EQ(c.parts[static_cast<std::size_t>(parts[i])].parent, 0) << landmarks[i].name;
   const auto depths = model::partDepths(c);
   EXPECT_LE(*std::max_element(depths.begin(), depths.end()), 3);
+}
+
+// issue 28: limbs short or thin beside their body still become parts (tests/fixtures/limbs,
+// painted and rigged as meshes, and decimated by Blender to 471 vertices as a game model's). A
+// hand's skeleton runs from the palm straight on into the thumb (the palm is in the thumb's
+// chain, the most voluminous): the palm is the body, the thumb a finger like the others; a pig's
+// short legs reach out of its fat body by less than half its radius, and its thin tail is a part,
+// not the end of its body; a coarse mesh is remeshed finer for the skeleton.
+TEST(Rig, ShortAndThinLimbsArePartsOfTheirOwn) {
+  const std::string limbs = std::string(POLYP_TEST_DATA) + "/../tests/fixtures/limbs/";
+  for (const std::string name : {"hand", "pig", "hand_coarse", "pig_coarse"}) {
+    SCOPED_TRACE(name);
+    const model::TriangleMesh mesh =
+        name.ends_with("_coarse") ? model::repairMesh(model::readMesh(limbs + name + ".obj"))
+                                  : model::paintedShape(model::loadRegionsFile(limbs + name + ".json"));
+    const anim::Creature c = model::rigMesh(mesh, name);
+    expectValidRig(c, mesh);
+    ASSERT_EQ(c.parts.size(), 6u);  // the palm and five fingers; the body, four legs and a tail
+    std::vector<int> vertices(c.parts.size(), 0);
+    for (const int p : c.skin.vertexPart) ++vertices[static_cast<std::size_t>(p)];
+    for (std::size_t p = 1; p < c.parts.size(); ++p) {
+      EXPECT_EQ(c.parts[p].parent, 0) << c.parts[p].name;  // every limb on the body
+      // A whole finger, leg or tail: a share of the vertices, less than the body's.
+      EXPECT_GT(vertices[p], static_cast<int>(mesh.vertices.size()) / 60) << c.parts[p].name;
+      EXPECT_LT(vertices[p], vertices[0]) << c.parts[p].name;
+    }
+  }
 }

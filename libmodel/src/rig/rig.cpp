@@ -120,14 +120,14 @@ class ChainJoiner {
   /// Chains ending at a node.
   const std::vector<int>& at(int node) { return chainsAt_[node]; }
 
-  /// Extends `nodes` (which ends at a junction) forward through continuations.
-  void extend(std::vector<int>& nodes) {
+  /// Extends `nodes` (which ends at a junction) forward through continuations. The body's are
+  /// judged by their thickness outside the junction's ball, where a leg's chain, which starts in
+  /// the middle of the body, is as thin as the leg.
+  void extend(std::vector<int>& nodes, bool body = false) {
     while (true) {
       const int end = nodes.back();
       if (tree_.degree(end) < 3) return;  // a tip, or a radius jump: no continuation
-      const std::vector<int> tail(
-          nodes.end() - std::min<std::ptrdiff_t>(static_cast<std::ptrdiff_t>(nodes.size()), 8), nodes.end());
-      const double radius = meanRadius(s_, tail);
+      const double radius = meanRadius(s_, head(reversed(nodes), body ? end : -1));
       // Directions over whole parts (the part so far; the candidate followed through a close
       // junction), not near the junction, where the skeleton bends toward every branch.
       const double reach = INFINITY;
@@ -138,11 +138,9 @@ class ChainJoiner {
       for (const int c : chainsAt_[end]) {
         if (used_[static_cast<std::size_t>(c)]) continue;
         const auto chain = from(end, c);
-        const std::vector<int> head(
-            chain.begin(),
-            chain.begin() + std::min<std::ptrdiff_t>(static_cast<std::ptrdiff_t>(chain.size()), 8));
         const double cos = leaving(s_, reachingPath(chain, reach), reach).dot(arriving);
-        if (meanRadius(s_, head) >= options_.continuationRadius * radius && cos >= bestCos) {
+        if (meanRadius(s_, head(chain, body ? end : -1)) >= options_.continuationRadius * radius &&
+            cos >= bestCos) {
           best = c;
           bestCos = cos;
         }
@@ -152,6 +150,20 @@ class ChainJoiner {
       const auto ahead = from(end, best);
       nodes.insert(nodes.end(), ahead.begin() + 1, ahead.end());
     }
+  }
+
+  /// The first 8 nodes of `chain`; outside the ball of `junction` (its first node) unless that is
+  /// −1 or the chain never leaves it.
+  std::vector<int> head(const std::vector<int>& chain, int junction) const {
+    auto first = chain.begin();
+    if (junction >= 0) {
+      const auto j = static_cast<std::size_t>(junction);
+      while (first != chain.end() &&
+             (s_.nodes[static_cast<std::size_t>(*first)] - s_.nodes[j]).norm() <= s_.radius[j])
+        ++first;
+      if (first == chain.end()) first = chain.begin();
+    }
+    return {first, first + std::min<std::ptrdiff_t>(chain.end() - first, 8)};
   }
 
   /// Chain c, starting at `node` (one of its ends).
@@ -210,16 +222,36 @@ std::vector<Draft> draftParts(const CurveSkeleton& s, const Tree& tree,
   for (std::size_t c = 1; c < all.size(); ++c) root = volume(s, all[c]) > volume(s, all[root]) ? c : root;
   joiner.take(root);
   std::vector<int> nodes = all[root];
-  joiner.extend(nodes);
+  joiner.extend(nodes, true);
   nodes = reversed(nodes);
-  joiner.extend(nodes);
+  joiner.extend(nodes, true);
   // The root joint at the free end (a tip rather than a junction), else the thicker, else the lower.
   const auto score = [&](int n) {
     return std::tuple(tree.degree(n) == 1 ? 1 : 0, s.radius[static_cast<std::size_t>(n)],
                       -s.nodes[static_cast<std::size_t>(n)].y());
   };
   if (score(nodes.back()) > score(nodes.front())) nodes = reversed(nodes);
-  drafts.push_back({nodes, -1});
+  // A root that runs on from the thick body into a thin limb (the palm's chain into the thumb:
+  // the most voluminous chain, since the palm is in it) is the body; the limb is its detail. A
+  // thin side that branches is more body (an octopus's hub under its head), not a limb.
+  const std::size_t cut = rig_graph::abruptThinning(s, nodes, options.radiusJump);
+  std::vector<int> thick, thin;
+  if (cut < nodes.size()) {
+    thick.assign(nodes.begin(), nodes.begin() + static_cast<std::ptrdiff_t>(cut) + 1);
+    thin.assign(nodes.begin() + static_cast<std::ptrdiff_t>(cut), nodes.end());
+    if (meanRadius(s, thick) < meanRadius(s, thin)) std::swap(thick, thin);
+  }
+  const bool limb = !thin.empty() && std::all_of(thin.begin(), thin.end(), [&](int n) {
+    return n == nodes[cut] || (tree.degree(n) < 3 && jumps.count(n) == 0);
+  });
+  if (limb) {
+    if (thin.front() != nodes[cut]) thin = reversed(thin);    // the limb from the cut…
+    if (thick.back() != nodes[cut]) thick = reversed(thick);  // … the body's root joint at its far end
+    drafts.push_back({thick, -1});
+    drafts.push_back({thin, 0});
+  } else {
+    drafts.push_back({nodes, -1});
+  }
   const auto branching = [&](int node) { return tree.degree(node) >= 3 || jumps.count(node) > 0; };
   for (std::size_t p = 0; p < drafts.size(); ++p) {  // breadth-first over junctions
     const std::vector<int> along = drafts[p].nodes;

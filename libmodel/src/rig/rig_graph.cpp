@@ -44,6 +44,22 @@ double protrusion(const CurveSkeleton& s, const std::vector<int>& chain, int jun
   return reach - s.radius[j];
 }
 
+/// A tip chain's mean radius outside its junction's ball (its tip's radius when it never leaves
+/// it): how thick the limb is, not the body it starts in.
+double radiusOutside(const CurveSkeleton& s, const std::vector<int>& chain, int junction) {
+  const auto j = static_cast<std::size_t>(junction);
+  double sum = 0.0;
+  int count = 0;
+  for (const int n : chain) {
+    const auto i = static_cast<std::size_t>(n);
+    if ((s.nodes[i] - s.nodes[j]).norm() <= s.radius[j]) continue;
+    sum += s.radius[i];
+    ++count;
+  }
+  if (count > 0) return sum / count;
+  return s.radius[static_cast<std::size_t>(chain.front() == junction ? chain.back() : chain.front())];
+}
+
 }  // namespace
 
 void note(RigReport* report, std::string line) {
@@ -157,7 +173,8 @@ double volume(const CurveSkeleton& s, const std::vector<int>& chain) {
 }
 
 /// Removes tip branches that protrude less than (pruneRatio − 1) × their junction's radius out
-/// of it (for a thin branch: shorter than pruneRatio × that radius), until none is left.
+/// of it (for a thin branch: shorter than pruneRatio × that radius) and less than their own
+/// radius there, until none is left.
 void prune(const CurveSkeleton& s, Tree& tree, const RigOptions& options, RigReport* report) {
   int pruned = 0;
   for (bool changed = true; changed;) {
@@ -167,8 +184,11 @@ void prune(const CurveSkeleton& s, Tree& tree, const RigOptions& options, RigRep
       const bool tipA = tree.degree(a) == 1, tipB = tree.degree(b) == 1;
       if (tipA == tipB) continue;  // an inner chain, or the whole tree
       const int junction = tipA ? b : a;
-      if (protrusion(s, chain, junction) >=
-          (options.pruneRatio - 1.0) * s.radius[static_cast<std::size_t>(junction)])
+      // A limb reaches out of its junction's ball by a share of the ball's radius (a leg of a
+      // slim body), or by more than its own half-thickness (a short leg of a fat one).
+      const double out = protrusion(s, chain, junction);
+      if (out >= (options.pruneRatio - 1.0) * s.radius[static_cast<std::size_t>(junction)] ||
+          out >= radiusOutside(s, chain, junction))
         continue;
       for (const int node : chain) {
         if (node == junction) continue;
@@ -267,6 +287,40 @@ Vec3 leaving(const CurveSkeleton& s, const std::vector<int>& chain, double dista
     if (walked >= distance) return (s.nodes[static_cast<std::size_t>(chain[k])] - start).normalized();
   }
   return (s.nodes[static_cast<std::size_t>(chain.back())] - start).normalized();
+}
+
+std::size_t abruptThinning(const CurveSkeleton& s, const std::vector<int>& chain, double ratio) {
+  const std::size_t n = chain.size();
+  if (n < 8) return n;
+  const auto r = [&](std::size_t k) { return s.radius[static_cast<std::size_t>(chain[k])]; };
+  const auto at = [&](std::size_t k) { return s.nodes[static_cast<std::size_t>(chain[k])]; };
+  std::size_t top = 2;  // the ends shrink: not counted
+  for (std::size_t k = 2; k + 2 < n; ++k) top = r(k) > r(top) ? k : top;
+  const double hi = r(top);
+  for (const int step : {1, -1}) {
+    // Walk from the thickest node toward one end: where it starts to thin, where it is thin.
+    double walked = 0.0, thinning = -1.0;
+    std::size_t cut = n;
+    for (std::size_t k = top; k >= 2 && k + 2 < n; k += static_cast<std::size_t>(step)) {
+      if (k != top) walked += (at(k) - at(k - static_cast<std::size_t>(step))).norm();
+      if (thinning < 0.0 && r(k) < 0.75 * hi) thinning = walked;
+      if (cut == n && r(k) <= hi / std::sqrt(ratio)) cut = k;
+      if (r(k) > hi / ratio) continue;
+      if (walked - thinning > 2.0 * hi) break;  // a gradual taper
+      // The thin side, from here to the end: a limb, longer than its diameter.
+      double length = 0.0, radius = 0.0;
+      std::size_t count = 0;
+      for (std::size_t m = k; m < n; m += static_cast<std::size_t>(step)) {
+        if (m != k) length += (at(m) - at(m - static_cast<std::size_t>(step))).norm();
+        radius += r(m);
+        ++count;
+        if (m == 0) break;
+      }
+      if (length > 2.0 * radius / static_cast<double>(count)) return cut;
+      break;
+    }
+  }
+  return n;
 }
 
 std::vector<int> reversed(std::vector<int> c) {

@@ -58,6 +58,13 @@ std::vector<std::vector<int>> splitAtRadiusJumps(const CurveSkeleton& s,
 /// end): measured away from the junction, whose skeleton bends toward every branch.
 Vec3 leaving(const CurveSkeleton& s, const std::vector<int>& chain, double distance);
 
+/// Where a chain goes abruptly from thick to thin (the root's chain running from the palm on into
+/// the thumb): the index in `chain` of the node where, walking from its thickest node, the radius
+/// falls to the geometric mean of the thick and the thin side, when the thin side is `ratio` ×
+/// thinner or more, the change happens within twice the thick radius, and the thin side is longer
+/// than it is thick (a limb, not a bump). chain.size() when there is no such place.
+std::size_t abruptThinning(const CurveSkeleton& s, const std::vector<int>& chain, double ratio);
+
 /// The chain the other way round.
 std::vector<int> reversed(std::vector<int> c);
 

@@ -7,6 +7,7 @@
 #include <CGAL/Mean_curvature_flow_skeletonization.h>
 #include <CGAL/Orthogonal_k_neighbor_search.h>
 #include <CGAL/Polygon_mesh_processing/measure.h>
+#include <CGAL/Polygon_mesh_processing/remesh.h>
 #include <CGAL/Search_traits_3.h>
 #include <CGAL/Side_of_triangle_mesh.h>
 #include <CGAL/Surface_mesh_simplification/Policies/Edge_collapse/Count_stop_predicate.h>
@@ -34,6 +35,7 @@ using Skeletonization = CGAL::Mean_curvature_flow_skeletonization<Mesh>;
 namespace PMP = CGAL::Polygon_mesh_processing;
 constexpr double kMedialAttraction = 2.0;  // ω_P of the mean curvature flow
 constexpr double kQuality = 0.3;           // ω_H
+constexpr int kFewestFaces = 3000;         // coarser meshes are remeshed finer for the flow
 
 Vec3 toVec(const Point& p) {
   return {p.x(), p.y(), p.z()};
@@ -143,8 +145,17 @@ CurveSkeleton skeletonUnchecked(const TriangleMesh& input, const Progress& progr
   if (mesh.number_of_vertices() != input.vertices.size() || !CGAL::is_closed(mesh)) {
     throw Error("the mesh is not a closed manifold surface: repair it first");
   }
-  const bool simplified = static_cast<int>(mesh.number_of_faces()) > maxFaces;
-  if (simplified) {
+  bool simplified = static_cast<int>(mesh.number_of_faces()) > maxFaces;
+  if (static_cast<int>(mesh.number_of_faces()) < kFewestFaces) {
+    // A coarse mesh (a game model's few hundred vertices): the flow needs triangles small beside
+    // the thinnest limb, or a leg or a finger collapses into the body. Remeshed on a copy, with
+    // edges of equal length for about kFewestFaces faces on the same surface.
+    const double edge = std::sqrt(4.0 * PMP::area(mesh) / (std::sqrt(3.0) * kFewestFaces));
+    PMP::isotropic_remeshing(faces(mesh), edge, mesh, CGAL::parameters::number_of_iterations(3));
+    mesh.collect_garbage();
+    simplified = true;  // the input's vertices map to the copy's nearest
+  }
+  if (static_cast<int>(mesh.number_of_faces()) > maxFaces) {
     reportProgress(progress, 0.0, 0.1, 0.0, "simplifying");
     namespace SMS = CGAL::Surface_mesh_simplification;
     SMS::Count_stop_predicate<Mesh> stop(static_cast<std::size_t>(maxFaces / 2 * 3));  // edges ≈ 1.5 faces

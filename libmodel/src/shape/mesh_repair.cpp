@@ -108,17 +108,30 @@ std::string nonManifoldEdgesToSplit(const std::vector<Point>& points,
   return describe(points, bad);
 }
 
-TriangleMesh repairUnchecked(PolygonSoup soup, RepairReport* report, const RepairOptions& options);
-TriangleMesh solidOf(std::vector<Point> points, std::vector<std::vector<std::size_t>> polygons,
-                     const std::string& nonManifold, RepairReport* report, const RepairOptions& options);
+std::vector<TriangleMesh> repairUnchecked(PolygonSoup soup, RepairReport* report,
+                                          const RepairOptions& options);
+std::vector<TriangleMesh> solidOf(std::vector<Point> points, std::vector<std::vector<std::size_t>> polygons,
+                                  const std::string& nonManifold, RepairReport* report,
+                                  const RepairOptions& options);
 
 }  // namespace
 
-TriangleMesh repairMesh(PolygonSoup soup, RepairReport* report, const RepairOptions& options) {
+std::vector<TriangleMesh> repairPieces(PolygonSoup soup, RepairReport* report, RepairOptions options) {
   // CGAL checks its own preconditions with exceptions (e.g. an orientation test on four coplanar
   // points of a degenerate piece): a message, never a crash (found by the fuzz_mesh target).
   try {
+    options.eachPiece = true;
     return repairUnchecked(std::move(soup), report, options);
+  } catch (const CGAL::Failure_exception& e) {
+    throw Error(message("the mesh is too degenerate to repair (CGAL: ", e.expression(), ")"));
+  }
+}
+
+TriangleMesh repairMesh(PolygonSoup soup, RepairReport* report, const RepairOptions& options) {
+  try {
+    RepairOptions one = options;
+    one.eachPiece = false;
+    return std::move(repairUnchecked(std::move(soup), report, one).front());
   } catch (const CGAL::Failure_exception& e) {
     throw Error(message("the mesh is too degenerate to repair (CGAL: ", e.expression(), ")"));
   }
@@ -126,7 +139,8 @@ TriangleMesh repairMesh(PolygonSoup soup, RepairReport* report, const RepairOpti
 
 namespace {
 
-TriangleMesh repairUnchecked(PolygonSoup soup, RepairReport* report, const RepairOptions& options) {
+std::vector<TriangleMesh> repairUnchecked(PolygonSoup soup, RepairReport* report,
+                                          const RepairOptions& options) {
   if (soup.polygons.empty()) throw Error("no surface: the mesh has no faces");
   std::vector<Point> points;
   points.reserve(soup.points.size());
@@ -180,10 +194,14 @@ TriangleMesh repairUnchecked(PolygonSoup soup, RepairReport* report, const Repai
   }
 }
 
+TriangleMesh closedSolid(Mesh mesh, RepairReport* report, const RepairOptions& options);
+
 /// The rest of the repair, from a welded triangle soup: oriented (non-manifold edges and
-/// vertices split), one piece, holes closed, outward, enclosing a volume.
-TriangleMesh solidOf(std::vector<Point> points, std::vector<std::vector<std::size_t>> polygons,
-                     const std::string& nonManifold, RepairReport* report, const RepairOptions& options) {
+/// vertices split), one piece (or each piece, largest first), holes closed, outward, enclosing a
+/// volume.
+std::vector<TriangleMesh> solidOf(std::vector<Point> points, std::vector<std::vector<std::size_t>> polygons,
+                                  const std::string& nonManifold, RepairReport* report,
+                                  const RepairOptions& options) {
   const std::size_t beforeOrient = points.size();
   if (!PMP::orient_polygon_soup(points, polygons)) {
     note(report, nonManifold.empty() ? message("split ", points.size() - beforeOrient,
@@ -199,6 +217,28 @@ TriangleMesh solidOf(std::vector<Point> points, std::vector<std::vector<std::siz
   // One piece.
   auto faceComponent = mesh.add_property_map<Mesh::Face_index, std::size_t>("f:component", 0).first;
   const std::size_t pieces = PMP::connected_components(mesh, faceComponent);
+  if (pieces > 1 && options.eachPiece) {
+    std::vector<Mesh> parts;
+    PMP::split_connected_components(mesh, parts);
+    std::stable_sort(parts.begin(), parts.end(),
+                     [](const Mesh& a, const Mesh& b) { return a.number_of_faces() > b.number_of_faces(); });
+    note(report, message(parts.size(), " separate pieces: each is a shape of its own"));
+    std::vector<TriangleMesh> out;
+    std::string first;
+    for (std::size_t k = 0; k < parts.size(); ++k) {
+      try {
+        out.push_back(closedSolid(std::move(parts[k]), report, options));
+      } catch (const Error& e) {
+        if (first.empty()) first = e.what();
+        note(report, message("piece ", k + 1, " of ", parts.size(), " left out: ", e.what()));
+      } catch (const CGAL::Failure_exception& e) {
+        if (first.empty()) first = message("too degenerate (CGAL: ", e.expression(), ")");
+        note(report, message("piece ", k + 1, " of ", parts.size(), " left out: too degenerate"));
+      }
+    }
+    if (out.empty()) throw Error(message("none of the ", parts.size(), " pieces is a solid: ", first));
+    return out;
+  }
   if (pieces > 1) {
     if (!options.keepLargestComponent) {
       throw Error(message("the mesh has ", pieces, " separate pieces: keep the largest or split them first"));
@@ -209,7 +249,11 @@ TriangleMesh solidOf(std::vector<Point> points, std::vector<std::vector<std::siz
     note(report, message("kept the largest of ", pieces, " pieces (dropped ", faces - mesh.number_of_faces(),
                          " faces)"));
   }
+  return {closedSolid(std::move(mesh), report, options)};
+}
 
+/// One piece made a solid: its small holes closed, its faces outward, enclosing a volume.
+TriangleMesh closedSolid(Mesh mesh, RepairReport* report, const RepairOptions& options) {
   // Close the holes, the small ones only.
   std::vector<Mesh::Halfedge_index> holes;
   PMP::extract_boundary_cycles(mesh, std::back_inserter(holes));

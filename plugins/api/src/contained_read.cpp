@@ -22,6 +22,10 @@
 #include "polyp/model/io/project_file.h"
 #include "polyp/plugin/registry.h"
 
+// Present under a sanitizer (and libFuzzer, which sets one to write the input that crashed): the
+// child clears it, so a reader's death there is the child's, reported by the parent only.
+extern "C" void __sanitizer_set_death_callback(void (*callback)()) __attribute__((weak));
+
 namespace polyp::plugin {
 
 using anim::Error;
@@ -75,6 +79,10 @@ std::pair<double, double> memoryNow() {
 [[noreturn]] void runChild(int fd, const Importer& importer, const std::filesystem::path& path,
                            const ReadLimits& limits) {
   ::prctl(PR_SET_PDEATHSIG, SIGKILL);  // never outlives the caller
+  // A crash ends the child plainly: no handler of the caller's (a crash reporter, libFuzzer's)
+  // runs in its copy.
+  if (__sanitizer_set_death_callback != nullptr) __sanitizer_set_death_callback(nullptr);
+  for (const int signal : {SIGSEGV, SIGBUS, SIGILL, SIGFPE, SIGABRT}) std::signal(signal, SIG_DFL);
   const rlimit noCore{0, 0};
   ::setrlimit(RLIMIT_CORE, &noCore);
   const double cap = memoryNow().first + limits.memoryGB * kGB;

@@ -17,6 +17,8 @@ struct RepairOptions {
   int maxHoleEdges = 200;
   /// Several pieces: keep the largest (by faces), else refuse so the caller can ask.
   bool keepLargestComponent = true;
+  /// Several pieces: each made a solid of its own (repairPieces sets it).
+  bool eachPiece = false;
 };
 
 /// What repairMesh did, one line per fix ("merged 65 duplicate vertices", …).
@@ -29,5 +31,11 @@ struct RepairReport {
 /// ("non-manifold at edge …"), a hole too large, several pieces when not keeping the largest,
 /// a surface enclosing no volume.
 TriangleMesh repairMesh(PolygonSoup soup, RepairReport* report = nullptr, const RepairOptions& options = {});
+
+/// Every separate piece of the mesh repaired as repairMesh repairs one, largest (by faces) first:
+/// a mesh of 26 separate bones gives 26 solids. A piece that cannot be made a solid is left out
+/// with the reason in the report; throws when none can.
+std::vector<TriangleMesh> repairPieces(PolygonSoup soup, RepairReport* report = nullptr,
+                                       RepairOptions options = {});
 
 }  // namespace polyp::model
