@@ -34,6 +34,9 @@ find_package(Eigen3 3.3 CONFIG REQUIRED)
 find_package(nlohmann_json 3 CONFIG REQUIRED)
 find_package(OpenMP REQUIRED COMPONENTS CXX)
 find_package(OpenMesh CONFIG REQUIRED)
+# Compressed glTF in: Draco (through tinygltf) and meshopt.
+find_package(draco CONFIG REQUIRED)
+find_package(meshoptimizer CONFIG REQUIRED)
 # Last: CGAL puts its own Find modules on the module path (build facts).
 find_package(CGAL CONFIG REQUIRED)
 

@@ -11,6 +11,8 @@ packages=(
   # libraries (docs/architecture.md, "Build facts")
   qt6-base-dev libvtk9-dev libcgal-dev libeigen3-dev libopenmesh-dev
   libgtest-dev libgmock-dev libbenchmark-dev libtinygltf-dev nlohmann-json3-dev libassimp-dev
+  # compressed glTF in: Draco and meshopt decoders (and gltfpack, which made the meshopt fixtures)
+  libdraco-dev libmeshoptimizer-dev gltfpack
   # headless GUI tests: X server and Mesa's software OpenGL
   xvfb xauth libgl1-mesa-dri
   # real X input for the GUI tests that draw as a person does (press, move, release)

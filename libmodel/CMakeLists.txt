@@ -37,6 +37,7 @@ add_library(polyp_model STATIC
   src/io/regions_file.cpp
   src/io/stroke_file.cpp
   src/io/tinygltf_impl.cpp
+  src/io/gltf_compressed.cpp
   src/scenes/anemone.cpp
   src/scenes/coral.cpp
   src/scenes/demo_motion.cpp
@@ -54,6 +55,7 @@ configure_file(src/scenes/prototype_scenes_data.cpp.in ${CMAKE_CURRENT_BINARY_DI
 target_include_directories(polyp_model PUBLIC include PRIVATE src)
 target_link_libraries(polyp_model PUBLIC polyp::anim
   PRIVATE nlohmann_json::nlohmann_json OpenMeshCore OpenMeshTools CGAL::CGAL OpenMP::OpenMP_CXX
+  draco::draco meshoptimizer::meshoptimizer
   VTK::CommonCore VTK::CommonDataModel VTK::FiltersCore)
 polyp_target_warnings(polyp_model)
 # tinygltf's implementation is third-party code: compiled once, without the project's warnings.

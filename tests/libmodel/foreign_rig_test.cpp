@@ -6,6 +6,7 @@
 #include <gtest/gtest.h>
 
 #include <filesystem>
+#include <fstream>
 #include <map>
 #include <nlohmann/json.hpp>
 
@@ -112,14 +113,56 @@ TEST(ForeignRig, BlendersThreeFlavoursImportWithTheirTentaclesAsParts) {
 }
 
 TEST(ForeignRig, BlendersClipPlaysAsThreeJsPlaysIt) {
+  // creature_draco.glb: creature.glb Draco-compressed (KHR_draco_mesh_compression) by
+  // glTF-Transform (make_compressed.mjs); three.js decodes it with its own Draco decoder.
   for (const char* name : {"creature.glb", "creature_separate.gltf", "creature_embedded.gltf",
-                           "creature_pieces.glb", "creature_moved.glb"}) {
+                           "creature_pieces.glb", "creature_moved.glb", "creature_draco.glb"}) {
     SCOPED_TRACE(name);
     const Errors worst = errorsAgainstThree(kRigs / name);
     std::printf("%s: joints within %.2g, vertices within %.2g of the size of three.js's\n", name,
                 worst.joints, worst.vertices);
     EXPECT_LT(worst.joints, 1e-3);
     EXPECT_LT(worst.vertices, 1e-3);
+  }
+}
+
+// issue 28: creature.glb packed by gltfpack -c (EXT_meshopt_compression with KHR_mesh_quantization:
+// integer positions, its clip resampled) plays as three.js plays it: every bone, matched by where
+// three.js puts it at the clip's start, within 1e-3 of the size at every time. A file requiring an
+// extension Polyp does not read is refused, naming it.
+TEST(ForeignRig, CompressedAndQuantizedFilesPlayAsThreeJsPlaysThem) {
+  const auto file = kRigs / "creature_meshopt.glb";
+  const Json three = threePose(file);
+  ASSERT_FALSE(three.is_null());
+  const anim::Scene scene = model::importGltf(file);
+  const anim::Creature& c = scene.creatures.at(0);
+  EXPECT_EQ(c.parts.size(), 4u);
+  EXPECT_EQ(c.skin.vertexCount(), 1104u);
+  const double size = three["size"].get<double>();
+  std::vector<anim::CreaturePose> poses(std::size(kTimes));
+  for (std::size_t k = 0; k < std::size(kTimes); ++k)
+    anim::evaluateCreature(c, kTimes[k], poses[k], scene.secondary);
+  double worst = 0.0;
+  for (const auto& bone : three["bones"]) {
+    const std::size_t j = nearest(poses[0].positions, vec(bone["at"][0]));
+    for (std::size_t k = 0; k < std::size(kTimes); ++k)
+      worst = std::max(worst, (poses[k].positions[j] - vec(bone["at"][k])).norm() / size);
+  }
+  std::printf("creature_meshopt.glb: joints within %.2g of the size of three.js's\n", worst);
+  EXPECT_LT(worst, 1e-3);
+  // An extension no reader here knows, required: refused by name.
+  std::ifstream in(kRigs / "creature_embedded.gltf");
+  std::string text((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+  Json doc = Json::parse(text);
+  doc["extensionsUsed"] = {"EXT_mesh_gpu_instancing"};
+  doc["extensionsRequired"] = {"EXT_mesh_gpu_instancing"};
+  try {
+    (void)model::importGltfBytes(doc.dump());
+    ADD_FAILURE() << "a file requiring EXT_mesh_gpu_instancing was read";
+  } catch (const anim::Error& e) {
+    EXPECT_NE(std::string(e.what()).find("requires the glTF extension EXT_mesh_gpu_instancing"),
+              std::string::npos)
+        << e.what();
   }
 }
 

@@ -6,15 +6,25 @@
 //   -> {"size": S, "start": T0, "bones": [{"name": N, "node": I, "bind": [x,y,z], "at": [[x,y,z], ...]}, ...],
 //       "vertices": [{"rest": [x,y,z], "at": [[x,y,z], ...]}, ...]}
 // Buffers beside the file are read from its folder; textures are not decoded (no DOM here).
+// Compressed files are decoded as in a browser: meshopt by three.js's MeshoptDecoder, Draco by
+// three.js's draco_decoder.js (in this thread: node has no web workers for DRACOLoader).
 // Exit status: 0 when printed, 2 when three.js is missing or could not load the file.
 import fs from 'fs';
+import {createRequire} from 'module';
 import path from 'path';
 
 const modules = process.env.POLYP_NODE_MODULES || path.resolve('build/npm/node_modules');
-let THREE, GLTFLoader, GLTFParser;
+let THREE, GLTFLoader, GLTFParser, MeshoptDecoder, DracoDecoderModule;
 try {
   THREE = await import(path.join(modules, 'three/build/three.module.js'));
   ({GLTFLoader} = await import(path.join(modules, 'three/examples/jsm/loaders/GLTFLoader.js')));
+  ({MeshoptDecoder} = await import(path.join(modules, 'three/examples/jsm/libs/meshopt_decoder.module.js')));
+  // An emscripten script, not a module: evaluated for the factory it defines.
+  const draco = fs.readFileSync(path.join(modules, 'three/examples/jsm/libs/draco/draco_decoder.js'), 'utf8');
+  const decoder = path.join(modules, 'three/examples/jsm/libs/draco/draco_decoder.js');
+  DracoDecoderModule = new Function('module', 'exports', 'require', '__dirname', '__filename',
+                                    draco + '\nreturn DracoDecoderModule;')(
+      undefined, undefined, createRequire(decoder), path.dirname(decoder), decoder);
 } catch (e) {
   console.error('three is not installed (make deps installs it into build/npm): ' + e.message);
   process.exit(2);
@@ -40,7 +50,52 @@ manager.setURLModifier((url) => {
   const bytes = fs.readFileSync(path.join(folder, decodeURIComponent(url)));
   return 'data:application/octet-stream;base64,' + bytes.toString('base64');
 });
+/// DRACOLoader's decoding (its worker's), done in this thread with three.js's own decoder.
+class NodeDracoLoader {
+  preload() {
+    return this;
+  }
+  async decodeDracoFile(buffer, callback, attributeIDs, attributeTypes, colorSpace, onError = () => {}) {
+    try {
+      this.draco ??= await DracoDecoderModule();
+      const draco = this.draco;
+      const decoder = new draco.Decoder();
+      const array = new Int8Array(buffer);
+      const mesh = new draco.Mesh();
+      const status = decoder.DecodeArrayToMesh(array, array.byteLength, mesh);
+      if (!status.ok() || mesh.ptr === 0) throw new Error('Draco decoding failed: ' + status.error_msg());
+      const geometry = new THREE.BufferGeometry();
+      const indices = mesh.num_faces() * 3;
+      let ptr = draco._malloc(indices * 4);
+      decoder.GetTrianglesUInt32Array(mesh, indices * 4, ptr);
+      geometry.setIndex(new THREE.BufferAttribute(new Uint32Array(draco.HEAPF32.buffer, ptr, indices).slice(), 1));
+      draco._free(ptr);
+      const types = {Float32Array: draco.DT_FLOAT32, Int8Array: draco.DT_INT8, Int16Array: draco.DT_INT16,
+                     Int32Array: draco.DT_INT32, Uint8Array: draco.DT_UINT8, Uint16Array: draco.DT_UINT16,
+                     Uint32Array: draco.DT_UINT32};
+      for (const name in attributeIDs) {
+        const Type = globalThis[attributeTypes[name]];
+        const attribute = decoder.GetAttributeByUniqueId(mesh, attributeIDs[name]);
+        const values = mesh.num_points() * attribute.num_components();
+        ptr = draco._malloc(values * Type.BYTES_PER_ELEMENT);
+        decoder.GetAttributeDataArrayForAllPoints(mesh, attribute, types[attributeTypes[name]],
+                                                  values * Type.BYTES_PER_ELEMENT, ptr);
+        const data = new Type(draco.HEAPF32.buffer, ptr, values).slice();
+        draco._free(ptr);
+        geometry.setAttribute(name, new THREE.BufferAttribute(data, attribute.num_components()));
+      }
+      draco.destroy(mesh);
+      draco.destroy(decoder);
+      callback(geometry);
+    } catch (e) {
+      onError(e);
+    }
+  }
+}
+
 const loader = new GLTFLoader(manager);
+loader.setMeshoptDecoder(MeshoptDecoder);
+loader.setDRACOLoader(new NodeDracoLoader());
 // No images in node: every texture is left out of the materials (poses do not depend on them).
 loader.register((parser) => {
   parser.loadTexture = () => Promise.resolve(null);

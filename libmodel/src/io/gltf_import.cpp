@@ -8,6 +8,7 @@
 #include <numeric>
 #include <regex>
 
+#include "io/gltf_compressed.h"
 #include "io/gltf_read.h"
 #include "polyp/anim/message.h"
 #include "polyp/model/core/atomic_file.h"
@@ -69,6 +70,11 @@ tinygltf::Model parseGltf(std::string_view bytes, const std::filesystem::path& f
     loader.SetFsCallbacks(
         {&noFile, &tinygltf::ExpandFilePath, &tinygltf::ReadWholeFile, &tinygltf::WriteWholeFile, nullptr});
   std::string err, warn;
+  // Compressed files: a required extension Polyp does not read is named; meshopt's buffers are
+  // made loadable here and decoded below.
+  gltf_compressed::Pending pending;
+  const std::string loadable = gltf_compressed::prepared(bytes, pending);
+  bytes = loadable;
   const bool binary = bytes.size() >= 4 && bytes.substr(0, 4) == "glTF";
   // Buffers referred to by relative URIs are read from beside the file (none when from bytes).
   const std::string base = folder.string();
@@ -79,6 +85,7 @@ tinygltf::Model parseGltf(std::string_view bytes, const std::filesystem::path& f
                                                       static_cast<unsigned int>(bytes.size()), base);
   if (!ok)
     throw Error(message("not a readable glTF file: ", err.empty() ? std::string("unknown error") : err));
+  gltf_compressed::decode(m, pending);
   if (notes && !m.images.empty())
     notes->push_back(message(m.images.size(), " image(s) not shown: textures are ignored for now"));
   return m;

@@ -2,6 +2,8 @@
 // Reading a glTF document's parts for the importer (gltf_import.cpp, gltf_read.cpp): accessors,
 // node transforms and the node tree, the skin's joints as linear chains, and the clip.
 
+#include <algorithm>
+#include <cmath>
 #include <cstring>
 #include <string>
 #include <vector>
@@ -18,7 +20,8 @@ using anim::Quat;
 using anim::RigidTransform;
 using anim::Vec3;
 
-/// Reads an accessor's elements as doubles (normalized integers scaled to [0, 1]), checking that
+/// Reads an accessor's elements as doubles (normalized integers scaled to [0, 1], or [−1, 1] when
+/// signed), checking that
 /// it lies inside its buffer. Sparse accessors are refused.
 class AccessorReader {
  public:
@@ -79,9 +82,11 @@ class AccessorReader {
       default:
         throw Error(message(what_, ": unsupported component type"));
     }
-    if (a_->normalized) {
+    if (a_->normalized) {  // KHR_mesh_quantization's signed ones too: −1 for the lowest
       if (a_->componentType == TINYGLTF_COMPONENT_TYPE_UNSIGNED_BYTE) v /= 255.0;
       if (a_->componentType == TINYGLTF_COMPONENT_TYPE_UNSIGNED_SHORT) v /= 65535.0;
+      if (a_->componentType == TINYGLTF_COMPONENT_TYPE_BYTE) v = std::max(v / 127.0, -1.0);
+      if (a_->componentType == TINYGLTF_COMPONENT_TYPE_SHORT) v = std::max(v / 32767.0, -1.0);
     }
     if (!std::isfinite(v)) throw Error(message(what_, ": a value is NaN or infinite"));
     return v;
