@@ -139,6 +139,44 @@ TEST(Gltf, AMeshWithoutASkinIsReportedByName) {
   expectSamePoses(original, back);
 }
 
+// issue 28: a mesh without a skin that hangs under a joint (a shell on a polyp's tip joint, as a
+// helmet hangs on a head bone) is kept, rigid on that joint: it moves with it, undeformed.
+TEST(Gltf, AMeshWithoutASkinUnderAJointIsRigidOnIt) {
+  const anim::Scene original = animatedCoral();
+  Json doc = Json::parse(model::gltfBytes(original, false));
+  const std::size_t tip = doc["skins"][0]["joints"].back().get<std::size_t>();
+  doc["nodes"].push_back({{"name", "shell"}, {"mesh", 0}, {"scale", {0.2, 0.2, 0.2}}});
+  doc["nodes"][tip]["children"].push_back(doc["nodes"].size() - 1);
+  std::vector<std::string> notes;
+  const anim::Scene back = model::importGltfBytes(doc.dump(), "coral", &notes);
+  const anim::Creature& c = back.creatures.at(0);
+  const std::size_t n = original.creatures[0].skin.vertexCount();
+  ASSERT_EQ(c.skin.vertexCount(), 2 * n);
+  EXPECT_TRUE(std::any_of(notes.begin(), notes.end(), [](const std::string& line) {
+    return line.find("kept rigid on the joint they hang on: shell") != std::string::npos;
+  })) << ::testing::PrintToString(notes);
+  const std::uint32_t joint = c.skin.joints[n][0];
+  for (std::size_t v = n; v < 2 * n; ++v) {
+    EXPECT_EQ(c.skin.joints[v][0], joint);
+    EXPECT_EQ(c.skin.weights[v][0], 1.0f);
+  }
+  anim::CreaturePose rest, moved;
+  anim::evaluateCreature(c, 0.0, rest, back.secondary);
+  anim::evaluateCreature(c, 1.3, moved, back.secondary);
+  EXPECT_GT((moved.positions[joint] - rest.positions[joint]).norm(), 1e-3 * size(c));  // it moves
+  std::vector<Eigen::Vector3f> a(c.skin.vertexCount()), b(c.skin.vertexCount());
+  anim::skin(c, rest, a);
+  anim::skin(c, moved, b);
+  // Rigid, with its joint: every shell vertex keeps its distance to the joint and to the others.
+  double worst = 0.0;
+  for (std::size_t v = n; v < 2 * n; v += 7) {
+    const double da = (a[v].cast<double>() - rest.positions[joint]).norm();
+    const double db = (b[v].cast<double>() - moved.positions[joint]).norm();
+    worst = std::max({worst, std::abs(da - db), std::abs((a[v] - a[n]).norm() - (b[v] - b[n]).norm()) * 1.0});
+  }
+  EXPECT_LT(worst, 1e-4 * size(c));
+}
+
 TEST(Gltf, AForeignSkeletonIsSplitAtItsBranches) {
   const anim::Scene original = animatedCoral();
   Json doc = Json::parse(model::gltfBytes(original, false));

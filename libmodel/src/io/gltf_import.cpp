@@ -148,7 +148,8 @@ Skeleton readSkeleton(const tinygltf::Model& m, const tinygltf::Skin& skin, cons
   }
   k.rest.resize(N);
   for (std::size_t n = 0; n < N; ++n) k.rest[n] = restTrs(m.nodes[n]);
-  const std::vector<Eigen::Affine3d> restWorld = worldOf(k.rest, tree.parent, tree.order);
+  k.restWorld = worldOf(k.rest, tree.parent, tree.order);
+  const std::vector<Eigen::Affine3d>& restWorld = k.restWorld;
   const std::vector<Eigen::Affine3d> bind = bindMatrices(m, skin, restWorld);
   k.jointParent.assign(J, -1);
   k.jointChildren.resize(J);
@@ -392,6 +393,45 @@ void readSkinnedMesh(const tinygltf::Model& m, const tinygltf::Mesh& mesh, const
   }
 }
 
+/// Meshes that no skin moves but that hang under one of this skin's joints (a helmet on the head
+/// bone, a sword in the hand, a rigid shell): rigid, all their weight on that joint, placed on
+/// its bind frame as they hang on its node at rest. Returns the nodes taken.
+std::vector<int> readRigidMeshes(const tinygltf::Model& m, const NodeTree& tree, const Skeleton& k,
+                                 const JointMap& map, anim::SkinBinding& skin) {
+  std::vector<int> taken;
+  for (std::size_t n = 0; n < m.nodes.size(); ++n) {
+    const auto& node = m.nodes[n];
+    if (node.mesh < 0 || node.skin >= 0 || static_cast<std::size_t>(node.mesh) >= m.meshes.size()) continue;
+    int a = tree.parent[n];
+    while (a >= 0 && k.jointOf[static_cast<std::size_t>(a)] < 0) a = tree.parent[static_cast<std::size_t>(a)];
+    if (a < 0) continue;
+    const auto j = static_cast<std::size_t>(k.jointOf[static_cast<std::size_t>(a)]);
+    const int joint = map.creatureJoint[j] >= 0
+                          ? map.creatureJoint[j]
+                          : map.creatureJoint[static_cast<std::size_t>(std::max(0, k.jointParent[j]))];
+    if (joint < 0) continue;
+    const Eigen::Affine3d frame = Eigen::Translation3d(k.bind[j].translation) * k.bind[j].rotation;
+    const Eigen::Affine3d place = frame * k.restWorld[static_cast<std::size_t>(a)].inverse() * k.restWorld[n];
+    for (const auto& prim : m.meshes[static_cast<std::size_t>(node.mesh)].primitives) {
+      if (prim.mode != TINYGLTF_MODE_TRIANGLES && prim.mode != -1) continue;
+      const auto it = prim.attributes.find("POSITION");
+      if (it == prim.attributes.end()) continue;
+      const AccessorReader pos(m, it->second, "POSITION");
+      if (pos.components() != 3) throw Error("a rigid mesh's POSITION is not 3D");
+      const auto base = static_cast<std::uint32_t>(skin.restVertices.size());
+      for (std::size_t v = 0; v < pos.count(); ++v) {
+        skin.restVertices.push_back((place * Vec3(pos.at(v, 0), pos.at(v, 1), pos.at(v, 2))).cast<float>());
+        skin.joints.push_back({static_cast<std::uint32_t>(joint), 0, 0, 0});
+        skin.weights.push_back({1.0f, 0.0f, 0.0f, 0.0f});
+        skin.vertexPart.push_back(map.jointPart[static_cast<std::size_t>(joint)]);
+      }
+      appendTriangles(m, prim, base, pos.count(), skin);
+    }
+    taken.push_back(static_cast<int>(n));
+  }
+  return taken;
+}
+
 }  // namespace
 
 namespace {
@@ -399,7 +439,7 @@ namespace {
 /// One creature: the skin's joint tree as linear parts, every mesh skinned to it, the clip.
 anim::Creature creatureOfSkin(const tinygltf::Model& m, const NodeTree& tree, int skinIndex,
                               const std::vector<int>& meshNodes, const std::string& name,
-                              std::vector<std::string>* notes) {
+                              std::vector<int>& rigid, std::vector<std::string>* notes) {
   const tinygltf::Skin& skin = m.skins[static_cast<std::size_t>(skinIndex)];
   const Skeleton skeleton = readSkeleton(m, skin, tree);
   const auto nameOf = [&](int j) {
@@ -419,6 +459,7 @@ anim::Creature creatureOfSkin(const tinygltf::Model& m, const NodeTree& tree, in
     readSkinnedMesh(m, m.meshes[static_cast<std::size_t>(m.nodes[static_cast<std::size_t>(n)].mesh)], map,
                     skeleton.bindToWorld, c.skin, notes);
   if (c.skin.triangles.empty()) throw Error("the skinned mesh has no triangles");
+  for (const int n : readRigidMeshes(m, tree, skeleton, map, c.skin)) rigid.push_back(n);
   readClip(m, ClipContext{skin, tree, skeleton, chains}, c, notes);
   if (notes)
     notes->push_back(message(skin.joints.size(), " joints in ", c.parts.size(), " linear parts, ",
@@ -435,24 +476,31 @@ anim::Scene importGltfBytes(std::string_view bytes, const std::string& name, std
   const auto bySkin = skinnedNodes(m);
   const NodeTree tree = nodeTree(m);
   anim::Scene scene;
+  std::vector<int> rigid;  // meshes without a skin, taken as rigid on a joint they hang under
   for (std::size_t k = 0; k < bySkin.size(); ++k) {
     const std::string creatureName = bySkin.size() > 1 ? message(name, "_", k) : name;
     scene.creatures.push_back(
-        creatureOfSkin(m, tree, bySkin[k].first, bySkin[k].second, creatureName, notes));
+        creatureOfSkin(m, tree, bySkin[k].first, bySkin[k].second, creatureName, rigid, notes));
   }
-  // Meshes that no skin moves (props, a rigid shell) are not creatures: said, by name.
-  std::vector<std::string> rigidMeshes;
+  // Meshes that no skin moves: kept rigid where they hang under a joint, else left out; said.
+  std::vector<std::string> kept, left;
   for (std::size_t n = 0; n < m.nodes.size(); ++n) {
-    if (m.nodes[n].mesh >= 0 && m.nodes[n].skin < 0)
-      rigidMeshes.push_back(m.nodes[n].name.empty() ? message("node ", n) : m.nodes[n].name);
+    if (m.nodes[n].mesh < 0 || m.nodes[n].skin >= 0) continue;
+    const std::string label = m.nodes[n].name.empty() ? message("node ", n) : m.nodes[n].name;
+    (std::find(rigid.begin(), rigid.end(), static_cast<int>(n)) != rigid.end() ? kept : left)
+        .push_back(label);
   }
-  if (notes && !rigidMeshes.empty()) {
-    std::string names;
-    for (std::size_t i = 0; i < rigidMeshes.size() && i < 5; ++i) names += (i ? ", " : "") + rigidMeshes[i];
-    if (rigidMeshes.size() > 5) names += ", …";
+  const auto list = [](const std::vector<std::string>& names) {
+    std::string out;
+    for (std::size_t i = 0; i < names.size() && i < 5; ++i) out += (i ? ", " : "") + names[i];
+    return names.size() > 5 ? out + ", …" : out;
+  };
+  if (notes && !kept.empty())
     notes->push_back(
-        message(rigidMeshes.size(), " mesh(es) without a skin left out (not imported): ", names));
-  }
+        message(kept.size(), " mesh(es) without a skin kept rigid on the joint they hang on: ", list(kept)));
+  if (notes && !left.empty())
+    notes->push_back(
+        message(left.size(), " mesh(es) without a skin, under no joint, left out: ", list(left)));
   return scene;
 }
 

@@ -142,6 +142,7 @@ struct Skeleton {
   std::vector<RigidTransform> bind;                           ///< in the world (bindToWorld applied)
   Eigen::Affine3d bindToWorld = Eigen::Affine3d::Identity();  ///< the mesh's bind space to the world
   std::vector<Trs> rest;                                      ///< per node
+  std::vector<Eigen::Affine3d> restWorld;                     ///< per node, from `rest`
   std::vector<int> jointParent;
   std::vector<std::vector<int>> jointChildren;
   std::vector<int> roots;
