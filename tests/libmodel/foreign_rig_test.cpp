@@ -23,9 +23,10 @@ namespace {
 const std::filesystem::path kRigs =
     std::filesystem::path(POLYP_TEST_DATA) / ".." / "tests" / "fixtures" / "rigs";
 constexpr double kTimes[] = {0.0, 0.13, 0.37, 0.5, 0.81, 1.0};
+const std::vector<double> kAllTimes(std::begin(kTimes), std::end(kTimes));
 
-Json threePose(const std::filesystem::path& file) {
-  const Json three = polyp_test::threePose(file, std::vector<double>(std::begin(kTimes), std::end(kTimes)));
+Json threePose(const std::filesystem::path& file, const std::vector<double>& times = kAllTimes) {
+  const Json three = polyp_test::threePose(file, times);
   if (three.contains("failed")) ADD_FAILURE() << "three.js did not play " << file << ":\n" << three["failed"];
   return three.contains("failed") ? Json{} : three;
 }
@@ -51,8 +52,8 @@ struct Errors {
   double joints = 1.0, vertices = 1.0;
 };
 
-Errors errorsAgainstThree(const std::filesystem::path& file) {
-  const Json three = threePose(file);
+Errors errorsAgainstThree(const std::filesystem::path& file, const std::vector<double>& times = kAllTimes) {
+  const Json three = threePose(file, times);
   if (three.is_null()) return {};
   const anim::Scene scene = model::importGltf(file);
   const anim::Creature& c = scene.creatures.at(0);
@@ -73,9 +74,9 @@ Errors errorsAgainstThree(const std::filesystem::path& file) {
     EXPECT_LT((c.skin.restVertices[vertexOf.back()].cast<double>() - vec(v["rest"])).norm(), 1e-6 * size);
   }
   Errors worst{0.0, 0.0};
-  for (std::size_t k = 0; k < std::size(kTimes); ++k) {
+  for (std::size_t k = 0; k < times.size(); ++k) {
     anim::CreaturePose pose;
-    anim::evaluateCreature(c, kTimes[k], pose, scene.secondary);
+    anim::evaluateCreature(c, times[k], pose, scene.secondary);
     std::vector<Eigen::Vector3f> skinned(c.skin.vertexCount());
     anim::skin(c, pose, skinned);
     for (std::size_t b = 0; b < jointOf.size(); ++b)
@@ -163,6 +164,20 @@ TEST(ForeignRig, CompressedAndQuantizedFilesPlayAsThreeJsPlaysThem) {
     EXPECT_NE(std::string(e.what()).find("requires the glTF extension EXT_mesh_gpu_instancing"),
               std::string::npos)
         << e.what();
+  }
+}
+
+// issue 28: the clip's other interpolations (make_interpolations.py): CUBICSPLINE follows the
+// Hermite curve between the keys with their tangents, STEP holds each key until the next (away
+// from the keys themselves, where a step is either value).
+TEST(ForeignRig, CubicAndStepClipsPlayAsThreeJsPlaysThem) {
+  for (const char* name : {"creature_cubic.glb", "creature_step.glb"}) {
+    SCOPED_TRACE(name);
+    const Errors worst = errorsAgainstThree(kRigs / name, {0.02, 0.13, 0.37, 0.52, 0.81, 0.97});
+    std::printf("%s: joints within %.2g, vertices within %.2g of the size of three.js's\n", name,
+                worst.joints, worst.vertices);
+    EXPECT_LT(worst.joints, 1e-3);
+    EXPECT_LT(worst.vertices, 1e-3);
   }
 }
 

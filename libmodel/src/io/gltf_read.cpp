@@ -71,7 +71,11 @@ NodeTree nodeTree(const tinygltf::Model& m) {
 
 namespace {
 
-/// A clip's channels on the nodes, sampled at any time (LINEAR, STEP; CUBICSPLINE by its values).
+constexpr int kCubicSamples = 8;  // a cubic track's spans are sampled in this many pieces
+
+/// A clip's channels on the nodes, sampled at any time as glTF defines them: LINEAR (slerp for
+/// rotations), STEP (each key held until the next), CUBICSPLINE (Hermite through the keys with
+/// their tangents; rotations normalized).
 class Clip {
  public:
   Clip(const tinygltf::Model& m, const tinygltf::Animation& a) {
@@ -90,14 +94,21 @@ class Clip {
       track.step = s.interpolation == "STEP";
       const AccessorReader in(m, s.input, "animation input");
       const AccessorReader out(m, s.output, "animation output");
-      const bool cubic = s.interpolation == "CUBICSPLINE";
+      const bool cubic = track.cubic = s.interpolation == "CUBICSPLINE";
       if (out.components() != width || out.count() != in.count() * (cubic ? 3 : 1) || in.count() == 0)
         throw Error(message("animation '", a.name, "': a sampler's input and output do not match"));
+      const auto row = [&](std::size_t r) {
+        Eigen::Vector4d v = Eigen::Vector4d::Zero();
+        for (int c = 0; c < width; ++c) v[c] = out.at(r, c);
+        return v;
+      };
       for (std::size_t i = 0; i < in.count(); ++i) {
         track.times.push_back(in.at(i, 0));
-        Eigen::Vector4d v = Eigen::Vector4d::Zero();
-        for (int c = 0; c < width; ++c) v[c] = out.at(cubic ? 3 * i + 1 : i, c);
-        track.values.push_back(v);
+        track.values.push_back(row(cubic ? 3 * i + 1 : i));
+        if (cubic) {
+          track.in.push_back(row(3 * i));
+          track.out.push_back(row(3 * i + 2));
+        }
         if (i > 0 && track.times[i] < track.times[i - 1])
           throw Error(message("animation '", a.name, "': key times go backwards"));
       }
@@ -105,10 +116,20 @@ class Clip {
     }
   }
   bool empty() const { return tracks_.empty(); }
-  /// Every key time of every track, sorted, without repeats (within 1 µs).
+  /// Every key time of every track, sorted, without repeats (within 1 µs), and what the keys'
+  /// motion needs between them to follow it linearly: samples through each span of a cubic
+  /// track, and the held value just before each key of a step track.
   std::vector<double> keyTimes() const {
     std::vector<double> t;
-    for (const auto& k : tracks_) t.insert(t.end(), k.times.begin(), k.times.end());
+    for (const auto& k : tracks_) {
+      t.insert(t.end(), k.times.begin(), k.times.end());
+      for (std::size_t i = 1; i < k.times.size(); ++i) {
+        const double a = k.times[i - 1], gap = k.times[i] - a;
+        if (k.cubic)
+          for (int f = 1; f < kCubicSamples; ++f) t.push_back(a + f * gap / kCubicSamples);
+        if (k.step && gap * 1e-3 > 2e-6) t.push_back(k.times[i] - gap * 1e-3);
+      }
+    }
     std::sort(t.begin(), t.end());
     t.erase(std::unique(t.begin(), t.end(), [](double a, double b) { return b - a < 1e-6; }), t.end());
     return t;
@@ -127,7 +148,16 @@ class Clip {
       Trs& x = local[static_cast<std::size_t>(k.node)];
       const Eigen::Vector4d& va = k.values[a];
       const Eigen::Vector4d& vb = k.values[b];
-      if (k.path == "rotation") {
+      if (k.cubic && b > a && f > 0.0 && f < 1.0) {
+        // Hermite: p = h00 va + h10 Δt outa + h01 vb + h11 Δt inb.
+        const double dt = k.times[b] - k.times[a], f2 = f * f, f3 = f2 * f;
+        const Eigen::Vector4d v = (2 * f3 - 3 * f2 + 1) * va + (f3 - 2 * f2 + f) * dt * k.out[a] +
+                                  (-2 * f3 + 3 * f2) * vb + (f3 - f2) * dt * k.in[b];
+        if (k.path == "rotation")
+          x.r = Quat(v[3], v[0], v[1], v[2]).normalized();
+        else
+          (k.path == "translation" ? x.t : x.s) = v.head<3>();
+      } else if (k.path == "rotation") {
         const Quat qa(va[3], va[0], va[1], va[2]), qb(vb[3], vb[0], vb[1], vb[2]);
         x.r = qa.normalized().slerp(f, qb.normalized());
       } else {
@@ -141,9 +171,9 @@ class Clip {
   struct Track {
     int node = 0;
     std::string path;
-    bool step = false;
+    bool step = false, cubic = false;
     std::vector<double> times;
-    std::vector<Eigen::Vector4d> values;
+    std::vector<Eigen::Vector4d> values, in, out;  ///< in, out: a cubic track's tangents
   };
   std::vector<Track> tracks_;
 };
