@@ -358,6 +358,13 @@ TEST(Gltf, BadFilesAreRefusedWithTheReason) {
   Json noSkin = Json::parse(text);
   for (auto& n : noSkin["nodes"]) n.erase("skin");
   EXPECT_NE(refused(noSkin.dump()).find("has no skin"), std::string::npos) << refused(noSkin.dump());
+  // Morph targets only (blend shapes, no skeleton): refused saying so (issue 28).
+  Json morphOnly = noSkin;
+  const int position = morphOnly["meshes"][0]["primitives"][0]["attributes"]["POSITION"].get<int>();
+  morphOnly["meshes"][0]["primitives"][0]["targets"] = Json::array({{{"POSITION", position}}});
+  EXPECT_NE(refused(morphOnly.dump()).find("it moves by morph targets (blend shapes) only"),
+            std::string::npos)
+      << refused(morphOnly.dump());
   Json overrun = Json::parse(text);
   overrun["accessors"][0]["count"] = 100000000;
   EXPECT_NE(refused(overrun.dump()), "");

@@ -107,9 +107,16 @@ std::vector<std::pair<int, std::vector<int>>> skinnedNodes(const tinygltf::Model
     it->second.push_back(static_cast<int>(n));
   }
   if (bySkin.empty()) {
+    const bool morphs = std::any_of(m.meshes.begin(), m.meshes.end(), [](const tinygltf::Mesh& mesh) {
+      return std::any_of(mesh.primitives.begin(), mesh.primitives.end(),
+                         [](const tinygltf::Primitive& p) { return !p.targets.empty(); });
+    });
     throw Error(m.meshes.empty() ? "the glTF file holds no mesh"
-                                 : "the glTF mesh has no skin (no skeleton): save it as OBJ, PLY or STL and "
-                                   "use Import Mesh and Rig to rig it");
+                : morphs
+                    ? "the glTF mesh has no skin: it moves by morph targets (blend shapes) only, which "
+                      "Polyp does not play; save it as OBJ, PLY or STL and use Import Mesh and Rig to rig it"
+                    : "the glTF mesh has no skin (no skeleton): save it as OBJ, PLY or STL and "
+                      "use Import Mesh and Rig to rig it");
   }
   return bySkin;
 }
