@@ -167,11 +167,19 @@ TEST(Rig, ElephantLoopsAreCutIntoATree) {
 // not the end of its body; a coarse mesh is remeshed finer for the skeleton.
 TEST(Rig, ShortAndThinLimbsArePartsOfTheirOwn) {
   const std::string limbs = std::string(POLYP_TEST_DATA) + "/../tests/fixtures/limbs/";
-  for (const std::string name : {"hand", "pig", "hand_coarse", "pig_coarse"}) {
+  // pig_open: the coarse pig with 8 faces taken out here and there (open in places, as game
+  // models are), repaired before rigging.
+  const auto opened = [&](model::PolygonSoup soup) {
+    for (std::size_t f = soup.polygons.size(); f-- > 0;)
+      if (f % 97 == 0) soup.polygons.erase(soup.polygons.begin() + static_cast<std::ptrdiff_t>(f));
+    return soup;
+  };
+  for (const std::string name : {"hand", "pig", "hand_coarse", "pig_coarse", "pig_open"}) {
     SCOPED_TRACE(name);
     const model::TriangleMesh mesh =
-        name.ends_with("_coarse") ? model::repairMesh(model::readMesh(limbs + name + ".obj"))
-                                  : model::paintedShape(model::loadRegionsFile(limbs + name + ".json"));
+        name == "pig_open"          ? model::repairMesh(opened(model::readMesh(limbs + "pig_coarse.obj")))
+        : name.ends_with("_coarse") ? model::repairMesh(model::readMesh(limbs + name + ".obj"))
+                                    : model::paintedShape(model::loadRegionsFile(limbs + name + ".json"));
     const anim::Creature c = model::rigMesh(mesh, name);
     expectValidRig(c, mesh);
     ASSERT_EQ(c.parts.size(), 6u);  // the palm and five fingers; the body, four legs and a tail
