@@ -71,7 +71,8 @@ NodeTree nodeTree(const tinygltf::Model& m) {
 
 namespace {
 
-constexpr int kCubicSamples = 8;  // a cubic track's spans are sampled in this many pieces
+constexpr std::size_t kCubicSamples = 8;  // a cubic track's spans are sampled in this many pieces…
+constexpr std::size_t kMaxKeys = 20000;   // … within the most key times a clip may have
 
 /// A clip's channels on the nodes, sampled at any time as glTF defines them: LINEAR (slerp for
 /// rotations), STEP (each key held until the next), CUBICSPLINE (Hermite through the keys with
@@ -121,12 +122,17 @@ class Clip {
   /// track, and the held value just before each key of a step track.
   std::vector<double> keyTimes() const {
     std::vector<double> t;
+    // Fewer pieces per span on a long cubic clip, so it stays under the key limit.
+    std::size_t longest = 1;
+    for (const auto& k : tracks_)
+      if (k.cubic) longest = std::max(longest, k.times.size());
+    const int pieces = static_cast<int>(std::clamp<std::size_t>(kMaxKeys / 2 / longest, 1, kCubicSamples));
     for (const auto& k : tracks_) {
       t.insert(t.end(), k.times.begin(), k.times.end());
       for (std::size_t i = 1; i < k.times.size(); ++i) {
         const double a = k.times[i - 1], gap = k.times[i] - a;
         if (k.cubic)
-          for (int f = 1; f < kCubicSamples; ++f) t.push_back(a + f * gap / kCubicSamples);
+          for (int f = 1; f < pieces; ++f) t.push_back(a + f * gap / pieces);
         if (k.step && gap * 1e-3 > 2e-6) t.push_back(k.times[i] - gap * 1e-3);
       }
     }
@@ -254,7 +260,7 @@ void readClip(const tinygltf::Model& m, const ClipContext& x, anim::Creature& c,
     const Clip clip(m, animation);
     if (clip.empty()) continue;
     std::vector<double> times = clip.keyTimes();
-    if (times.size() > 20000)
+    if (times.size() > kMaxKeys)
       throw Error(message("the clip has ", times.size(), " key times; at most 20,000"));
     const double t0 = times.front();
     std::vector<std::vector<Quat>> rotations(c.parts.size());
