@@ -39,6 +39,21 @@ enum Tag : char { kProgress = 'p', kNote = 'n', kScene = 'r', kError = 'e', kOut
 int childPipe = -1;  // the child's write end (for the new-handler)
 constexpr double kGB = 1024.0 * 1024.0 * 1024.0;
 
+// Under AddressSanitizer a failed allocation ends the process without a word (its allocator
+// reports and exits instead of throwing), and its shadow memory fills the address space: there
+// the child has no address-space limit, and the parent's watch of its size is the budget.
+#if defined(__SANITIZE_ADDRESS__)
+constexpr bool kSanitized = true;
+#elif defined(__has_feature)
+#if __has_feature(address_sanitizer)
+constexpr bool kSanitized = true;
+#else
+constexpr bool kSanitized = false;
+#endif
+#else
+constexpr bool kSanitized = false;
+#endif
+
 bool writeAll(int fd, const char* data, std::size_t size) {
   while (size > 0) {
     const ssize_t n = ::write(fd, data, size);
@@ -66,10 +81,10 @@ void outOfBudget() {
   throw std::bad_alloc();
 }
 
-/// The address space this process holds now and how much of it is resident (bytes), from
-/// /proc/self/statm.
-std::pair<double, double> memoryNow() {
-  std::ifstream statm("/proc/self/statm");
+/// The address space a process (this one by default) holds now and how much of it is resident
+/// (bytes), from /proc/…/statm; zero for one that has ended.
+std::pair<double, double> memoryNow(const std::string& process = "self") {
+  std::ifstream statm("/proc/" + process + "/statm");
   double pages = 0.0, resident = 0.0;
   statm >> pages >> resident;
   const auto page = static_cast<double>(::sysconf(_SC_PAGESIZE));
@@ -87,7 +102,7 @@ std::pair<double, double> memoryNow() {
   ::setrlimit(RLIMIT_CORE, &noCore);
   const double cap = memoryNow().first + limits.memoryGB * kGB;
   const rlimit memory{static_cast<rlim_t>(cap), static_cast<rlim_t>(cap)};
-  ::setrlimit(RLIMIT_AS, &memory);
+  if (!kSanitized) ::setrlimit(RLIMIT_AS, &memory);
   const auto cpu = static_cast<rlim_t>(limits.seconds + 5.0);  // if the clock's watcher is gone
   const rlimit time{cpu, cpu};
   ::setrlimit(RLIMIT_CPU, &time);
@@ -132,7 +147,7 @@ anim::Scene readContained(const Importer& importer, const std::filesystem::path&
     throw Error("the import limits must be positive (memory in GB, time in seconds)");
   int fds[2];
   if (::pipe2(fds, O_CLOEXEC) != 0) throw Error(message("cannot start the reader: ", std::strerror(errno)));
-  const double residentBefore = memoryNow().second;
+  const auto [spaceBefore, residentBefore] = memoryNow();
   const pid_t child = ::fork();
   if (child < 0) {
     ::close(fds[0]);
@@ -152,6 +167,9 @@ anim::Scene readContained(const Importer& importer, const std::filesystem::path&
     }
     return status;
   };
+  const std::string memoryLimit =
+      message(path.string(), ": refused: reading it needed more than the memory limit of ",
+              gigabytes(limits.memoryGB), " (a damaged or hostile file?)");
   const auto start = std::chrono::steady_clock::now();
   std::string buffer, scene, error, stage = "reading";
   std::vector<std::string> said;
@@ -208,6 +226,12 @@ anim::Scene readContained(const Importer& importer, const std::filesystem::path&
       stop();
       throw model::Cancelled();
     }
+    // The child's size, watched: past the budget it is stopped (the address-space limit stops it
+    // first, except under a sanitizer).
+    if (memoryNow(std::to_string(child)).first - spaceBefore > limits.memoryGB * kGB) {
+      stop();
+      throw Error(memoryLimit);
+    }
     const double elapsed = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
     if (elapsed > limits.seconds) {
       stop();
@@ -224,9 +248,7 @@ anim::Scene readContained(const Importer& importer, const std::filesystem::path&
   // process instead of throwing) leaves no word: its peak memory near the budget tells.
   const double grew = static_cast<double>(usage.ru_maxrss) * 1024.0 - residentBefore;
   outOfMemory = outOfMemory || (scene.empty() && grew >= 0.75 * limits.memoryGB * kGB);
-  const std::string memoryLimit =
-      message(path.string(), ": refused: reading it needed more than the memory limit of ",
-              gigabytes(limits.memoryGB), " (a damaged or hostile file?)");
+
   if (outOfMemory) throw Error(memoryLimit);
   if (WIFSIGNALED(status)) {
     const int signal = WTERMSIG(status);
