@@ -18,7 +18,7 @@ using Json = nlohmann::json;
 
 namespace {
 
-constexpr std::uint32_t kJsonChunk = 0x4E4F534A, kBinChunk = 0x004E4942;
+constexpr std::uint32_t kJsonChunk = 0x4E4F534A;
 
 /// Extensions a file may require: the geometry ones Polyp decodes, and the material and texture
 /// ones that change only how the surface is shaded.
@@ -40,19 +40,23 @@ void putWord(std::string& out, std::uint32_t v) {
 
 }  // namespace
 
-std::string prepared(std::string_view bytes, Pending& pending) {
+std::optional<std::string> prepared(std::string_view bytes, Pending& pending) {
   const bool binary = bytes.size() >= 4 && bytes.substr(0, 4) == "glTF";
   std::string_view json = bytes, rest;
   if (binary) {
     // A GLB: header (12 bytes), the JSON chunk, then the rest (the BIN chunk) kept as it is.
-    if (bytes.size() < 20 || word(bytes, 16) != kJsonChunk) return std::string(bytes);  // tinygltf says why
+    if (bytes.size() < 20 || word(bytes, 16) != kJsonChunk) return std::nullopt;  // tinygltf says why
     const std::size_t length = word(bytes, 12);
-    if (length > bytes.size() - 20) return std::string(bytes);
+    if (length > bytes.size() - 20) return std::nullopt;
     json = bytes.substr(20, length);
     rest = bytes.substr(20 + length);
   }
+  // Most files need nothing here: not parsed twice.
+  if (json.find("extensionsRequired") == std::string_view::npos &&
+      json.find("EXT_meshopt_compression") == std::string_view::npos)
+    return std::nullopt;
   Json doc = Json::parse(json, nullptr, false);
-  if (!doc.is_object()) return std::string(bytes);  // not JSON: tinygltf's message
+  if (!doc.is_object()) return std::nullopt;  // not JSON: tinygltf's message
   if (const auto r = doc.find("extensionsRequired"); r != doc.end() && r->is_array()) {
     for (const auto& e : *r) {
       if (!e.is_string() || readable(e.get<std::string>())) continue;
@@ -62,7 +66,7 @@ std::string prepared(std::string_view bytes, Pending& pending) {
     }
   }
   auto buffers = doc.find("buffers");
-  if (buffers == doc.end() || !buffers->is_array()) return std::string(bytes);
+  if (buffers == doc.end() || !buffers->is_array()) return std::nullopt;
   for (std::size_t b = 0; b < buffers->size(); ++b) {
     Json& buffer = (*buffers)[b];
     if (!buffer.is_object() || buffer.contains("uri")) continue;
@@ -77,7 +81,7 @@ std::string prepared(std::string_view bytes, Pending& pending) {
     buffer["byteLength"] = 1;
     pending.fallbacks.emplace_back(static_cast<int>(b), static_cast<std::size_t>(length));
   }
-  if (pending.fallbacks.empty()) return std::string(bytes);
+  if (pending.fallbacks.empty()) return std::nullopt;
   std::string text = doc.dump();
   if (!binary) return text;
   while (text.size() % 4 != 0) text.push_back(' ');

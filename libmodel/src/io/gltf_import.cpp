@@ -6,6 +6,7 @@
 #include <functional>
 #include <map>
 #include <numeric>
+#include <optional>
 #include <regex>
 
 #include "io/gltf_compressed.h"
@@ -73,8 +74,8 @@ tinygltf::Model parseGltf(std::string_view bytes, const std::filesystem::path& f
   // Compressed files: a required extension Polyp does not read is named; meshopt's buffers are
   // made loadable here and decoded below.
   gltf_compressed::Pending pending;
-  const std::string loadable = gltf_compressed::prepared(bytes, pending);
-  bytes = loadable;
+  const std::optional<std::string> loadable = gltf_compressed::prepared(bytes, pending);
+  if (loadable) bytes = *loadable;
   const bool binary = bytes.size() >= 4 && bytes.substr(0, 4) == "glTF";
   // Buffers referred to by relative URIs are read from beside the file (none when from bytes).
   const std::string base = folder.string();

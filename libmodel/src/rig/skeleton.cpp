@@ -145,7 +145,7 @@ CurveSkeleton skeletonUnchecked(const TriangleMesh& input, const Progress& progr
   if (mesh.number_of_vertices() != input.vertices.size() || !CGAL::is_closed(mesh)) {
     throw Error("the mesh is not a closed manifold surface: repair it first");
   }
-  bool simplified = static_cast<int>(mesh.number_of_faces()) > maxFaces;
+  bool onCopy = static_cast<int>(mesh.number_of_faces()) > maxFaces;  // remeshed or simplified
   if (static_cast<int>(mesh.number_of_faces()) < kFewestFaces) {
     // A coarse mesh (a game model's few hundred vertices): the flow needs triangles small beside
     // the thinnest limb, or a leg or a finger collapses into the body. Remeshed on a copy, with
@@ -153,7 +153,7 @@ CurveSkeleton skeletonUnchecked(const TriangleMesh& input, const Progress& progr
     const double edge = std::sqrt(4.0 * PMP::area(mesh) / (std::sqrt(3.0) * kFewestFaces));
     PMP::isotropic_remeshing(faces(mesh), edge, mesh, CGAL::parameters::number_of_iterations(3));
     mesh.collect_garbage();
-    simplified = true;  // the input's vertices map to the copy's nearest
+    onCopy = true;  // the input's vertices map to the copy's nearest
   }
   if (static_cast<int>(mesh.number_of_faces()) > maxFaces) {
     reportProgress(progress, 0.0, 0.1, 0.0, "simplifying");
@@ -215,9 +215,10 @@ CurveSkeleton skeletonUnchecked(const TriangleMesh& input, const Progress& progr
       if (rb == 0.0 && ra > 0.0) rb = ra;
     }
   }
-  // Every input vertex gets a node: directly, or through the nearest vertex of the simplified copy.
+  // Every input vertex gets a node: directly, or through the nearest vertex of the remeshed or
+  // simplified copy.
   out.vertexNode.assign(input.vertices.size(), 0);
-  if (!simplified) {
+  if (!onCopy) {
     for (std::size_t v = 0; v < input.vertices.size(); ++v)
       out.vertexNode[v] = std::max(0, meshVertexNode[v]);
   } else {

@@ -24,6 +24,11 @@ struct Axis {
   std::vector<Vec3> p;
   std::vector<double> r;
 
+  double meanRadius() const {
+    double mean = 0.0;
+    for (const double x : r) mean += x / static_cast<double>(r.size());
+    return mean;
+  }
   double length() const {
     double l = 0.0;
     for (std::size_t k = 1; k < p.size(); ++k) l += (p[k] - p[k - 1]).norm();
@@ -188,9 +193,7 @@ int parentStroke(std::size_t k, Axis& axis, const std::vector<Axis>& axes, const
   double deepest = INFINITY, width = 0.0;
   for (std::size_t j = 0; j < k; ++j) {
     if (partOf[j] < 0) continue;
-    const double d = own[j].depth(axis.p.front());
-    double w = 0.0;
-    for (const double r : axes[j].r) w += r / static_cast<double>(axes[j].r.size());
+    const double d = own[j].depth(axis.p.front()), w = axes[j].meanRadius();
     if (d < 0.85 * deepest || (d < 1.15 * deepest && w > width))
       std::tie(best, deepest, width) = std::tuple{static_cast<int>(j), d, w};
   }
@@ -268,8 +271,7 @@ anim::Creature rigPainted(const std::vector<PaintStroke>& given, const TriangleM
     hangsOn[k] = parent;
     const double from = parent < 0 ? 0.0 : leavesParentAt(axis, axes[static_cast<std::size_t>(parent)]);
     own[k] = axis.from(from);
-    double meanRadius = 0.0;
-    for (const double r : axis.r) meanRadius += r / static_cast<double>(axis.r.size());
+    const double meanRadius = axis.meanRadius();
     const int bones =
         std::clamp(static_cast<int>(std::lround((axis.length() - from) /
                                                 std::max(options.jointSpacing * meanRadius, 1e-12))),

@@ -108,7 +108,6 @@ std::pair<double, double> memoryNow(const std::string& process = "self") {
   ::setrlimit(RLIMIT_CPU, &time);
   childPipe = fd;
   std::set_new_handler(outOfBudget);
-  int status = 0;
   try {
     double last = -1.0;
     std::vector<std::string> notes;
@@ -131,11 +130,7 @@ std::pair<double, double> memoryNow(const std::string& process = "self") {
     send(fd, kError, "the reader failed with an unknown exception");
   }
   ::close(fd);
-  ::_exit(status);  // no destructors or atexit handlers of the parent's copy
-}
-
-std::string gigabytes(double gb) {
-  return message(gb, " GB");
+  ::_exit(0);  // no destructors or atexit handlers of the parent's copy
 }
 
 }  // namespace
@@ -162,14 +157,15 @@ anim::Scene readContained(const Importer& importer, const std::filesystem::path&
   const auto stop = [&] {
     ::kill(child, SIGKILL);
     ::close(fds[0]);
-    int status = 0;
-    while (::waitpid(child, &status, 0) < 0 && errno == EINTR) {
+    while (::waitpid(child, nullptr, 0) < 0 && errno == EINTR) {
     }
-    return status;
   };
   const std::string memoryLimit =
-      message(path.string(), ": refused: reading it needed more than the memory limit of ",
-              gigabytes(limits.memoryGB), " (a damaged or hostile file?)");
+      message(path.string(), ": refused: reading it needed more than the memory limit of ", limits.memoryGB,
+              " GB (a damaged or hostile file?)");
+  const std::string timeLimit =
+      message(path.string(), ": refused: reading it took longer than the time limit of ", limits.seconds,
+              " s (a damaged or hostile file?)");
   const auto start = std::chrono::steady_clock::now();
   std::string buffer, scene, error, stage = "reading";
   std::vector<std::string> said;
@@ -235,8 +231,7 @@ anim::Scene readContained(const Importer& importer, const std::filesystem::path&
     const double elapsed = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
     if (elapsed > limits.seconds) {
       stop();
-      throw Error(message(path.string(), ": refused: reading it took longer than the time limit of ",
-                          limits.seconds, " s (a damaged or hostile file?)"));
+      throw Error(timeLimit);
     }
   }
   ::close(fds[0]);
@@ -252,10 +247,7 @@ anim::Scene readContained(const Importer& importer, const std::filesystem::path&
   if (outOfMemory) throw Error(memoryLimit);
   if (WIFSIGNALED(status)) {
     const int signal = WTERMSIG(status);
-    if (signal == SIGXCPU) {
-      throw Error(message(path.string(), ": refused: reading it took longer than the time limit of ",
-                          limits.seconds, " s (a damaged or hostile file?)"));
-    }
+    if (signal == SIGXCPU) throw Error(timeLimit);
     if (signal == SIGKILL) throw Error(memoryLimit);  // the system's out-of-memory killer
     throw Error(message(path.string(), ": the reader crashed on it (", ::strsignal(signal),
                         "): the file is damaged or in a form the reader does not handle"));
