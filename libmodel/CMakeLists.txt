@@ -29,6 +29,7 @@ add_library(polyp_model STATIC
   src/io/frames.cpp
   src/io/gltf_export.cpp
   src/io/gltf_import.cpp
+  src/io/gltf_look.cpp
   src/io/gltf_read.cpp
   src/io/mesh_io.cpp
   src/io/project_file.cpp

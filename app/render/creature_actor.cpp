@@ -2,13 +2,21 @@
 
 #include <vtkCellArray.h>
 #include <vtkFloatArray.h>
+#include <vtkImageConstantPad.h>
+#include <vtkImageData.h>
+#include <vtkJPEGReader.h>
+#include <vtkPNGReader.h>
 #include <vtkPointData.h>
 #include <vtkPoints.h>
 #include <vtkPolyData.h>
 #include <vtkProperty.h>
 #include <vtkUnsignedCharArray.h>
 
+#include <vtkTexture.h>
+
+#include <algorithm>
 #include <atomic>
+#include <cmath>
 #include <cstring>
 #include <thread>
 
@@ -19,6 +27,53 @@ namespace polyp::app {
 
 namespace {
 using Triangle = std::array<std::uint32_t, 3>;
+
+/// A linear colour channel in [0, 1] as the display's sRGB byte.
+unsigned char srgbByte(float linear) {
+  const float c = std::clamp(linear, 0.0f, 1.0f);
+  const float s = c <= 0.0031308f ? 12.92f * c : 1.055f * std::pow(c, 1.0f / 2.4f) - 0.055f;
+  return static_cast<unsigned char>(std::lround(255.0f * s));
+}
+
+/// Where the look's image covers only some vertices, the others sample a white band added to its
+/// right: the image then spans [0, kImageShare] of the texture's width.
+double imageShare(const anim::SkinLook& look, int width) {
+  return look.textured.empty() ? 1.0 : static_cast<double>(width) / (width + std::max(2, width / 8));
+}
+
+/// The look's image as a VTK texture (decoded from its PNG or JPEG bytes), or null when it
+/// decodes to nothing. `share` is the image's part of the texture's width.
+vtkSmartPointer<vtkTexture> lookTexture(const anim::SkinLook& look, double& share) {
+  vtkSmartPointer<vtkImageReader2> reader;
+  if (look.imageType == "image/png")
+    reader = vtkSmartPointer<vtkPNGReader>::New();
+  else
+    reader = vtkSmartPointer<vtkJPEGReader>::New();
+  reader->SetMemoryBuffer(look.image.data());
+  reader->SetMemoryBufferLength(static_cast<vtkIdType>(look.image.size()));
+  reader->Update();
+  vtkImageData* image = reader->GetOutput();
+  int dims[3] = {0, 0, 0};
+  image->GetDimensions(dims);
+  if (dims[0] <= 0 || dims[1] <= 0 || image->GetNumberOfScalarComponents() < 1) return nullptr;
+  share = imageShare(look, dims[0]);
+  auto texture = vtkSmartPointer<vtkTexture>::New();
+  if (share < 1.0) {
+    vtkNew<vtkImageConstantPad> pad;
+    pad->SetInputConnection(reader->GetOutputPort());
+    pad->SetConstant(255.0);
+    pad->SetOutputWholeExtent(0, static_cast<int>(std::lround(dims[0] / share)) - 1, 0, dims[1] - 1, 0, 0);
+    pad->Update();
+    texture->SetInputData(pad->GetOutput());
+    texture->RepeatOff();  // the band must not wrap onto the image
+  } else {
+    texture->SetInputData(image);
+    texture->RepeatOn();  // glTF's default wrap
+    texture->MipmapOn();
+  }
+  texture->SetInterpolate(!look.nearest);
+  return texture;
+}
 }  // namespace
 
 /// What one level draws: its points (skin vertices), its triangles over them, and their mesh.
@@ -70,6 +125,22 @@ struct CreatureActor::Level {
     mesh->GetPointData()->SetScalars(colours);
     mapper->SetInputData(mesh);
   }
+  /// The look's texture coordinates, flipped to VTK's (origin bottom left); vertices the image
+  /// does not cover take the white band at `share`'s right.
+  void setTextureCoordinates(const anim::SkinLook& look, double share) {
+    vtkNew<vtkFloatArray> st;
+    st->SetName("st");
+    st->SetNumberOfComponents(2);
+    st->SetNumberOfTuples(static_cast<vtkIdType>(vertices.size()));
+    const auto band = static_cast<float>((1.0 + share) / 2.0);
+    for (std::size_t i = 0; i < vertices.size(); ++i) {
+      const std::uint32_t v = skinVertex(i);
+      const float at[2] = {look.covers(v) ? look.uvs[v].x() * static_cast<float>(share) : band,
+                           look.covers(v) ? 1.0f - look.uvs[v].y() : 0.5f};
+      st->SetTypedTuple(static_cast<vtkIdType>(i), at);
+    }
+    mesh->GetPointData()->SetTCoords(st);
+  }
   std::uint32_t skinVertex(std::size_t i) const {
     return points.empty() ? static_cast<std::uint32_t>(i) : points[i];
   }
@@ -109,6 +180,13 @@ CreatureActor::CreatureActor(const anim::Creature& creature, const std::vector<R
   }
   levels_[0] = std::make_unique<Level>(*skin_, skin_->triangles, true);
   levels_[0]->vertices = skin_->restVertices;
+  if (!skin_->look.image.empty()) {
+    texture_ = lookTexture(skin_->look, textureShare_);
+    if (texture_) {
+      actor_->SetTexture(texture_);
+      levels_[0]->setTextureCoordinates(skin_->look, textureShare_);
+    }
+  }
   actor_->GetProperty()->SetSpecular(0.25);
   actor_->GetProperty()->SetSpecularPower(20.0);
   if (levelOfDetail) {
@@ -168,6 +246,7 @@ void CreatureActor::adoptLevels() {
   job_->worker.join();
   for (std::size_t i = 0; i < job_->levels.size() && i + 1 < levels_.size(); ++i) {
     levels_[i + 1] = std::make_unique<Level>(*skin_, job_->levels[i], false);
+    if (texture_) levels_[i + 1]->setTextureCoordinates(skin_->look, textureShare_);
     fillColours(*levels_[i + 1]);
     levels_[i + 1]->showParts(hidden_);
   }
@@ -199,9 +278,16 @@ void CreatureActor::draw(int level) {
 void CreatureActor::fillColours(Level& level) {
   auto* colours = vtkUnsignedCharArray::SafeDownCast(level.mesh->GetPointData()->GetScalars());
   const vtkIdType n = colours->GetNumberOfTuples();
+  const std::vector<Eigen::Vector4f>& look = skin_->look.colours;
   for (vtkIdType i = 0; i < n; ++i) {
-    const auto p = static_cast<std::size_t>(skin_->vertexPart[level.skinVertex(static_cast<std::size_t>(i))]);
-    const Rgb rgb = p < colours_.size() ? colours_[p] : kClay;
+    const std::uint32_t v = level.skinVertex(static_cast<std::size_t>(i));
+    const auto p = static_cast<std::size_t>(skin_->vertexPart[v]);
+    Rgb rgb = p < colours_.size() ? colours_[p] : kClay;
+    if (!look.empty()) {  // the part's colour (white unless tinted) times the vertex's own
+      for (int k = 0; k < 3; ++k)
+        rgb[static_cast<std::size_t>(k)] =
+            static_cast<unsigned char>(rgb[static_cast<std::size_t>(k)] * srgbByte(look[v][k]) / 255);
+    }
     const unsigned char rgba[4] = {rgb[0], rgb[1], rgb[2],
                                    p < alpha_.size() ? alpha_[p] : static_cast<unsigned char>(255)};
     colours->SetTypedTuple(i, rgba);

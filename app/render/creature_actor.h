@@ -6,6 +6,8 @@
 
 #include <vtkActor.h>
 #include <vtkNew.h>
+#include <vtkSmartPointer.h>
+#include <vtkTexture.h>
 
 #include <array>
 #include <memory>
@@ -19,6 +21,7 @@ class CreatureActor {
  public:
   using Rgb = std::array<unsigned char, 3>;
   static constexpr Rgb kClay = {219, 204, 189};      ///< a part without a colour of its own
+  static constexpr Rgb kWhite = {255, 255, 255};     ///< a part that shows the skin's own look
   static constexpr unsigned char kAroundInner = 90;  ///< the opacity of a part holding inner parts
   /// The creature's mesh at rest, in the given colour for each part; with `levelOfDetail`, the
   /// coarser levels are started beside the caller. A part with inner parts (a nucleus) is drawn
@@ -66,6 +69,8 @@ class CreatureActor {
   std::vector<unsigned char> alpha_;  ///< per part: a part with inner parts is translucent
   std::vector<bool> hidden_;
   std::shared_ptr<Job> job_;
+  vtkSmartPointer<vtkTexture> texture_;  ///< the skin's base-colour image, or null
+  double textureShare_ = 1.0;            ///< the image's part of the texture's width
 };
 
 }  // namespace polyp::app

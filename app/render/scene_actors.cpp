@@ -173,7 +173,8 @@ void SceneActors::rebuild(const anim::Scene& scene) {
   partColourTable_.clear();
   for (const anim::Creature& creature : scene.creatures) {
     partColourTable_.push_back(partColours(creature));
-    creatures_.push_back(std::make_unique<CreatureActor>(creature, partColourTable_.back(), levelOfDetail_));
+    creatures_.push_back(std::make_unique<CreatureActor>(
+        creature, shownColours(creature, partColourTable_.size() - 1), levelOfDetail_));
     renderer_->AddActor(creatures_.back()->actor());
   }
 }
@@ -240,11 +241,26 @@ void SceneActors::setHighlight(const anim::Vec3* position) {
   highlightActor_->SetVisibility(position != nullptr);
 }
 
+std::vector<CreatureActor::Rgb> SceneActors::shownColours(const anim::Creature& creature,
+                                                          std::size_t i) const {
+  std::vector<CreatureActor::Rgb> colours = partColourTable_.at(i);
+  // A creature with a look of its own (its colours, its texture) shows it, tinted lightly by
+  // the part colours when they are on.
+  const bool ownLook = !creature.skin.look.empty();
+  if (!partColours_)
+    std::fill(colours.begin(), colours.end(), ownLook ? CreatureActor::kWhite : CreatureActor::kClay);
+  if (partColours_ && ownLook) {
+    for (auto& rgb : colours) {
+      for (auto& channel : rgb) channel = static_cast<unsigned char>(255 - (255 - channel) * 35 / 100);
+    }
+  }
+  return colours;
+}
+
 void SceneActors::setSelection(const anim::Scene& scene, int creature, const std::vector<int>& parts) {
   for (std::size_t i = 0; i < creatures_.size() && i < scene.creatures.size() && i < partColourTable_.size();
        ++i) {
-    std::vector<CreatureActor::Rgb> colours = partColourTable_[i];
-    if (!partColours_) std::fill(colours.begin(), colours.end(), CreatureActor::kClay);
+    std::vector<CreatureActor::Rgb> colours = shownColours(scene.creatures[i], i);
     if (static_cast<int>(i) == creature) {
       for (const int p : parts) {
         // Selected: toward a warm yellow, clearly apart from every part colour.

@@ -99,6 +99,8 @@ class SceneActors {
   vtkNew<vtkPolyData> targets_;
   vtkNew<vtkActor> targetsActor_;
   bool partColours_ = true;
+  /// Creature i's part colours as shown (nothing selected).
+  std::vector<std::array<unsigned char, 3>> shownColours(const anim::Creature& creature, std::size_t i) const;
   bool levelOfDetail_ = false;
 };
 

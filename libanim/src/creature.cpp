@@ -43,6 +43,32 @@ RigidTransform Creature::restJointFrame(int part, int joint) const {
   return {p.restFrame.rotation, p.restFrame * p.restJoints[joint]};
 }
 
+namespace {
+
+/// The look's arrays match the skin, its colours lie in [0, 1], its image is PNG or JPEG.
+void validateLook(const SkinLook& look, std::size_t vertices, const std::string& name) {
+  const auto bad = [&](const char* what) { return Error(message("creature '", name, "': ", what)); };
+  if (!look.colours.empty() && look.colours.size() != vertices)
+    throw bad("the skin's colours do not match its vertices");
+  for (const auto& c : look.colours) {
+    if (!c.allFinite() || c.minCoeff() < 0.0f || c.maxCoeff() > 1.0f)
+      throw bad("a skin colour is outside [0, 1]");
+  }
+  if (look.image.empty() != look.uvs.empty())
+    throw bad("a texture needs both its image and texture coordinates");
+  if (!look.uvs.empty() && look.uvs.size() != vertices)
+    throw bad("the texture coordinates do not match the vertices");
+  if (!look.textured.empty() && look.textured.size() != vertices)
+    throw bad("the textured flags do not match the vertices");
+  for (const auto& uv : look.uvs) {
+    if (!uv.allFinite()) throw bad("a texture coordinate is NaN or infinite");
+  }
+  if (!look.image.empty() && look.imageType != "image/png" && look.imageType != "image/jpeg")
+    throw bad("the texture is neither PNG nor JPEG");
+}
+
+}  // namespace
+
 void Creature::validate() const {
   if (parts.empty()) throw Error(message("creature '", name, "' has no parts"));
   for (std::size_t i = 0; i < parts.size(); ++i) {
@@ -93,6 +119,7 @@ void Creature::validate() const {
       if (index >= v) throw Error(message("creature '", name, "': triangle ", f, " has a bad vertex"));
     }
   }
+  validateLook(s.look, v, name);
 }
 
 int Scene::partCount() const {

@@ -6,6 +6,7 @@
 #include <QStandardPaths>
 #include <QTemporaryDir>
 #include <QtTest>
+#include <nlohmann/json.hpp>
 
 #include "gui_helpers.h"
 
@@ -58,6 +59,60 @@ class RenderTest : public QObject {
                   "--size", "320x240"}),
              0);
     QVERIFY(QImage(dir_.filePath("later/frame_0075.png")).convertToFormat(QImage::Format_RGB32) != a);
+  }
+
+  // issue 28: an imported creature is drawn with its base-colour texture, not in clay. Blender's
+  // creature.glb wears an 8×8 checker of orange-red and sea blue: both show, in pixels that
+  // neither the water, nor clay, nor any part colour gives — the same creature with its look
+  // taken out of the file has next to none.
+  void aTexturedCreatureShowsItsTexture() {
+    const QString fixture = QString(POLYP_SOURCE_DIR) + "/tests/fixtures/rigs/creature.glb";
+    QString err;
+    QCOMPARE(cli({"import", fixture, "-o", dir_.filePath("textured.polyp")}, &err), 0);
+    QFile file(dir_.filePath("textured.polyp"));
+    QVERIFY(file.open(QIODevice::ReadOnly));
+    nlohmann::json project = nlohmann::json::parse(file.readAll().toStdString());
+    for (const char* key : {"image", "uvs_f32x2", "textured_u8", "colours_f32x4"})
+      project["scene"]["creatures"][0]["mesh"].erase(key);
+    QFile clay(dir_.filePath("clay.polyp"));
+    QVERIFY(clay.open(QIODevice::WriteOnly));
+    clay.write(QByteArray::fromStdString(project.dump()));
+    clay.close();
+    const auto frame = [&](const QString& name) {
+      QString why;
+      const int status = cli({"render", dir_.filePath(name + ".polyp"), "-o", dir_.filePath(name), "--frames",
+                              "0:0", "--size", "640x480"},
+                             &why);
+      if (status != 0) qWarning("%s", qPrintable(why));
+      return QImage(dir_.filePath(name + "/frame_0000.png")).convertToFormat(QImage::Format_RGB32);
+    };
+    // Lit, the checker's squares are about (130, 57, 43) and (40, 80, 150).
+    const auto count = [](const QImage& image, bool warm) {
+      int n = 0;
+      for (int y = 0; y < image.height(); ++y) {
+        for (int x = 0; x < image.width(); ++x) {
+          const QColor p = image.pixelColor(x, y);
+          n += warm ? (p.red() > 100 && p.red() > 2.5 * p.blue())
+                    : (p.blue() > 120 && p.blue() > 2.5 * p.red());
+        }
+      }
+      return n;
+    };
+    const QImage textured = frame("textured"), plain = frame("clay");
+    QVERIFY(!textured.isNull() && !plain.isNull());
+    const double pixels = textured.width() * textured.height();
+    const QString counts = QString("orange %1 / %2, blue %3 / %4 of %5 pixels (textured / clay)")
+                               .arg(count(textured, true))
+                               .arg(count(plain, true))
+                               .arg(count(textured, false))
+                               .arg(count(plain, false))
+                               .arg(pixels);
+    qInfo("%s", qPrintable(counts));
+    QVERIFY2(count(textured, true) > pixels * 0.01 && count(textured, false) > pixels * 0.005,
+             qPrintable(counts));
+    // Clay's shaded root colour comes near the orange in places; nothing near the blue.
+    QVERIFY2(count(plain, true) * 4 < count(textured, true) && count(plain, false) < pixels * 0.0002,
+             qPrintable(counts));
   }
 
   // The loop becomes an MP4 and a GIF: `make run` and `make test` install ffmpeg (issue 28: the

@@ -13,6 +13,7 @@
 #include "../tools/node_tools.h"
 #include "polyp/anim/evaluate.h"
 #include "polyp/model/io/gltf.h"
+#include "polyp/model/io/project_file.h"
 
 using namespace polyp;
 using Json = nlohmann::json;
@@ -288,4 +289,160 @@ TEST(ForeignRig, AnImportedRigExportsAndComesBackTheSame) {
     EXPECT_LT(three.vertices, 1e-3);
     expectBlenderSeesTheJoints(glb, a);
   }
+}
+
+namespace {
+
+/// How far Polyp's texture coordinates are from three.js's (its map's, transform applied) over
+/// every 5th vertex three.js maps, matched by where both put it at the clip's start (of the Polyp
+/// vertices there, seams' copies included, the nearest in uv); -1 when three.js maps a vertex
+/// that Polyp's image does not cover. `mapped`: how many of three.js's vertices it maps, of all.
+double uvErrorAgainstThree(const std::filesystem::path& file, const anim::Scene& scene,
+                           std::pair<int, int>* mapped = nullptr) {
+  const Json three = threePose(file, {0.0});
+  if (three.is_null()) return -1.0;
+  const anim::Creature& c = scene.creatures.at(0);
+  const double size = three["size"].get<double>();
+  anim::CreaturePose pose;
+  anim::evaluateCreature(c, 0.0, pose, scene.secondary);
+  std::vector<Eigen::Vector3f> skinned(c.skin.vertexCount());
+  anim::skin(c, pose, skinned);
+  const anim::SkinLook& look = c.skin.look;
+  double worst = 0.0;
+  for (const auto& v : three["vertices"]) {
+    const Vec3 at = vec(v["at"][0]);
+    double best = INFINITY;
+    bool covered = false, there = false;
+    for (std::size_t i = 0; i < skinned.size(); ++i) {
+      if ((skinned[i].cast<double>() - at).norm() > 1e-5 * size) continue;
+      there = true;
+      covered = covered || look.covers(i);
+      if (look.covers(i) && v["uv"].is_array())
+        best = std::min(best, (look.uvs[i].cast<double>() -
+                               Eigen::Vector2d(v["uv"][0].get<double>(), v["uv"][1].get<double>()))
+                                  .norm());
+    }
+    EXPECT_TRUE(there) << "no Polyp vertex where three.js has one";
+    if (mapped) {
+      mapped->first += v["map"].is_string();
+      ++mapped->second;
+    }
+    if (!v["map"].is_string()) continue;
+    if (!covered) return -1.0;
+    worst = std::max(worst, best);
+  }
+  return worst;
+}
+
+std::string fileBytes(const std::filesystem::path& path) {
+  std::ifstream in(path, std::ios::binary);
+  return {std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>()};
+}
+
+}  // namespace
+
+// issue 28: a base-colour texture comes in with the creature from every flavour Blender, gltfpack
+// and glTF-Transform write (the image in the buffer, embedded, beside the file; Draco; meshopt
+// with quantized, transformed texture coordinates): the image's own PNG bytes, NEAREST kept (the
+// checker is drawn pixel by pixel), and every vertex's texture coordinates as three.js maps them.
+TEST(ForeignRig, BaseColourTexturesComeInAsThreeJsMapsThem) {
+  const std::string png = fileBytes(kRigs / "skin.png");
+  for (const char* name : {"creature.glb", "creature_separate.gltf", "creature_embedded.gltf",
+                           "creature_draco.glb", "creature_meshopt.glb", "creature_pieces.glb"}) {
+    SCOPED_TRACE(name);
+    std::vector<std::string> notes;
+    const anim::Scene scene = model::importGltf(kRigs / name, &notes);
+    const anim::SkinLook& look = scene.creatures.at(0).skin.look;
+    ASSERT_FALSE(look.image.empty());
+    EXPECT_EQ(look.imageType, "image/png");
+    EXPECT_EQ(std::string(look.image.begin(), look.image.end()), png);
+    EXPECT_TRUE(look.nearest);
+    EXPECT_TRUE(look.textured.empty());  // the image covers every vertex
+    EXPECT_TRUE(std::any_of(notes.begin(), notes.end(),
+                            [](const std::string& n) { return n.find("base-colour texture") == 0; }));
+    std::pair<int, int> mapped{0, 0};
+    const double error = uvErrorAgainstThree(kRigs / name, scene, &mapped);
+    std::printf("%s: texture coordinates within %.2g of three.js's\n", name, error);
+    EXPECT_EQ(mapped.first, mapped.second) << "three.js maps every vertex";
+    EXPECT_GE(error, 0.0) << "three.js and Polyp disagree on which vertices the texture covers";
+    EXPECT_LT(error, 1e-5);
+  }
+}
+
+// The look goes out with the export and comes back: the Khronos validator passes, three.js maps
+// the same texture coordinates, a second import gives the same look bit for bit; the project file
+// keeps it too. Where the image covers only some vertices (a body textured, its tentacles in
+// their material's colour), the export has two primitives and three.js maps only the body.
+TEST(ForeignRig, TheLookIsExportedAndSaved) {
+  anim::Scene scene = model::importGltf(kRigs / "creature.glb");
+  const auto folder = std::filesystem::temp_directory_path() / "polyp_look";
+  std::filesystem::create_directories(folder);
+  for (const bool partly : {false, true}) {
+    SCOPED_TRACE(partly ? "the body textured, the tentacles coloured" : "all textured");
+    anim::SkinBinding& skin = scene.creatures[0].skin;
+    if (partly) {  // the body's triangles textured, the rest green
+      skin.look.textured.assign(skin.vertexCount(), 0);
+      skin.look.colours.assign(skin.vertexCount(), Eigen::Vector4f(0.2f, 0.6f, 0.3f, 1.0f));
+      for (const auto& t : skin.triangles) {
+        if (std::all_of(t.begin(), t.end(), [&](std::uint32_t v) { return skin.vertexPart[v] == 0; })) {
+          for (const std::uint32_t v : t) {
+            skin.look.textured[v] = 1;
+            skin.look.colours[v] = Eigen::Vector4f::Ones();
+          }
+        }
+      }
+      for (std::size_t v = 0; v < skin.vertexCount(); ++v) {
+        if (!skin.look.textured[v]) skin.look.uvs[v] = Eigen::Vector2f::Zero();
+      }
+    }
+    const auto file = folder / (partly ? "partly.glb" : "whole.glb");
+    model::exportGltf(scene, file);
+    const Json report = polyp_test::validateGltf(file);
+    ASSERT_FALSE(report.contains("failed")) << report["failed"];
+    EXPECT_EQ(report["numErrors"], 0) << report.dump(1);
+    const anim::Scene back = model::importGltf(file);
+    const anim::SkinLook& again = back.creatures.at(0).skin.look;
+    EXPECT_TRUE(again == skin.look);
+    std::pair<int, int> mapped{0, 0};
+    const double error = uvErrorAgainstThree(file, back, &mapped);
+    EXPECT_GE(error, 0.0) << "three.js maps vertices Polyp does not cover";
+    // Partly: three.js draws the body's primitive with the map, the other without.
+    EXPECT_GT(mapped.first, 0);
+    if (partly)
+      EXPECT_LT(mapped.first, mapped.second);
+    else
+      EXPECT_EQ(mapped.first, mapped.second);
+    EXPECT_LT(error, 1e-6);
+    const anim::Scene saved = model::parseProject(model::serializeProject(scene));
+    EXPECT_TRUE(saved.creatures.at(0).skin.look == skin.look);
+  }
+  if (!::testing::Test::HasFailure()) std::filesystem::remove_all(folder);
+}
+
+// What cannot be shown is said, and the creature still comes in: an image that is no PNG or JPEG,
+// an image whose buffer view runs past its buffer, a textured primitive without texture
+// coordinates.
+TEST(ForeignRig, ATextureThatCannotBeShownIsSaid) {
+  const Json doc = Json::parse(fileBytes(kRigs / "creature_embedded.gltf"));
+  const auto noted = [](const Json& d, const std::string& expected) {
+    std::vector<std::string> notes;
+    const anim::Scene scene = model::importGltfBytes(d.dump(), "creature", &notes);
+    EXPECT_TRUE(scene.creatures.at(0).skin.look.image.empty());
+    EXPECT_TRUE(std::any_of(notes.begin(), notes.end(),
+                            [&](const std::string& n) { return n.find(expected) != std::string::npos; }))
+        << "no note says " << expected;
+  };
+  Json gif = doc;
+  gif["images"][0] = {{"uri", "data:image/gif;base64,R0lGODlhAQABAAAAACw="}};
+  noted(gif, "neither PNG nor JPEG");
+  Json past = doc;
+  past["bufferViews"].push_back({{"buffer", 0}, {"byteOffset", 16}, {"byteLength", 1 << 30}});
+  past["images"][0].erase("uri");
+  past["images"][0]["bufferView"] = past["bufferViews"].size() - 1;
+  past["images"][0]["mimeType"] = "image/png";
+  noted(past, "reaches past the end of its buffer");
+  Json bare = doc;
+  for (auto& mesh : bare["meshes"])
+    for (auto& primitive : mesh["primitives"]) primitive["attributes"].erase("TEXCOORD_0");
+  noted(bare, "no TEXCOORD");
 }

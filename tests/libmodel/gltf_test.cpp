@@ -268,8 +268,10 @@ const char* kOnePixelPng =
 }  // namespace
 
 // issue 16: what Blender and engines write — a textured mesh (the image embedded, in a buffer
-// view, or beside the file) and the buffer in a .bin beside the .gltf — imports whole.
-TEST(Gltf, TexturesAreIgnoredAndBuffersBesideTheFileAreRead) {
+// view, or beside the file) and the buffer in a .bin beside the .gltf — imports whole; a texture
+// that cannot be shown (its file missing) is said (issue 28 shows the ones that can be:
+// ForeignRig.BaseColourTexturesComeInAsThreeJsMapsThem).
+TEST(Gltf, BuffersBesideTheFileAreReadAndAMissingTextureIsSaid) {
   const anim::Scene original = animatedCoral();
   auto [doc, bin] = splitGlb(model::gltfBytes(original, true));
   const std::filesystem::path folder = std::filesystem::temp_directory_path() / "polyp_gltf_separate";
@@ -285,7 +287,7 @@ TEST(Gltf, TexturesAreIgnoredAndBuffersBesideTheFileAreRead) {
   EXPECT_EQ(fromFiles.creatures[0].parts.size(), original.creatures[0].parts.size());
   expectSamePoses(original, fromFiles);
   EXPECT_TRUE(std::any_of(notes.begin(), notes.end(), [](const std::string& n) {
-    return n.find("textures are ignored") != std::string::npos;
+    return n.find("skin.png' is not there") != std::string::npos;
   }));
   // From bytes alone there is no folder: the buffer beside is not found, and the error names it.
   try {

@@ -96,9 +96,10 @@ class NodeDracoLoader {
 const loader = new GLTFLoader(manager);
 loader.setMeshoptDecoder(MeshoptDecoder);
 loader.setDRACOLoader(new NodeDracoLoader());
-// No images in node: every texture is left out of the materials (poses do not depend on them).
+// No images in node: every texture is an empty one, named by its index, so a material says
+// which texture it would show (poses do not depend on them).
 loader.register((parser) => {
-  parser.loadTexture = () => Promise.resolve(null);
+  parser.loadTexture = (index) => Promise.resolve(Object.assign(new THREE.Texture(), {name: `texture_${index}`}));
   return {name: 'polyp_no_textures'};
 });
 
@@ -133,8 +134,21 @@ loader.parse(data, '', (gltf) => {
   const vertices = [];
   for (const o of meshes) {
     const position = o.geometry.attributes.position;
-    for (let i = 0; i < position.count; i += 5)
-      vertices.push({mesh: o, index: i, rest: new THREE.Vector3().fromBufferAttribute(position, i).toArray(), at: []});
+    // Its texture coordinates as the material's base-colour map reads them (KHR_texture_transform
+    // applied), and which texture that map is.
+    const uv = o.geometry.attributes.uv;
+    const map = o.material && o.material.map;
+    if (map) map.updateMatrix();
+    // The vertices its triangles use (primitives may share one vertex buffer), every 5th.
+    const index = o.geometry.index;
+    const used = index ? [...new Set(index.array)].sort((a, b) => a - b) : [...Array(position.count).keys()];
+    for (let k = 0; k < used.length; k += 5) {
+      const i = used[k];
+      const st = uv ? new THREE.Vector2(uv.getX(i), uv.getY(i)) : null;
+      if (st && map) st.applyMatrix3(map.matrix);
+      vertices.push({mesh: o, index: i, rest: new THREE.Vector3().fromBufferAttribute(position, i).toArray(), at: [],
+                     uv: st ? st.toArray() : null, map: map ? map.name : null});
+    }
   }
   for (const t of times) {
     mixer.setTime(start + t);
@@ -149,7 +163,7 @@ loader.parse(data, '', (gltf) => {
   const box = new THREE.Box3().setFromObject(root);
   const size = box.getSize(new THREE.Vector3()).length();
   console.log(JSON.stringify({size, start, bones: bones.map(({name, node, bind, at}) => ({name, node, bind, at})),
-                                vertices: vertices.map(({rest, at}) => ({rest, at}))}));
+                                vertices: vertices.map(({rest, at, uv, map}) => ({rest, at, uv, map}))}));
 }, (error) => {
   console.error('three.js could not load ' + file + ': ' + error);
   process.exit(2);

@@ -50,6 +50,19 @@ class BufferWriter {
     return static_cast<int>(model_.accessors.size()) - 1;
   }
 
+  /// A view of raw bytes (an image), no accessor.
+  int view(const std::vector<std::uint8_t>& bytes) {
+    auto& data = model_.buffers[0].data;
+    data.resize((data.size() + 3) / 4 * 4, 0);
+    tinygltf::BufferView view;
+    view.buffer = 0;
+    view.byteOffset = data.size();
+    view.byteLength = bytes.size();
+    data.insert(data.end(), bytes.begin(), bytes.end());
+    model_.bufferViews.push_back(view);
+    return static_cast<int>(model_.bufferViews.size()) - 1;
+  }
+
  private:
   tinygltf::Model& model_;
 };
@@ -62,6 +75,72 @@ std::pair<std::vector<double>, std::vector<double>> bounds3(const std::vector<fl
     hi[i % 3] = std::max(hi[i % 3], static_cast<double>(xyz[i]));
   }
   return {lo, hi};
+}
+
+/// A material of the skin's look: white (the colours and the image say it all), matte like clay.
+int lookMaterial(tinygltf::Model& model, const std::string& name, int texture) {
+  tinygltf::Material material;
+  material.name = name;
+  material.pbrMetallicRoughness.baseColorFactor = {1.0, 1.0, 1.0, 1.0};
+  material.pbrMetallicRoughness.metallicFactor = 0.0;
+  material.pbrMetallicRoughness.roughnessFactor = 0.8;
+  material.pbrMetallicRoughness.baseColorTexture.index = texture;
+  model.materials.push_back(material);
+  return static_cast<int>(model.materials.size()) - 1;
+}
+
+/// The skin's look on its primitive: COLOR_0, TEXCOORD_0 and a material with the base-colour image;
+/// where the image covers only some vertices, the others' triangles go in a second primitive
+/// (the same vertices) whose material has no texture. Returns the primitives.
+std::vector<tinygltf::Primitive> withLook(tinygltf::Model& model, BufferWriter& buffer,
+                                          const anim::SkinBinding& skin, const std::string& name,
+                                          tinygltf::Primitive prim) {
+  const anim::SkinLook& look = skin.look;
+  if (look.empty()) return {prim};
+  const int count = static_cast<int>(skin.vertexCount());
+  if (!look.colours.empty()) {
+    std::vector<float> rgba;
+    for (const auto& c : look.colours) rgba.insert(rgba.end(), c.data(), c.data() + 4);
+    prim.attributes["COLOR_0"] = buffer.accessor(rgba, TINYGLTF_COMPONENT_TYPE_FLOAT, TINYGLTF_TYPE_VEC4,
+                                                 count, TINYGLTF_TARGET_ARRAY_BUFFER);
+  }
+  if (look.image.empty()) {
+    prim.material = lookMaterial(model, name, -1);
+    return {prim};
+  }
+  std::vector<float> uv;
+  for (const auto& t : look.uvs) uv.insert(uv.end(), {t.x(), t.y()});
+  prim.attributes["TEXCOORD_0"] = buffer.accessor(uv, TINYGLTF_COMPONENT_TYPE_FLOAT, TINYGLTF_TYPE_VEC2,
+                                                  count, TINYGLTF_TARGET_ARRAY_BUFFER);
+  tinygltf::Image image;
+  image.name = name;
+  image.mimeType = look.imageType;
+  image.bufferView = buffer.view(look.image);
+  model.images.push_back(image);
+  tinygltf::Texture texture;
+  texture.source = static_cast<int>(model.images.size()) - 1;
+  if (look.nearest) {
+    tinygltf::Sampler sampler;
+    sampler.magFilter = TINYGLTF_TEXTURE_FILTER_NEAREST;
+    model.samplers.push_back(sampler);
+    texture.sampler = static_cast<int>(model.samplers.size()) - 1;
+  }
+  model.textures.push_back(texture);
+  prim.material = lookMaterial(model, name, static_cast<int>(model.textures.size()) - 1);
+  if (look.textured.empty()) return {prim};
+  std::vector<std::uint32_t> covered, rest;
+  for (const auto& t : skin.triangles) {
+    auto& into = look.covers(t[0]) && look.covers(t[1]) && look.covers(t[2]) ? covered : rest;
+    into.insert(into.end(), t.begin(), t.end());
+  }
+  tinygltf::Primitive other = prim;
+  other.attributes.erase("TEXCOORD_0");
+  other.material = lookMaterial(model, name + "_colour", -1);
+  prim.indices = buffer.accessor(covered, TINYGLTF_COMPONENT_TYPE_UNSIGNED_INT, TINYGLTF_TYPE_SCALAR,
+                                 static_cast<int>(covered.size()), TINYGLTF_TARGET_ELEMENT_ARRAY_BUFFER);
+  other.indices = buffer.accessor(rest, TINYGLTF_COMPONENT_TYPE_UNSIGNED_INT, TINYGLTF_TYPE_SCALAR,
+                                  static_cast<int>(rest.size()), TINYGLTF_TARGET_ELEMENT_ARRAY_BUFFER);
+  return {prim, other};
 }
 
 /// The parent joint (creature-wide index) of each joint, -1 for the root part's first joint.
@@ -215,7 +294,8 @@ CreatureNodes addCreature(tinygltf::Model& model, BufferWriter& buffer, const an
     }
   }
   std::vector<std::uint32_t> indices;
-  for (const auto& t : skin.triangles) indices.insert(indices.end(), t.begin(), t.end());
+  if (skin.look.textured.empty())  // else the look splits them
+    for (const auto& t : skin.triangles) indices.insert(indices.end(), t.begin(), t.end());
   const auto [lo, hi] = bounds3(positions);
   out.size = std::max(
       1e-9,
@@ -230,13 +310,14 @@ CreatureNodes addCreature(tinygltf::Model& model, BufferWriter& buffer, const an
                                                 TINYGLTF_TYPE_VEC4, count, TINYGLTF_TARGET_ARRAY_BUFFER);
   prim.attributes["WEIGHTS_0"] = buffer.accessor(weights, TINYGLTF_COMPONENT_TYPE_FLOAT, TINYGLTF_TYPE_VEC4,
                                                  count, TINYGLTF_TARGET_ARRAY_BUFFER);
-  prim.indices = buffer.accessor(indices, TINYGLTF_COMPONENT_TYPE_UNSIGNED_INT, TINYGLTF_TYPE_SCALAR,
-                                 static_cast<int>(indices.size()), TINYGLTF_TARGET_ELEMENT_ARRAY_BUFFER);
+  if (skin.look.textured.empty())
+    prim.indices = buffer.accessor(indices, TINYGLTF_COMPONENT_TYPE_UNSIGNED_INT, TINYGLTF_TYPE_SCALAR,
+                                   static_cast<int>(indices.size()), TINYGLTF_TARGET_ELEMENT_ARRAY_BUFFER);
   prim.mode = TINYGLTF_MODE_TRIANGLES;
-  prim.material = 0;
+  prim.material = 0;  // clay
   tinygltf::Mesh mesh;
   mesh.name = c.name;
-  mesh.primitives.push_back(prim);
+  mesh.primitives = withLook(model, buffer, skin, c.name, prim);
   model.meshes.push_back(mesh);
   tinygltf::Node meshNode;
   meshNode.name = c.name;

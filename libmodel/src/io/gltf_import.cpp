@@ -10,6 +10,7 @@
 #include <regex>
 
 #include "io/gltf_compressed.h"
+#include "io/gltf_look.h"
 #include "io/gltf_read.h"
 #include "polyp/anim/message.h"
 #include "polyp/model/core/atomic_file.h"
@@ -50,23 +51,16 @@ std::pair<std::string, int> polypName(const std::string& name) {
 
 namespace {
 
-/// Images are not decoded (textures are not shown yet): each is kept as its URI.
-bool ignoreImage(tinygltf::Image*, const int, std::string*, std::string*, int, int, const unsigned char*, int,
-                 void*) {
-  return true;
-}
-
 /// Without a folder (bytes from memory), no file is ever looked up: relative URIs are not found.
 bool noFile(const std::string&, void*) {
   return false;
 }
 
-tinygltf::Model parseGltf(std::string_view bytes, const std::filesystem::path& folder,
-                          std::vector<std::string>* notes) {
+tinygltf::Model parseGltf(std::string_view bytes, const std::filesystem::path& folder) {
   tinygltf::Model m;
   tinygltf::TinyGLTF loader;
   loader.SetStoreOriginalJSONForExtrasAndExtensions(false);
-  loader.SetImageLoader(&ignoreImage, nullptr);
+  loader.SetImageLoader(&gltf_look::keepImage, nullptr);  // kept encoded, never decoded
   if (folder.empty())
     loader.SetFsCallbacks(
         {&noFile, &tinygltf::ExpandFilePath, &tinygltf::ReadWholeFile, &tinygltf::WriteWholeFile, nullptr});
@@ -87,8 +81,6 @@ tinygltf::Model parseGltf(std::string_view bytes, const std::filesystem::path& f
   if (!ok)
     throw Error(message("not a readable glTF file: ", err.empty() ? std::string("unknown error") : err));
   gltf_compressed::decode(m, pending);
-  if (notes && !m.images.empty())
-    notes->push_back(message(m.images.size(), " image(s) not shown: textures are ignored for now"));
   return m;
 }
 
@@ -373,7 +365,8 @@ void appendTriangles(const tinygltf::Model& m, const tinygltf::Primitive& prim, 
 /// The mesh: every triangle primitive, its weights mapped onto the creature's joints.
 void readSkinnedMesh(const tinygltf::Model& m, const tinygltf::Mesh& mesh, const JointMap& map,
                      const Eigen::Affine3d& bindToWorld, anim::SkinBinding& skin,
-                     std::vector<std::string>* notes) {
+                     std::vector<gltf_look::PrimitiveSpan>& spans, std::vector<std::string>* notes) {
+  std::map<std::array<int, 3>, std::uint32_t> shared;  // vertex accessors → their first skin vertex
   for (const auto& prim : mesh.primitives) {
     if (prim.mode != TINYGLTF_MODE_TRIANGLES && prim.mode != -1) {
       if (notes) notes->push_back("skipped a primitive that is not made of triangles");
@@ -391,13 +384,18 @@ void readSkinnedMesh(const tinygltf::Model& m, const tinygltf::Mesh& mesh, const
     if (pos.components() != 3 || joints.count() != n || weights.count() != n || joints.components() != 4 ||
         weights.components() != 4)
       throw Error("POSITION, JOINTS_0 and WEIGHTS_0 do not match");
-    const auto base = static_cast<std::uint32_t>(skin.restVertices.size());
-    for (std::size_t v = 0; v < n; ++v) {
+    // Primitives of one mesh over the same vertices (one per material) share them.
+    const std::array<int, 3> key = {need("POSITION"), need("JOINTS_0"), need("WEIGHTS_0")};
+    auto [at, fresh] = shared.try_emplace(key, static_cast<std::uint32_t>(skin.restVertices.size()));
+    const std::uint32_t base = at->second;
+    for (std::size_t v = 0; fresh && v < n; ++v) {
       skin.restVertices.push_back(
           (bindToWorld * Vec3(pos.at(v, 0), pos.at(v, 1), pos.at(v, 2))).cast<float>());
       appendInfluences(joints, weights, v, map, skin);
     }
+    const std::size_t first = skin.triangles.size();
     appendTriangles(m, prim, base, n, skin);
+    spans.push_back({&prim, base, n, first, skin.triangles.size() - first});
   }
 }
 
@@ -405,7 +403,8 @@ void readSkinnedMesh(const tinygltf::Model& m, const tinygltf::Mesh& mesh, const
 /// bone, a sword in the hand, a rigid shell): rigid, all their weight on that joint, placed on
 /// its bind frame as they hang on its node at rest. Returns the nodes taken.
 std::vector<int> readRigidMeshes(const tinygltf::Model& m, const NodeTree& tree, const Skeleton& k,
-                                 const JointMap& map, anim::SkinBinding& skin) {
+                                 const JointMap& map, anim::SkinBinding& skin,
+                                 std::vector<gltf_look::PrimitiveSpan>& spans) {
   std::vector<int> taken;
   for (std::size_t n = 0; n < m.nodes.size(); ++n) {
     const auto& node = m.nodes[n];
@@ -433,7 +432,9 @@ std::vector<int> readRigidMeshes(const tinygltf::Model& m, const NodeTree& tree,
         skin.weights.push_back({1.0f, 0.0f, 0.0f, 0.0f});
         skin.vertexPart.push_back(map.jointPart[static_cast<std::size_t>(joint)]);
       }
+      const std::size_t first = skin.triangles.size();
       appendTriangles(m, prim, base, pos.count(), skin);
+      spans.push_back({&prim, base, pos.count(), first, skin.triangles.size() - first});
     }
     taken.push_back(static_cast<int>(n));
   }
@@ -447,7 +448,8 @@ namespace {
 /// One creature: the skin's joint tree as linear parts, every mesh skinned to it, the clip.
 anim::Creature creatureOfSkin(const tinygltf::Model& m, const NodeTree& tree, int skinIndex,
                               const std::vector<int>& meshNodes, const std::string& name,
-                              std::vector<int>& rigid, std::vector<std::string>* notes) {
+                              const std::filesystem::path& folder, std::vector<int>& rigid,
+                              std::vector<std::string>* notes) {
   const tinygltf::Skin& skin = m.skins[static_cast<std::size_t>(skinIndex)];
   const Skeleton skeleton = readSkeleton(m, skin, tree);
   const auto nameOf = [&](int j) {
@@ -463,11 +465,13 @@ anim::Creature creatureOfSkin(const tinygltf::Model& m, const NodeTree& tree, in
     if (skeleton.sectionOf[j] >= 0)
       map.creatureJoint[j] = map.creatureJoint[static_cast<std::size_t>(skeleton.sectionOf[j])];
   }
+  std::vector<gltf_look::PrimitiveSpan> spans;
   for (const int n : meshNodes)
     readSkinnedMesh(m, m.meshes[static_cast<std::size_t>(m.nodes[static_cast<std::size_t>(n)].mesh)], map,
-                    skeleton.bindToWorld, c.skin, notes);
+                    skeleton.bindToWorld, c.skin, spans, notes);
   if (c.skin.triangles.empty()) throw Error("the skinned mesh has no triangles");
-  for (const int n : readRigidMeshes(m, tree, skeleton, map, c.skin)) rigid.push_back(n);
+  for (const int n : readRigidMeshes(m, tree, skeleton, map, c.skin, spans)) rigid.push_back(n);
+  c.skin.look = gltf_look::readLook(m, spans, c.skin, folder, notes);
   readClip(m, ClipContext{skin, tree, skeleton, chains}, c, notes);
   if (notes)
     notes->push_back(message(skin.joints.size(), " joints in ", c.parts.size(), " linear parts, ",
@@ -480,7 +484,7 @@ anim::Creature creatureOfSkin(const tinygltf::Model& m, const NodeTree& tree, in
 
 anim::Scene importGltfBytes(std::string_view bytes, const std::string& name, std::vector<std::string>* notes,
                             const std::filesystem::path& folder) {
-  const tinygltf::Model m = parseGltf(bytes, folder, notes);
+  const tinygltf::Model m = parseGltf(bytes, folder);
   const auto bySkin = skinnedNodes(m);
   const NodeTree tree = nodeTree(m);
   anim::Scene scene;
@@ -488,7 +492,7 @@ anim::Scene importGltfBytes(std::string_view bytes, const std::string& name, std
   for (std::size_t k = 0; k < bySkin.size(); ++k) {
     const std::string creatureName = bySkin.size() > 1 ? message(name, "_", k) : name;
     scene.creatures.push_back(
-        creatureOfSkin(m, tree, bySkin[k].first, bySkin[k].second, creatureName, rigid, notes));
+        creatureOfSkin(m, tree, bySkin[k].first, bySkin[k].second, creatureName, folder, rigid, notes));
   }
   // Meshes that no skin moves: kept rigid where they hang under a joint, else left out; said.
   std::vector<std::string> kept, left;

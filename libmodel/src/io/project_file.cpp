@@ -34,10 +34,22 @@ Json cameraJson(const anim::ViewCamera& c) {
 }
 
 Json meshJson(const anim::SkinBinding& s) {
-  return {{"vertex_count", s.vertexCount()},      {"triangle_count", s.triangles.size()},
-          {"encoding", "base64 little-endian"},   {"positions_f32x3", blob(s.restVertices)},
-          {"triangles_u32x3", blob(s.triangles)}, {"joints_u32x4", blob(s.joints)},
-          {"weights_f32x4", blob(s.weights)},     {"parts_i32", blob(s.vertexPart)}};
+  Json mesh = {{"vertex_count", s.vertexCount()},      {"triangle_count", s.triangles.size()},
+               {"encoding", "base64 little-endian"},   {"positions_f32x3", blob(s.restVertices)},
+               {"triangles_u32x3", blob(s.triangles)}, {"joints_u32x4", blob(s.joints)},
+               {"weights_f32x4", blob(s.weights)},     {"parts_i32", blob(s.vertexPart)}};
+  // Version 11 on: how the skin looks (only what it has).
+  const anim::SkinLook& look = s.look;
+  if (!look.colours.empty()) mesh["colours_f32x4"] = blob(look.colours);
+  if (!look.image.empty()) {
+    mesh["uvs_f32x2"] = blob(look.uvs);
+    if (!look.textured.empty()) mesh["textured_u8"] = blob(look.textured);
+    mesh["image"] = {{"type", look.imageType},
+                     {"filter", look.nearest ? "nearest" : "linear"},
+                     {"byte_count", look.image.size()},
+                     {"bytes", blob(look.image)}};
+  }
+  return mesh;
 }
 
 // ---- reading -------------------------------------------------------------------------------
@@ -63,6 +75,19 @@ anim::SkinBinding readMesh(const Node& n) {
   s.joints = readBlob<std::array<std::uint32_t, 4>>(n["joints_u32x4"], vertices);
   s.weights = readBlob<std::array<float, 4>>(n["weights_f32x4"], vertices);
   s.vertexPart = readBlob<std::int32_t>(n["parts_i32"], vertices);
+  anim::SkinLook& look = s.look;
+  if (n.has("colours_f32x4")) look.colours = readBlob<Eigen::Vector4f>(n["colours_f32x4"], vertices);
+  if (n.has("image")) {
+    const Node image = n["image"];
+    look.imageType = image["type"].string();
+    const std::string filter = image["filter"].string();
+    if (filter != "nearest" && filter != "linear") image["filter"].fail("must be \"nearest\" or \"linear\"");
+    look.nearest = filter == "nearest";
+    const auto bytes = static_cast<std::size_t>(image["byte_count"].integer(1, 1LL << 30));
+    look.image = readBlob<std::uint8_t>(image["bytes"], bytes);
+    look.uvs = readBlob<Eigen::Vector2f>(n["uvs_f32x2"], vertices);
+    if (n.has("textured_u8")) look.textured = readBlob<std::uint8_t>(n["textured_u8"], vertices);
+  }
   return s;
 }
 

@@ -11,6 +11,25 @@
 
 namespace polyp::anim {
 
+/// How the skin looks (issue 28): a base colour per vertex and one base-colour image mapped by
+/// per-vertex texture coordinates, as an imported glTF file gives them. Empty: clay.
+struct SkinLook {
+  std::vector<Eigen::Vector4f> colours;  ///< #V linear RGBA (the material's factor × COLOR_0), or empty
+  std::vector<Eigen::Vector2f> uvs;      ///< #V texture coordinates as glTF's (v down), or empty
+  /// #V 1 where the image covers the vertex, 0 where only its colour does; empty: the image covers
+  /// every vertex (when there is one).
+  std::vector<std::uint8_t> textured;
+  std::string imageType;            ///< "image/png" or "image/jpeg"
+  std::vector<std::uint8_t> image;  ///< the base-colour image, encoded as in the file it came from
+  bool nearest = false;             ///< magnified pixel by pixel (glTF's NEAREST), not smoothly
+
+  bool empty() const { return colours.empty() && image.empty(); }
+  bool covers(std::size_t vertex) const {
+    return !image.empty() && (textured.empty() || textured[vertex] != 0);
+  }
+  bool operator==(const SkinLook&) const = default;
+};
+
 /// Linear-blend-skinning binding of one mesh to the creature's joints.
 /// Joints are numbered across the creature: part 0's joints first, then part 1's, …
 struct SkinBinding {
@@ -20,6 +39,7 @@ struct SkinBinding {
   std::vector<std::array<std::uint32_t, kMaxInfluences>> joints;  ///< #V creature joint indices
   std::vector<std::array<float, kMaxInfluences>> weights;         ///< #V, non-negative, sum 1
   std::vector<std::int32_t> vertexPart;                           ///< #V part index of each vertex
+  SkinLook look;                                                  ///< colours and texture, or clay
 
   std::size_t vertexCount() const { return restVertices.size(); }
 };
