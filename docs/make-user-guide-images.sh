@@ -30,7 +30,11 @@ cp "$work/rigged/frame_0000.png" docs/images/rigged.png
 "$cli" demo coral --animated -o "$work/coral.polyp"
 render "$work/coral.polyp" -o "$work/coral" --frames 30:30 --size 480x360
 cp "$work/coral/frame_0030.png" docs/images/coral.png
+# Blender's textured creature (tests/fixtures/rigs) imported with its texture, one frame of its clip.
+"$cli" import tests/fixtures/rigs/creature.glb -o "$work/textured.polyp"
+render "$work/textured.polyp" -o "$work/textured" --frames 12:12 --size 400x300
+cp "$work/textured/frame_0012.png" docs/images/textured.png
 # The whole window in Animate mode at t = 1.3 s (the app's own screenshot option).
 xvfb-run -a -s "-screen 0 1400x900x24" "$build/app/polyp" "$work/anemone.polyp" --time 1.3 \
   --screenshot docs/images/window.png --whole-window
-echo "wrote docs/images/demo.gif, rigged.png, coral.png, window.png"
+echo "wrote docs/images/demo.gif, rigged.png, coral.png, textured.png, window.png"

@@ -199,6 +199,21 @@ TEST(ProjectFile, Version6FixtureKeepsItsImportedClip) {
   expectPoseAsSaved(scene, "v6_imported");
 }
 
+// Version 10 (tests/fixtures/make_v10.sh, by the last Polyp that wrote it): Blender's textured
+// creature imported when textures were dropped, a drawn bend over one clip. It loads in clay
+// (no look), poses as it did, and saves as the current version.
+TEST(ProjectFile, Version10FixtureLoadsInClayAndPosesAsItDid) {
+  const anim::Scene scene =
+      model::loadProject(std::string(POLYP_TEST_DATA) + "/../tests/fixtures/v10_imported.polyp");
+  ASSERT_EQ(scene.creatures.size(), 1u);
+  EXPECT_TRUE(scene.creatures[0].skin.look.empty());
+  EXPECT_EQ(scene.creatures[0].parts.at(2).layers.size(), 2u);  // its clip and the drawn bend
+  expectPoseAsSaved(scene, "v10_imported");
+  const auto saved = nlohmann::json::parse(model::serializeProject(scene));
+  EXPECT_EQ(saved["version"], model::kProjectVersion);
+  EXPECT_FALSE(saved["scene"]["creatures"][0]["mesh"].contains("image"));
+}
+
 // Version 6: the saved view and imported keyframes come back exactly (same bytes on a second
 // save); keyframes that do not fit their chain are refused, naming the part.
 TEST(ProjectFile, CameraAndKeyframesRoundTrip) {
