@@ -16,9 +16,66 @@ struct Workspace {
   std::vector<Quat> rotations, induced;
 };
 
-/// A detail's root frame, carried by its parent's posed attachment joint (report §3.1).
+/// A detail's root frame, carried by its parent's posed attachment joint (report §3.1): the
+/// joint's skin transform — how a file's skeleton carries a child bone (Attachment::followsSkin
+/// off).
 RigidTransform attachedFrame(const Part& part, const Quat& jointRotation, const Vec3& jointPosition) {
   return RigidTransform{jointRotation, jointPosition} * part.attachment.offset;
+}
+
+/// How much each bone of a chain carries a rest point x (creature frame), as its skin does near
+/// there: w ∝ 1/(d² + ε²)², d the distance to the bone, normalized; into `weights` (#bones).
+void boneWeights(const Part& chain, const Vec3& x, std::vector<double>& weights) {
+  const std::size_t bones = chain.restJoints.size() - 1;
+  const double eps = 0.1 * chain.chainLength() / static_cast<double>(std::max<std::size_t>(bones, 1));
+  weights.resize(bones);
+  double sum = 0.0;
+  for (std::size_t b = 0; b < bones; ++b) {
+    const Vec3 a = chain.restFrame * chain.restJoints[b], d = chain.restFrame * chain.restJoints[b + 1] - a;
+    const double f = d.squaredNorm() > 0.0 ? std::clamp((x - a).dot(d) / d.squaredNorm(), 0.0, 1.0) : 0.0;
+    const double r2 = (x - (a + f * d)).squaredNorm() + eps * eps;
+    weights[b] = 1.0 / (r2 * r2);
+    sum += weights[b];
+  }
+  for (double& w : weights) w /= sum;
+}
+
+/// Where a posed chain's skin takes the rest point x (creature frame), and its turn (creature →
+/// world): the joints' skin transforms blended by `weights` (boneWeights). The chain's joints are
+/// given in the world (`positions`, `rotations`), with its stretch s.
+RigidTransform carriedBySkin(const Part& chain, const std::vector<double>& weights, const Vec3& x,
+                             const Vec3* positions, const Quat* rotations, double s) {
+  const Quat restInverse = chain.restFrame.rotation.conjugate();
+  Vec3 position = Vec3::Zero();
+  Eigen::Vector4d turn = Eigen::Vector4d::Zero();
+  for (std::size_t b = 0; b < weights.size(); ++b) {
+    const double w = weights[b];
+    if (w < 1e-12) continue;
+    const Quat delta = rotations[b] * restInverse;  // joint b's turn, creature → world
+    const Vec3 rest = chain.restFrame * chain.restJoints[b];
+    const Vec3 arm = stretchMatrix(chain, static_cast<int>(b), s) * (x - rest);
+    position += w * (positions[b] + delta * arm);
+    turn += (turn.dot(delta.coeffs()) < 0.0 ? -w : w) * delta.coeffs();
+  }
+  Quat q;
+  q.coeffs() = turn;
+  return {q.normalized(), position};
+}
+
+/// A detail's root frame on its posed parent: carried by the parent's skin where it attaches
+/// (issue 29: the skin near a chain's tip follows its last bone, not the tip joint's extra turn),
+/// or by the attachment joint as a file's skeleton says.
+RigidTransform detailFrame(const Part& part, const Part& parent, const Vec3* positions, const Quat* rotations,
+                           double parentStretch) {
+  if (!part.attachment.followsSkin || parent.restJoints.size() < 2) {
+    const auto j = static_cast<std::size_t>(part.attachment.parentJoint);
+    return attachedFrame(part, rotations[j], positions[j]);
+  }
+  thread_local std::vector<double> weights;
+  boneWeights(parent, part.restFrame.translation, weights);
+  const RigidTransform skin =
+      carriedBySkin(parent, weights, part.restFrame.translation, positions, rotations, parentStretch);
+  return {skin.rotation * part.restFrame.rotation, skin.translation};
 }
 
 /// A root part's frame at t: its rest frame in the world, moved along its travel.
@@ -26,56 +83,35 @@ RigidTransform travelledFrame(const Creature& creature, const Part& root, double
   return creature.placement * root.restFrame * RigidTransform{Quat::Identity(), root.layers.rootShift(t)};
 }
 
-/// The frame of part i's root at this pose: its rest frame for the root, else carried by the
-/// already posed attachment joint of its parent.
+/// The frame of part i's root at this pose: its rest frame for the root, else carried by its
+/// already posed parent (detailFrame).
 RigidTransform rootFrame(const Creature& creature, std::size_t i, const std::vector<int>& offsets,
                          const CreaturePose& pose, double t) {
   const Part& part = creature.parts[i];
   if (part.parent < 0) return travelledFrame(creature, part, t);
-  const auto j = static_cast<std::size_t>(offsets[part.parent] + part.attachment.parentJoint);
-  return attachedFrame(part, pose.rotations[j], pose.positions[j]);
+  const auto first = static_cast<std::size_t>(offsets[part.parent]);
+  return detailFrame(part, creature.parts[static_cast<std::size_t>(part.parent)], &pose.positions[first],
+                     &pose.rotations[first], pose.stretches[first]);
 }
 
 /// An inner part (PartKind::Inner: a nucleus, a seed) carried by its parent's skin deformation
-/// rather than by one joint: each of its joints goes where the parent's skinning takes its rest
-/// position — the parent's joint transforms blended by closeness to their bones, w ∝ 1/(d² + ε²)²
-/// — and turns by their blended turn, so it stays inside however the parent bends. Reads the
-/// parent's joints from `pose`; writes part i's joints and root frame.
+/// rather than by one joint: each of its joints goes where the parent's skin takes its rest
+/// position (carriedBySkin) and turns by its turn, so it stays inside however the parent bends.
+/// Reads the parent's joints from `pose`; writes part i's joints and root frame.
 void poseInner(const Creature& creature, std::size_t i, const std::vector<int>& offsets, CreaturePose& pose) {
   const Part& part = creature.parts[i];
   const Part& parent = creature.parts[static_cast<std::size_t>(part.parent)];
   const auto first = static_cast<std::size_t>(offsets[part.parent]);
-  const std::size_t bones = parent.restJoints.size() - 1;
-  const Quat parentRest = parent.restFrame.rotation.conjugate();
-  const double eps = 0.1 * parent.chainLength() / static_cast<double>(std::max<std::size_t>(bones, 1));
   thread_local std::vector<double> weights;
-  weights.resize(bones);
   for (std::size_t k = 0; k < part.restJoints.size(); ++k) {
     const Vec3 x = part.restFrame * part.restJoints[k];  // creature frame, at rest
-    double sum = 0.0;
-    for (std::size_t b = 0; b < bones; ++b) {
-      const Vec3 a = parent.restFrame * parent.restJoints[b],
-                 d = parent.restFrame * parent.restJoints[b + 1] - a;
-      const double f = d.squaredNorm() > 0.0 ? std::clamp((x - a).dot(d) / d.squaredNorm(), 0.0, 1.0) : 0.0;
-      const double r2 = (x - (a + f * d)).squaredNorm() + eps * eps;
-      weights[b] = 1.0 / (r2 * r2);
-      sum += weights[b];
-    }
-    Vec3 position = Vec3::Zero();
-    Eigen::Vector4d turn = Eigen::Vector4d::Zero();
-    for (std::size_t b = 0; b < bones; ++b) {
-      const double w = weights[b] / sum;
-      const Quat delta = pose.rotations[first + b] * parentRest;  // joint b's turn, creature → world
-      const Vec3 rest = parent.restFrame * parent.restJoints[b];
-      const Vec3 arm = stretchMatrix(parent, static_cast<int>(b), pose.stretches[first + b]) * (x - rest);
-      position += w * (pose.positions[first + b] + delta * arm);
-      turn += (turn.dot(delta.coeffs()) < 0.0 ? -w : w) * delta.coeffs();
-    }
-    Quat q;
-    q.coeffs() = turn;
+    boneWeights(parent, x, weights);
+    // Per bone, its stretch: the skin of a stretched parent scales along each rest bone.
+    const RigidTransform skin = carriedBySkin(parent, weights, x, &pose.positions[first],
+                                              &pose.rotations[first], pose.stretches[first]);
     const auto j = static_cast<std::size_t>(offsets[i]) + k;
-    pose.positions[j] = position;
-    pose.rotations[j] = q.normalized() * part.restFrame.rotation;
+    pose.positions[j] = skin.translation;
+    pose.rotations[j] = skin.rotation * part.restFrame.rotation;
   }
   const auto root = static_cast<std::size_t>(offsets[i]);
   pose.partFrames[i] = RigidTransform{pose.rotations[root], pose.positions[root]};
@@ -166,9 +202,12 @@ void bendingPoseOfPart(const Creature& creature, int i, double t, RigidTransform
     const Part& child = creature.parts[static_cast<std::size_t>(line[k - 1])];
     scratch.resize(parent.restJoints.size());
     turns.resize(parent.restJoints.size());
-    bendPart(parent, t, scratch, turns);
-    const auto j = static_cast<std::size_t>(child.attachment.parentJoint);
-    root = attachedFrame(child, root.rotation * turns[j], root * scratch[j]);
+    const double s = bendPart(parent, t, scratch, turns);
+    for (std::size_t q = 0; q < scratch.size(); ++q) {  // to the world
+      scratch[q] = root * scratch[q];
+      turns[q] = root.rotation * turns[q];
+    }
+    root = detailFrame(child, parent, scratch.data(), turns.data(), s);
   }
   bendPart(creature.parts[static_cast<std::size_t>(i)], t, joints, rotations);
 }

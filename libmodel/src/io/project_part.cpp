@@ -38,7 +38,8 @@ Json partJson(const anim::Creature& c, const anim::Part& p) {
                {"secondary", secondaryJson(p.secondary)}};
   if (p.parent >= 0) {
     part["attachment"] = {{"parent_joint", p.attachment.parentJoint},
-                          {"offset", transform(p.attachment.offset)}};
+                          {"offset", transform(p.attachment.offset)},
+                          {"carried_by", p.attachment.followsSkin ? "skin" : "joint"}};
   }
   if (p.paintStroke >= 0) part["paint_stroke"] = p.paintStroke;
   part["layers"] = layersJson(p);
@@ -97,6 +98,14 @@ anim::Part readPart(const Node& n, const anim::Creature& c, long long version) {
     if (p.parent < 0) parent.fail(message("parent \"", parent.string(), "\" is not listed before this part"));
     p.attachment.parentJoint = static_cast<int>(n["attachment"]["parent_joint"].integer(0, 1 << 20));
     p.attachment.offset = readTransform(n["attachment"]["offset"]);
+    // Version 11 on: carried by the parent's skin or by its joint; before, by the joint (the
+    // files play as they did).
+    p.attachment.followsSkin = false;
+    if (version >= 11) {
+      const Node by = n["attachment"]["carried_by"];
+      if (by.string() != "skin" && by.string() != "joint") by.fail("must be \"skin\" or \"joint\"");
+      p.attachment.followsSkin = by.string() == "skin";
+    }
   }
   const std::string& kind = n["kind"].string();
   if (kind != "outer" && kind != "inner") n["kind"].fail("expected \"outer\" or \"inner\"");

@@ -20,6 +20,10 @@ enum class PartKind { Outer, Inner };
 struct Attachment {
   int parentJoint = 0;    ///< joint of the parent chain whose deformed frame carries the detail
   RigidTransform offset;  ///< detail's rest frame expressed in that joint's rest frame
+  /// Carried by the parent's skin where it attaches (its bones blended as the skin blends them
+  /// there), as Polyp rigs; off: by the attachment joint alone, as a file's skeleton carries a
+  /// child bone (imported rigs).
+  bool followsSkin = true;
   bool operator==(const Attachment&) const = default;
 };
 

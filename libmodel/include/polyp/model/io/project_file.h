@@ -15,7 +15,8 @@ namespace polyp::model {
 /// and the painting. 6: clips and the camera. 7: stroke ids and widths. 8: a part's wave and
 /// travel, a motion's deformation. 9: per-joint motions, stretching clips. 10: a part's motion
 /// layers (`layers`, each with its kind), a clip's start and the turn of a wave or a clip.
-/// 11: the skin's look (colours, texture coordinates and its base-colour image).
+/// 11: the skin's look (colours, texture coordinates and its base-colour image); a detail's
+/// attachment carried by its parent's skin or by its joint.
 constexpr int kProjectVersion = 11;
 
 /// The whole scene, raw strokes included; deterministic (same scene, same bytes).
