@@ -187,10 +187,12 @@ Skeleton readSkeleton(const tinygltf::Model& m, const tinygltf::Skin& skin, cons
 }
 
 /// Linear chains (depth first, so parents come first): a chain goes on through a joint with one
-/// child (or, for Polyp's own names, into the child of the same part) and ends at a branch, where
+/// child (or, for Polyp's own names, into the child of the same part) unless the clip slides that
+/// child (slidingJoints), and ends at a branch, where
 /// each child starts a detail: the bones between branch joints are a part (a root bone that
 /// branches at once is a part of one bone).
-std::vector<Chain> linearChains(const Skeleton& k, const std::function<std::string(int)>& nameOf) {
+std::vector<Chain> linearChains(const Skeleton& k, const std::function<std::string(int)>& nameOf,
+                                const std::vector<char>& sliding) {
   std::vector<Chain> chains;
   struct Start {
     int joint, parent, parentJoint;
@@ -210,7 +212,7 @@ std::vector<Chain> linearChains(const Skeleton& k, const std::function<std::stri
         for (const int kid : kids) {
           if (polypName(nameOf(kid)) == std::pair{stem, number + 1}) next = kid;
         }
-      } else if (kids.size() == 1) {
+      } else if (kids.size() == 1 && !sliding[static_cast<std::size_t>(kids[0])]) {
         next = kids[0];
       }
       for (const int kid : kids) {
@@ -456,7 +458,8 @@ anim::Creature creatureOfSkin(const tinygltf::Model& m, const NodeTree& tree, in
   const auto nameOf = [&](int j) {
     return m.nodes[static_cast<std::size_t>(skin.joints[static_cast<std::size_t>(j)])].name;
   };
-  const std::vector<Chain> chains = linearChains(skeleton, nameOf);
+  const std::vector<Chain> chains =
+      linearChains(skeleton, nameOf, gltf_read::slidingJoints(m, skin, skeleton));
   anim::Creature c;
   const std::string& first = m.nodes[static_cast<std::size_t>(meshNodes.front())].name;
   c.name = first.empty() || meshNodes.size() > 1 ? name : first;

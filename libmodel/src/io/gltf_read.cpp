@@ -254,6 +254,29 @@ void poseAt(const ClipContext& x, const Clip& clip, double t, const anim::Creatu
 /// The first clip that moves the skin's joints, as keyframes on every part.
 }  // namespace
 
+std::vector<char> slidingJoints(const tinygltf::Model& m, const tinygltf::Skin& skin, const Skeleton& k) {
+  std::vector<char> sliding(skin.joints.size(), 0);
+  for (const auto& animation : m.animations) {
+    const Clip clip(m, animation);
+    if (clip.empty()) continue;
+    const std::vector<double> times = clip.keyTimes();
+    const std::size_t step = std::max<std::size_t>(1, times.size() / 500);  // enough to see a slide
+    std::vector<Trs> local;
+    for (std::size_t i = 0; i < times.size(); i += step) {
+      local = k.rest;
+      clip.apply(times[i], local);
+      for (std::size_t j = 0; j < skin.joints.size(); ++j) {
+        const auto n = static_cast<std::size_t>(skin.joints[j]);
+        const Vec3 &rest = k.rest[n].t, &at = local[n].t;
+        if (rest.norm() < 1e-12 || at.norm() < 1e-12) continue;
+        if (std::atan2(rest.cross(at).norm(), rest.dot(at)) > 1e-4) sliding[j] = 1;
+      }
+    }
+    break;
+  }
+  return sliding;
+}
+
 void readClip(const tinygltf::Model& m, const ClipContext& x, anim::Creature& c,
               std::vector<std::string>* notes) {
   for (const auto& animation : m.animations) {

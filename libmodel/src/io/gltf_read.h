@@ -164,6 +164,12 @@ struct ClipContext {
   const std::vector<Chain>& chains;
 };
 
+/// Per skin joint: whether the first clip carries it off the line from its parent node (its local
+/// translation turns away from the rest one, as a detail does that rides on a skin rather than
+/// on one bone): such a joint starts a part of its own, whose root shift the clip keeps. A
+/// stretch (the translation scaled along itself) is no slide.
+std::vector<char> slidingJoints(const tinygltf::Model& m, const tinygltf::Skin& skin, const Skeleton& k);
+
 /// The first clip that moves the skin's joints, as keyframes on every part.
 void readClip(const tinygltf::Model& m, const ClipContext& x, anim::Creature& c,
               std::vector<std::string>* notes);
