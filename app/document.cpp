@@ -15,6 +15,7 @@ bool Selection::contains(int part) const {
 
 void Document::reset(anim::Scene scene, const QString& path) {
   scene_ = std::move(scene);
+  for (auto& creature : scene_.creatures) anim::bindAttachments(creature);  // details on their parent's skin
   path_ = path;
   undo_.clear();
   time_ = 0.0;

@@ -1,5 +1,6 @@
 #include "polyp/anim/creature.h"
 
+#include <algorithm>
 #include <cmath>
 
 #include "polyp/anim/groups.h"
@@ -120,6 +121,44 @@ void Creature::validate() const {
     }
   }
   validateLook(s.look, v, name);
+}
+
+void bindAttachments(Creature& creature) {
+  constexpr std::size_t kAround = 8;
+  const SkinBinding& skin = creature.skin;
+  const std::vector<int> offsets = creature.jointOffsets();
+  std::vector<std::vector<std::uint32_t>> vertices(creature.parts.size());  // of each part
+  for (std::size_t v = 0; v < skin.vertexCount(); ++v) {
+    const auto p = static_cast<std::size_t>(skin.vertexPart[v]);
+    if (p < vertices.size()) vertices[p].push_back(static_cast<std::uint32_t>(v));
+  }
+  std::vector<std::pair<double, std::uint32_t>> near;
+  for (Part& part : creature.parts) {
+    part.attachment.skin.clear();
+    if (part.parent < 0 || !part.attachment.followsSkin) continue;
+    const auto parent = static_cast<std::size_t>(part.parent);
+    const auto first = static_cast<std::uint32_t>(offsets[parent]);
+    const auto count = static_cast<std::uint32_t>(creature.parts[parent].jointCount());
+    near.clear();
+    for (const std::uint32_t v : vertices[parent])
+      near.push_back({(skin.restVertices[v].cast<double>() - part.restFrame.translation).squaredNorm(), v});
+    const std::size_t n = std::min(kAround, near.size());
+    std::partial_sort(near.begin(), near.begin() + static_cast<std::ptrdiff_t>(n), near.end());
+    std::vector<double> weights(count, 0.0);
+    double sum = 0.0;
+    for (std::size_t k = 0; k < n; ++k) {
+      for (int i = 0; i < SkinBinding::kMaxInfluences; ++i) {
+        const std::uint32_t j = skin.joints[near[k].second][i];
+        const double w = skin.weights[near[k].second][i];
+        if (w <= 0.0 || j < first || j >= first + count) continue;
+        weights[j - first] += w;
+        sum += w;
+      }
+    }
+    if (sum < 1e-9) continue;  // no skin of the parent there: the attachment joint carries it
+    for (double& w : weights) w /= sum;
+    part.attachment.skin = std::move(weights);
+  }
 }
 
 int Scene::partCount() const {

@@ -41,8 +41,9 @@ void boneWeights(const Part& chain, const Vec3& x, std::vector<double>& weights)
 }
 
 /// Where a posed chain's skin takes the rest point x (creature frame), and its turn (creature →
-/// world): the joints' skin transforms blended by `weights` (boneWeights). The chain's joints are
-/// given in the world (`positions`, `rotations`), with its stretch s.
+/// world): the joints' skin transforms blended by `weights` (one a joint, from the first; the
+/// tip's may be left out). The chain's joints are given in the world (`positions`,
+/// `rotations`), with its stretch s.
 RigidTransform carriedBySkin(const Part& chain, const std::vector<double>& weights, const Vec3& x,
                              const Vec3* positions, const Quat* rotations, double s) {
   const Quat restInverse = chain.restFrame.rotation.conjugate();
@@ -62,17 +63,17 @@ RigidTransform carriedBySkin(const Part& chain, const std::vector<double>& weigh
   return {q.normalized(), position};
 }
 
-/// A detail's root frame on its posed parent: carried by the parent's skin where it attaches
-/// (issue 29: the skin near a chain's tip follows its last bone, not the tip joint's extra turn),
-/// or by the attachment joint as a file's skeleton says.
+/// A detail's root frame on its posed parent: carried by the parent's skin where it attaches, its
+/// joints blended as the skin around the root blends them (Attachment::skin; issue 29: carried by
+/// one joint, the root slid over and into the parent), or by the attachment joint, as a file's
+/// skeleton carries a child bone and as an unbound detail is.
 RigidTransform detailFrame(const Part& part, const Part& parent, const Vec3* positions, const Quat* rotations,
                            double parentStretch) {
-  if (!part.attachment.followsSkin || parent.restJoints.size() < 2) {
+  const std::vector<double>& weights = part.attachment.skin;
+  if (!part.attachment.followsSkin || weights.size() != parent.restJoints.size()) {
     const auto j = static_cast<std::size_t>(part.attachment.parentJoint);
     return attachedFrame(part, rotations[j], positions[j]);
   }
-  thread_local std::vector<double> weights;
-  boneWeights(parent, part.restFrame.translation, weights);
   const RigidTransform skin =
       carriedBySkin(parent, weights, part.restFrame.translation, positions, rotations, parentStretch);
   return {skin.rotation * part.restFrame.rotation, skin.translation};

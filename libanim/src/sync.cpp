@@ -198,7 +198,10 @@ double sceneLength(const Scene& scene) {
 }
 
 void refreshDerived(Scene& scene) {
-  for (auto& creature : scene.creatures) refreshCreature(creature, scene.loopLength);
+  for (auto& creature : scene.creatures) {
+    bindAttachments(creature);
+    refreshCreature(creature, scene.loopLength);
+  }
   refreshBakes(scene);
 }
 

@@ -136,8 +136,18 @@ double largestDrift(const anim::Scene& scene, bool secondary, const std::vector<
       d(2, 2) = (svd.matrixV() * svd.matrixU().transpose()).determinant() < 0 ? -1.0 : 1.0;
       const Eigen::Matrix3d r = svd.matrixV() * d * svd.matrixU().transpose();
       const Vec3 expected = c1 + r * (root - c0);
-      worst = std::max(worst, (pose.positions[static_cast<std::size_t>(offsets[i])] - expected).norm() /
-                                  part.chainLength());
+      // Where the skin itself does not move rigidly there (a stretch scales it along the body
+      // and across), the fit is off at the vertices too: their mean miss is the skin's own.
+      double unfit = 0.0;
+      for (int k = 0; k < 8; ++k)
+        unfit += (c1 + r * (skin.restVertices[near[k].second].cast<double>() - c0) -
+                  posed[near[k].second].cast<double>())
+                     .norm() /
+                 8.0;
+      worst = std::max(
+          worst,
+          std::max(0.0, (pose.positions[static_cast<std::size_t>(offsets[i])] - expected).norm() - unfit) /
+              part.chainLength());
     }
   }
   return worst;
@@ -161,10 +171,10 @@ TEST(Attachment, DetailsStayOnTheirParentsSkinForEveryKindOfMotion) {
       EXPECT_LT(drift, 0.01) << (secondary ? "secondary on" : "secondary off");
     }
     // The law before (the attachment joint alone): the roots slide off the skin by more.
-    if (std::string(kind.name) == "bend") {
+    if (std::string(kind.name) == "bend" || std::string(kind.name) == "stretch") {
       for (auto& p : scene.creatures[0].parts) p.attachment.followsSkin = false;
       const double before = largestDrift(scene, false, kLoop);
-      std::printf("bend, carried by the joint: %.2g%%\n", 100.0 * before);
+      std::printf("%s, carried by the joint: %.2g%%\n", kind.name, 100.0 * before);
       EXPECT_GT(before, 0.03);
     }
   }

@@ -24,7 +24,13 @@ struct Attachment {
   /// there), as Polyp rigs; off: by the attachment joint alone, as a file's skeleton carries a
   /// child bone (imported rigs).
   bool followsSkin = true;
-  bool operator==(const Attachment&) const = default;
+  /// Derived (bindAttachments, by refreshDerived): per joint of the parent, how much it carries
+  /// the detail's root — the skin weights of the parent's vertices around the root at rest;
+  /// empty: carried by the attachment joint.
+  std::vector<double> skin = {};
+  bool operator==(const Attachment& o) const {
+    return parentJoint == o.parentJoint && offset == o.offset && followsSkin == o.followsSkin;
+  }
 };
 
 struct BakedMotion;
