@@ -10,6 +10,7 @@
 #include <Eigen/SVD>
 #include <functional>
 
+#include "motion_test_helpers.h"
 #include "polyp/anim/evaluate.h"
 #include "polyp/anim/motion/clip.h"
 #include "polyp/anim/motion/drawn.h"
@@ -23,33 +24,8 @@ using anim::Vec3;
 
 namespace {
 
-anim::Stroke strokeOf(double seconds, const std::function<Vec3(double)>& at, int count = 41) {
-  anim::Stroke s;
-  for (int k = 0; k < count; ++k)
-    s.samples.push_back({seconds * k / (count - 1), at(static_cast<double>(k) / (count - 1))});
-  return s;
-}
-
-anim::Motion drawn(const anim::Part& p, int effector, anim::Deform deform, const anim::Stroke& s) {
-  anim::Motion m = anim::makeMotion(p, effector, s, {}, 0.2);
-  m.deform = deform;
-  return m;
-}
-
-/// An imported clip on the body: joint j turns about z by 0.5 sin(2π t / 1.6) (j + 1) / J.
-std::shared_ptr<anim::Keyframes> sway(int joints) {
-  auto k = std::make_shared<anim::Keyframes>();
-  k->joints = joints;
-  for (int i = 0; i <= 16; ++i) {
-    const double t = 0.1 * i;
-    k->times.push_back(t);
-    k->shifts.push_back(Vec3::Zero());
-    for (int j = 0; j < joints; ++j)
-      k->rotations.emplace_back(Eigen::AngleAxisd(0.5 * std::sin(2.0 * M_PI * t / 1.6) * (j + 1) / joints,
-                                                  Vec3(0.3, 0, 1).normalized()));
-  }
-  return k;
-}
+using polyp_test::drawn;
+using polyp_test::strokeOf;
 
 /// What moves the body (75 tall along +y, 21 joints), one kind each.
 struct Kind {
@@ -91,7 +67,7 @@ const std::vector<Kind>& kinds() {
       {"clip",
        [](anim::Part& p) {
          p.layers.clear();
-         p.layers.set(anim::clipLayer(sway(p.jointCount()), 0.0));
+         p.layers.set(anim::clipLayer(polyp_test::swayClip(p.jointCount(), 0.5), 0.0));
        }},
   };
   return all;

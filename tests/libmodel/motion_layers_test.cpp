@@ -7,6 +7,7 @@
 
 #include <functional>
 
+#include "motion_test_helpers.h"
 #include "polyp/anim/evaluate.h"
 #include "polyp/anim/group.h"
 #include "polyp/anim/groups.h"
@@ -29,33 +30,8 @@ namespace {
 
 constexpr int kTentacle = 1;  // tentacle_0 of the demo anemone: a straight chain of 21 joints along +y
 
-anim::Stroke strokeOf(double seconds, const std::function<Vec3(double)>& at, int count = 41) {
-  anim::Stroke s;
-  for (int k = 0; k < count; ++k)
-    s.samples.push_back({seconds * k / (count - 1), at(static_cast<double>(k) / (count - 1))});
-  return s;
-}
-
-anim::Motion drawn(const anim::Part& p, int effector, anim::Deform deform, const anim::Stroke& s) {
-  anim::Motion m = anim::makeMotion(p, effector, s, {}, 0.2);
-  m.deform = deform;
-  return m;
-}
-
-/// An imported clip: joint j turns about z by 0.4 sin(2π t / 1.6) (j + 1) / J, 1.6 s.
-std::shared_ptr<anim::Keyframes> clip(int joints) {
-  auto k = std::make_shared<anim::Keyframes>();
-  k->joints = joints;
-  for (int i = 0; i <= 16; ++i) {
-    const double t = 0.1 * i;
-    k->times.push_back(t);
-    k->shifts.push_back(Vec3::Zero());
-    for (int j = 0; j < joints; ++j)
-      k->rotations.emplace_back(Eigen::AngleAxisd(0.4 * std::sin(2.0 * M_PI * t / 1.6) * (j + 1) / joints,
-                                                  Vec3(0.3, 0, 1).normalized()));
-  }
-  return k;
-}
+using polyp_test::drawn;
+using polyp_test::strokeOf;
 
 /// The kinds, each as what moves tentacle_0.
 struct Kind {
@@ -96,7 +72,8 @@ const std::vector<Kind>& kinds() {
          p.layers.set(anim::waveLayer(
              {.amplitude = 0.4, .wavelength = 0.7, .period = 1.1, .decay = 0.6, .startTime = 0.3}));
        }},
-      {"clip", [](anim::Part& p) { p.layers.set(anim::clipLayer(clip(p.jointCount()), 0.05)); }},
+      {"clip",
+       [](anim::Part& p) { p.layers.set(anim::clipLayer(polyp_test::swayClip(p.jointCount(), 0.4), 0.05)); }},
   };
   return all;
 }
@@ -403,7 +380,7 @@ TEST(MotionLayers, RerootingHandsTheTravelToTheNewRootAndTheFileReopens) {
 // so the corrected creature did not validate.
 TEST(MotionLayers, RigEditsResampleAnImportedClip) {
   anim::Creature c = model::buildAnemone({.tentacles = 3});
-  for (auto& p : c.parts) p.layers.set(anim::clipLayer(clip(p.jointCount())));
+  for (auto& p : c.parts) p.layers.set(anim::clipLayer(polyp_test::swayClip(p.jointCount(), 0.4)));
   for (const anim::Creature& edited :
        {model::splitPart(c, kTentacle, 8),
         model::mergeIntoParent(model::splitPart(c, kTentacle, 8), kTentacle + 1), model::rerootAt(c, 2)}) {
