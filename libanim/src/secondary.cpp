@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cassert>
 #include <cmath>
+#include <vector>
 
 #include "polyp/anim/bend.h"
 
@@ -51,20 +52,31 @@ void inducedDisplacement(std::span<const Vec3> carried, const Vec3& omega, const
                          std::span<Vec3> targets) {
   assert(targets.size() == carried.size());
   const double rate = omega.norm();
-  targets[0] = carried[0];
+  std::copy(carried.begin(), carried.end(), targets.begin());
+  if (rate < 1e-12 || detail <= 0.0 || ancestorLength <= 0.0 || carried.size() < 2) return;
+  // report §3.3.2, eqs. 9–10, with the distance along the detail squared (issue 29): turned
+  // about the pivot by θ_i = −k ‖v_i‖, v_i = c (‖p_i − p_0‖ / L)² ω × (p_i − p_pivot), the
+  // displacement grows as the square of that distance, so the base keeps its direction and the tip
+  // curls behind (with the report's linear factor the whole detail leans like a rigid rod).
+  thread_local std::vector<double> theta;
+  theta.assign(carried.size(), 0.0);
+  double worst = 0.0;  // the largest θ_i over its limit
   for (std::size_t i = 1; i < carried.size(); ++i) {
-    if (rate < 1e-12 || detail <= 0.0 || ancestorLength <= 0.0) {
-      targets[i] = carried[i];
-      continue;
-    }
-    // report §3.3.2, eq. 9: v = c ‖p_i − p_0‖ ω × (p_i − p_pivot), lengths relative to the detail.
     const Vec3 arm = carried[i] - pivot;
-    const Vec3 v = closeness * ((carried[i] - carried[0]).norm() / detail) * omega.cross(arm);
-    // eq. 8 and 10: d = (R − Id)(p_i − p_pivot), R turning by θ = −k‖v‖ about ω; the arm to the
-    // pivot can be long, so θ is kept where the displacement stays within 60% of the detail.
-    const double limit = std::min(M_PI / 3.0, 0.6 * detail / std::max(arm.norm(), 1e-12));
-    const double theta = -softClamp(stiffness * v.norm() / ancestorLength, limit);
-    targets[i] = pivot + Eigen::AngleAxisd(theta, omega / rate) * arm;
+    const double along = (carried[i] - carried[0]).norm() / detail;
+    const Vec3 v = closeness * along * along * omega.cross(arm);
+    theta[i] = stiffness * v.norm() / ancestorLength;
+    // Large turns are kept where the joint moves at most half the detail's length: the arm to
+    // the pivot can be long.
+    const double limit = std::min(M_PI / 3.0, 0.5 * detail / std::max(arm.norm(), 1e-12));
+    worst = std::max(worst, theta[i] / limit);
+  }
+  // Softly clamped as a whole (x / (1 + x) on the worst joint), so however fast the parent moves
+  // the detail keeps its curl's shape rather than every joint saturating into a rigid lean.
+  const double scale = 1.0 / (1.0 + worst);
+  for (std::size_t i = 1; i < carried.size(); ++i) {
+    if (theta[i] <= 0.0) continue;
+    targets[i] = pivot + Eigen::AngleAxisd(-scale * theta[i], omega / rate) * (carried[i] - pivot);
   }
 }
 

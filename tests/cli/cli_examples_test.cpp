@@ -5,6 +5,7 @@
 #include <iostream>
 #include <set>
 
+#include "../libanim/liveliness.h"
 #include "cli_fixture.h"
 #include "polyp/anim/evaluate.h"
 #include "polyp/anim/motion/drawn.h"
@@ -86,6 +87,33 @@ TEST_F(Example, ACurrentRunsThroughTheAnemonesTentacles) {
   }
   EXPECT_GT(pairs, 500);
   EXPECT_EQ(ordered, pairs);
+}
+
+// Issue 29: the current's body swung fast (0.6 of its length in 0.4 s and back) curls its hairs:
+// the largest turn between consecutive bones at least 1.2°, the tips at least 5% of a hair's length
+// off the leaning hair — by the motion it induces alone (the hairs' sway cleared) and with their
+// sway, which the induced motion then takes over; a slower swing curls them less, none folds.
+// (The induced motion was 0.4° and a nearly rigid lean.)
+TEST_F(Example, AFastSwingOfTheCurrentsBodyCurlsItsHairs) {
+  const anim::Scene scene = make("current");
+  anim::Creature still = scene.creatures[0];
+  for (std::size_t i = 1; i < still.parts.size(); ++i) still.parts[i].layers.clear();
+  for (const bool sway : {false, true}) {
+    double last = 1e9;
+    for (const double seconds : {0.4, 1.0, 3.0}) {
+      const anim::Creature c = test::swinging(sway ? scene.creatures[0] : still, seconds);
+      const test::Liveliness l = test::overSwing(c, seconds);
+      std::cout << (sway ? "swaying" : "still") << " hairs, a " << seconds << " s swing: " << l.bendDeg
+                << "° between bones, curl " << l.curl << "\n";
+      if (seconds == 0.4) {
+        EXPECT_GT(l.bendDeg, 1.2) << sway;
+        EXPECT_GT(l.curl, 0.05) << sway;
+      }
+      EXPECT_LT(l.bendDeg, 40.0);  // never a fold
+      if (!sway) EXPECT_LT(l.curl, last) << "a " << seconds << " s swing curls less than a faster one";
+      last = l.curl;
+    }
+  }
 }
 
 // Figure 47/53: the tentacles move with no stroke of their own, by the body's velocity skinning.

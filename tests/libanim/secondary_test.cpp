@@ -235,27 +235,28 @@ TEST(Secondary, ScrubbingForwardBackwardOrRandomGivesTheSamePoses) {
   }
 }
 
-// report eqs. 9 and 10, against values worked out by hand. A detail rises from (0,1,0) to (0,3,0)
-// (L = 2) on an ancestor of length L_a = 4 pivoting at the origin, turning at ω = 2 rad/s about z;
-// c = 0.5, k = 0.03 s.
-//   joint 1 at (0,2,0): ‖p−p0‖/L = 0.5, ω × p = (−4,0,0), v = 0.5·0.5·(−4,0,0), ‖v‖ = 1;
-//     θ = k‖v‖/L_a = 0.0075, soft-clamped at min(π/3, 0.6·L/‖p‖ = 0.6): 0.0075·0.6/0.6075 = 0.0074074;
-//     p turned by −θ about z: (2 sin θ, 2 cos θ, 0) = (0.0148147, 1.9999451, 0).
-//   joint 2 at (0,3,0): ‖p−p0‖/L = 1, ‖v‖ = 0.5·1·6 = 3, θ = 0.0225, clamp 0.4: 0.0225·0.4/0.4225 =
-//     0.0213018; (3 sin θ, 3 cos θ, 0) = (0.0639005, 2.9993194, 0).
+// report eqs. 9 and 10 (the distance along the detail squared, issue 29), against values worked
+// out by hand. A detail rises from (0,1,0) to (0,3,0) (L = 2) on an ancestor of length L_a = 4
+// pivoting at the origin, turning at ω = 2 rad/s about z; c = 0.5, k = 0.03 s.
+//   joint 1 at (0,2,0): (‖p−p0‖/L)² = 0.25, ω × p = (−4,0,0), v = 0.5·0.25·(−4,0,0), ‖v‖ = 0.5;
+//     θ = k‖v‖/L_a = 0.00375, its limit min(π/3, 0.5·L/‖p‖) = 0.5: 0.0075 of it.
+//   joint 2 at (0,3,0): (‖p−p0‖/L)² = 1, ‖v‖ = 0.5·1·6 = 3, θ = 0.0225, limit 1/3: 0.0675 of it,
+//     the worst; every θ is scaled by 1/(1 + 0.0675) = 0.9367681.
+//   joint 1 turned by −0.0035129 about z: (2 sin θ, 2 cos θ, 0) = (0.0070257, 1.9999877, 0);
+//   joint 2 by −0.0210773: (3 sin θ, 3 cos θ, 0) = (0.0632272, 2.9993336, 0).
 TEST(Secondary, InducedDisplacementMatchesEquations9And10ByHand) {
   const std::vector<Vec3> carried = {Vec3(0, 1, 0), Vec3(0, 2, 0), Vec3(0, 3, 0)};
   std::vector<Vec3> targets(3);
   inducedDisplacement(carried, Vec3(0, 0, 2), Vec3::Zero(), 0.5, 2.0, 4.0, 0.03, targets);
   EXPECT_EQ(targets[0], carried[0]);  // the detail's root does not move
-  EXPECT_NEAR(targets[1].x(), 0.0148147, 1e-7);
-  EXPECT_NEAR(targets[1].y(), 1.9999451, 1e-7);
-  EXPECT_NEAR(targets[2].x(), 0.0639005, 1e-7);
-  EXPECT_NEAR(targets[2].y(), 2.9993194, 1e-7);
+  EXPECT_NEAR(targets[1].x(), 0.0070257, 1e-7);
+  EXPECT_NEAR(targets[1].y(), 1.9999877, 1e-7);
+  EXPECT_NEAR(targets[2].x(), 0.0632272, 1e-7);
+  EXPECT_NEAR(targets[2].y(), 2.9993336, 1e-7);
   EXPECT_NEAR(targets[1].z(), 0.0, 1e-15);
   // Turning the other way displaces the other way (the lag is against the motion).
   inducedDisplacement(carried, Vec3(0, 0, -2), Vec3::Zero(), 0.5, 2.0, 4.0, 0.03, targets);
-  EXPECT_NEAR(targets[2].x(), -0.0639005, 1e-7);
+  EXPECT_NEAR(targets[2].x(), -0.0632272, 1e-7);
 }
 
 // report eq. 6 strictly between its ends: q = q_own (q_own⁻¹ q_induced)^α.
@@ -344,7 +345,8 @@ TEST(Secondary, FastSwingsNeverFoldADetail) {
           largest = std::max(largest, largestBoneTurn(c, pose));
           expectBoneLengthsKept(c, pose);
         }
-        EXPECT_LT(largest, 45.0 * M_PI / 180.0) << name << ", a swing of " << seconds << " s, gain " << gain;
+        EXPECT_LT(largest, 40.0 * M_PI / 180.0)
+            << largest * 180.0 / M_PI << "° at " << name << ", a swing of " << seconds << " s, gain " << gain;
       }
     }
   }

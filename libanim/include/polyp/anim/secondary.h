@@ -43,7 +43,7 @@ struct SceneSecondary {
 /// part lengths per second so one value fits every size).
 constexpr double kOwnStiffness = 0.02;
 /// Base stiffness of induced motion, in seconds (report eq. 8, v in ancestor lengths per second).
-constexpr double kInducedStiffness = 0.03;
+constexpr double kInducedStiffness = 0.045;
 /// Base stiffness of trailing behind a translation, in seconds (θ per root length per second).
 constexpr double kTrailStiffness = 0.25;
 /// Half-width of the central difference that gives velocities from the pose function (s).
@@ -80,8 +80,12 @@ void trailingDisplacement(std::span<Vec3> targets, const Vec3& velocity, double 
 
 /// The motion an ancestor induces on a detail (report §3.3.2, eqs. 9–10), in world coordinates:
 /// joint i of the rigidly carried chain is turned about `pivot` by θ_i = −k ‖v_i‖ / L_a around the
-/// angular velocity's axis, with v_i = c ‖p_i − p_0‖/L ω × (p_i − pivot); the detail's root does
-/// not move. Softly clamped so that no joint moves further than 60% of the detail's length.
+/// angular velocity's axis, with v_i = c (‖p_i − p_0‖/L)² ω × (p_i − pivot); the detail's root does
+/// not move. The square (the report has the plain distance) makes the displacement grow faster
+/// than the distance along the detail: its base keeps its direction and its tip curls behind
+/// rather than the whole detail leaning like a rod (issue 29). Softly clamped as a whole — every θ_i
+/// scaled by one factor — so that no joint moves further than 60% of the detail's length and the
+/// curl keeps its shape however fast the ancestor moves.
 /// The caller then re-bends the chain through the displaced points (rebendChain).
 /// @param[in]  carried   #J joint positions of the detail carried rigidly (world)
 /// @param[in]  omega     angular velocity of the detail's root frame (world, rad/s)
