@@ -4,8 +4,10 @@
 #include <QElapsedTimer>
 #include <QMainWindow>
 #include <QTimer>
+#include <optional>
 
 #include "document.h"
+#include "polyp/model/scenes/stroke_log.h"
 
 class QLabel;
 class QSlider;
@@ -61,8 +63,11 @@ class MainWindow : public QMainWindow {
   /// Returns success (or started).
   bool openDropped(const QString& path);
   /// Replays a stroke log of the report's prototype (stroke_log.h) in its scene, as a new,
-  /// unsaved scene; a log that cannot be read keeps the current scene. Returns success.
-  bool openStrokeLog(const QString& path, bool interactive = true);
+  /// unsaved scene, by `rules`; without them, interactive asks whether to play it as the prototype
+  /// played it or by Polyp's rules (a box named "replayRules"), else plays it as the prototype did.
+  /// A log that cannot be read, or a choice cancelled, keeps the current scene. Returns success.
+  bool openStrokeLog(const QString& path, bool interactive = true,
+                     std::optional<model::ReplayRules> rules = std::nullopt);
   /// The most recent projects, newest first (kept in QSettings).
   QStringList recentFiles() const;
   /// Where the example projects are (examples.json and <name>.polyp, .png): $POLYP_EXAMPLES, or

@@ -49,6 +49,7 @@ SecondaryPanel::SecondaryPanel(Document* document, QWidget* parent) : QWidget(pa
   // Items carry the model's file name: velocity_skinning, mass_spring, or a plugin model's name.
   model_->addItem(tr("Velocity skinning"), QString("velocity_skinning"));
   model_->addItem(tr("Mass-spring (baked)"), QString("mass_spring"));
+  model_->addItem(tr("The prototype's (as a replayed log plays)"), QString("prototype"));
   for (const auto& name : anim::secondaryModelNames()) {
     model_->addItem(tr("%1 (plugin, baked)").arg(QString::fromStdString(name)), QString::fromStdString(name));
   }
@@ -105,10 +106,7 @@ void SecondaryPanel::refresh() {
     const anim::Part& p = scene.creatures[creature_].parts[part_];
     partBox_->setTitle(tr("Part: %1").arg(QString::fromStdString(p.name)));
     partEnabled_->setChecked(p.secondary.enabled);
-    const QString name = p.secondary.model == anim::SecondaryModel::VelocitySkinning ? "velocity_skinning"
-                         : p.secondary.model == anim::SecondaryModel::MassSpring
-                             ? "mass_spring"
-                             : QString::fromStdString(p.secondary.pluginModel);
+    const QString name = QString::fromStdString(anim::secondaryModelName(p.secondary));
     if (model_->findData(name) < 0) model_->addItem(tr("%1 (plugin not installed)").arg(name), name);
     model_->setCurrentIndex(model_->findData(name));
     inducedGain_->setValue(static_cast<int>(std::lround(p.secondary.inducedGain * kPercent)));
@@ -133,10 +131,10 @@ void SecondaryPanel::commitPart() {
   anim::SecondarySettings s = document_->scene().creatures.at(creature_).parts.at(part_).secondary;
   s.enabled = partEnabled_->isChecked();
   const QString name = model_->currentData().toString();
-  s.model = name == "velocity_skinning" ? anim::SecondaryModel::VelocitySkinning
-            : name == "mass_spring"     ? anim::SecondaryModel::MassSpring
-                                        : anim::SecondaryModel::Plugin;
-  s.pluginModel = s.model == anim::SecondaryModel::Plugin ? name.toStdString() : std::string();
+  if (!anim::setBuiltInSecondaryModel(s, name.toStdString())) {
+    s.model = anim::SecondaryModel::Plugin;
+    s.pluginModel = name.toStdString();
+  }
   s.inducedGain = inducedGain_->value() / kPercent;
   s.ownGain = ownGain_->value() / kPercent;
   s.blendLow = blendLow_->value();

@@ -16,6 +16,7 @@
 #include <QMenu>
 #include <QMessageBox>
 #include <QMimeData>
+#include <QPushButton>
 #include <QSaveFile>
 #include <QSettings>
 #include <QStatusBar>
@@ -105,19 +106,54 @@ void MainWindow::openFailed(const QString& title, const anim::Error& error, bool
     statusBar()->showMessage(QString::fromStdString(error.what()));
 }
 
-bool MainWindow::openStrokeLog(const QString& path, bool interactive) {
+namespace {
+
+/// Asks how to play a replayed log; nullopt when cancelled.
+std::optional<model::ReplayRules> askReplayRules(QWidget* parent, const QString& path) {
+  QMessageBox box(QMessageBox::Question, MainWindow::tr("Replay a Log"),
+                  MainWindow::tr("How should %1 play?").arg(QFileInfo(path).fileName()), QMessageBox::Cancel,
+                  parent);
+  box.setObjectName("replayRules");
+  box.setInformativeText(MainWindow::tr(
+      "As the prototype played it: what the log's author saw — its stroke filter, every stroke "
+      "back and forth, each cycle on its own timeline, its secondary motion.\n"
+      "By Polyp's rules: closed strokes stay loops, the cycles fit one seamless loop, Polyp's "
+      "secondary motion."));
+  QPushButton* prototype =
+      box.addButton(MainWindow::tr("As the &Prototype Played It"), QMessageBox::AcceptRole);
+  prototype->setObjectName("replayAsPrototype");
+  QPushButton* polyp = box.addButton(MainWindow::tr("By P&olyp's Rules"), QMessageBox::AcceptRole);
+  polyp->setObjectName("replayByPolyp");
+  box.setDefaultButton(prototype);
+  box.button(QMessageBox::Cancel)->setObjectName("replayCancel");
+  box.exec();
+  if (box.clickedButton() == prototype) return model::ReplayRules::Prototype;
+  if (box.clickedButton() == polyp) return model::ReplayRules::Polyp;
+  return std::nullopt;
+}
+
+}  // namespace
+
+bool MainWindow::openStrokeLog(const QString& path, bool interactive,
+                               std::optional<model::ReplayRules> rules) {
   try {
     const model::StrokeLog log = model::loadStrokeLog(path.toStdString());
+    if (!rules) rules = interactive ? askReplayRules(this, path) : model::ReplayRules::Prototype;
+    if (!rules) return false;
     model::ReplayReport report;
-    anim::Scene scene = model::replayStrokeLog(log, &report);
+    anim::Scene scene = model::replayStrokeLog(log, &report, *rules);
     scene.tools = newScene().tools;
     document_.reset(std::move(scene), {});  // a new scene: saving asks where
-    const QString summary = tr("Replayed %1 on %2: %3 strokes, %4 pastes, %5 deletes; %6 parts animated")
-                                .arg(QString::fromStdString(log.source), QString::fromStdString(log.scene))
-                                .arg(report.strokes)
-                                .arg(report.pastes)
-                                .arg(report.deletes)
-                                .arg(report.animated.size());
+    const QString summary =
+        tr("Replayed %1 on %2: %3 strokes, %4 pastes, %5 deletes; %6 parts animated, %7")
+            .arg(QString::fromStdString(log.source), QString::fromStdString(log.scene))
+            .arg(report.strokes)
+            .arg(report.pastes)
+            .arg(report.deletes)
+            .arg(report.animated.size())
+            .arg(*rules == model::ReplayRules::Polyp
+                     ? tr("by Polyp's rules")
+                     : tr("as the prototype played it (no loop: set one on the toolbar to fit its cycles)"));
     statusBar()->showMessage(summary);
     if (!report.refused.empty() && interactive) {
       QStringList lines;

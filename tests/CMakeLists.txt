@@ -35,7 +35,7 @@ polyp_add_gtest(libmodel_tests LABEL io
     libmodel/paint_test.cpp libmodel/rig_edit_test.cpp libmodel/gltf_test.cpp libmodel/foreign_rig_test.cpp libmodel/stroke_rig_test.cpp
     libmodel/inner_part_test.cpp libmodel/stretch_test.cpp libmodel/swimmers_test.cpp
     libmodel/level_of_detail_test.cpp libmodel/prototype_test.cpp libmodel/motion_layers_test.cpp
-    libmodel/project_layers_test.cpp libmodel/attachment_test.cpp
+    libmodel/project_layers_test.cpp libmodel/attachment_test.cpp libmodel/replay_fidelity_test.cpp
   LIBS polyp::model nlohmann_json::nlohmann_json)
 polyp_add_gtest(cli_tests LABEL io
   SOURCES cli/cli_test.cpp cli/cli_group_test.cpp cli/cli_model_test.cpp cli/cli_export_test.cpp cli/cli_plugin_test.cpp

@@ -73,13 +73,21 @@ int demo(const Args& args) {
 }
 
 int replay(const Args& args) {
-  args.allow({"o"});
+  args.allow({"o", "polyp"});
   const model::StrokeLog log = model::loadStrokeLog(onlyInput(args, "stroke log"));
   model::ReplayReport report;
-  const anim::Scene scene = model::replayStrokeLog(log, &report);
+  const bool polyp = args.flag("polyp");
+  const anim::Scene scene =
+      model::replayStrokeLog(log, &report, polyp ? model::ReplayRules::Polyp : model::ReplayRules::Prototype);
   std::cout << log.source << " on " << log.scene << ": " << report.strokes << " strokes, " << report.pastes
             << " pastes, " << report.deletes << " deletes; " << report.animated.size() << " of "
-            << scene.creatures.front().parts.size() << " parts animated, loop " << scene.loopLength << " s\n";
+            << scene.creatures.front().parts.size() << " parts animated, ";
+  if (polyp)
+    std::cout << "by Polyp's rules, loop " << scene.loopLength << " s\n";
+  else
+    std::cout
+        << "as the prototype played it (each cycle on its own timeline; polyp-cli loop --auto fits them "
+           "to one loop)\n";
   for (const auto& line : report.refused) std::cerr << "refused: " << line << "\n";
   if (const auto out = args.value("o")) model::saveProject(scene, *out);
   return 0;

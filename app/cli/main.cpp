@@ -30,12 +30,16 @@ Commands:
       volume kept) as it swims up and sinks, drifting; the tentacles undulate and trail; 4 s.
   demo flowers [--count N] -o FILE.polyp
       N of the prototype's flowers (default 3) on a bed: stem_i, petal_i_1..petal_i_10.
-  replay LOG.json [-o OUT.polyp]
+  replay LOG.json [--polyp] [-o OUT.polyp]
       Replay a log recorded in the report's prototype (data/prototype/README.md) in its scene:
       each stroke on its object and effector, each paste (scaled by the height ratio, the logged
-      effectors), each delete, in order. Prints what applied and the parts animated; the scene
-      loop is set so the result plays seamlessly. A log naming a scene or object that does not
-      exist is refused with what is missing.
+      effectors), each delete, in order, played as the prototype played it: its stroke filter,
+      every stroke mirrored into a back-and-forth, each cycle on its own timeline (no scene
+      loop), its secondary motion (own velocity skinning on the details by its law, no induced
+      motion; set model=… changes it). --polyp: by Polyp's rules (closed strokes kept closed,
+      the cycles fitted to one seamless loop, Polyp's secondary motion). Prints what applied and
+      the parts animated. A log naming a scene or object that does not exist is refused with
+      what is missing.
   info FILE.polyp [--json]
       The part hierarchy (indented by depth), the parent of each, joint and vertex counts, what
       moves each part (its motion layers: bend, stretch, both, per-joint, wave, travel, clip —
@@ -66,7 +70,9 @@ Commands:
       World positions of every joint at scene time T (seconds).
   set FILE.polyp (--part NAME[,NAME...] | --all | --scene) KEY=VALUE... -o OUT.polyp
       Secondary-motion settings. Part keys: secondary=on|off,
-      model=velocity_skinning|mass_spring, own_gain=K, induced_gain=K (how floppy: 0 = stiff),
+      model=velocity_skinning|mass_spring|prototype (the report's prototype's own velocity
+      skinning, no induced motion, as a replayed log plays), own_gain=K, induced_gain=K (how
+      floppy: 0 = stiff),
       blend_low=S, blend_high=S (attachment speeds, part lengths per second, between which the
       induced motion takes over from the drawn one), inner=on|off (the part lies inside its parent,
       a nucleus or a seed: carried by the parent's skin deformation, every joint where the
@@ -184,7 +190,7 @@ int main(int argc, char** argv) {
     // Plugins first: a project may name a plugin's secondary-motion model.
     (void)polyp::plugin::Registry::instance();
     if (command == "demo") return demo(Args(argc, argv, 2, {"animated"}));
-    if (command == "replay") return replay(Args(argc, argv, 2, {}));
+    if (command == "replay") return replay(Args(argc, argv, 2, {"polyp"}));
     if (command == "info") return info(Args(argc, argv, 2, {"json"}));
     if (command == "stroke") return stroke(Args(argc, argv, 2, {"clean-path", "translate", "wave"}));
     if (command == "pose") return pose(Args(argc, argv, 2, {"json"}));

@@ -50,15 +50,13 @@ void setSecondary(anim::SecondarySettings& s, const std::string& key, const std:
   else if (key == "blend_high")
     s.blendHigh = number(key, value, 0.0);
   else if (key == "model") {
-    if (value == "velocity_skinning")
-      s.model = anim::SecondaryModel::VelocitySkinning;
-    else if (value == "mass_spring")
-      s.model = anim::SecondaryModel::MassSpring;
+    if (anim::setBuiltInSecondaryModel(s, value))
+      ;
     else if (anim::findSecondaryModel(value)) {
       s.model = anim::SecondaryModel::Plugin;
       s.pluginModel = value;
     } else {
-      std::string known = "velocity_skinning, mass_spring";
+      std::string known = anim::kBuiltInSecondaryModels;
       for (const auto& name : anim::secondaryModelNames()) known.append(", ").append(name);
       throw Error(message("model expects one of ", known, "; got \"", value, "\""));
     }

@@ -135,14 +135,15 @@ void bindAttachments(Creature& creature) {
   std::vector<std::pair<double, std::uint32_t>> near;
   for (Part& part : creature.parts) {
     part.attachment.skin.clear();
-    if (part.parent < 0 || !part.attachment.followsSkin) continue;
+    if (part.parent < 0 || part.attachment.carriedBy == Attachment::CarriedBy::Joint) continue;
     const auto parent = static_cast<std::size_t>(part.parent);
     const auto first = static_cast<std::uint32_t>(offsets[parent]);
     const auto count = static_cast<std::uint32_t>(creature.parts[parent].jointCount());
     near.clear();
     for (const std::uint32_t v : vertices[parent])
       near.push_back({(skin.restVertices[v].cast<double>() - part.restFrame.translation).squaredNorm(), v});
-    const std::size_t n = std::min(kAround, near.size());
+    const std::size_t n =
+        std::min(part.attachment.carriedBy == Attachment::CarriedBy::Vertex ? 1 : kAround, near.size());
     std::partial_sort(near.begin(), near.begin() + static_cast<std::ptrdiff_t>(n), near.end());
     std::vector<double> weights(count, 0.0);
     double sum = 0.0;

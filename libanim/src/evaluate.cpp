@@ -17,8 +17,7 @@ struct Workspace {
 };
 
 /// A detail's root frame, carried by its parent's posed attachment joint (report §3.1): the
-/// joint's skin transform — how a file's skeleton carries a child bone (Attachment::followsSkin
-/// off).
+/// joint's skin transform — how a file's skeleton carries a child bone (Attachment::CarriedBy::Joint).
 RigidTransform attachedFrame(const Part& part, const Quat& jointRotation, const Vec3& jointPosition) {
   return RigidTransform{jointRotation, jointPosition} * part.attachment.offset;
 }
@@ -70,7 +69,8 @@ RigidTransform carriedBySkin(const Part& chain, const std::vector<double>& weigh
 RigidTransform detailFrame(const Part& part, const Part& parent, const Vec3* positions, const Quat* rotations,
                            double parentStretch) {
   const std::vector<double>& weights = part.attachment.skin;
-  if (!part.attachment.followsSkin || weights.size() != parent.restJoints.size()) {
+  if (part.attachment.carriedBy == Attachment::CarriedBy::Joint ||
+      weights.size() != parent.restJoints.size()) {
     const auto j = static_cast<std::size_t>(part.attachment.parentJoint);
     return attachedFrame(part, rotations[j], positions[j]);
   }
@@ -250,6 +250,23 @@ struct Context {
   const CreaturePose& after;
 };
 
+/// The prototype's own velocity skinning on part i's bent chain (SecondaryModel::Prototype).
+void prototypeOwn(const Creature& creature, int i, const MotionLayer& own, double t,
+                  const SceneSecondary& secondary, Workspace& w) {
+  thread_local std::vector<Quat> turns;
+  const Part& part = creature.parts[static_cast<std::size_t>(i)];
+  const auto bend = [&](double at, std::span<Vec3> joints) {
+    turns.resize(joints.size());
+    RigidTransform root;
+    bendingPoseOfPart(creature, i, at, root, joints, turns);
+    return root.rotation;
+  };
+  const Vec3 omega = prototypeEffectorTurn(bend, part.jointCount(), own.effector(), t);
+  prototypeOwnVelocitySkinning(own.effector(), omega,
+                               kPrototypeOwnStiffness * secondary.magnitude * part.secondary.ownGain,
+                               w.rotations, w.positions);
+}
+
 /// Final pose of part i at t: bending, own velocity skinning, induced motion, blend (eq. 6).
 void posePart(const Context& x, double t, std::size_t i, CreaturePose& out) {
   thread_local Workspace w;
@@ -276,8 +293,8 @@ void posePart(const Context& x, double t, std::size_t i, CreaturePose& out) {
     return;
   }
   const bool flexible = !part.rigid;
-  if (flexible && s.enabled && s.model != SecondaryModel::VelocitySkinning && part.baked &&
-      part.baked->joints == static_cast<int>(count)) {
+  if (flexible && s.enabled && (s.model == SecondaryModel::MassSpring || s.model == SecondaryModel::Plugin) &&
+      part.baked && part.baked->joints == static_cast<int>(count)) {
     // A stateful model's loop, baked (secondary_model.h): read it, like any function of t; a
     // stretching motion still stretches the chain it gives.
     part.baked->sample(t, w.rotations);
@@ -288,6 +305,13 @@ void posePart(const Context& x, double t, std::size_t i, CreaturePose& out) {
   }
 
   const MotionLayer* own = part.layers.ownStroke(part);  // the part's own stroke (eq. 6)
+  if (s.model == SecondaryModel::Prototype) {            // as the report's prototype played it: no own
+    // velocity skinning on the creature's root part, no induced motion
+    if (flexible && s.enabled && own && s.ownGain > 0.0 && part.parent >= 0)
+      prototypeOwn(creature, static_cast<int>(i), *own, t, x.secondary, w);
+    toWorld(root, w.positions, w.rotations, &out.positions[first], &out.rotations[first]);
+    return;
+  }
   if (flexible && s.enabled && own && s.ownGain > 0.0 && own->effector() + 1 < part.jointCount()) {
     w.omega.resize(count);
     if (own->angularVelocity(part, t, h, w.omega)) {

@@ -17,6 +17,31 @@ double softClamp(double angle, double limit) {
 }
 }  // namespace
 
+std::string secondaryModelName(const SecondarySettings& settings) {
+  switch (settings.model) {
+    case SecondaryModel::VelocitySkinning:
+      return "velocity_skinning";
+    case SecondaryModel::MassSpring:
+      return "mass_spring";
+    case SecondaryModel::Prototype:
+      return "prototype";
+    case SecondaryModel::Plugin:
+      break;
+  }
+  return settings.pluginModel;
+}
+
+bool setBuiltInSecondaryModel(SecondarySettings& settings, std::string_view name) {
+  const SecondaryModel model = name == "velocity_skinning" ? SecondaryModel::VelocitySkinning
+                               : name == "mass_spring"     ? SecondaryModel::MassSpring
+                               : name == "prototype"       ? SecondaryModel::Prototype
+                                                           : SecondaryModel::Plugin;
+  if (model == SecondaryModel::Plugin) return false;
+  settings.model = model;
+  settings.pluginModel.clear();
+  return true;
+}
+
 Vec3 angularVelocity(const Quat& before, const Quat& after, double dt) {
   Quat turn = after * before.conjugate();
   if (turn.w() < 0.0) turn.coeffs() = -turn.coeffs();  // the short way round
@@ -45,6 +70,58 @@ void ownVelocitySkinning(std::span<const Vec3> restJoints, int effector, std::sp
     rotations[i] = extra * rotations[i];
   }
   chainFromRotations(restJoints, rotations, joints);
+}
+
+Vec3 prototypeEffectorTurn(const std::function<Quat(double, std::span<Vec3>)>& bend, int joints, int effector,
+                           double t) {
+  if (effector < 1 || effector >= joints) return Vec3::Zero();
+  constexpr int kFrames = 150;  // 0.95^150 ≈ 5e-4 of the weight left out
+  thread_local std::vector<Vec3> now, before;
+  now.resize(static_cast<std::size_t>(joints));
+  before.resize(static_cast<std::size_t>(joints));
+  const auto e = static_cast<std::size_t>(effector);
+  const Quat current = bend(t, now);
+  Quat turn = current;  // the root's turn at the frame `now` is at
+  Vec3 sum = Vec3::Zero();
+  double weight = kPrototypeSmoothing, total = 0.0;
+  for (int m = 0; m < kFrames; ++m) {
+    const Quat earlier = bend(t - (m + 1) * kPrototypeFrame, before);
+    const Vec3 from = before[e] - now[e - 1], to = now[e] - now[e - 1];
+    const Vec3 axis = from.cross(to);
+    const double s = axis.norm();
+    if (s > 1e-15) sum += weight * std::atan2(s, from.dot(to)) * (turn * (axis / s));  // in the world
+    total += weight;
+    weight *= 1.0 - kPrototypeSmoothing;
+    std::swap(now, before);
+    turn = earlier;
+  }
+  return current.conjugate() * (sum / total);
+}
+
+void prototypeOwnVelocitySkinning(int effector, const Vec3& omega, double stiffness,
+                                  std::span<Quat> rotations, std::span<Vec3> joints) {
+  const int count = static_cast<int>(joints.size());
+  const int n = count - 1 - effector;  // joints past the effector
+  const double rate = omega.norm();
+  if (n <= 0 || rate < 1e-15 || stiffness <= 0.0) return;
+  const Vec3 axis = omega / rate;
+  const Vec3 origin = joints[static_cast<std::size_t>(effector)];
+  double turned = 0.0;
+  for (int i = effector + 1; i < count; ++i) {
+    const double theta = -stiffness * omega.cross(joints[static_cast<std::size_t>(i)] - origin).norm();
+    const double alpha = 2.0 * n * theta / (n + 1.0) - turned;
+    turned += alpha;
+    // The joint before i turns by α: it carries i and every joint after it. The prototype turns
+    // that bone about ω's axis as seen in the frame of the bone before it (its local rotation
+    // premultiplied), which for a chain bent out of ω's plane is not ω's axis itself.
+    const Vec3 about = i >= 2 ? Vec3(rotations[static_cast<std::size_t>(i - 2)] * axis) : axis;
+    const Quat q(Eigen::AngleAxisd(alpha, about));
+    const Vec3 pivot = joints[static_cast<std::size_t>(i - 1)];
+    for (int k = i; k < count; ++k)
+      joints[static_cast<std::size_t>(k)] = pivot + q * (joints[static_cast<std::size_t>(k)] - pivot);
+    for (int k = i - 1; k < count; ++k)
+      rotations[static_cast<std::size_t>(k)] = q * rotations[static_cast<std::size_t>(k)];
+  }
 }
 
 void inducedDisplacement(std::span<const Vec3> carried, const Vec3& omega, const Vec3& pivot,

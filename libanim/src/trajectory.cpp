@@ -49,10 +49,21 @@ Stroke smoothStroke(const Stroke& stroke, int halfWidth) {
   return out;
 }
 
-std::vector<Vec3> resampleStroke(const Stroke& stroke, double step) {
+Stroke prototypeFilter(const Stroke& stroke) {
+  const auto& in = stroke.samples;
+  Stroke out = stroke;
+  const std::size_t n = in.size();
+  for (std::size_t i = 1; i + 1 < n; ++i)
+    out.samples[i] = {0.5 * (in[i - 1].t + in[i].t), 0.5 * (in[i - 1].p + in[i].p)};
+  if (n >= 2) out.samples[n - 1] = in[n - 2];
+  return out;
+}
+
+namespace {
+
+/// The stroke at t0, t0 + step, … (count times), linear in time between its samples.
+std::vector<Vec3> sampleStroke(const Stroke& stroke, double t0, std::size_t count, double step) {
   const auto& s = stroke.samples;
-  const double t0 = s.front().t;
-  const auto count = static_cast<std::size_t>(std::floor((s.back().t - t0) / step)) + 1;
   std::vector<Vec3> points;
   points.reserve(count);
   std::size_t seg = 0;
@@ -64,6 +75,23 @@ std::vector<Vec3> resampleStroke(const Stroke& stroke, double step) {
     points.push_back((1.0 - f) * s[seg].p + f * s[seg + 1].p);
   }
   return points;
+}
+
+/// The prototype's resampling: at the multiples of the step of the stroke's clock from its first
+/// time on, up to its last time rounded to the millisecond.
+std::vector<Vec3> resampleOnGrid(const Stroke& stroke, double step) {
+  const double first = std::ceil(stroke.samples.front().t / step - 1e-9) * step;
+  const double last = std::round(stroke.samples.back().t * 1e3) * 1e-3 + 1e-9;
+  if (last < first) throw Error("the stroke is too short to make a motion once filtered");
+  return sampleStroke(stroke, first, static_cast<std::size_t>(std::floor((last - first) / step)) + 1, step);
+}
+
+}  // namespace
+
+std::vector<Vec3> resampleStroke(const Stroke& stroke, double step) {
+  const auto& s = stroke.samples;
+  const double t0 = s.front().t;
+  return sampleStroke(stroke, t0, static_cast<std::size_t>(std::floor((s.back().t - t0) / step)) + 1, step);
 }
 
 bool isClosedStroke(std::span<const Vec3> points, double closeFraction) {
@@ -137,7 +165,11 @@ Trajectory makeTrajectory(const Stroke& stroke, const StrokeProcessing& processi
     throw Error(message("speed ", processing.speed, " is out of range (0, 100]"));
   }
   const double step = Trajectory::kStep * processing.speed;
-  std::vector<Vec3> points = resampleStroke(smoothStroke(stroke, std::max(0, processing.smoothing)), step);
+  std::vector<Vec3> points =
+      processing.filter == StrokeFilter::Prototype
+          ? resampleOnGrid(prototypeFilter(stroke), step)
+          : resampleStroke(smoothStroke(stroke, std::max(0, processing.smoothing)), step);
+  if (points.size() < 2) throw Error("the stroke is too short to make a motion once filtered");
   if (processing.cleanPath) {
     points.erase(points.begin(), points.begin() + approachEnd(points, step));
     if (points.size() < 2) throw Error("nothing is left of the stroke once its approach is removed");

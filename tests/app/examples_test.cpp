@@ -5,6 +5,8 @@
 #include <QFile>
 #include <QMenu>
 #include <QMenuBar>
+#include <QMessageBox>
+#include <QPushButton>
 #include <QStatusBar>
 #include <QTemporaryDir>
 #include <QtTest>
@@ -106,33 +108,73 @@ class ExamplesTest : public QObject {
     QVERIFY(window.document()->path().isEmpty());  // saving asks where: the example stays as built
   }
 
-  void aRecordedLogOpensReplayed() {
+  /// Drops the log on the window and answers the question how it should play with `button`:
+  /// whether it opened; `asked` says whether the question came.
+  static bool dropLogAnswering(app::MainWindow& window, const QString& path, const char* button,
+                               bool& asked) {
+    asked = false;
+    QTimer poll;
+    poll.setInterval(20);
+    QObject::connect(&poll, &QTimer::timeout, [&] {
+      auto* box = qobject_cast<QMessageBox*>(QApplication::activeModalWidget());
+      if (!box || box->objectName() != "replayRules") return;
+      asked = true;
+      box->findChild<QPushButton*>(button)->click();
+    });
+    poll.start();
+    const bool opened = window.openDropped(path);
+    poll.stop();
+    return opened;
+  }
+
+  // Issue 29: opening a log asks whether to play it as the prototype played it (the default) or
+  // by Polyp's rules; either plays.
+  void aRecordedLogOpensReplayedAsAsked() {
+    for (const char* button : {"replayAsPrototype", "replayByPolyp"}) {
+      const bool polyp = std::string(button) == "replayByPolyp";
+      app::MainWindow window;
+      QVERIFY(shown(window));
+      bool asked = false;
+      QVERIFY(dropLogAnswering(window, logs_ + "ParentVS_Test2.json", button, asked));
+      QVERIFY(asked);
+      const anim::Scene& scene = window.document()->scene();
+      QCOMPARE(scene.creatures.at(0).parts.size(), std::size_t{34});
+      QCOMPARE(animatedParts(scene), 34);  // the tentacle's motion pasted onto all, then the body's
+      // By Polyp's rules the cycles fit one loop; as the prototype, each keeps its own timeline.
+      QCOMPARE(scene.loopLength > 0.0, polyp);
+      QCOMPARE(scene.creatures[0].parts[1].secondary.model == anim::SecondaryModel::Prototype, !polyp);
+      QVERIFY(window.document()->path().isEmpty());
+      const QString message = window.statusBar()->currentMessage();
+      QVERIFY2(
+          message.startsWith("Replayed ParentVS_Test2 on Test2: 2 strokes, 1 pastes, 0 deletes; 34 parts "
+                             "animated, ") &&
+              message.contains(polyp ? "by Polyp's rules" : "as the prototype played it"),
+          qPrintable(message));
+      // It plays: the body's tip sweeps over its cycle.
+      const double length = window.document()->timelineLength();
+      double sweep = 0.0;
+      window.document()->setTime(0.0);
+      const anim::Vec3 start = window.viewport()->pose().creatures[0].positions[20];
+      for (int k = 1; k < 8; ++k) {
+        window.document()->setTime(length * k / 8);
+        sweep = std::max(sweep, (window.viewport()->pose().creatures[0].positions[20] - start).norm());
+      }
+      QVERIFY2(sweep > 20.0, qPrintable(QString::number(sweep)));
+    }
+    // Cancelled, the scene stays.
     app::MainWindow window;
     QVERIFY(shown(window));
-    QVERIFY(window.openDropped(logs_ + "ParentVS_Test2.json"));
-    const anim::Scene& scene = window.document()->scene();
-    QCOMPARE(scene.creatures.at(0).parts.size(), std::size_t{34});
-    QCOMPARE(animatedParts(scene), 34);  // the tentacle's motion pasted onto all, then the body's
-    QVERIFY(scene.loopLength > 0.0);
-    QVERIFY(window.document()->path().isEmpty());
-    QVERIFY2(window.statusBar()->currentMessage().startsWith(
-                 "Replayed ParentVS_Test2 on Test2: 2 strokes, 1 pastes, 0 deletes; 34 parts animated"),
-             qPrintable(window.statusBar()->currentMessage()));
-    // It plays: the body's tip sweeps over the loop.
-    double sweep = 0.0;
-    window.document()->setTime(0.0);
-    const anim::Vec3 start = window.viewport()->pose().creatures[0].positions[20];
-    for (int k = 1; k < 8; ++k) {
-      window.document()->setTime(scene.loopLength * k / 8);
-      sweep = std::max(sweep, (window.viewport()->pose().creatures[0].positions[20] - start).norm());
-    }
-    QVERIFY2(sweep > 20.0, qPrintable(QString::number(sweep)));
+    const std::size_t before = window.document()->scene().creatures.at(0).parts.size();
+    bool asked = false;
+    QVERIFY(!dropLogAnswering(window, logs_ + "ParentVS_Test2.json", "replayCancel", asked));
+    QVERIFY(asked);
+    QCOMPARE(window.document()->scene().creatures.at(0).parts.size(), before);
   }
 
   void aLogOfAMissingObjectIsRefusedAndTheSceneKept() {
     app::MainWindow window;
     QVERIFY(shown(window));
-    QVERIFY(window.openDropped(logs_ + "Bend_Levels.json"));
+    QVERIFY(window.openStrokeLog(logs_ + "Bend_Levels.json", false));
     const std::size_t before = window.document()->scene().creatures[0].parts.size();
     QFile in(logs_ + "Cycle_Pole.json");
     QVERIFY(in.open(QIODevice::ReadOnly));

@@ -110,7 +110,9 @@ TEST_F(Example, AFastSwingOfTheCurrentsBodyCurlsItsHairs) {
         EXPECT_GT(l.curl, 0.05) << sway;
       }
       EXPECT_LT(l.bendDeg, 40.0);  // never a fold
-      if (!sway) EXPECT_LT(l.curl, last) << "a " << seconds << " s swing curls less than a faster one";
+      if (!sway) {
+        EXPECT_LT(l.curl, last) << "a " << seconds << " s swing curls less than a faster one";
+      }
       last = l.curl;
     }
   }

@@ -43,7 +43,15 @@ TEST_F(Cli, ReplayPlaysALogToTheAnimationItsAuthorEndedWith) {
   const Json info = Json::parse(run("info " + path("d.polyp").string() + " --json").out);
   for (const auto& p : info["parts"]) EXPECT_EQ(p["has_motion"], p["name"] == "leaf_7") << p["name"];
   EXPECT_EQ(part(info, "leaf_7")["effector"], 20);
-  const double loop = info["loop_seconds"].get<double>();
+  // As the prototype played it (the default): each cycle on its own timeline, no scene loop.
+  EXPECT_NE(r.out.find("as the prototype played it"), std::string::npos) << r.out;
+  EXPECT_EQ(info["loop_seconds"].get<double>(), 0.0);
+  // By Polyp's rules (issue 29: one switch away), the cycles fit one seamless loop.
+  const Result polyp = run("replay " + kLogs + "Default_Levels.json --polyp -o " + path("d.polyp").string());
+  ASSERT_EQ(polyp.code, 0) << polyp.err;
+  EXPECT_NE(polyp.out.find("by Polyp's rules"), std::string::npos) << polyp.out;
+  const double loop =
+      Json::parse(run("info " + path("d.polyp").string() + " --json").out)["loop_seconds"].get<double>();
   ASSERT_GT(loop, 0.0);
   // The loop is seamless: every joint where it was one loop earlier.
   const Json a = Json::parse(run("pose " + path("d.polyp").string() + " --time 0.3 --json").out);

@@ -232,7 +232,8 @@ TEST_F(Cli, SetChangesWhatPoseReports) {
            {"--part tentacle_3 wobble=2", "unknown part setting 'wobble'"},
            {"--part nobody induced_gain=2", "unknown part 'nobody'"},
            {"--all induced_gain=-1", "induced_gain expects a finite number >= 0"},
-           {"--all model=jelly", "model expects one of velocity_skinning, mass_spring; got \"jelly\""},
+           {"--all model=jelly",
+            "model expects one of velocity_skinning, mass_spring, prototype; got \"jelly\""},
            {"--scene magnitude=x", "magnitude expects a finite number"},
            {"induced_gain=1", "say exactly one of --part NAME, --all or --scene"}}) {
     const Result r = run("set " + path("b.polyp").string() + " " + args + out);

@@ -148,7 +148,7 @@ TEST(Attachment, DetailsStayOnTheirParentsSkinForEveryKindOfMotion) {
     }
     // The law before (the attachment joint alone): the roots slide off the skin by more.
     if (std::string(kind.name) == "bend" || std::string(kind.name) == "stretch") {
-      for (auto& p : scene.creatures[0].parts) p.attachment.followsSkin = false;
+      for (auto& p : scene.creatures[0].parts) p.attachment.carriedBy = anim::Attachment::CarriedBy::Joint;
       const double before = largestDrift(scene, false, kLoop);
       std::printf("%s, carried by the joint: %.2g%%\n", kind.name, 100.0 * before);
       EXPECT_GT(before, 0.03);

@@ -171,7 +171,9 @@ TEST(StrokeLog, StrokesReadInTheirObjectsFrames) {
 }
 
 // Every log replays, its actions in order: the parts left animated are those an independent
-// reading of its history gives, nothing is refused, and the result loops without a seam.
+// reading of its history gives, nothing is refused; by Polyp's rules the result loops without a
+// seam, as the prototype played it each cycle keeps its own timeline, mirrored, with the
+// prototype's secondary motion (replay_fidelity_test holds it against the prototype itself).
 TEST(StrokeLog, EveryRecordedLogReplaysToItsAuthorsAnimation) {
   for (const auto& name : logNames()) {
     const std::string path = kPrototype + "/logs/" + name + ".json";
@@ -187,7 +189,16 @@ TEST(StrokeLog, EveryRecordedLogReplaysToItsAuthorsAnimation) {
       }
     }
     model::ReplayReport report;
-    const anim::Scene scene = model::replayStrokeLog(model::loadStrokeLog(path), &report);
+    const anim::Scene prototype = model::replayStrokeLog(model::loadStrokeLog(path));
+    EXPECT_EQ(prototype.loopLength, 0.0) << name;
+    for (const auto& p : prototype.creatures.at(0).parts) {
+      EXPECT_EQ(p.secondary.model, anim::SecondaryModel::Prototype) << name << " " << p.name;
+      if (const anim::Motion* m = ownMotion(p)) {
+        EXPECT_FALSE(m->trajectory.closed) << name << " " << p.name << ": the prototype mirrors every stroke";
+      }
+    }
+    const anim::Scene scene =
+        model::replayStrokeLog(model::loadStrokeLog(path), &report, model::ReplayRules::Polyp);
     const anim::Creature& c = scene.creatures.at(0);
     std::set<int> animated;
     for (std::size_t k = 0; k < c.parts.size(); ++k) {

@@ -288,7 +288,8 @@ void addParts(const std::vector<Chain>& chains, const Skeleton& k, anim::Creatur
             (c.restJointFrame(p.parent, 0).translation - p.restFrame.translation).norm())
       p.attachment.parentJoint = parent.jointCount() - 1;
     p.attachment.offset = c.restJointFrame(p.parent, p.attachment.parentJoint).inverse() * p.restFrame;
-    p.attachment.followsSkin = false;  // the file's skeleton: a child bone rides on its parent's node
+    p.attachment.carriedBy =
+        anim::Attachment::CarriedBy::Joint;  // the file's skeleton: a child bone rides on its parent's node
   }
 }
 

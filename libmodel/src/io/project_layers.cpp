@@ -50,20 +50,17 @@ Json motionJson(const anim::Motion& m) {
                      {"from", e.from},
                      {"samples", samplesJson(e.stroke)}});
   }
-  return {{"effector", m.effector},
-          {"deform", anim::deformName(m.deform)},
-          {"start_time", m.startTime},
-          {"processing",
-           {{"smoothing", m.processing.smoothing},
-            {"loop", loopName(m.processing.loop)},
-            {"close_fraction", m.processing.closeFraction},
-            {"clean_path", m.processing.cleanPath},
-            {"cycles", m.processing.cycles == anim::CycleMode::Extract ? "extract" : "none"},
-            {"speed", m.processing.speed}}},
-          {"sync_to_parent", m.syncToParent},
-          {"edits", edits},
-          {"orientation", m.orientation},
-          {"mirror", mirrorJson(m.mirror)},
+  Json processing = {{"smoothing", m.processing.smoothing},
+                     {"loop", loopName(m.processing.loop)},
+                     {"close_fraction", m.processing.closeFraction},
+                     {"clean_path", m.processing.cleanPath},
+                     {"cycles", m.processing.cycles == anim::CycleMode::Extract ? "extract" : "none"},
+                     {"speed", m.processing.speed}};
+  if (m.processing.filter == anim::StrokeFilter::Prototype) processing["filter"] = "prototype";
+  return {{"effector", m.effector},           {"deform", anim::deformName(m.deform)},
+          {"start_time", m.startTime},        {"processing", processing},
+          {"sync_to_parent", m.syncToParent}, {"edits", edits},
+          {"orientation", m.orientation},     {"mirror", mirrorJson(m.mirror)},
           {"stroke", {{"samples", samples}}}};
 }
 
@@ -177,6 +174,12 @@ std::unique_ptr<anim::MotionLayer> readMotion(const Node& n, const anim::Part& p
   processing.smoothing = static_cast<int>(proc["smoothing"].integer(0, 1000));
   processing.loop = readLoop(proc["loop"]);
   processing.closeFraction = proc["close_fraction"].finite();
+  if (proc.has("filter")) {  // absent: centred (a prototype's filter is written, version 11 on)
+    const std::string& filter = proc["filter"].string();
+    if (filter != "centred" && filter != "prototype")
+      proc["filter"].fail("expected \"centred\" or \"prototype\"");
+    processing.filter = filter == "prototype" ? anim::StrokeFilter::Prototype : anim::StrokeFilter::Centred;
+  }
   if (version >= 3) {
     processing.cleanPath = proc["clean_path"].boolean();
     const std::string& cycles = proc["cycles"].string();

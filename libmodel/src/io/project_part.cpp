@@ -14,14 +14,15 @@ namespace {
 
 // ---- writing -------------------------------------------------------------------------------
 
-std::string modelName(const anim::SecondarySettings& s) {
-  if (s.model == anim::SecondaryModel::Plugin) return s.pluginModel;
-  return s.model == anim::SecondaryModel::MassSpring ? "mass_spring" : "velocity_skinning";
+const char* carriedByName(anim::Attachment::CarriedBy by) {
+  using By = anim::Attachment::CarriedBy;
+  return by == By::Skin ? "skin" : by == By::Joint ? "joint" : "vertex";
 }
 
 Json secondaryJson(const anim::SecondarySettings& s) {
-  return {{"enabled", s.enabled},          {"model", modelName(s)},   {"own_gain", s.ownGain},
-          {"induced_gain", s.inducedGain}, {"blend_low", s.blendLow}, {"blend_high", s.blendHigh}};
+  return {{"enabled", s.enabled},    {"model", anim::secondaryModelName(s)},
+          {"own_gain", s.ownGain},   {"induced_gain", s.inducedGain},
+          {"blend_low", s.blendLow}, {"blend_high", s.blendHigh}};
 }
 
 }  // namespace
@@ -39,7 +40,7 @@ Json partJson(const anim::Creature& c, const anim::Part& p) {
   if (p.parent >= 0) {
     part["attachment"] = {{"parent_joint", p.attachment.parentJoint},
                           {"offset", transform(p.attachment.offset)},
-                          {"carried_by", p.attachment.followsSkin ? "skin" : "joint"}};
+                          {"carried_by", carriedByName(p.attachment.carriedBy)}};
   }
   if (p.paintStroke >= 0) part["paint_stroke"] = p.paintStroke;
   part["layers"] = layersJson(p);
@@ -50,23 +51,17 @@ namespace {
 
 // ---- reading -------------------------------------------------------------------------------
 
-/// velocity_skinning, mass_spring, or the name of a plugin's model (kept when no plugin has it).
+/// velocity_skinning, mass_spring, prototype, or the name of a plugin's model (kept when no
+/// plugin has it).
 void readModel(const Node& n, anim::SecondarySettings& settings) {
   const std::string& s = n.string();
-  if (s == "velocity_skinning") {
-    settings.model = anim::SecondaryModel::VelocitySkinning;
-    return;
-  }
-  if (s == "mass_spring") {
-    settings.model = anim::SecondaryModel::MassSpring;
-    return;
-  }
+  if (anim::setBuiltInSecondaryModel(settings, s)) return;
   const bool name = !s.empty() && s.size() <= 64 && std::all_of(s.begin(), s.end(), [](unsigned char c) {
     return std::isalnum(c) || c == '_' || c == '-' || c == '.';
   });
   if (!name) {
-    n.fail(message("unknown secondary-motion model \"", s,
-                   "\" (velocity_skinning, mass_spring, or a plugin model's name)"));
+    n.fail(message("unknown secondary-motion model \"", s, "\" (", anim::kBuiltInSecondaryModels,
+                   ", or a plugin model's name)"));
   }
   settings.model = anim::SecondaryModel::Plugin;
   settings.pluginModel = s;
@@ -100,11 +95,14 @@ anim::Part readPart(const Node& n, const anim::Creature& c, long long version) {
     p.attachment.offset = readTransform(n["attachment"]["offset"]);
     // Version 11 on: carried by the parent's skin or by its joint; before, by the joint (the
     // files play as they did).
-    p.attachment.followsSkin = false;
+    p.attachment.carriedBy = anim::Attachment::CarriedBy::Joint;
     if (version >= 11) {
       const Node by = n["attachment"]["carried_by"];
-      if (by.string() != "skin" && by.string() != "joint") by.fail("must be \"skin\" or \"joint\"");
-      p.attachment.followsSkin = by.string() == "skin";
+      using By = anim::Attachment::CarriedBy;
+      const std::string& name = by.string();
+      if (name != "skin" && name != "joint" && name != "vertex")
+        by.fail("must be \"skin\", \"joint\" or \"vertex\"");
+      p.attachment.carriedBy = name == "skin" ? By::Skin : name == "joint" ? By::Joint : By::Vertex;
     }
   }
   const std::string& kind = n["kind"].string();

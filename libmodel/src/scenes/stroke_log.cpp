@@ -122,7 +122,13 @@ StrokeLog loadStrokeLog(const std::filesystem::path& path) {
   }
 }
 
-anim::Scene replayStrokeLog(const StrokeLog& log, ReplayReport* report) {
+anim::Scene replayStrokeLog(const StrokeLog& log, ReplayReport* report, ReplayRules rules) {
+  const bool prototype = rules == ReplayRules::Prototype;
+  anim::StrokeProcessing processing;
+  if (prototype) {
+    processing.filter = anim::StrokeFilter::Prototype;
+    processing.loop = anim::LoopMode::PingPong;
+  }
   ReplayReport local;
   ReplayReport& r = report ? *report : local;
   r = {};
@@ -137,7 +143,13 @@ anim::Scene replayStrokeLog(const StrokeLog& log, ReplayReport* report) {
         const LogStroke& s = log.strokes.at(stroke++);
         anim::Part& part = creature.parts[static_cast<std::size_t>(s.on.object)];
         try {
-          anim::setOwnMotion(part, anim::makeMotion(part, s.on.effector, s.stroke, {}, s.startTime));
+          anim::Stroke drawn = s.stroke;
+          double start = s.startTime;
+          if (prototype) {  // on the prototype's clock: its samples at the multiples of 16 ms
+            start = std::ceil(s.startTime / anim::Trajectory::kStep - 1e-9) * anim::Trajectory::kStep;
+            for (auto& sample : drawn.samples) sample.t += s.startTime - start;
+          }
+          anim::setOwnMotion(part, anim::makeMotion(part, s.on.effector, drawn, processing, start));
           ++r.strokes;
         } catch (const Error& e) {
           r.refused.push_back(message(where, ": the stroke on ", part.name, " was refused: ", e.what()));
@@ -168,7 +180,15 @@ anim::Scene replayStrokeLog(const StrokeLog& log, ReplayReport* report) {
         break;
     }
   }
-  scene.loopLength = anim::fittingLoopLength(scene);
+  if (prototype) {
+    scene.loopLength = 0.0;
+    for (auto& part : creature.parts) {
+      part.secondary.model = anim::SecondaryModel::Prototype;
+      if (part.parent >= 0) part.attachment.carriedBy = anim::Attachment::CarriedBy::Vertex;
+    }
+  } else {
+    scene.loopLength = anim::fittingLoopLength(scene);
+  }
   anim::refreshDerived(scene);
   for (const auto& part : creature.parts) {
     if (part.animated()) r.animated.push_back(part.name);

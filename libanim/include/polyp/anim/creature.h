@@ -73,10 +73,10 @@ struct Creature {
   void validate() const;
 };
 
-/// Binds every detail carried by its parent's skin (Attachment::followsSkin) to the skin around its
-/// root: the joint weights of the parent's 8 vertices nearest the root at rest, averaged, on the
-/// parent's joints only (Attachment::skin). A detail whose parent has no skin there keeps the
-/// attachment joint. Part of refreshDerived.
+/// Binds every detail carried by its parent's skin (Attachment::CarriedBy::Skin or Vertex) to the
+/// skin around its root: the joint weights of the parent's 8 vertices nearest the root at rest
+/// (Vertex: the nearest one), averaged, on the parent's joints only (Attachment::skin). A detail whose parent
+/// has no skin there keeps the attachment joint. Part of refreshDerived.
 void bindAttachments(Creature& creature);
 
 }  // namespace polyp::anim

@@ -20,16 +20,19 @@ enum class PartKind { Outer, Inner };
 struct Attachment {
   int parentJoint = 0;    ///< joint of the parent chain whose deformed frame carries the detail
   RigidTransform offset;  ///< detail's rest frame expressed in that joint's rest frame
-  /// Carried by the parent's skin where it attaches (its bones blended as the skin blends them
-  /// there), as Polyp rigs; off: by the attachment joint alone, as a file's skeleton carries a
-  /// child bone (imported rigs).
-  bool followsSkin = true;
+  /// What carries the detail on its parent.
+  enum class CarriedBy {
+    Skin,    ///< the parent's skin where it attaches (its bones blended as the skin blends them there)
+    Joint,   ///< the attachment joint alone, as a file's skeleton carries a child bone (imported rigs)
+    Vertex,  ///< the skin of the one parent vertex nearest the root, as the report's prototype did
+  };
+  CarriedBy carriedBy = CarriedBy::Skin;
   /// Derived (bindAttachments, by refreshDerived): per joint of the parent, how much it carries
-  /// the detail's root — the skin weights of the parent's vertices around the root at rest;
-  /// empty: carried by the attachment joint.
+  /// the detail's root — the skin weights of the parent's vertices around the root at rest (8, or
+  /// the nearest one); empty: carried by the attachment joint.
   std::vector<double> skin = {};
   bool operator==(const Attachment& o) const {
-    return parentJoint == o.parentJoint && offset == o.offset && followsSkin == o.followsSkin;
+    return parentJoint == o.parentJoint && offset == o.offset && carriedBy == o.carriedBy;
   }
 };
 

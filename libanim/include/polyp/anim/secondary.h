@@ -2,8 +2,10 @@
 /// Secondary motion (report §3.2.4, §3.3): a part's own velocity skinning, the motion its
 /// ancestors induce (hierarchical velocity skinning), and the blend between own and induced motion.
 
+#include <functional>
 #include <span>
 #include <string>
+#include <string_view>
 
 #include "polyp/anim/types.h"
 
@@ -14,6 +16,10 @@ enum class SecondaryModel {
   VelocitySkinning,  ///< analytic, a pure function of time (the default)
   MassSpring,        ///< simulated over the loop and baked (report §3.3.1; see secondary_model.h)
   Plugin,            ///< a stateful model registered by a plugin, by name (pluginModel), baked too
+  /// The report's prototype as it played (issue 29): own velocity skinning by its law
+  /// (prototypeOwnVelocitySkinning), no induced motion (its parent velocity skinning is off by
+  /// default). What a replayed log plays, so its author sees what they saw.
+  Prototype,
 };
 
 /// Per-part settings ("how floppy it is").
@@ -31,6 +37,14 @@ struct SecondarySettings {
   std::string pluginModel;
   bool operator==(const SecondarySettings&) const = default;
 };
+
+/// A part's model by name as files, the CLI and the window name it: velocity_skinning,
+/// mass_spring, prototype, or the plugin model's name.
+std::string secondaryModelName(const SecondarySettings& settings);
+/// Sets a built-in model by its name; false (nothing changed) for any other name.
+bool setBuiltInSecondaryModel(SecondarySettings& settings, std::string_view name);
+/// The built-in models' names, for messages: "velocity_skinning, mass_spring, prototype".
+constexpr const char* kBuiltInSecondaryModels = "velocity_skinning, mass_spring, prototype";
 
 /// Scene-wide settings: one switch and one magnitude over every part's gains.
 struct SceneSecondary {
@@ -64,6 +78,39 @@ Vec3 angularVelocity(const Quat& before, const Quat& after, double dt);
 /// @param[out]    joints      #J positions after the extra turns
 void ownVelocitySkinning(std::span<const Vec3> restJoints, int effector, std::span<const Vec3> omega,
                          double stiffness, std::span<Quat> rotations, std::span<Vec3> joints);
+
+/// The prototype's clock step (s): its animation advances 16 ms a frame, and its velocities are
+/// turns per frame.
+constexpr double kPrototypeFrame = 0.016;
+/// Its own velocity skinning's parameter (its "Own VS" setting, 2, over 10): radians of turn per
+/// world unit of ‖ω × (p_i − p_e)‖, ω in radians per frame.
+constexpr double kPrototypeOwnStiffness = 0.2;
+/// Its smoothing of the effector's turn per frame (an exponential moving average, weight 0.05).
+constexpr double kPrototypeSmoothing = 0.05;
+
+/// The effector's turn per prototype frame at t, smoothed as the prototype smooths it, in the
+/// part frame at t (axis × radians per frame): each frame's turn of the effector about the joint
+/// before it — from where the previous frame's bending put it to where this frame's does, both
+/// seen from this frame's joint, in the world — averaged with weights 0.05 × 0.95^m over the
+/// frames m before t (the steady state of the prototype's running average, as a pure function of
+/// t; 150 frames), then turned into the part's frame at t.
+/// @param bend  the part's bending at a time: writes its #J joint positions (part frame) and
+///              returns the turn of its root frame into the world
+Vec3 prototypeEffectorTurn(const std::function<Quat(double, std::span<Vec3>)>& bend, int joints, int effector,
+                           double t);
+
+/// The prototype's own velocity skinning (its law, for replayed logs): for each joint i past the
+/// effector e in turn, θ_i = −k ‖ω × (p_i − p_e)‖ (world units, ω per frame), and the joint before
+/// i turns by α_i = 2Nθ_i/(N+1) − Σ_{k<i} α_k about ω's axis (as the frame of the joint before that
+/// one sees it: rotations[i − 2] turns it), N the joints past the effector — so in a plane the
+/// bone ending at i is turned 2Nθ_i/(N+1) in all.
+/// @param[in]     effector  joints effector+1 … J−1 respond
+/// @param[in]     omega     the effector's smoothed turn per frame (prototypeEffectorTurn), part frame
+/// @param[in]     stiffness k (radians per world unit of ‖ω × arm‖)
+/// @param[in,out] rotations #J joint rotations (part frame)
+/// @param[in,out] joints    #J joint positions (part frame)
+void prototypeOwnVelocitySkinning(int effector, const Vec3& omega, double stiffness,
+                                  std::span<Quat> rotations, std::span<Vec3> joints);
 
 /// Trailing behind a translation (issue 19: velocity skinning extended to translation, the
 /// report's eqs. 7–10 with the creature's linear velocity V): joint i of a detail turns about the

@@ -22,9 +22,18 @@ enum class CycleMode {
   Extract,  ///< average its repetitions: back-and-forth curves, or loops for closed strokes
 };
 
+/// How a stroke is smoothed before it is resampled.
+enum class StrokeFilter {
+  Centred,    ///< a centred moving average, the ends kept (smoothing = its half-width)
+  Prototype,  ///< the report's prototype's: each sample averaged with the one before, the last
+              ///< sample replaced by the one before it (so a stroke ends a sample early), then
+              ///< resampled at the multiples of 16 ms of the stroke's clock (its animation clock's)
+};
+
 /// The processing choices stored with every motion, so a trajectory can always be re-derived.
 struct StrokeProcessing {
-  int smoothing = 1;               ///< moving-average half-width, in samples, on positions and times
+  int smoothing = 1;  ///< moving-average half-width, in samples, on positions and times
+  StrokeFilter filter = StrokeFilter::Centred;
   LoopMode loop = LoopMode::Auto;  ///< with Extract, chooses back-and-forth or loop averaging
   bool cleanPath = false;          ///< drop the approach before the real motion (cycles.h)
   CycleMode cycles = CycleMode::None;
@@ -62,6 +71,10 @@ struct Trajectory {
 
 /// Centred moving average of positions and times, endpoints kept (report §3.2.1 "filtering").
 Stroke smoothStroke(const Stroke& stroke, int halfWidth);
+
+/// The prototype's filter (StrokeFilter::Prototype) on positions and times: s'_0 = s_0,
+/// s'_i = (s_{i−1} + s_i) / 2, and s'_{n−1} = s_{n−2}.
+Stroke prototypeFilter(const Stroke& stroke);
 
 /// Samples the stroke at t0, t0 + step, … (linear in time), up to its last time.
 /// @return #K points, K = floor(duration / step) + 1

@@ -56,10 +56,24 @@ struct ReplayReport {
   std::vector<std::string> animated;         ///< names of the parts moving at the end
 };
 
+/// Whose rules a replay plays the log by.
+enum class ReplayRules {
+  /// As the report's prototype played it (issue 29), so the log's author sees what they saw: every
+  /// stroke filtered as it filtered (StrokeFilter::Prototype) and always mirrored into a
+  /// back-and-forth; each trajectory on its own timeline (no scene loop: no cycle is retimed);
+  /// secondary motion by its law and defaults (SecondaryModel::Prototype on every part: own
+  /// velocity skinning on the details, none on the root object, no induced motion).
+  Prototype,
+  /// By Polyp's own rules: closed strokes detected, cycles fitted to one seamless scene loop,
+  /// Polyp's secondary motion.
+  Polyp,
+};
+
 /// The log's scene with every action applied in order: a path makes the stroke's motion on its
 /// object (replacing any), a paste copies the referent's motion onto each target (scaled by the
-/// ratio of heights, the target's effector as logged), a delete puts objects back at rest. The
-/// scene loop is the longest cycle, so the result plays as one seamless loop.
-anim::Scene replayStrokeLog(const StrokeLog& log, ReplayReport* report = nullptr);
+/// ratio of heights, the target's effector as logged), a delete puts objects back at rest. By
+/// Polyp's rules the scene loop is the longest cycle, so the result plays as one seamless loop.
+anim::Scene replayStrokeLog(const StrokeLog& log, ReplayReport* report = nullptr,
+                            ReplayRules rules = ReplayRules::Prototype);
 
 }  // namespace polyp::model
