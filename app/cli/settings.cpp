@@ -50,15 +50,14 @@ void setSecondary(anim::SecondarySettings& s, const std::string& key, const std:
   else if (key == "blend_high")
     s.blendHigh = number(key, value, 0.0);
   else if (key == "model") {
-    if (anim::setBuiltInSecondaryModel(s, value))
-      ;
-    else if (anim::findSecondaryModel(value)) {
+    if (!anim::setBuiltInSecondaryModel(s, value)) {
+      if (!anim::findSecondaryModel(value)) {
+        std::string known = anim::kBuiltInSecondaryModels;
+        for (const auto& name : anim::secondaryModelNames()) known.append(", ").append(name);
+        throw Error(message("model expects one of ", known, "; got \"", value, "\""));
+      }
       s.model = anim::SecondaryModel::Plugin;
       s.pluginModel = value;
-    } else {
-      std::string known = anim::kBuiltInSecondaryModels;
-      for (const auto& name : anim::secondaryModelNames()) known.append(", ").append(name);
-      throw Error(message("model expects one of ", known, "; got \"", value, "\""));
     }
   } else {
     throw Error(message("unknown part setting '", key,
