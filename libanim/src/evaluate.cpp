@@ -314,8 +314,9 @@ void posePart(const Context& x, double t, std::size_t i, CreaturePose& out) {
   }
   if (flexible && s.enabled && own && s.ownGain > 0.0 && own->effector() + 1 < part.jointCount()) {
     w.omega.resize(count);
-    if (own->angularVelocity(part, t, h, w.omega)) {
-      ownVelocitySkinning(part.restJoints, own->effector(), w.omega,
+    if (own->angularVelocity(part, t, kOwnLag, w.omega)) {
+      ownVelocitySkinning(part.restJoints, own->effector(),
+                          w.omega[static_cast<std::size_t>(own->effector())],
                           kOwnStiffness * x.secondary.magnitude * s.ownGain, w.rotations, w.positions);
       rechained = true;
     }

@@ -51,23 +51,29 @@ Vec3 angularVelocity(const Quat& before, const Quat& after, double dt) {
   return turn.vec() * (angle / (s * dt));
 }
 
-void ownVelocitySkinning(std::span<const Vec3> restJoints, int effector, std::span<const Vec3> omega,
-                         double stiffness, std::span<Quat> rotations, std::span<Vec3> joints) {
+void ownVelocitySkinning(std::span<const Vec3> restJoints, int effector, const Vec3& omega, double stiffness,
+                         std::span<Quat> rotations, std::span<Vec3> joints) {
   const int count = static_cast<int>(restJoints.size());
-  const int responding = count - 1 - effector;
-  if (responding <= 0 || stiffness <= 0.0) return;
-  const double chain = chainLength(restJoints);
-  const double limit = 0.5 * M_PI / responding;
-  Quat extra = Quat::Identity();
-  for (int i = effector + 1; i < count; ++i) {
-    // report §3.2.4: v_i = ω_i × (p_i − p_0), θ = −k‖v_i‖ (here per part length).
-    const Vec3 v = omega[i].cross(joints[i] - joints[0]);
-    const double rate = omega[i].norm();
-    if (rate > 1e-12) {
-      const double theta = -softClamp(stiffness * v.norm() / chain, limit);
-      extra = Quat(Eigen::AngleAxisd(theta, omega[i] / rate)) * extra;
-    }
-    rotations[i] = extra * rotations[i];
+  const double chain = chainLength(restJoints), rate = omega.norm();
+  if (effector < 0 || effector + 1 >= count || stiffness <= 0.0 || chain <= 0.0 || rate < 1e-12) return;
+  const auto e = static_cast<std::size_t>(effector);
+  const double speed = omega.cross(joints[e] - joints[0]).norm() / chain;  // part lengths a second
+  // θ_i = k ‖v_e‖/L · s_i/L; the worst of the tip's turn over 90° and one bone's over 35°.
+  const double perLength = stiffness * speed / chain;
+  double steepest = 0.0;
+  for (std::size_t k = e + 1; k < restJoints.size(); ++k)
+    steepest = std::max(steepest, perLength * (restJoints[k] - restJoints[k - 1]).norm());
+  const double tip = perLength * chainLength(restJoints.subspan(e));
+  const double worst = std::max(tip / (0.5 * M_PI), steepest / (35.0 * M_PI / 180.0));
+  // Nearly linear up to half the limit, then bending over smoothly (x / (1 + x⁴)^¼).
+  const double scale = 1.0 / std::pow(1.0 + worst * worst * worst * worst, 0.25);
+  const Vec3 axis = omega / rate;
+  double along = 0.0;
+  for (std::size_t k = e + 1; k < restJoints.size(); ++k) {
+    along += (restJoints[k] - restJoints[k - 1]).norm();
+    const Quat turn(Eigen::AngleAxisd(-scale * perLength * along, axis));
+    rotations[k - 1] = turn * rotations[k - 1];                          // the bone ending at k
+    if (k + 1 == restJoints.size()) rotations[k] = turn * rotations[k];  // the tip follows its bone
   }
   chainFromRotations(restJoints, rotations, joints);
 }

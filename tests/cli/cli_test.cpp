@@ -218,13 +218,18 @@ TEST_F(Cli, SetChangesWhatPoseReports) {
                 path("floppy.polyp").string())
                 .code,
             0);
+  ASSERT_EQ(run("set " + path("b.polyp").string() + " --part tentacle_3 induced_gain=0 -o " +
+                path("unswayed.polyp").string())
+                .code,
+            0);
   EXPECT_EQ(tip("stiff.polyp"), tip("rigid.polyp"));  // no gain, no sway
   EXPECT_NE(tip("b.polyp"), tip("rigid.polyp"));
   const auto d = [](const Json& a, const Json& b) {
     const auto v = sub(a, b);
     return std::sqrt(v[0] * v[0] + v[1] * v[1] + v[2] * v[2]);
   };
-  EXPECT_GT(d(tip("floppy.polyp"), tip("rigid.polyp")), d(tip("b.polyp"), tip("rigid.polyp")));
+  // The tentacle's own sway, from where the body's lag carries it: three times the gain, further.
+  EXPECT_GT(d(tip("floppy.polyp"), tip("unswayed.polyp")), d(tip("b.polyp"), tip("unswayed.polyp")));
 
   write("out.polyp", "precious");
   const std::string out = " -o " + path("out.polyp").string();

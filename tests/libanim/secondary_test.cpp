@@ -198,17 +198,62 @@ TEST(Secondary, OwnVelocitySkinningBendsOnlyPastTheEffectorAndIsZeroWhenStill) {
   expectBoneLengthsKept(c, with);
 
   // The kernel itself: no angular velocity, no change.
-  std::vector<Vec3> rest(21), joints(21), omega(21, Vec3::Zero());
+  std::vector<Vec3> rest(21), joints(21);
   for (int k = 0; k < 21; ++k) rest[k] = joints[k] = Vec3(0, k, 0);
   std::vector<Quat> rotations(21, Quat::Identity());
-  ownVelocitySkinning(rest, 10, omega, 10.0, rotations, joints);
+  ownVelocitySkinning(rest, 10, Vec3::Zero(), 10.0, rotations, joints);
   EXPECT_EQ(joints, rest);
-  // Extreme speed never folds the chain: the extra turns add up to at most 90°.
-  std::fill(omega.begin(), omega.end(), Vec3(0, 0, 1e6));
-  ownVelocitySkinning(rest, 10, omega, 10.0, rotations, joints);
+  // Extreme speed never folds the chain: under 90° at the tip, 35° between consecutive bones.
+  ownVelocitySkinning(rest, 10, Vec3(0, 0, 1e6), 10.0, rotations, joints);
   const Vec3 tipBone = joints[20] - joints[19];
   EXPECT_GE(tipBone.y(), -1e-9);
   EXPECT_NEAR(tipBone.norm(), 1.0, 1e-12);
+  for (int k = 10; k < 20; ++k) {
+    const Vec3 a = joints[k] - joints[k - 1], b = joints[k + 1] - joints[k];
+    EXPECT_LT(std::acos(std::clamp(a.dot(b), -1.0, 1.0)), 35.0 * M_PI / 180.0) << k;
+  }
+}
+
+// Own velocity skinning's law (secondary.h) against its closed form: a straight chain of 20 unit
+// bones (L = 20) on the y axis, effector 15, turning at ω = 0.5 rad/s about z; k = 2 s.
+//   v_e = ω × p_15 = (−7.5, 0, 0): ‖v_e‖/L = 0.375 a second; the bone ending at joint 15 + m,
+//   s = m, turns by −k · 0.375 · m / 20 = −0.0375 m rad (the tip's −0.1875 rad, 10.7°, and
+//   2.15° a bone: well inside the soft clamp, x/(1 + x⁴)^¼ = 0.99984 of the worst, 0.1194).
+//   So joint 15 + m lies at p_15 + Σ_{j≤m} (−sin θ_j, cos θ_j, 0), θ_j = −0.0375 j (times 0.99984).
+TEST(Secondary, OwnVelocitySkinningMatchesItsClosedForm) {
+  std::vector<Vec3> rest(21), joints(21);
+  for (int k = 0; k < 21; ++k) rest[k] = joints[k] = Vec3(0, k, 0);
+  std::vector<Quat> rotations(21, Quat::Identity());
+  ownVelocitySkinning(rest, 15, Vec3(0, 0, 0.5), 2.0, rotations, joints);
+  const double worst = std::max(0.1875 / (0.5 * M_PI), 0.0375 / (35.0 * M_PI / 180.0));
+  const double scale = 1.0 / std::pow(1.0 + std::pow(worst, 4.0), 0.25);
+  EXPECT_GT(scale, 0.9998);
+  Vec3 expected(0, 15, 0);
+  for (int m = 1; m <= 5; ++m) {
+    const double theta = -scale * 0.0375 * m;  // about +z: a turn by θ < 0 sends +y towards +x
+    expected += Vec3(-std::sin(theta), std::cos(theta), 0.0);
+    EXPECT_NEAR((joints[15 + m] - expected).norm(), 0.0, 1e-12) << m;
+  }
+  for (int k = 0; k <= 15; ++k) EXPECT_EQ(joints[k], rest[k]);
+  EXPECT_GT(joints[20].x(), 0.4);  // behind a chain turning towards −x: it lags
+}
+
+// The running average own velocity skinning feels (kOwnLag), by Gauss–Laguerre quadrature,
+// against its closed form: for φ(t) = A sin Ωt the exponential average, time constant τ, of
+// dφ/dt is A Ω (cos Ωt + Ωτ sin Ωt) / (1 + (Ωτ)²) — the rate, lagging.
+TEST(Secondary, TheLaggedRateMatchesTheExponentialAverageOfASine) {
+  const double amplitude = 0.7, frequency = 2.0 * M_PI / 2.6, tau = kOwnLag;
+  const auto phi = [&](double t) { return amplitude * std::sin(frequency * t); };
+  for (double t = 0.0; t < 2.6; t += 0.13) {
+    double lagged = phi(t);
+    for (std::size_t q = 0; q < kLaguerreNodes.size(); ++q)
+      lagged -= kLaguerreWeights[q] * phi(t - tau * kLaguerreNodes[q]);
+    lagged /= tau;
+    const double wt = frequency * tau;
+    const double exact =
+        amplitude * frequency * (std::cos(frequency * t) + wt * std::sin(frequency * t)) / (1.0 + wt * wt);
+    EXPECT_NEAR(lagged, exact, 2e-3 * amplitude * frequency) << t;
+  }
 }
 
 TEST(Secondary, ScrubbingForwardBackwardOrRandomGivesTheSamePoses) {

@@ -10,6 +10,7 @@
 #include <gtest/gtest.h>
 
 #include <algorithm>
+#include <cmath>
 #include <cstdio>
 #include <nlohmann/json.hpp>
 
@@ -23,6 +24,9 @@ using anim::Vec3;
 
 namespace {
 
+const char* const kLogs[] = {"Bend_Levels",     "Cycle_Pole",     "Default_Levels",
+                             "Example2_Flower", "Example_Flower", "ParentVS2_Test2",
+                             "ParentVS3_Test2", "ParentVS_Test2", "Performance_Anemone"};
 const std::string kData = std::string(POLYP_TEST_DATA);
 constexpr double kStep = 0.064;  // the references' step: every 4th frame of the prototype's clock
 
@@ -70,11 +74,39 @@ Fit fit(const std::vector<Vec3>& polyp, const std::vector<Vec3>& reference, doub
   return f;
 }
 
+/// A part's tip relative to its root, every 64 ms from 2 s to 12 s.
+std::vector<Vec3> tipPath(const anim::Scene& scene, int part) {
+  const anim::Creature& c = scene.creatures.at(0);
+  const auto first = static_cast<std::size_t>(c.jointOffsets()[static_cast<std::size_t>(part)]);
+  const auto tip = first + static_cast<std::size_t>(c.parts[static_cast<std::size_t>(part)].jointCount() - 1);
+  std::vector<Vec3> path;
+  anim::CreaturePose pose;
+  for (int k = 0; k < 157; ++k) {
+    anim::evaluateCreature(c, 2.0 + k * kStep, pose, scene.secondary);
+    path.push_back(pose.positions[tip] - pose.positions[first]);
+  }
+  return path;
+}
+
+/// How far own velocity skinning moves part i's tip, under `model` (RMS over the samples, world
+/// units): the part's tip with its own velocity skinning against without, nothing else secondary.
+double ownLag(anim::Scene scene, std::size_t i, anim::SecondaryModel model) {
+  for (auto& q : scene.creatures[0].parts) {
+    q.secondary.model = model;
+    q.secondary.inducedGain = 0.0;
+  }
+  anim::Scene without = scene;
+  without.creatures[0].parts[i].secondary.ownGain = 0.0;
+  const std::vector<Vec3> a = tipPath(scene, static_cast<int>(i)), b = tipPath(without, static_cast<int>(i));
+  double sum = 0.0;
+  for (std::size_t k = 0; k < a.size(); ++k) sum += (a[k] - b[k]).squaredNorm();
+  return std::sqrt(sum / static_cast<double>(a.size()));
+}
+
 }  // namespace
 
 TEST(ReplayFidelity, EveryShippedLogPlaysAsThePrototypePlayedIt) {
-  for (const char* name : {"Bend_Levels", "Cycle_Pole", "Default_Levels", "Example2_Flower", "Example_Flower",
-                           "ParentVS2_Test2", "ParentVS3_Test2", "ParentVS_Test2", "Performance_Anemone"}) {
+  for (const char* name : kLogs) {
     const auto doc = nlohmann::json::parse(
         model::readFile(kData + "/../tests/fixtures/prototype/" + std::string(name) + ".json"));
     std::vector<Reference> references;
@@ -133,4 +165,33 @@ TEST(ReplayFidelity, APrototypeReplaySavesAndPlaysTheSame) {
     for (std::size_t j = 0; j < a.creatures[0].positions.size(); ++j)
       EXPECT_LT((a.creatures[0].positions[j] - b.creatures[0].positions[j]).norm(), 1e-9) << t << " " << j;
   }
+}
+
+// Issue 29: Polyp's own velocity skinning (the default model) makes a detail's tip lag as far as
+// the prototype's law does for the same stroke: every detail of the nine logs with a drawn motion
+// and bones past its effector, played alone on a still parent, its tip's displacement by own
+// velocity skinning (RMS over 10 s) within 25% of the prototype's. (Before, 19–64% of it.) The
+// prototype's law grows with the object's size in world units and Polyp's does not, so the
+// tentacles of one scene, 31–37 units long, spread by their lengths' ratio.
+TEST(ReplayFidelity, PolypsOwnVelocitySkinningLagsAsFarAsThePrototypes) {
+  int compared = 0;
+  for (const char* name : kLogs) {
+    const anim::Scene scene = model::replayStrokeLog(
+        model::loadStrokeLog(kData + "/prototype/logs/" + std::string(name) + ".json"));
+    const anim::Creature& c = scene.creatures.at(0);
+    for (std::size_t i = 0; i < c.parts.size(); ++i) {
+      const anim::Part& p = c.parts[i];
+      const anim::MotionLayer* own = p.layers.ownStroke(p);
+      if (p.parent < 0 || !own || own->effector() + 1 >= p.jointCount()) continue;
+      anim::Scene alone = scene;  // only this part moves
+      for (std::size_t k = 0; k < c.parts.size(); ++k)
+        if (k != i) alone.creatures[0].parts[k].layers.clear();
+      const double prototype = ownLag(alone, i, anim::SecondaryModel::Prototype);
+      const double polyp = ownLag(alone, i, anim::SecondaryModel::VelocitySkinning);
+      ASSERT_GT(prototype, 0.01 * p.chainLength()) << name << " " << p.name;  // it does lag
+      EXPECT_NEAR(polyp / prototype, 1.0, 0.25) << name << " " << p.name;
+      ++compared;
+    }
+  }
+  EXPECT_GE(compared, 100);
 }

@@ -10,6 +10,7 @@
 #include "polyp/anim/bend.h"
 #include "polyp/anim/group.h"
 #include "polyp/anim/message.h"
+#include "polyp/anim/secondary.h"
 #include "stroke_layer.h"
 
 namespace polyp::anim {
@@ -52,17 +53,26 @@ class DrawnLayer final : public StrokeLayer {
   bool ownStroke() const override { return true; }
   int effector() const override { return motion_.effector; }
 
-  bool angularVelocity(const Part& part, double t, double h, std::span<Vec3> omega) const override {
+  bool angularVelocity(const Part& part, double t, double lag, std::span<Vec3> omega) const override {
     if (motion_.deform == Deform::Stretch) return false;
-    // Joint k of a bend turns by base + (k+1)α about the bend axis: its angular velocity is the
-    // central difference of that turn times the axis (first order in the axis' own turn, small
-    // over 2h).
-    const BendAngle a = bendAngle(part.restJoints, motion_.effector, motion_.target(t - h));
-    const BendAngle b = bendAngle(part.restJoints, motion_.effector, motion_.target(t + h));
-    for (std::size_t k = 0; k < omega.size(); ++k) {
-      const int joint = static_cast<int>(k);
-      omega[k] = (b.turn(joint) * b.axis - a.turn(joint) * a.axis) / (2.0 * h);
+    // Joint k of a bend turns by base + (k+1)α about the bend axis: φ_k(t), a rotation vector
+    // (first order in the axis' own turn). Its rate, averaged over the past (secondary.h), or the
+    // central difference of it at t.
+    const auto turnAt = [&](double at, double weight, bool first) {
+      const BendAngle b = bendAngle(part.restJoints, motion_.effector, motion_.target(at));
+      for (std::size_t k = 0; k < omega.size(); ++k) {
+        const Vec3 phi = weight * b.turn(static_cast<int>(k)) * b.axis;
+        omega[k] = first ? phi : Vec3(omega[k] + phi);
+      }
+    };
+    if (lag <= 0.0) {
+      turnAt(t + kVelocityStep, 1.0 / (2.0 * kVelocityStep), true);
+      turnAt(t - kVelocityStep, -1.0 / (2.0 * kVelocityStep), false);
+      return true;
     }
+    turnAt(t, 1.0 / lag, true);
+    for (std::size_t q = 0; q < kLaguerreNodes.size(); ++q)
+      turnAt(t - lag * kLaguerreNodes[q], -kLaguerreWeights[q] / lag, false);
     return true;
   }
 

@@ -2,6 +2,7 @@
 /// Secondary motion (report §3.2.4, §3.3): a part's own velocity skinning, the motion its
 /// ancestors induce (hierarchical velocity skinning), and the blend between own and induced motion.
 
+#include <array>
 #include <functional>
 #include <span>
 #include <string>
@@ -53,9 +54,15 @@ struct SceneSecondary {
   bool operator==(const SceneSecondary&) const = default;
 };
 
-/// Base stiffness of own velocity skinning, in seconds: θ = −k ‖v‖ / L (report eq. 5, with v in
-/// part lengths per second so one value fits every size).
-constexpr double kOwnStiffness = 0.02;
+/// Base stiffness of own velocity skinning, in seconds: the bone at arc length s past the effector
+/// turns by θ = k (‖v_e‖ / L)(s / L) (report eq. 5 with v in part lengths per second, along the
+/// effector's descending chain), so one value fits every size and joint count. Set so the tip of a
+/// tentacle lags as far as in the report's prototype for the same stroke (issue 29).
+constexpr double kOwnStiffness = 1.6;
+/// Time constant (s) of the running average of the effector's angular velocity that own velocity
+/// skinning feels: the prototype's (0.05 a 16 ms frame), so the tip follows through after the
+/// effector stops rather than snapping back with it.
+constexpr double kOwnLag = 0.312;
 /// Base stiffness of induced motion, in seconds (report eq. 8, v in ancestor lengths per second).
 constexpr double kInducedStiffness = 0.045;
 /// Base stiffness of trailing behind a translation, in seconds (θ per root length per second).
@@ -67,17 +74,31 @@ constexpr double kVelocityStep = 0.008;
 /// `before` into `after` over `dt` seconds.
 Vec3 angularVelocity(const Quat& before, const Quat& after, double dt);
 
-/// Own velocity skinning (report §3.2.4, eq. 5): each joint past the effector turns by
-/// θ_i = −k ‖v_i‖ / L, v_i = ω_i × (p_i − p_0), about its angular velocity's axis, so the end of
-/// the chain lags behind its own motion. Softly clamped: the extra turns add up to at most 90°.
+/// Own velocity skinning (report §3.2.4, eq. 5, on the effector's descending hierarchy): with the
+/// effector's velocity v_e = ω × (p_e − p_0) and s_i the rest arc length from the effector to joint
+/// i, the bone ending at joint i turns by θ_i = −k (‖v_e‖ / L)(s_i / L) about ω's axis — the lag
+/// grows along the chain past the effector, and the end of the chain trails behind its own motion.
+/// Softly clamped as a whole (every θ_i scaled by one factor, so the curl keeps its shape): under
+/// 90° at the tip and 35° between consecutive bones however fast the stroke.
 /// @param[in]     restJoints  #J rest positions (part frame)
-/// @param[in]     effector    joints effector+1 … J−1 respond
-/// @param[in]     omega       #J angular velocity of each joint frame (part frame, rad/s)
+/// @param[in]     effector    the bones past it respond
+/// @param[in]     omega       the effector frame's angular velocity (part frame, rad/s)
 /// @param[in]     stiffness   k (s)
 /// @param[in,out] rotations   #J joint rotations from rest (part frame)
-/// @param[out]    joints      #J positions after the extra turns
-void ownVelocitySkinning(std::span<const Vec3> restJoints, int effector, std::span<const Vec3> omega,
-                         double stiffness, std::span<Quat> rotations, std::span<Vec3> joints);
+/// @param[in,out] joints      #J positions: as bent in, after the extra turns out
+void ownVelocitySkinning(std::span<const Vec3> restJoints, int effector, const Vec3& omega, double stiffness,
+                         std::span<Quat> rotations, std::span<Vec3> joints);
+
+/// Gauss–Laguerre quadrature, 8 nodes: ∫₀^∞ f(x) e^{−x} dx ≈ Σ w_q f(x_q), exact for f a
+/// polynomial of degree up to 15. Gives a running average over the past as a pure function of t:
+/// the exponential average of a rate dφ/dt with time constant τ is
+/// (φ(t) − Σ w_q φ(t − τ x_q)) / τ.
+constexpr std::array<double, 8> kLaguerreNodes = {0.170279632305101,  0.903701776799380, 2.251086629866131,
+                                                  4.266700170287659,  7.045905402393466, 10.758516010180995,
+                                                  15.740678641278005, 22.863131736889264};
+constexpr std::array<double, 8> kLaguerreWeights = {
+    3.69188589341638e-1, 4.18786780814343e-1, 1.75794986637172e-1, 3.33434922612157e-2,
+    2.79453623522567e-3, 9.07650877335821e-5, 8.48574671627253e-7, 1.04800117487151e-9};
 
 /// The prototype's clock step (s): its animation advances 16 ms a frame, and its velocities are
 /// turns per frame.

@@ -112,8 +112,9 @@ class MotionLayer {
   /// The joint it drives toward its target (a mass-spring's effector spring), -1 for none.
   virtual int effector() const { return -1; }
   /// Own velocity skinning (report §3.2.4): each joint frame's angular velocity at t (part frame,
-  /// rad/s), from the layer's pose at t ± h; false when it lends none.
-  virtual bool angularVelocity(const Part& part, double t, double h, std::span<Vec3> omega) const;
+  /// rad/s) as felt with a lag — its exponential average over the past with time constant `lag`
+  /// (s), a pure function of t; lag 0: the velocity at t. False when it lends none.
+  virtual bool angularVelocity(const Part& part, double t, double lag, std::span<Vec3> omega) const;
 
   // ---- Time: a strip with its own start and rate -----------------------------------------------
   /// Scene time at which its cycle starts, as the user set it.
