@@ -3,6 +3,7 @@ add_library(polyp_anim STATIC
   src/bend.cpp
   src/creature.cpp
   src/cycles.cpp
+  src/collision.cpp
   src/evaluate.cpp
   src/group.cpp
   src/groups.cpp

@@ -27,7 +27,7 @@ polyp_add_gtest(libanim_tests LABEL unit
     libanim/secondary_test.cpp libanim/mass_spring_test.cpp libanim/cycles_test.cpp
     libanim/sync_test.cpp libanim/edit_test.cpp libanim/loop_test.cpp
     libanim/group_test.cpp libanim/groups_test.cpp libanim/wave_test.cpp
-    libanim/travel_test.cpp libanim/joint_motion_test.cpp libanim/liveliness_test.cpp
+    libanim/travel_test.cpp libanim/joint_motion_test.cpp libanim/liveliness_test.cpp libanim/collision_test.cpp
   LIBS polyp::model nlohmann_json::nlohmann_json)
 polyp_add_gtest(libmodel_tests LABEL io
   SOURCES libmodel/anemone_test.cpp libmodel/project_file_test.cpp libmodel/stroke_file_test.cpp

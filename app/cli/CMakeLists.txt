@@ -1,4 +1,4 @@
-add_executable(polyp-cli main.cpp args.cpp commands.cpp export.cpp modeling.cpp motion_kinds.cpp render.cpp
+add_executable(polyp-cli main.cpp args.cpp collisions.cpp commands.cpp export.cpp modeling.cpp motion_kinds.cpp render.cpp
   settings.cpp)
 target_link_libraries(polyp-cli PRIVATE polyp::model polyp::plugin polyp_render nlohmann_json::nlohmann_json)
 polyp_target_warnings(polyp-cli)

@@ -15,6 +15,7 @@ int info(const Args& args);
 int stroke(const Args& args);
 int pose(const Args& args);
 int bench(const Args& args);
+int collisions(const Args& args);
 int set(const Args& args);
 int sync(const Args& args);
 int wave(const Args& args);

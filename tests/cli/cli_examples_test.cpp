@@ -239,3 +239,28 @@ TEST_F(Example, TheTipsCurlAsTheTentaclesSway) {
   EXPECT_GT(tip, 3.0);  // of a 30-unit tentacle, the curl 10 units wide
   EXPECT_LT(seam(scene, 0.41), 1e-6);
 }
+
+// Issue 30's measure, as a user runs it: polyp-cli collisions samples the loop and says where
+// parts pass through each other. The jellyfish's tentacles undulate through its contracting bell
+// (the issue measured 11 of 12 samples, 3.5 thinner radii deep); the flowers' petals never meet.
+TEST_F(Example, TheCollisionSurveySaysWhichPartsPassThroughWhich) {
+  make("jellyfish");
+  const Result jelly = run("collisions " + path("jellyfish.polyp").string() + " --json");
+  ASSERT_EQ(jelly.code, 0) << jelly.err;
+  const Json survey = Json::parse(jelly.out);
+  EXPECT_EQ(survey["samples"], 12);
+  EXPECT_GE(survey["frames_through"].get<int>(), 8);
+  EXPECT_GT(survey["deepest"].get<double>(), 1.0);
+  ASSERT_FALSE(survey["pairs"].empty());
+  for (const Json& pair : survey["pairs"]) {
+    EXPECT_EQ(pair[0], "bell");
+    EXPECT_EQ(pair[1].get<std::string>().rfind("tentacle_", 0), 0u) << pair;
+  }
+  make("flowers");
+  const Json flowers = Json::parse(run("collisions " + path("flowers.polyp").string() + " --json").out);
+  EXPECT_EQ(flowers["frames_through"], 0);
+  EXPECT_TRUE(flowers["pairs"].empty());
+  const Result text = run("collisions " + path("jellyfish.polyp").string() + " --samples 4");
+  EXPECT_NE(text.out.find("bell through tentacle_"), std::string::npos) << text.out;
+  EXPECT_NE(run("collisions " + path("jellyfish.polyp").string() + " --samples 0").code, 0);
+}

@@ -1,0 +1,214 @@
+#include "polyp/anim/collision.h"
+
+#include <algorithm>
+#include <cmath>
+
+namespace polyp::anim {
+
+namespace {
+
+/// Closest point parameter on [a, b] to p.
+double closestOnSegment(const Vec3& p, const Vec3& a, const Vec3& b) {
+  const Vec3 d = b - a;
+  const double dd = d.squaredNorm();
+  return dd > 0.0 ? std::clamp((p - a).dot(d) / dd, 0.0, 1.0) : 0.0;
+}
+
+/// The radius of each bone of part p: the median distance of the vertices nearest it.
+std::vector<double> boneRadii(const Creature& creature, int p) {
+  const Part& part = creature.parts[static_cast<std::size_t>(p)];
+  const std::size_t bones = part.restJoints.size() - 1;
+  std::vector<Vec3> joints(part.restJoints.size());
+  for (std::size_t j = 0; j < joints.size(); ++j) joints[j] = part.restFrame * part.restJoints[j];
+  std::vector<std::vector<double>> distances(bones);
+  const SkinBinding& skin = creature.skin;
+  for (std::size_t v = 0; v < skin.vertexCount() && v < skin.vertexPart.size(); ++v) {
+    if (skin.vertexPart[v] != p) continue;
+    const Vec3 x = skin.restVertices[v].cast<double>();
+    double best = INFINITY;
+    std::size_t nearest = 0;
+    for (std::size_t b = 0; b < bones; ++b) {
+      const double s = closestOnSegment(x, joints[b], joints[b + 1]);
+      const double d = (x - (joints[b] + s * (joints[b + 1] - joints[b]))).squaredNorm();
+      if (d < best) best = d, nearest = b;
+    }
+    distances[nearest].push_back(std::sqrt(best));
+  }
+  std::vector<double> radii(bones, -1.0);
+  for (std::size_t b = 0; b < bones; ++b) {
+    auto& d = distances[b];
+    if (d.empty()) continue;
+    std::nth_element(d.begin(), d.begin() + static_cast<std::ptrdiff_t>(d.size() / 2), d.end());
+    radii[b] = d[d.size() / 2];
+  }
+  // Bones no vertex is nearest (a chain's ends inside a rounded cap, a part without skin) take
+  // the nearest bone's radius that has one; none at all: a twentieth of the part's length.
+  for (std::size_t b = 0; b < bones; ++b) {
+    if (radii[b] >= 0.0) continue;
+    for (std::size_t step = 1; step < bones && radii[b] < 0.0; ++step) {
+      if (b >= step && distances[b - step].size() > 0)
+        radii[b] = radii[b - step];
+      else if (b + step < bones && distances[b + step].size() > 0)
+        radii[b] = radii[b + step];
+    }
+    if (radii[b] < 0.0) radii[b] = part.chainLength() / 20.0;
+  }
+  return radii;
+}
+
+using Box = Eigen::AlignedBox3d;
+
+/// Per creature, per part: the box round its posed capsules.
+std::vector<std::vector<Box>> partBoxes(const CollisionShape& shape, std::span<const CreaturePose> poses) {
+  std::vector<std::vector<Box>> boxes(shape.partCapsules.size());
+  for (std::size_t c = 0; c < shape.partCapsules.size(); ++c) {
+    boxes[c].resize(shape.partCapsules[c].size());
+    for (std::size_t p = 0; p < shape.partCapsules[c].size(); ++p) {
+      const auto [first, last] = shape.partCapsules[c][p];
+      for (int k = first; k < last; ++k) {
+        const BoneCapsule& cap = shape.capsules[static_cast<std::size_t>(k)];
+        const Vec3 r = Vec3::Constant(cap.radius / std::sqrt(std::max(poses[c].stretches[cap.joint], 1e-9)));
+        for (const int j : {cap.joint, cap.joint + 1}) {
+          boxes[c][p].extend(poses[c].positions[static_cast<std::size_t>(j)] - r);
+          boxes[c][p].extend(poses[c].positions[static_cast<std::size_t>(j)] + r);
+        }
+      }
+    }
+  }
+  return boxes;
+}
+
+/// Calls f(a, b, depth) for every capsule pair of different parts whose boxes meet, a < b.
+template <typename F>
+void forEachNearPair(const CollisionShape& shape, std::span<const CreaturePose> poses, F&& f) {
+  const auto boxes = partBoxes(shape, poses);
+  std::vector<std::pair<int, int>> parts;  // (creature, part), in capsule order
+  for (std::size_t c = 0; c < boxes.size(); ++c)
+    for (std::size_t p = 0; p < boxes[c].size(); ++p)
+      parts.emplace_back(static_cast<int>(c), static_cast<int>(p));
+  const auto radius = [&](const BoneCapsule& cap) {
+    return cap.radius / std::sqrt(std::max(poses[cap.creature].stretches[cap.joint], 1e-9));
+  };
+  for (std::size_t i = 0; i < parts.size(); ++i) {
+    const auto [ci, pi] = parts[i];
+    const Box& bi = boxes[ci][pi];
+    if (bi.isEmpty()) continue;
+    for (std::size_t j = i + 1; j < parts.size(); ++j) {
+      const auto [cj, pj] = parts[j];
+      const Box& bj = boxes[cj][pj];
+      if (bj.isEmpty() || !bi.intersects(bj)) continue;
+      const auto [fi, li] = shape.partCapsules[ci][pi];
+      const auto [fj, lj] = shape.partCapsules[cj][pj];
+      for (int a = fi; a < li; ++a) {
+        const BoneCapsule& ca = shape.capsules[static_cast<std::size_t>(a)];
+        const auto& pa = poses[ca.creature].positions;
+        for (int b = fj; b < lj; ++b) {
+          const BoneCapsule& cb = shape.capsules[static_cast<std::size_t>(b)];
+          const auto& pb = poses[cb.creature].positions;
+          const double ra = radius(ca), rb = radius(cb);
+          const double d2 = segmentDistanceSquared(
+              pa[static_cast<std::size_t>(ca.joint)], pa[static_cast<std::size_t>(ca.joint + 1)],
+              pb[static_cast<std::size_t>(cb.joint)], pb[static_cast<std::size_t>(cb.joint + 1)]);
+          if (d2 >= (ra + rb) * (ra + rb)) continue;
+          f(a, b, (ra + rb - std::sqrt(d2)) / std::min(ra, rb));
+        }
+      }
+    }
+  }
+}
+
+}  // namespace
+
+double segmentDistanceSquared(const Vec3& p0, const Vec3& p1, const Vec3& q0, const Vec3& q1) {
+  // The closest points of two segments (Ericson, Real-Time Collision Detection §5.1.9): minimize
+  // ‖p0 + s d1 − q0 − t d2‖² over s, t ∈ [0, 1].
+  const Vec3 d1 = p1 - p0, d2 = q1 - q0, r = p0 - q0;
+  const double a = d1.squaredNorm(), e = d2.squaredNorm(), f = d2.dot(r);
+  constexpr double kTiny = 1e-18;
+  double s = 0.0, t = 0.0;
+  if (a <= kTiny && e <= kTiny) return r.squaredNorm();
+  if (a <= kTiny) {
+    t = std::clamp(f / e, 0.0, 1.0);
+  } else {
+    const double c = d1.dot(r);
+    if (e <= kTiny) {
+      s = std::clamp(-c / a, 0.0, 1.0);
+    } else {
+      const double b = d1.dot(d2), denom = a * e - b * b;
+      s = denom > kTiny * a * e ? std::clamp((b * f - c * e) / denom, 0.0, 1.0) : 0.0;
+      t = (b * s + f) / e;
+      if (t < 0.0) {
+        t = 0.0;
+        s = std::clamp(-c / a, 0.0, 1.0);
+      } else if (t > 1.0) {
+        t = 1.0;
+        s = std::clamp((b - c) / a, 0.0, 1.0);
+      }
+    }
+  }
+  return (p0 + s * d1 - q0 - t * d2).squaredNorm();
+}
+
+CollisionShape collisionShape(const Scene& scene) {
+  CollisionShape shape;
+  shape.partCapsules.resize(scene.creatures.size());
+  for (std::size_t c = 0; c < scene.creatures.size(); ++c) {
+    const Creature& creature = scene.creatures[c];
+    const std::vector<int> offsets = creature.jointOffsets();
+    for (std::size_t p = 0; p < creature.parts.size(); ++p) {
+      const int first = static_cast<int>(shape.capsules.size());
+      if (creature.parts[p].restJoints.size() >= 2) {
+        const std::vector<double> radii = boneRadii(creature, static_cast<int>(p));
+        for (std::size_t b = 0; b < radii.size(); ++b)
+          shape.capsules.push_back(BoneCapsule{static_cast<int>(c), static_cast<int>(p),
+                                               offsets[p] + static_cast<int>(b), radii[b]});
+      }
+      shape.partCapsules[c].emplace_back(first, static_cast<int>(shape.capsules.size()));
+    }
+  }
+  const ScenePose rest = evaluateRest(scene);
+  forEachNearPair(shape, rest.creatures,
+                  [&](int a, int b, double) { shape.restContacts.emplace_back(a, b); });
+  std::sort(shape.restContacts.begin(), shape.restContacts.end());
+  return shape;
+}
+
+void penetrations(const CollisionShape& shape, std::span<const CreaturePose> poses, double minDepth,
+                  std::vector<Penetration>& out) {
+  out.clear();
+  forEachNearPair(shape, poses, [&](int a, int b, double depth) {
+    if (depth <= minDepth) return;
+    if (std::binary_search(shape.restContacts.begin(), shape.restContacts.end(), std::pair(a, b))) return;
+    out.push_back(Penetration{a, b, depth});
+  });
+}
+
+PenetrationSurvey surveyPenetration(const Scene& scene, const CollisionShape& shape, int samples,
+                                    double threshold) {
+  PenetrationSurvey survey;
+  survey.length = sceneLength(scene);
+  std::vector<Penetration> found;
+  for (int k = 0; k < samples; ++k) {
+    const double t = survey.length * k / samples;
+    const ScenePose pose = evaluate(scene, t);
+    penetrations(shape, pose.creatures, 0.0, found);
+    double deepest = 0.0;
+    for (const Penetration& p : found) {
+      deepest = std::max(deepest, p.depth);
+      if (p.depth <= threshold) continue;
+      const BoneCapsule &a = shape.capsules[static_cast<std::size_t>(p.a)],
+                        &b = shape.capsules[static_cast<std::size_t>(p.b)];
+      survey.partPairs.emplace_back(std::pair(a.creature, a.part), std::pair(b.creature, b.part));
+    }
+    survey.times.push_back(t);
+    survey.deepest.push_back(deepest);
+    if (deepest > threshold) ++survey.framesThrough;
+    survey.worst = std::max(survey.worst, deepest);
+  }
+  std::sort(survey.partPairs.begin(), survey.partPairs.end());
+  survey.partPairs.erase(std::unique(survey.partPairs.begin(), survey.partPairs.end()),
+                         survey.partPairs.end());
+  return survey;
+}
+
+}  // namespace polyp::anim
