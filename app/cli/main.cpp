@@ -66,12 +66,13 @@ Commands:
       --clean-path drops the approach before the real motion (cut at a pause of 120 ms or more,
       else at the first turn); --cycles extract averages several drawn repetitions into one
       cycle (back-and-forth or loop, chosen by --loop auto); --speed 2 plays twice as fast.
-  collisions FILE.polyp [--samples N] [--depth D] [--json]
+  collisions FILE.polyp [--samples N] [--depth D] [--resolve [--margin M]] [--json]
       Where parts pass through each other over the scene's loop: each part a chain of capsules
       (its posed bones, each with the radius of the rest skin round it; pairs that touch at rest
       left out), N samples (default 12); a pair counts as through when deeper than D (0.25) of
       the thinner capsule's radius. Prints the samples with a pair through, the deepest, and the
-      pairs of parts.
+      pairs of parts. --resolve: with each creature's contacts resolved in its pose (parts pushed
+      out of those posed before them, M units of clearance), as it will play (not saved yet).
   pose FILE.polyp --time T [--json]
       World positions of every joint at scene time T (seconds).
   set FILE.polyp (--part NAME[,NAME...] | --all | --scene) KEY=VALUE... -o OUT.polyp
@@ -201,7 +202,7 @@ int main(int argc, char** argv) {
     if (command == "stroke") return stroke(Args(argc, argv, 2, {"clean-path", "translate", "wave"}));
     if (command == "pose") return pose(Args(argc, argv, 2, {"json"}));
     if (command == "bench") return bench(Args(argc, argv, 2, {}));
-    if (command == "collisions") return collisions(Args(argc, argv, 2, {"json"}));
+    if (command == "collisions") return collisions(Args(argc, argv, 2, {"json", "resolve"}));
     if (command == "set") return set(Args(argc, argv, 2, {"all", "scene"}));
     if (command == "sync") return sync(Args(argc, argv, 2, {"off"}));
     if (command == "wave") return wave(Args(argc, argv, 2, {"off"}));

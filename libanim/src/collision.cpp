@@ -119,14 +119,14 @@ void forEachNearPair(const CollisionShape& shape, std::span<const CreaturePose> 
 
 }  // namespace
 
-double segmentDistanceSquared(const Vec3& p0, const Vec3& p1, const Vec3& q0, const Vec3& q1) {
+std::pair<Vec3, Vec3> closestPoints(const Vec3& p0, const Vec3& p1, const Vec3& q0, const Vec3& q1) {
   // The closest points of two segments (Ericson, Real-Time Collision Detection §5.1.9): minimize
   // ‖p0 + s d1 − q0 − t d2‖² over s, t ∈ [0, 1].
   const Vec3 d1 = p1 - p0, d2 = q1 - q0, r = p0 - q0;
   const double a = d1.squaredNorm(), e = d2.squaredNorm(), f = d2.dot(r);
   constexpr double kTiny = 1e-18;
   double s = 0.0, t = 0.0;
-  if (a <= kTiny && e <= kTiny) return r.squaredNorm();
+  if (a <= kTiny && e <= kTiny) return {p0, q0};
   if (a <= kTiny) {
     t = std::clamp(f / e, 0.0, 1.0);
   } else {
@@ -146,7 +146,20 @@ double segmentDistanceSquared(const Vec3& p0, const Vec3& p1, const Vec3& q0, co
       }
     }
   }
-  return (p0 + s * d1 - q0 - t * d2).squaredNorm();
+  return {p0 + s * d1, q0 + t * d2};
+}
+
+double segmentDistanceSquared(const Vec3& p0, const Vec3& p1, const Vec3& q0, const Vec3& q1) {
+  const auto [p, q] = closestPoints(p0, p1, q0, q1);
+  return (p - q).squaredNorm();
+}
+
+CollisionShape collisionShape(const Creature& creature) {
+  Scene alone;
+  alone.creatures = {creature};
+  alone.creatures[0].placement = RigidTransform();
+  CollisionShape shape = collisionShape(alone);
+  return shape;
 }
 
 CollisionShape collisionShape(const Scene& scene) {
@@ -181,6 +194,117 @@ void penetrations(const CollisionShape& shape, std::span<const CreaturePose> pos
     if (std::binary_search(shape.restContacts.begin(), shape.restContacts.end(), std::pair(a, b))) return;
     out.push_back(Penetration{a, b, depth});
   });
+}
+
+namespace {
+
+bool restContact(const CollisionShape& shape, int a, int b) {
+  return std::binary_search(shape.restContacts.begin(), shape.restContacts.end(),
+                            std::pair(std::min(a, b), std::max(a, b)));
+}
+
+/// The box round part p's posed joints, inflated by its thickest capsule.
+Box jointBox(const Creature& creature, const CollisionShape& shape, int p, std::span<const int> offsets,
+             const CreaturePose& pose) {
+  const auto [first, last] = shape.partCapsules[0][static_cast<std::size_t>(p)];
+  double radius = 0.0;
+  for (int c = first; c < last; ++c)
+    radius = std::max(radius, shape.capsules[static_cast<std::size_t>(c)].radius);
+  Box box;
+  const auto begin = static_cast<std::size_t>(offsets[static_cast<std::size_t>(p)]);
+  for (std::size_t k = 0; k < creature.parts[static_cast<std::size_t>(p)].restJoints.size(); ++k)
+    box.extend(pose.positions[begin + k]);
+  return box.isEmpty() ? box : Box(box.min() - Vec3::Constant(radius), box.max() + Vec3::Constant(radius));
+}
+
+}  // namespace
+
+constexpr int kRounds = 4;
+
+void resolveContacts(const Creature& creature, const CollisionShape& shape, std::span<const int> level,
+                     std::span<const int> offsets, double margin, std::vector<char>& resolved,
+                     CreaturePose& pose) {
+  const auto parts = creature.parts.size();
+  std::vector<Box> boxes(parts);
+  for (std::size_t j = 0; j < parts; ++j)
+    if (resolved[j]) boxes[j] = jointBox(creature, shape, static_cast<int>(j), offsets, pose);
+  const auto radius = [&](const BoneCapsule& cap) {
+    return cap.radius / std::sqrt(std::max(pose.stretches[static_cast<std::size_t>(cap.joint)], 1e-9));
+  };
+  thread_local std::vector<Vec3> push, moved, old;
+  thread_local std::vector<double> along;
+  for (const int i : level) {
+    const Part& part = creature.parts[static_cast<std::size_t>(i)];
+    const auto [first, last] = shape.partCapsules[0][static_cast<std::size_t>(i)];
+    const auto count = part.restJoints.size();
+    const auto begin = static_cast<std::size_t>(offsets[static_cast<std::size_t>(i)]);
+    if (last - first + 1 != static_cast<int>(count)) {
+      resolved[static_cast<std::size_t>(i)] = 1;
+      continue;
+    }
+    along.assign(count, 0.0);
+    for (std::size_t m = 1; m < count; ++m)
+      along[m] = along[m - 1] + (part.restJoints[m] - part.restJoints[m - 1]).norm();
+    for (int round = 0; round < kRounds; ++round) {
+      push.assign(count, Vec3::Zero());
+      bool any = false;
+      for (std::size_t k = 1; k < count; ++k) {  // the bone ending at joint k against every capsule
+        const Vec3 &p0 = pose.positions[begin + k - 1], &p1 = pose.positions[begin + k];
+        const int own = first + static_cast<int>(k) - 1;
+        const double r = radius(shape.capsules[static_cast<std::size_t>(own)]);
+        Box reach;
+        reach.extend(p0), reach.extend(p1);
+        reach = Box(reach.min() - Vec3::Constant(r + margin), reach.max() + Vec3::Constant(r + margin));
+        for (std::size_t j = 0; j < parts; ++j) {
+          if (!resolved[j] || static_cast<int>(j) == i || boxes[j].isEmpty() || !boxes[j].intersects(reach))
+            continue;
+          const auto [fj, lj] = shape.partCapsules[0][j];
+          double deepest = 0.0;
+          Vec3 away = Vec3::Zero();
+          for (int c = fj; c < lj; ++c) {
+            if (restContact(shape, own, c)) continue;
+            const BoneCapsule& cap = shape.capsules[static_cast<std::size_t>(c)];
+            const Vec3& q0 = pose.positions[static_cast<std::size_t>(cap.joint)];
+            const Vec3& q1 = pose.positions[static_cast<std::size_t>(cap.joint + 1)];
+            const auto [mine, theirs] = closestPoints(p0, p1, q0, q1);
+            const double d = (mine - theirs).norm();
+            const double overlap = r + radius(cap) + margin - d;
+            if (overlap <= deepest || d < 1e-12) continue;
+            deepest = overlap;
+            away = (mine - theirs) / d * overlap;
+          }
+          if (deepest > 0.0) push[k] += away, any = true;
+        }
+      }
+      if (!any) break;
+      // Spread each push back towards the root, then re-make the chain from its root.
+      // Joint m moves by the largest of the pushes it takes (not their sum: the joints of one
+      // contact would push the tip as many times over).
+      moved.assign(count, Vec3::Zero());
+      for (std::size_t k = 1; k < count; ++k) {
+        if (push[k].isZero()) continue;
+        for (std::size_t m = 1; m < count; ++m) {
+          const Vec3 share = push[k] * std::min(1.0, along[m] / along[k]);
+          if (share.squaredNorm() > moved[m].squaredNorm()) moved[m] = share;
+        }
+      }
+      old.assign(pose.positions.begin() + static_cast<std::ptrdiff_t>(begin),
+                 pose.positions.begin() + static_cast<std::ptrdiff_t>(begin + count));
+      Vec3 previous = old[0];
+      for (std::size_t m = 1; m < count; ++m) {
+        const Vec3 bone = old[m] - old[m - 1];
+        const Vec3 target = old[m] + moved[m] - previous;  // from the re-made joint before
+        const Vec3 next = target.norm() > 1e-12 ? Vec3(target.normalized() * bone.norm()) : bone;
+        const Quat turn = Quat::FromTwoVectors(bone, next);
+        pose.rotations[begin + m - 1] = turn * pose.rotations[begin + m - 1];
+        if (m + 1 == count) pose.rotations[begin + m] = turn * pose.rotations[begin + m];
+        previous += next;
+        pose.positions[begin + m] = previous;
+      }
+    }
+    resolved[static_cast<std::size_t>(i)] = 1;
+    boxes[static_cast<std::size_t>(i)] = jointBox(creature, shape, i, offsets, pose);
+  }
 }
 
 PenetrationSurvey surveyPenetration(const Scene& scene, const CollisionShape& shape, int samples,

@@ -8,6 +8,8 @@
 #include <algorithm>
 #include <cmath>
 
+#include "liveliness.h"
+#include "polyp/anim/motion/drawn.h"
 #include "polyp/model/scenes/anemone.h"
 #include "straight_chain.h"
 
@@ -93,4 +95,60 @@ TEST(Collision, PenetrationDepthIsInThinnerRadii) {
   std::fill(poses[1].stretches.begin(), poses[1].stretches.end(), 4.0);
   penetrations(shape, poses, 1e-9, found);
   EXPECT_TRUE(found.empty());
+}
+
+namespace {
+
+/// The demo anemone with tentacle 3 bent down and in, across the body's top and into its side, and
+/// back, over 1.2 s; its contacts resolved in the pose when `contact`.
+Scene tentacleIntoTheBody(bool contact) {
+  Scene scene;
+  scene.creatures = {polyp::model::buildAnemone({})};
+  Creature& c = scene.creatures[0];
+  Part& tentacle = c.parts[3];
+  const RigidTransform frame = c.restJointFrame(3, 0);
+  const Vec3 root = frame.translation;
+  const Vec3 inward = Vec3(-root.x(), 0.0, -root.z()).normalized();
+  const auto inPart = [&](const Vec3& world) { return Vec3(frame.rotation.conjugate() * (world - root)); };
+  const Vec3 from = inPart(root + 12.0 * inward + Vec3(0, 25, 0)),
+             to = inPart(root + 25.0 * inward - Vec3(0, 12, 0));
+  setOwnMotion(tentacle, makeMotion(tentacle, 20, polyp::test::sweep(from, to, 0.6), {}, 0.0));
+  scene.secondary.contact = contact;
+  if (contact) c.contact = std::make_shared<const CollisionShape>(collisionShape(c));
+  return scene;
+}
+
+double deepestAt(const Scene& scene, const CollisionShape& shape, double t) {
+  const ScenePose pose = evaluate(scene, t);
+  std::vector<Penetration> found;
+  penetrations(shape, pose.creatures, 0.0, found);
+  double deepest = 0.0;
+  for (const Penetration& p : found) deepest = std::max(deepest, p.depth);
+  return deepest;
+}
+
+}  // namespace
+
+// A tentacle bent into its parent's body bends away from it instead (resolveContacts): through
+// the body without contact, within a quarter of its radius with it, its bones' lengths kept, the
+// same pose for the same t whatever came before, and the loop still seamless.
+TEST(Collision, APartBentIntoItsParentBendsAwayFromIt) {
+  const Scene free = tentacleIntoTheBody(false), resolved = tentacleIntoTheBody(true);
+  const CollisionShape shape = collisionShape(free);
+  double before = 0.0, after = 0.0;
+  for (double t = 0.0; t < 1.2; t += 0.05) {
+    before = std::max(before, deepestAt(free, shape, t));
+    after = std::max(after, deepestAt(resolved, shape, t));
+  }
+  EXPECT_GT(before, 1.0);
+  EXPECT_LT(after, 0.25);
+  const ScenePose pose = evaluate(resolved, 0.6);
+  const auto& p = pose.creatures[0].positions;
+  const int first = resolved.creatures[0].jointOffsets()[3];
+  for (int k = first + 1; k < first + 21; ++k) EXPECT_NEAR((p[k] - p[k - 1]).norm(), 1.5, 1e-9) << k;
+  evaluate(resolved, 0.2);
+  EXPECT_EQ(evaluate(resolved, 0.6).creatures[0].positions, p);
+  const double loop = sceneLength(resolved);
+  const ScenePose later = evaluate(resolved, 0.6 + loop);
+  for (std::size_t j = 0; j < p.size(); ++j) EXPECT_LT((later.creatures[0].positions[j] - p[j]).norm(), 1e-6);
 }

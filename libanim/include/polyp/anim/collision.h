@@ -34,6 +34,9 @@ struct CollisionShape {
   std::vector<std::pair<int, int>> restContacts;
 };
 
+/// The shape of one creature alone (what its own pose resolves contacts against).
+CollisionShape collisionShape(const Creature& creature);
+
 /// Builds the shape of a scene at rest. A bone's radius is the median distance to it of its
 /// part's skin vertices that lie nearest that bone (rest, creature frame); a bone no vertex is
 /// nearest takes its neighbours' (a part without skin: a twentieth of its length).
@@ -53,6 +56,21 @@ struct Penetration {
 void penetrations(const CollisionShape& shape, std::span<const CreaturePose> poses, double minDepth,
                   std::vector<Penetration>& out);
 
+/// Resolves contacts of the parts in `level` (one depth of the tree, posed) against the parts
+/// already resolved (`resolved[j]`: a shallower part, or one of this level resolved before): each joint
+/// of the part, its bone's capsule, pushed out of the capsules of every other part it is
+/// deeper in than `margin` allows (the deepest capsule of each part), the pushes spread back along
+/// the chain towards its root (joint m takes min(1, s_m / s_k) of joint k's push, s the rest arc
+/// length) so the part bends away rather than dents, then the chain re-made from its root with its
+/// bones' lengths kept; three rounds. A pure function of the pose: periodic and deterministic
+/// with it. Marks the level's parts resolved.
+/// @param[in]     offsets  the creature's jointOffsets()
+/// @param[in,out] resolved #parts
+/// @param[in,out] pose     the creature's pose: the level's parts' joints move
+void resolveContacts(const Creature& creature, const CollisionShape& shape, std::span<const int> level,
+                     std::span<const int> offsets, double margin, std::vector<char>& resolved,
+                     CreaturePose& pose);
+
 /// How far parts pass through each other over a scene's loop (the measure issue 30 is judged by).
 struct PenetrationSurvey {
   double length = 0.0;          ///< seconds covered: the scene's length (sceneLength)
@@ -68,7 +86,9 @@ struct PenetrationSurvey {
 PenetrationSurvey surveyPenetration(const Scene& scene, const CollisionShape& shape, int samples,
                                     double threshold = 0.25);
 
-/// The closest points of segments [p0, p1] and [q0, q1]: the squared distance between them.
+/// The closest points of segments [p0, p1] and [q0, q1] (the first on [p0, p1]).
+std::pair<Vec3, Vec3> closestPoints(const Vec3& p0, const Vec3& p1, const Vec3& q0, const Vec3& q1);
+/// The squared distance between segments [p0, p1] and [q0, q1].
 double segmentDistanceSquared(const Vec3& p0, const Vec3& p1, const Vec3& q0, const Vec3& q1);
 
 }  // namespace polyp::anim

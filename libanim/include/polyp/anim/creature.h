@@ -4,6 +4,7 @@
 
 #include <array>
 #include <cstdint>
+#include <memory>
 #include <string>
 #include <vector>
 
@@ -59,6 +60,8 @@ struct Creature {
   std::vector<Part> parts;   ///< a tree: parts[i].parent < i
   SkinBinding skin;
   std::vector<Group> groups;
+  /// Derived: its collision shape (collision.h), made once per rig when contact is on; null: none.
+  std::shared_ptr<const struct CollisionShape> contact;
 
   int jointCount() const;
   /// Index of the part's first joint in the creature-wide numbering.

@@ -51,6 +51,11 @@ constexpr const char* kBuiltInSecondaryModels = "velocity_skinning, mass_spring,
 struct SceneSecondary {
   bool enabled = true;
   double magnitude = 1.0;
+  /// Contact between parts (issue 30, collision.h): parts pushed out of the parts posed before
+  /// them, when the creature has its collision shape (Creature::contact); `contactMargin` the
+  /// clearance kept, in scene units.
+  bool contact = false;
+  double contactMargin = 0.0;
   bool operator==(const SceneSecondary&) const = default;
 };
 
