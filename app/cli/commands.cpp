@@ -4,8 +4,10 @@
 #include <chrono>
 #include <cmath>
 #include <iostream>
+#include <memory>
 #include <nlohmann/json.hpp>
 
+#include "polyp/anim/collision.h"
 #include "polyp/anim/evaluate.h"
 #include "polyp/anim/message.h"
 #include "polyp/anim/motion/from_stroke.h"
@@ -267,8 +269,13 @@ int pose(const Args& args) {
 }
 
 int bench(const Args& args) {
-  args.allow({"frames"});
-  const anim::Scene scene = model::loadProject(onlyInput(args, "project file"));
+  args.allow({"frames", "contact"});
+  anim::Scene scene = model::loadProject(onlyInput(args, "project file"));
+  if (args.flag("contact")) {  // with contact between parts resolved (issue 30, experimental)
+    scene.secondary.contact = true;
+    for (auto& creature : scene.creatures)
+      creature.contact = std::make_shared<const anim::CollisionShape>(anim::collisionShape(creature));
+  }
   const auto frames = static_cast<int>(args.integer("frames", 200, 1, 1000000));
   std::vector<anim::CreaturePose> poses(scene.creatures.size());
   std::vector<anim::SkinMatrices> matrices(scene.creatures.size());

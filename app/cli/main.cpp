@@ -175,8 +175,9 @@ Commands:
       The plugins found (built-in, $POLYP_PLUGIN_PATH, <polyp-cli folder>/plugins, and FOLDER),
       each loaded or refused with the reason (e.g. built for another plugin API version).
       Exporters and importers are chosen by file extension in export and import.
-  bench FILE.polyp [--frames N]
-      Median milliseconds per frame of evaluate + skin over N frames (default 200).
+  bench FILE.polyp [--frames N] [--contact]
+      Median milliseconds per frame of evaluate + skin over N frames (default 200); --contact:
+      with contact between parts resolved (as collisions --resolve).
 
 Stroke file: {"polyp_stroke": 1, "frame": "part"|"world", "samples": [[t_ms, x, y, z], ...]}
 Joints are numbered from the part's root, 0 first; the effector is a joint number.
@@ -201,7 +202,7 @@ int main(int argc, char** argv) {
     if (command == "info") return info(Args(argc, argv, 2, {"json"}));
     if (command == "stroke") return stroke(Args(argc, argv, 2, {"clean-path", "translate", "wave"}));
     if (command == "pose") return pose(Args(argc, argv, 2, {"json"}));
-    if (command == "bench") return bench(Args(argc, argv, 2, {}));
+    if (command == "bench") return bench(Args(argc, argv, 2, {"contact"}));
     if (command == "collisions") return collisions(Args(argc, argv, 2, {"json", "resolve"}));
     if (command == "set") return set(Args(argc, argv, 2, {"all", "scene"}));
     if (command == "sync") return sync(Args(argc, argv, 2, {"off"}));

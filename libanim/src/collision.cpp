@@ -179,10 +179,47 @@ CollisionShape collisionShape(const Scene& scene) {
       shape.partCapsules[c].emplace_back(first, static_cast<int>(shape.capsules.size()));
     }
   }
+  // A bone that touches another part at rest touches it by construction (a detail's root bones
+  // sunk in its parent, siblings grown from one spot): it is left out against every capsule of
+  // that part, not only those it touched — the parent bending near the attachment brings the next
+  // of its bones to that root.
   const ScenePose rest = evaluateRest(scene);
-  forEachNearPair(shape, rest.creatures,
-                  [&](int a, int b, double) { shape.restContacts.emplace_back(a, b); });
+  std::vector<std::pair<int, int>> touching;  // (capsule, capsule of the part it touches)
+  forEachNearPair(shape, rest.creatures, [&](int a, int b, double) {
+    touching.emplace_back(a, b);
+    touching.emplace_back(b, a);
+  });
+  std::sort(touching.begin(), touching.end());
+  const auto capsulesOf = [&](int c) {
+    const BoneCapsule& cap = shape.capsules[static_cast<std::size_t>(c)];
+    return shape.partCapsules[static_cast<std::size_t>(cap.creature)][static_cast<std::size_t>(cap.part)];
+  };
+  // Not the other way round: the parent's bones at the attachment still meet the detail's tip.
+  const auto ancestor = [&](int a, int b) {  // whether capsule a's part is an ancestor of b's
+    const BoneCapsule &ca = shape.capsules[static_cast<std::size_t>(a)],
+                      &cb = shape.capsules[static_cast<std::size_t>(b)];
+    if (ca.creature != cb.creature) return false;
+    const Creature& creature = scene.creatures[static_cast<std::size_t>(cb.creature)];
+    for (int p = creature.parts[static_cast<std::size_t>(cb.part)].parent; p >= 0;
+         p = creature.parts[static_cast<std::size_t>(p)].parent)
+      if (p == ca.part) return true;
+    return false;
+  };
+  for (std::size_t k = 0; k < touching.size(); ++k) {
+    const auto [a, b] = touching[k];
+    if (ancestor(a, b)) {
+      shape.restContacts.emplace_back(std::min(a, b), std::max(a, b));
+      continue;
+    }
+    const auto [first, last] = capsulesOf(b);
+    if (k > 0 && touching[k - 1].first == a && !ancestor(a, touching[k - 1].second) &&
+        capsulesOf(touching[k - 1].second).first == first)
+      continue;
+    for (int c = first; c < last; ++c) shape.restContacts.emplace_back(std::min(a, c), std::max(a, c));
+  }
   std::sort(shape.restContacts.begin(), shape.restContacts.end());
+  shape.restContacts.erase(std::unique(shape.restContacts.begin(), shape.restContacts.end()),
+                           shape.restContacts.end());
   return shape;
 }
 
@@ -219,7 +256,14 @@ Box jointBox(const Creature& creature, const CollisionShape& shape, int p, std::
 
 }  // namespace
 
-constexpr int kRounds = 4;
+constexpr int kRounds = 16;
+
+/// One bone pushed out of another part: the joint ending the bone, and by how much.
+struct Push {
+  int part = 0;
+  std::size_t joint = 0;
+  Vec3 away = Vec3::Zero();
+};
 
 void resolveContacts(const Creature& creature, const CollisionShape& shape, std::span<const int> level,
                      std::span<const int> offsets, double margin, std::vector<char>& resolved,
@@ -231,7 +275,9 @@ void resolveContacts(const Creature& creature, const CollisionShape& shape, std:
   const auto radius = [&](const BoneCapsule& cap) {
     return cap.radius / std::sqrt(std::max(pose.stretches[static_cast<std::size_t>(cap.joint)], 1e-9));
   };
-  thread_local std::vector<Vec3> push, moved, old;
+  thread_local std::vector<Vec3> moved, old;
+  thread_local std::vector<Push> pushes;
+  thread_local std::vector<std::size_t> near;
   thread_local std::vector<double> along;
   for (const int i : level) {
     const Part& part = creature.parts[static_cast<std::size_t>(i)];
@@ -246,8 +292,14 @@ void resolveContacts(const Creature& creature, const CollisionShape& shape, std:
     for (std::size_t m = 1; m < count; ++m)
       along[m] = along[m - 1] + (part.restJoints[m] - part.restJoints[m - 1]).norm();
     for (int round = 0; round < kRounds; ++round) {
-      push.assign(count, Vec3::Zero());
-      bool any = false;
+      pushes.clear();
+      // The broad phase: the resolved parts whose boxes meet this part's.
+      const Box mine = jointBox(creature, shape, i, offsets, pose);
+      near.clear();
+      for (std::size_t j = 0; j < parts; ++j)
+        if (resolved[j] && static_cast<int>(j) != i && !boxes[j].isEmpty() && boxes[j].intersects(mine))
+          near.push_back(j);
+      if (near.empty()) break;
       for (std::size_t k = 1; k < count; ++k) {  // the bone ending at joint k against every capsule
         const Vec3 &p0 = pose.positions[begin + k - 1], &p1 = pose.positions[begin + k];
         const int own = first + static_cast<int>(k) - 1;
@@ -255,37 +307,49 @@ void resolveContacts(const Creature& creature, const CollisionShape& shape, std:
         Box reach;
         reach.extend(p0), reach.extend(p1);
         reach = Box(reach.min() - Vec3::Constant(r + margin), reach.max() + Vec3::Constant(r + margin));
-        for (std::size_t j = 0; j < parts; ++j) {
-          if (!resolved[j] || static_cast<int>(j) == i || boxes[j].isEmpty() || !boxes[j].intersects(reach))
-            continue;
+        for (const std::size_t j : near) {
+          if (!boxes[j].intersects(reach)) continue;
           const auto [fj, lj] = shape.partCapsules[0][j];
           double deepest = 0.0;
           Vec3 away = Vec3::Zero();
           for (int c = fj; c < lj; ++c) {
-            if (restContact(shape, own, c)) continue;
             const BoneCapsule& cap = shape.capsules[static_cast<std::size_t>(c)];
             const Vec3& q0 = pose.positions[static_cast<std::size_t>(cap.joint)];
             const Vec3& q1 = pose.positions[static_cast<std::size_t>(cap.joint + 1)];
-            const auto [mine, theirs] = closestPoints(p0, p1, q0, q1);
-            const double d = (mine - theirs).norm();
-            const double overlap = r + radius(cap) + margin - d;
-            if (overlap <= deepest || d < 1e-12) continue;
+            const double reachOf = r + radius(cap) + margin;
+            // Balls round the two bones first: most pairs are far apart.
+            const double spheres = reachOf + 0.5 * ((p1 - p0).norm() + (q1 - q0).norm());
+            if ((p0 + p1 - q0 - q1).squaredNorm() >= 4.0 * spheres * spheres) continue;
+            if (segmentDistanceSquared(p0, p1, q0, q1) >= reachOf * reachOf) continue;
+            const auto [here, there] = closestPoints(p0, p1, q0, q1);
+            const double d = (here - there).norm();
+            const double overlap = reachOf - d;
+            if (overlap <= deepest || d < 1e-12 || restContact(shape, own, c)) continue;
             deepest = overlap;
-            away = (mine - theirs) / d * overlap;
+            away = (here - there) / d * overlap;
           }
-          if (deepest > 0.0) push[k] += away, any = true;
+          if (deepest > 0.0) pushes.push_back({static_cast<int>(j), k, away});
         }
       }
-      if (!any) break;
+      if (pushes.empty()) break;
+      std::stable_sort(pushes.begin(), pushes.end(),
+                       [](const Push& a, const Push& b) { return a.part < b.part; });
       // Spread each push back towards the root, then re-make the chain from its root.
-      // Joint m moves by the largest of the pushes it takes (not their sum: the joints of one
-      // contact would push the tip as many times over).
+      // Joint m moves by the largest of the pushes it takes from each other part (not their sum:
+      // the bones along one contact would push the tip as many times over), summed over the parts
+      // it meets (one contact must not hide another on the other side).
       moved.assign(count, Vec3::Zero());
-      for (std::size_t k = 1; k < count; ++k) {
-        if (push[k].isZero()) continue;
-        for (std::size_t m = 1; m < count; ++m) {
-          const Vec3 share = push[k] * std::min(1.0, along[m] / along[k]);
-          if (share.squaredNorm() > moved[m].squaredNorm()) moved[m] = share;
+      for (std::size_t m = 1; m < count; ++m) {
+        std::size_t from = 0;
+        while (from < pushes.size()) {
+          Vec3 best = Vec3::Zero();
+          std::size_t to = from;
+          for (; to < pushes.size() && pushes[to].part == pushes[from].part; ++to) {
+            const Vec3 share = pushes[to].away * std::min(1.0, along[m] / along[pushes[to].joint]);
+            if (share.squaredNorm() > best.squaredNorm()) best = share;
+          }
+          moved[m] += best;
+          from = to;
         }
       }
       old.assign(pose.positions.begin() + static_cast<std::ptrdiff_t>(begin),

@@ -23,14 +23,15 @@ struct BoneCapsule {
 };
 
 /// The capsules of every part of a scene, and which of them may meet. Capsules of one part never
-/// do (a chain bends, it does not meet itself here), nor capsules that already touch at rest: a
-/// detail's first bones sunk in its parent's skin, siblings grown from one spot — they are in
-/// contact by construction, not by motion.
+/// do (a chain bends, it does not meet itself here), nor a capsule and a part it already touches
+/// at rest — a detail's first bones sunk in its parent's skin (against every bone of the parent;
+/// the parent's bones against the detail's that they touch only), siblings grown from one spot:
+/// they are in contact by construction, not by motion.
 struct CollisionShape {
   std::vector<BoneCapsule> capsules;
   /// Per creature, per part: its capsules, [first, last) in `capsules`.
   std::vector<std::vector<std::pair<int, int>>> partCapsules;
-  /// Capsule index pairs (a < b) left out because they touch at rest, sorted.
+  /// Capsule index pairs (a < b) left out, sorted.
   std::vector<std::pair<int, int>> restContacts;
 };
 
@@ -62,8 +63,8 @@ void penetrations(const CollisionShape& shape, std::span<const CreaturePose> pos
 /// deeper in than `margin` allows (the deepest capsule of each part), the pushes spread back along
 /// the chain towards its root (joint m takes min(1, s_m / s_k) of joint k's push, s the rest arc
 /// length) so the part bends away rather than dents, then the chain re-made from its root with its
-/// bones' lengths kept; three rounds. A pure function of the pose: periodic and deterministic
-/// with it. Marks the level's parts resolved.
+/// bones' lengths kept; up to 16 rounds, while contacts remain. A pure function of the pose: periodic and
+/// deterministic with it. Marks the level's parts resolved.
 /// @param[in]     offsets  the creature's jointOffsets()
 /// @param[in,out] resolved #parts
 /// @param[in,out] pose     the creature's pose: the level's parts' joints move
