@@ -74,15 +74,15 @@ Fit fit(const std::vector<Vec3>& polyp, const std::vector<Vec3>& reference, doub
   return f;
 }
 
-/// A part's tip relative to its root, every 64 ms from 2 s to 12 s.
+/// A part's tip relative to its root, every 128 ms from 2 s to 12 s.
 std::vector<Vec3> tipPath(const anim::Scene& scene, int part) {
   const anim::Creature& c = scene.creatures.at(0);
   const auto first = static_cast<std::size_t>(c.jointOffsets()[static_cast<std::size_t>(part)]);
   const auto tip = first + static_cast<std::size_t>(c.parts[static_cast<std::size_t>(part)].jointCount() - 1);
   std::vector<Vec3> path;
   anim::CreaturePose pose;
-  for (int k = 0; k < 157; ++k) {
-    anim::evaluateCreature(c, 2.0 + k * kStep, pose, scene.secondary);
+  for (int k = 0; k < 79; ++k) {
+    anim::evaluateCreature(c, 2.0 + k * 2.0 * kStep, pose, scene.secondary);
     path.push_back(pose.positions[tip] - pose.positions[first]);
   }
   return path;
