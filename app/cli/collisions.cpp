@@ -2,7 +2,6 @@
 
 #include <iomanip>
 #include <iostream>
-#include <memory>
 #include <nlohmann/json.hpp>
 
 #include "commands.h"
@@ -16,12 +15,8 @@ int collisions(const Args& args) {
   args.allow({"samples", "depth", "json", "resolve", "margin"});
   if (args.positional().size() != 1) throw anim::Error("expected one project file");
   anim::Scene scene = model::loadProject(args.positional()[0]);
-  if (args.flag("resolve")) {  // with contact between parts resolved in the pose (issue 30)
-    scene.secondary.contact = true;
-    scene.secondary.contactMargin = args.number("margin", 0.0);
-    for (auto& creature : scene.creatures)
-      creature.contact = std::make_shared<const anim::CollisionShape>(anim::collisionShape(creature));
-  }
+  if (args.flag("resolve"))  // with contact between parts resolved in the pose (issue 30)
+    anim::enableContact(scene, args.number("margin", 0.0));
   const auto samples = static_cast<int>(args.integer("samples", 12, 1, 100000));
   const double depth = args.number("depth", 0.25);
   const anim::CollisionShape shape = anim::collisionShape(scene);

@@ -4,7 +4,6 @@
 #include <chrono>
 #include <cmath>
 #include <iostream>
-#include <memory>
 #include <nlohmann/json.hpp>
 
 #include "polyp/anim/collision.h"
@@ -271,11 +270,7 @@ int pose(const Args& args) {
 int bench(const Args& args) {
   args.allow({"frames", "contact"});
   anim::Scene scene = model::loadProject(onlyInput(args, "project file"));
-  if (args.flag("contact")) {  // with contact between parts resolved (issue 30, experimental)
-    scene.secondary.contact = true;
-    for (auto& creature : scene.creatures)
-      creature.contact = std::make_shared<const anim::CollisionShape>(anim::collisionShape(creature));
-  }
+  if (args.flag("contact")) anim::enableContact(scene, 0.0);  // issue 30, experimental
   const auto frames = static_cast<int>(args.integer("frames", 200, 1, 1000000));
   std::vector<anim::CreaturePose> poses(scene.creatures.size());
   std::vector<anim::SkinMatrices> matrices(scene.creatures.size());

@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <memory>
 
 namespace polyp::anim {
 
@@ -58,23 +59,32 @@ std::vector<double> boneRadii(const Creature& creature, int p) {
 
 using Box = Eigen::AlignedBox3d;
 
+/// A capsule's radius as posed: a stretch s thins it by 1/√s.
+double posedRadius(const BoneCapsule& cap, const CreaturePose& pose) {
+  return cap.radius / std::sqrt(std::max(pose.stretches[static_cast<std::size_t>(cap.joint)], 1e-9));
+}
+
+/// The box round one part's posed capsules.
+Box partBox(const CollisionShape& shape, std::size_t creature, std::size_t part, const CreaturePose& pose) {
+  Box box;
+  const auto [first, last] = shape.partCapsules[creature][part];
+  for (int k = first; k < last; ++k) {
+    const BoneCapsule& cap = shape.capsules[static_cast<std::size_t>(k)];
+    const Vec3 r = Vec3::Constant(posedRadius(cap, pose));
+    for (const int j : {cap.joint, cap.joint + 1}) {
+      box.extend(pose.positions[static_cast<std::size_t>(j)] - r);
+      box.extend(pose.positions[static_cast<std::size_t>(j)] + r);
+    }
+  }
+  return box;
+}
+
 /// Per creature, per part: the box round its posed capsules.
 std::vector<std::vector<Box>> partBoxes(const CollisionShape& shape, std::span<const CreaturePose> poses) {
   std::vector<std::vector<Box>> boxes(shape.partCapsules.size());
-  for (std::size_t c = 0; c < shape.partCapsules.size(); ++c) {
-    boxes[c].resize(shape.partCapsules[c].size());
-    for (std::size_t p = 0; p < shape.partCapsules[c].size(); ++p) {
-      const auto [first, last] = shape.partCapsules[c][p];
-      for (int k = first; k < last; ++k) {
-        const BoneCapsule& cap = shape.capsules[static_cast<std::size_t>(k)];
-        const Vec3 r = Vec3::Constant(cap.radius / std::sqrt(std::max(poses[c].stretches[cap.joint], 1e-9)));
-        for (const int j : {cap.joint, cap.joint + 1}) {
-          boxes[c][p].extend(poses[c].positions[static_cast<std::size_t>(j)] - r);
-          boxes[c][p].extend(poses[c].positions[static_cast<std::size_t>(j)] + r);
-        }
-      }
-    }
-  }
+  for (std::size_t c = 0; c < shape.partCapsules.size(); ++c)
+    for (std::size_t p = 0; p < shape.partCapsules[c].size(); ++p)
+      boxes[c].push_back(partBox(shape, c, p, poses[c]));
   return boxes;
 }
 
@@ -87,7 +97,7 @@ void forEachNearPair(const CollisionShape& shape, std::span<const CreaturePose> 
     for (std::size_t p = 0; p < boxes[c].size(); ++p)
       parts.emplace_back(static_cast<int>(c), static_cast<int>(p));
   const auto radius = [&](const BoneCapsule& cap) {
-    return cap.radius / std::sqrt(std::max(poses[cap.creature].stretches[cap.joint], 1e-9));
+    return posedRadius(cap, poses[static_cast<std::size_t>(cap.creature)]);
   };
   for (std::size_t i = 0; i < parts.size(); ++i) {
     const auto [ci, pi] = parts[i];
@@ -223,6 +233,13 @@ CollisionShape collisionShape(const Scene& scene) {
   return shape;
 }
 
+void enableContact(Scene& scene, double margin) {
+  scene.secondary.contact = true;
+  scene.secondary.contactMargin = margin;
+  for (Creature& creature : scene.creatures)
+    creature.contact = std::make_shared<const CollisionShape>(collisionShape(creature));
+}
+
 void penetrations(const CollisionShape& shape, std::span<const CreaturePose> poses, double minDepth,
                   std::vector<Penetration>& out) {
   out.clear();
@@ -238,20 +255,6 @@ namespace {
 bool restContact(const CollisionShape& shape, int a, int b) {
   return std::binary_search(shape.restContacts.begin(), shape.restContacts.end(),
                             std::pair(std::min(a, b), std::max(a, b)));
-}
-
-/// The box round part p's posed joints, inflated by its thickest capsule.
-Box jointBox(const Creature& creature, const CollisionShape& shape, int p, std::span<const int> offsets,
-             const CreaturePose& pose) {
-  const auto [first, last] = shape.partCapsules[0][static_cast<std::size_t>(p)];
-  double radius = 0.0;
-  for (int c = first; c < last; ++c)
-    radius = std::max(radius, shape.capsules[static_cast<std::size_t>(c)].radius);
-  Box box;
-  const auto begin = static_cast<std::size_t>(offsets[static_cast<std::size_t>(p)]);
-  for (std::size_t k = 0; k < creature.parts[static_cast<std::size_t>(p)].restJoints.size(); ++k)
-    box.extend(pose.positions[begin + k]);
-  return box.isEmpty() ? box : Box(box.min() - Vec3::Constant(radius), box.max() + Vec3::Constant(radius));
 }
 
 }  // namespace
@@ -271,10 +274,8 @@ void resolveContacts(const Creature& creature, const CollisionShape& shape, std:
   const auto parts = creature.parts.size();
   std::vector<Box> boxes(parts);
   for (std::size_t j = 0; j < parts; ++j)
-    if (resolved[j]) boxes[j] = jointBox(creature, shape, static_cast<int>(j), offsets, pose);
-  const auto radius = [&](const BoneCapsule& cap) {
-    return cap.radius / std::sqrt(std::max(pose.stretches[static_cast<std::size_t>(cap.joint)], 1e-9));
-  };
+    if (resolved[j]) boxes[j] = partBox(shape, 0, j, pose);
+  const auto radius = [&](const BoneCapsule& cap) { return posedRadius(cap, pose); };
   thread_local std::vector<Vec3> moved, old;
   thread_local std::vector<Push> pushes;
   thread_local std::vector<std::size_t> near;
@@ -294,7 +295,7 @@ void resolveContacts(const Creature& creature, const CollisionShape& shape, std:
     for (int round = 0; round < kRounds; ++round) {
       pushes.clear();
       // The broad phase: the resolved parts whose boxes meet this part's.
-      const Box mine = jointBox(creature, shape, i, offsets, pose);
+      const Box mine = partBox(shape, 0, static_cast<std::size_t>(i), pose);
       near.clear();
       for (std::size_t j = 0; j < parts; ++j)
         if (resolved[j] && static_cast<int>(j) != i && !boxes[j].isEmpty() && boxes[j].intersects(mine))
@@ -320,8 +321,8 @@ void resolveContacts(const Creature& creature, const CollisionShape& shape, std:
             // Balls round the two bones first: most pairs are far apart.
             const double spheres = reachOf + 0.5 * ((p1 - p0).norm() + (q1 - q0).norm());
             if ((p0 + p1 - q0 - q1).squaredNorm() >= 4.0 * spheres * spheres) continue;
-            if (segmentDistanceSquared(p0, p1, q0, q1) >= reachOf * reachOf) continue;
             const auto [here, there] = closestPoints(p0, p1, q0, q1);
+            if ((here - there).squaredNorm() >= reachOf * reachOf) continue;
             const double d = (here - there).norm();
             const double overlap = reachOf - d;
             if (overlap <= deepest || d < 1e-12 || restContact(shape, own, c)) continue;
@@ -367,7 +368,7 @@ void resolveContacts(const Creature& creature, const CollisionShape& shape, std:
       }
     }
     resolved[static_cast<std::size_t>(i)] = 1;
-    boxes[static_cast<std::size_t>(i)] = jointBox(creature, shape, i, offsets, pose);
+    boxes[static_cast<std::size_t>(i)] = partBox(shape, 0, static_cast<std::size_t>(i), pose);
   }
 }
 

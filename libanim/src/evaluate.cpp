@@ -395,7 +395,8 @@ void evaluateCreature(const Creature& creature, double t, CreaturePose& out,
   std::vector<double> lengths(creature.parts.size());
   for (std::size_t i = 0; i < lengths.size(); ++i) lengths[i] = creature.parts[i].chainLength();
   const Context context{creature, offsets, carries, secondary, lengths, before, after};
-  std::vector<char> resolved(creature.parts.size(), 0);  // parts whose contacts are resolved
+  const bool contact = secondary.contact && creature.contact;
+  std::vector<char> resolved(contact ? creature.parts.size() : 0, 0);  // parts whose contacts are resolved
   // Parts of one depth depend only on shallower ones: pose each level in parallel.
   std::vector<std::vector<int>> levels(static_cast<std::size_t>(deepest) + 1);
   for (std::size_t i = 0; i < creature.parts.size(); ++i) levels[depth[i]].push_back(static_cast<int>(i));
@@ -407,7 +408,7 @@ void evaluateCreature(const Creature& creature, double t, CreaturePose& out,
     for (std::ptrdiff_t k = 0; k < n; ++k) posePart(context, t, static_cast<std::size_t>(level[k]), out);
     // Contact (issue 30): the level pushed out of what is posed before it, before its details
     // are carried on it.
-    if (secondary.contact && creature.contact)
+    if (contact)
       resolveContacts(creature, *creature.contact, level, offsets, secondary.contactMargin, resolved, out);
   }
 }

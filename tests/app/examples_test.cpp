@@ -112,18 +112,10 @@ class ExamplesTest : public QObject {
   /// whether it opened; `asked` says whether the question came.
   static bool dropLogAnswering(app::MainWindow& window, const QString& path, const char* button,
                                bool& asked) {
-    asked = false;
-    QTimer poll;
-    poll.setInterval(20);
-    QObject::connect(&poll, &QTimer::timeout, [&] {
-      auto* box = qobject_cast<QMessageBox*>(QApplication::activeModalWidget());
-      if (!box || box->objectName() != "replayRules") return;
-      asked = true;
-      box->findChild<QPushButton*>(button)->click();
-    });
-    poll.start();
-    const bool opened = window.openDropped(path);
-    poll.stop();
+    bool opened = false;
+    asked = gui_test::answeringBox([&] { opened = window.openDropped(path); },
+                                   [](QMessageBox& box) { return box.objectName() == "replayRules"; },
+                                   [&](QMessageBox& box) { box.findChild<QPushButton*>(button)->click(); });
     return opened;
   }
 

@@ -5,8 +5,11 @@
 #include <QDir>
 #include <QDoubleSpinBox>
 #include <QImage>
+#include <QMessageBox>
 #include <QSurfaceFormat>
+#include <QTimer>
 #include <QtTest>
+#include <functional>
 
 #include "main_window.h"
 #include "viewport.h"
@@ -110,6 +113,25 @@ inline void useVtkSurfaceFormat() {
   format.setDepthBufferSize(24);
   format.setStencilBufferSize(8);
   QSurfaceFormat::setDefaultFormat(format);
+}
+
+/// Runs `way`, answering with `answer` the modal message box it raises that `matches` (looked
+/// for every 20 ms while it runs): whether such a box came.
+inline bool answeringBox(const std::function<void()>& way, const std::function<bool(QMessageBox&)>& matches,
+                         const std::function<void(QMessageBox&)>& answer) {
+  bool asked = false;
+  QTimer poll;
+  poll.setInterval(20);
+  QObject::connect(&poll, &QTimer::timeout, [&] {
+    auto* box = qobject_cast<QMessageBox*>(QApplication::activeModalWidget());
+    if (!box || !matches(*box)) return;
+    asked = true;
+    answer(*box);
+  });
+  poll.start();
+  way();
+  poll.stop();
+  return asked;
 }
 
 }  // namespace gui_test

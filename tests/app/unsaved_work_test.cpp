@@ -30,20 +30,13 @@ namespace {
 /// Runs `way` and answers the "Unsaved changes" question it should raise with Cancel: whether it
 /// was asked.
 bool asksAndCancels(const std::function<void()>& way) {
-  bool asked = false;
-  QTimer poll;
-  poll.setInterval(20);
-  QObject::connect(&poll, &QTimer::timeout, [&] {
-    auto* box = qobject_cast<QMessageBox*>(QApplication::activeModalWidget());
-    if (!box || box->windowTitle() != "Unsaved changes") return;
-    asked = true;
-    box->button(QMessageBox::Cancel)->click();
-  });
-  poll.start();
-  way();
-  QTest::qWait(50);
-  poll.stop();
-  return asked;
+  return answeringBox(
+      [&] {
+        way();
+        QTest::qWait(50);
+      },
+      [](QMessageBox& box) { return box.windowTitle() == "Unsaved changes"; },
+      [](QMessageBox& box) { box.button(QMessageBox::Cancel)->click(); });
 }
 
 QAction* action(app::MainWindow& window, const char* name) {

@@ -43,6 +43,10 @@ CollisionShape collisionShape(const Creature& creature);
 /// nearest takes its neighbours' (a part without skin: a twentieth of its length).
 CollisionShape collisionShape(const Scene& scene);
 
+/// Turns contact on for a scene (SceneSecondary::contact, with `margin`) and gives each creature
+/// its collision shape (Creature::contact).
+void enableContact(Scene& scene, double margin);
+
 /// Two capsules passing through each other.
 struct Penetration {
   int a = -1, b = -1;  ///< capsule indices, a < b
